@@ -1,0 +1,24 @@
+# One small main per program: flags and I/O only, no algorithms.
+find_package(CLI11 REQUIRED)  # libcli11-dev: argument parsing with --help for free
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzzy_main.cpp)
+  add_executable(fuzzy_cli fuzzy_main.cpp)
+  set_target_properties(fuzzy_cli PROPERTIES OUTPUT_NAME fuzzy)
+  target_link_libraries(fuzzy_cli PRIVATE fuzzy::fuzzy CLI11::CLI11 fuzzytrack_warnings)
+  target_compile_definitions(fuzzy_cli PRIVATE FUZZYTRACK_VERSION="${PROJECT_VERSION}")
+  if(FUZZYTRACK_INSTALL)
+    install(TARGETS fuzzy_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  endif()
+endif()
+
+if(FUZZYTRACK_BUILD_ROBOT AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/track_main.cpp)
+  find_package(nlohmann_json 3 REQUIRED)  # nlohmann-json3-dev: metrics.json with real numbers
+  add_executable(track track_main.cpp)
+  target_link_libraries(track PRIVATE robot::robot fuzzy::fuzzy CLI11::CLI11 nlohmann_json::nlohmann_json
+                                      fuzzytrack_warnings)
+  target_compile_definitions(track PRIVATE FUZZYTRACK_VERSION="${PROJECT_VERSION}"
+                             FUZZYTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(FUZZYTRACK_INSTALL)
+    install(TARGETS track RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  endif()
+endif()

@@ -1,0 +1,131 @@
+#pragma once
+/// \file engine.hpp
+/// The Mamdani engine: a description (EngineSpec, plain data), built once into an immutable Engine,
+/// evaluated through a reusable Workspace.
+///
+///     fuzzy::Engine engine = fuzzy::load_engine("rules/paper/kp.ini");   // fuzzy/io/description.hpp
+///     fuzzy::Workspace ws = engine.make_workspace();
+///     double in[2] = {0.0, 0.0}, out[1];
+///     engine.evaluate(in, out, ws);    // out[0] == 2/3 exactly; noexcept, no allocation
+///
+/// Thread safety: an Engine is immutable; any number of threads may evaluate it at once, each with
+/// its own Workspace.
+#include <cstddef>
+#include <limits>
+#include <map>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "fuzzy/defuzzifier.hpp"
+#include "fuzzy/norms.hpp"
+#include "fuzzy/rule.hpp"
+#include "fuzzy/variable.hpp"
+
+namespace fuzzy {
+
+/// What to do with an input outside its variable's range.
+enum class OutOfRange {
+  clamp,        ///< use the nearest end of the range (default)
+  extrapolate,  ///< evaluate the membership functions where the input is (fuzzylite's behaviour)
+  error,        ///< evaluate() reports Status::out_of_range and writes NaN outputs
+};
+OutOfRange parse_out_of_range(std::string_view name);  ///< "clamp", "extrapolate", "error"
+std::string_view name(OutOfRange o) noexcept;
+
+/// Everything that defines an engine. Plain data: build it in code or load it from a file.
+struct EngineSpec {
+  std::string name = "engine";
+  std::vector<InputVariable> inputs;
+  std::vector<OutputVariable> outputs;
+  std::vector<Rule> rules;
+  TNorm conjunction = TNorm::minimum;
+  SNorm disjunction = SNorm::maximum;
+  TNorm implication = TNorm::minimum;
+  SNorm aggregation = SNorm::maximum;
+  OutOfRange out_of_range = OutOfRange::clamp;
+  Integration integration = Integration::exact;
+  int resolution = 0;  ///< samples for the sampled modes; 0 = that mode's default (100 / 101)
+  std::vector<std::string> sources{};  ///< files it was read from (for messages)
+};
+
+/// Result of one evaluation. Outputs are always written.
+enum class Status {
+  ok,
+  nan_input,     ///< an input was NaN: every output is NaN
+  out_of_range,  ///< OutOfRange::error and an input outside its range: every output is NaN
+};
+
+class Engine;
+
+/// Scratch memory for one evaluation at a time. Made by Engine::make_workspace (allocates once);
+/// reused across calls without allocating. One per thread.
+class Workspace {
+ public:
+  Workspace() = default;
+
+ private:
+  friend class Engine;
+  friend struct EngineAccess;
+  std::vector<double> degrees_;      // per input term membership
+  std::vector<double> stack_;        // antecedent evaluation
+  std::vector<double> activation_;   // per (output, term) aggregated activation, or per conclusion
+  std::vector<double> points_;       // breakpoints
+  std::vector<double> pieces_;       // integration pieces
+  std::vector<double> samples_;      // sampled modes
+};
+
+/// Per-output detail of one evaluation, for explain and tests (allocates).
+struct Trace {
+  std::vector<std::vector<double>> input_degrees;  ///< [input][term] μ of the (clamped) input
+  std::vector<double> rule_degrees;                ///< per rule, after weight (0 if not fired)
+  std::vector<std::vector<double>> term_activation;///< [output][term] aggregated activation level
+  std::vector<double> outputs;
+  Status status = Status::ok;
+};
+
+/// An immutable, validated engine. Copyable (value semantics).
+class Engine {
+ public:
+  /// Validates and builds. @throws fuzzy::Error (unknown indices, empty ranges, duplicate terms,
+  /// malformed antecedents, weights outside [0, 1], ...), pointing into the rule files when known.
+  explicit Engine(EngineSpec spec);
+
+  const EngineSpec& spec() const noexcept;
+  std::size_t input_count() const noexcept;
+  std::size_t output_count() const noexcept;
+  /// @throws fuzzy::Error with a suggestion when the name is unknown.
+  std::size_t input_index(std::string_view name) const;
+  std::size_t output_index(std::string_view name) const;
+
+  /// A workspace sized for this engine (allocates; do it once per thread).
+  Workspace make_workspace() const;
+
+  /// Evaluates inputs[i] (in the order of spec().inputs) into outputs[j] (order of spec().outputs).
+  /// noexcept and allocation-free when `ws` came from make_workspace() of this engine (or of a
+  /// copy). Sizes must match input_count()/output_count() (checked with assert only).
+  Status evaluate(std::span<const double> inputs, std::span<double> outputs,
+                  Workspace& ws) const noexcept;
+
+  /// Convenience by name (allocates). Missing inputs are an error.
+  /// @throws fuzzy::Error on unknown or missing names, or when evaluation reports a bad status.
+  std::map<std::string, double> evaluate(const std::map<std::string, double>& inputs) const;
+
+  /// Full detail of one evaluation (allocates).
+  Trace trace(std::span<const double> inputs) const;
+
+  /// The aggregated output set μ_agg(z) of output `output` after evaluating `inputs` (allocates;
+  /// for explain, plots and tests).
+  double aggregated_membership(std::span<const double> inputs, std::size_t output, double z) const;
+
+  /// A copy that integrates with another mode (resolution 0 = the mode's default).
+  Engine with_integration(Integration mode, int resolution = 0) const;
+
+ private:
+  struct Impl;
+  std::shared_ptr<const Impl> impl_;
+};
+
+}  // namespace fuzzy

@@ -1,0 +1,13 @@
+#pragma once
+/// \file fuzzy.hpp
+/// Everything of the library in one include.
+#include "fuzzy/defuzzifier.hpp"
+#include "fuzzy/engine.hpp"
+#include "fuzzy/error.hpp"
+#include "fuzzy/hedge.hpp"
+#include "fuzzy/io/description.hpp"
+#include "fuzzy/membership.hpp"
+#include "fuzzy/norms.hpp"
+#include "fuzzy/rule.hpp"
+#include "fuzzy/rule_parser.hpp"
+#include "fuzzy/variable.hpp"

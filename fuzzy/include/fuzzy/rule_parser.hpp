@@ -1,0 +1,69 @@
+#pragma once
+/// \file rule_parser.hpp
+/// The rule language: rule text files parsed into fuzzy::Rule, resolved against the engine's
+/// variables. Full description in docs/rule-language.md; the grammar, in EBNF:
+///
+///     file        = { line } ;
+///     line        = [ rule | table ] [ comment ] newline ;
+///     comment     = ( "#" | "//" ) { any character } ;
+///     rule        = "if" antecedent "then" consequent [ "with" number ] ;
+///     antecedent  = disjunction ;
+///     disjunction = conjunction { "or" conjunction } ;
+///     conjunction = primary { "and" primary } ;          (* "and" binds tighter than "or" *)
+///     primary     = "(" disjunction ")" | proposition ;
+///     proposition = identifier "is" { hedge } identifier
+///                 | identifier "is" { hedge } "any" ;
+///     consequent  = conclusion { "and" conclusion } ;
+///     conclusion  = identifier "is" { hedge } identifier ;
+///     hedge       = "not" | "very" | "somewhat" | "extremely" | "seldom" ;
+///     table       = "table" identifier "\" identifier "->" identifier [ "with" number ] newline
+///                   header-row newline { table-row newline } "end" ;
+///     header-row  = identifier { identifier } ;            (* terms of the column variable *)
+///     table-row   = identifier { cell } ;                  (* a row term, then one cell per column *)
+///     cell        = identifier | "-" ;                     (* "-": no rule for this cell *)
+///
+/// Keywords are case-insensitive; variable and term names are case-sensitive. A rule may continue
+/// on the next line when the line ends inside it (before "then" or after a connective).
+///
+/// A table block writes a two-input rule table as papers print it, rows = first variable:
+///
+///     table e \ de -> kp
+///            NB  NS  Z   PS  PB
+///       NB   ZE  PS  PS  PS  ZE
+///       ...
+///     end
+///
+/// Cell (r, c) is the rule "if e is r and de is c then kp is CELL". A table whose header names the
+/// variables the other way round ("table de \ e -> kp") is read as the transposed table.
+///
+/// Errors throw fuzzy::Error with file, line and column (1-based), and a suggestion for unknown
+/// names, e.g.
+///
+///     kp.rules:3:36: error: unknown term 'PX' of output 'kp' (did you mean 'PS'?)
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "fuzzy/rule.hpp"
+#include "fuzzy/variable.hpp"
+
+namespace fuzzy {
+
+/// Parses rule text. `file` names the source in diagnostics. Names are resolved against `inputs`
+/// and `outputs` (antecedents use inputs, consequents outputs). Rules come out in file order; a
+/// table's rules row by row, each with `where` at its cell and `text` the equivalent rule.
+/// @throws fuzzy::Error at the first error, with its position.
+std::vector<Rule> parse_rules(std::string_view text, std::string_view file,
+                              std::span<const InputVariable> inputs,
+                              std::span<const OutputVariable> outputs);
+
+/// Reads and parses a rule file. @throws fuzzy::Error (also when the file cannot be read).
+std::vector<Rule> read_rules(const std::string& path, std::span<const InputVariable> inputs,
+                             std::span<const OutputVariable> outputs);
+
+/// The rule written back in the language, e.g. "if e is NB and de is not Z then kp is PM with 0.8".
+std::string to_string(const Rule& rule, std::span<const InputVariable> inputs,
+                      std::span<const OutputVariable> outputs);
+
+}  // namespace fuzzy

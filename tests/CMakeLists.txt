@@ -1,0 +1,29 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+# One executable per area; one test file per header inside it.
+file(GLOB fuzzy_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzzy/*.cpp)
+add_executable(fuzzy_tests main.cpp ${fuzzy_test_sources})
+target_link_libraries(fuzzy_tests PRIVATE fuzzy::fuzzy Catch2::Catch2 fuzzytrack_warnings)
+target_compile_definitions(fuzzy_tests PRIVATE FUZZYTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           FUZZYTRACK_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+catch_discover_tests(fuzzy_tests TEST_PREFIX "fuzzy:" PROPERTIES SKIP_RETURN_CODE 4)
+
+file(GLOB robot_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/robot/*.cpp)
+if(FUZZYTRACK_BUILD_ROBOT AND robot_test_sources)
+  add_executable(robot_tests main.cpp ${robot_test_sources})
+  target_link_libraries(robot_tests PRIVATE robot::robot fuzzy::fuzzy Catch2::Catch2 fuzzytrack_warnings)
+  target_compile_definitions(robot_tests PRIVATE FUZZYTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             FUZZYTRACK_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  catch_discover_tests(robot_tests TEST_PREFIX "robot:")
+endif()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/apps/CMakeLists.txt AND FUZZYTRACK_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+
+# A separate CMake project that finds the installed package, proving find_package(fuzzytrack).
+add_test(NAME consumer:find_package
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
