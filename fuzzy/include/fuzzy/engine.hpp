@@ -69,12 +69,16 @@ class Workspace {
  private:
   friend class Engine;
   friend struct EngineAccess;
-  std::vector<double> degrees_;      // per input term membership
+  std::vector<double> degrees_;      // per input term: membership of the input
   std::vector<double> stack_;        // antecedent evaluation
-  std::vector<double> activation_;   // per (output, term) aggregated activation, or per conclusion
-  std::vector<double> points_;       // breakpoints
-  std::vector<double> pieces_;       // integration pieces
-  std::vector<double> samples_;      // sampled modes
+  std::vector<double> activation_;   // per conclusion: degree of its rule (0 = not fired)
+  std::vector<double> act_degree_;   // per activated term of the output being defuzzified
+  std::vector<std::size_t> act_slot_;// the conclusion slot (term, hedges) of each activated term
+  std::vector<double> points_;       // breakpoints of the aggregated set
+  std::vector<double> line_l_;       // per activated term: value at the left end of a piece
+  std::vector<double> line_r_;       // ... and at its right end
+  std::vector<double> cross_;        // crossings inside one elementary interval
+  std::vector<double> stack2_;       // adaptive integration work stack
 };
 
 /// Per-output detail of one evaluation, for explain and tests (allocates).

@@ -51,7 +51,8 @@ struct Cosine { double center, width; };
 struct Concave { double inflection, end; };
 /// Spike: exp(-|10(x-center)/width|), width > 0 (fuzzylite's Spike).
 struct Spike { double center, width; };
-/// Binary: 1 for x ≥ start when direction > 0 (x ≤ start when direction < 0), else 0.
+/// Binary (fuzzylite 6.0 semantics): 1 for x ≥ start when direction > start (e.g. +inf), 1 for
+/// x ≤ start when direction < start (e.g. -inf), else 0. direction ≠ start.
 struct Binary { double start, direction; };
 /// Piecewise-linear through points (x non-decreasing, y in [0, 1]): linear interpolation inside
 /// [x_first, x_last] and the end values held outside, as fuzzylite's Discrete.

@@ -1,0 +1,77 @@
+#include "fuzzy/defuzzifier.hpp"
+
+#include <array>
+#include <cctype>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "fuzzy/error.hpp"
+
+namespace fuzzy {
+namespace {
+std::string lower(std::string_view s) {
+  std::string out(s);
+  for (auto& ch : out) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  return out;
+}
+}  // namespace
+
+Defuzzifier parse_defuzzifier(std::string_view n) {
+  static const std::array<std::pair<std::string_view, Defuzzifier>, 14> table{{
+      {"centroid", Defuzzifier::centroid},
+      {"bisector", Defuzzifier::bisector},
+      {"mean_of_maximum", Defuzzifier::mean_of_maximum},
+      {"mom", Defuzzifier::mean_of_maximum},
+      {"smallest_of_maximum", Defuzzifier::smallest_of_maximum},
+      {"som", Defuzzifier::smallest_of_maximum},
+      {"largest_of_maximum", Defuzzifier::largest_of_maximum},
+      {"lom", Defuzzifier::largest_of_maximum},
+      {"weighted_average", Defuzzifier::weighted_average},
+      {"wtaver", Defuzzifier::weighted_average},
+      {"weightedaverage", Defuzzifier::weighted_average},
+      {"weighted_sum", Defuzzifier::weighted_sum},
+      {"wtsum", Defuzzifier::weighted_sum},
+      {"weightedsum", Defuzzifier::weighted_sum},
+  }};
+  const std::string low = lower(n);
+  for (const auto& [k, v] : table) {
+    if (k == low) return v;
+  }
+  std::vector<std::string> known;
+  for (const auto& [k, v] : table) known.emplace_back(k);
+  throw Error("unknown defuzzifier '" + std::string(n) + "'" + suggest(n, known));
+}
+
+std::string_view name(Defuzzifier d) noexcept {
+  switch (d) {
+    case Defuzzifier::centroid: return "centroid";
+    case Defuzzifier::bisector: return "bisector";
+    case Defuzzifier::mean_of_maximum: return "mean_of_maximum";
+    case Defuzzifier::smallest_of_maximum: return "smallest_of_maximum";
+    case Defuzzifier::largest_of_maximum: return "largest_of_maximum";
+    case Defuzzifier::weighted_average: return "weighted_average";
+    case Defuzzifier::weighted_sum: return "weighted_sum";
+  }
+  return "centroid";
+}
+
+Integration parse_integration(std::string_view n) {
+  const std::string low = lower(n);
+  if (low == "exact") return Integration::exact;
+  if (low == "fuzzylite") return Integration::fuzzylite;
+  if (low == "octave") return Integration::octave;
+  const std::vector<std::string> known{"exact", "fuzzylite", "octave"};
+  throw Error("unknown integration mode '" + std::string(n) + "'" + suggest(n, known));
+}
+
+std::string_view name(Integration i) noexcept {
+  switch (i) {
+    case Integration::exact: return "exact";
+    case Integration::fuzzylite: return "fuzzylite";
+    case Integration::octave: return "octave";
+  }
+  return "exact";
+}
+
+}  // namespace fuzzy

@@ -1,0 +1,1113 @@
+#include "fuzzy/engine.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cassert>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <string>
+#include <utility>
+
+#include "fuzzy/error.hpp"
+#include "fuzzy/rule_parser.hpp"
+
+namespace fuzzy {
+namespace {
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+constexpr double fuzzylite_eps = 1e-6;  // fuzzylite 6.0's fl::fuzzylite::macheps
+
+// ---------------------------------------------------------------------------------------------
+// Gauss-Legendre nodes on [0, 1], computed once (Newton on P_n); n = 1 .. kMaxGauss.
+constexpr int kMaxGauss = 24;
+struct GaussTable {
+  std::array<std::array<double, kMaxGauss>, kMaxGauss + 1> node{};
+  std::array<std::array<double, kMaxGauss>, kMaxGauss + 1> weight{};
+  GaussTable() {
+    for (int n = 1; n <= kMaxGauss; ++n) {
+      for (int i = 0; i < n; ++i) {
+        double x = std::cos(std::numbers::pi * (i + 0.75) / (n + 0.5));
+        double dp = 1.0;
+        for (int it = 0; it < 100; ++it) {
+          double p0 = 1.0, p1 = x;
+          for (int k = 2; k <= n; ++k) {
+            const double p2 = ((2.0 * k - 1.0) * x * p1 - (k - 1.0) * p0) / k;
+            p0 = p1;
+            p1 = p2;
+          }
+          if (n == 1) p0 = 1.0;
+          dp = n * (x * p1 - p0) / (x * x - 1.0);
+          const double dx = p1 / dp;
+          x -= dx;
+          if (std::fabs(dx) < 1e-17) break;
+        }
+        node[n][i] = 0.5 * (1.0 - x);
+        weight[n][i] = 1.0 / ((1.0 - x * x) * dp * dp);  // 2/((1-x²)P'²) scaled by 1/2
+      }
+    }
+  }
+};
+const GaussTable& gauss() {
+  static const GaussTable table;
+  return table;
+}
+
+// Gauss-Kronrod 7-15 on [-1, 1].
+constexpr std::array<double, 8> kXgk = {0.991455371120812639206854697526329, 0.949107912342758524526189684047851,
+                                        0.864864423359769072789712788640926, 0.741531185599394439863864773280788,
+                                        0.586087235467691130294144845693013, 0.405845151377397166906606412076961,
+                                        0.207784955007898467600689403773245, 0.000000000000000000000000000000000};
+constexpr std::array<double, 8> kWgk = {0.022935322010529224963732008058970, 0.063092092629978553290700663189204,
+                                        0.104790010322250183839876322541518, 0.140653259715525918745189590510238,
+                                        0.169004726639267902826583426598550, 0.190350578064785409913256402421014,
+                                        0.204432940075298892414161999234649, 0.209482141084727828012999174891714};
+constexpr std::array<double, 4> kWg = {0.129484966168869693270611432679082, 0.279705391489276667901467771423780,
+                                       0.381830050505118944950369775488975, 0.417959183673469387755102040816327};
+
+// ---------------------------------------------------------------------------------------------
+// A piecewise-linear term over the output range: nodes x_0 = lo < ... < x_n = hi with the left and
+// right limits of μ at each node (jumps allowed). Hedges `not` and `any` keep it piecewise linear.
+struct Shape {
+  std::vector<double> x, yl, yr;
+};
+
+Shape make_shape(const Membership& mf, const std::vector<Hedge>& hedges, double lo, double hi) {
+  std::vector<double> nodes{lo, hi};
+  for (double v : vertices(mf)) {
+    if (v > lo && v < hi) nodes.push_back(v);
+  }
+  std::sort(nodes.begin(), nodes.end());
+  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+  auto h = [&](double mu) {
+    for (auto it = hedges.rbegin(); it != hedges.rend(); ++it) mu = apply(*it, mu);
+    return mu;
+  };
+  Shape s;
+  s.x = nodes;
+  s.yl.assign(nodes.size(), 0.0);
+  s.yr.assign(nodes.size(), 0.0);
+  for (std::size_t i = 0; i + 1 < nodes.size(); ++i) {
+    // The term is linear on the open segment: take two interior points, extrapolate to its ends,
+    // and use the exact value at an end where the function is continuous there.
+    const double a = nodes[i], b = nodes[i + 1], w = b - a;
+    const double p = a + w / 3.0, q = a + 2.0 * w / 3.0;
+    const double mp = h(membership(mf, p)), mq = h(membership(mf, q));
+    const double slope = (mq - mp) / (q - p);
+    double ya = mp - slope * (p - a), yb = mq + slope * (b - q);
+    const double va = h(membership(mf, a)), vb = h(membership(mf, b));
+    if (std::fabs(ya - va) < 1e-9) ya = va;
+    if (std::fabs(yb - vb) < 1e-9) yb = vb;
+    s.yr[i] = ya;
+    s.yl[i + 1] = yb;
+  }
+  s.yl[0] = s.yr[0];
+  s.yr.back() = s.yl.back();
+  return s;
+}
+
+bool shape_hedges_ok(const std::vector<Hedge>& hedges) {
+  return std::all_of(hedges.begin(), hedges.end(),
+                     [](Hedge h) { return h == Hedge::not_ || h == Hedge::any; });
+}
+
+bool is_singleton(const Membership& mf) { return std::holds_alternative<Singleton>(mf); }
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+struct Engine::Impl {
+  EngineSpec spec;
+
+  struct Instr {
+    Step::Kind kind;
+    Connective connective;
+    std::size_t degree = 0;  // index into Workspace::degrees_, or no_term for "any"
+    std::size_t hedge_begin = 0, hedge_end = 0;
+  };
+  struct CompiledRule {
+    std::size_t begin, end;           // program range
+    double weight;
+    std::size_t concl_begin, concl_end;
+  };
+  struct Slot {  // a distinct (output, term, hedges) consequent set
+    std::size_t output, term;
+    std::vector<Hedge> hedges;
+    bool linear = false;  // representable as a Shape
+    Shape shape;
+    std::vector<double> split;  // points where the adaptive integration should split
+  };
+  struct OutputInfo {
+    std::vector<std::size_t> conclusions;  // global conclusion indices
+    bool exact = false;                    // closed-form path applies
+    bool merge = false;                    // max aggregation: merge activations per slot
+  };
+
+  std::vector<std::size_t> input_offset;
+  std::size_t term_count = 0;
+  std::vector<Instr> program;
+  std::vector<Hedge> hedges;
+  std::vector<CompiledRule> rules;
+  std::vector<std::size_t> concl_slot;  // per conclusion
+  std::vector<Slot> slots;
+  std::vector<OutputInfo> outputs;
+  std::size_t max_stack = 1;
+  std::size_t max_points = 2;
+  std::size_t max_active = 1;
+  double eps = 0.0;          // comparison tolerance in memberships
+  double fire = 0.0;         // a rule fires when its degree exceeds this
+  int resolution = 0;
+
+  // --- evaluation pieces ---------------------------------------------------------------------
+  double input_degree(std::span<const double> x, std::size_t input, std::size_t term) const noexcept {
+    return membership(spec.inputs[input].terms[term].mf, x[input], eps);
+  }
+
+  double slot_membership(const Slot& s, double z) const noexcept {
+    double mu = membership(spec.outputs[s.output].terms[s.term].mf, z, eps);
+    for (auto it = s.hedges.rbegin(); it != s.hedges.rend(); ++it) mu = apply(*it, mu);
+    return mu;
+  }
+
+  /// μ_agg(z) from the activated list in the workspace.
+  double aggregated(const Workspace& ws, std::size_t n, double z) const noexcept {
+    double acc = 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double mu = slot_membership(slots[ws.act_slot_[k]], z);
+      acc = apply(spec.aggregation, acc, apply(spec.implication, mu, ws.act_degree_[k]));
+    }
+    return acc;
+  }
+
+  Status fuzzify_and_fire(std::span<const double> in, Workspace& ws) const noexcept;
+  double defuzzify(std::size_t o, Workspace& ws) const noexcept;
+  std::size_t gather(std::size_t o, Workspace& ws) const noexcept;
+
+  template <class Visitor>
+  void walk_exact(std::size_t o, Workspace& ws, std::size_t n, Visitor& v) const noexcept;
+  template <class Visitor>
+  void walk_adaptive(std::size_t o, Workspace& ws, std::size_t n, Visitor& v) const noexcept;
+
+  double exact_or_adaptive(std::size_t o, Workspace& ws, std::size_t n) const noexcept;
+  double sampled_fuzzylite(std::size_t o, const Workspace& ws, std::size_t n) const noexcept;
+  double sampled_octave(std::size_t o, const Workspace& ws, std::size_t n) const noexcept;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Building
+
+std::string_view name(OutOfRange o) noexcept {
+  switch (o) {
+    case OutOfRange::clamp: return "clamp";
+    case OutOfRange::extrapolate: return "extrapolate";
+    case OutOfRange::error: return "error";
+  }
+  return "clamp";
+}
+
+OutOfRange parse_out_of_range(std::string_view n) {
+  if (n == "clamp") return OutOfRange::clamp;
+  if (n == "extrapolate") return OutOfRange::extrapolate;
+  if (n == "error") return OutOfRange::error;
+  const std::vector<std::string> known{"clamp", "extrapolate", "error"};
+  throw Error("unknown out-of-range policy '" + std::string(n) + "'" + suggest(n, known));
+}
+
+namespace {
+Error rule_error(const Rule& r, std::string msg) {
+  if (r.where.line > 0 || !r.where.file.empty()) return Error(std::move(msg), r.where);
+  return Error(std::move(msg));
+}
+}  // namespace
+
+Engine::Engine(EngineSpec spec) {
+  auto impl = std::make_shared<Impl>();
+  Impl& m = *impl;
+  if (spec.inputs.empty()) throw Error("engine '" + spec.name + "' has no input variable");
+  if (spec.outputs.empty()) throw Error("engine '" + spec.name + "' has no output variable");
+  std::vector<std::string> names;
+  for (const auto& v : spec.inputs) {
+    validate(v);
+    names.push_back(v.name);
+  }
+  for (const auto& v : spec.outputs) {
+    validate(v);
+    names.push_back(v.name);
+  }
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (names[i] == names[j]) {
+        const SourceLocation& w =
+            i < spec.inputs.size() ? spec.inputs[i].where : spec.outputs[i - spec.inputs.size()].where;
+        Error e("duplicate variable name '" + names[i] + "'");
+        throw (w.line > 0 ? e.at(w) : e);
+      }
+    }
+  }
+  if (spec.integration != Integration::exact) {
+    if (spec.resolution == 0) spec.resolution = spec.integration == Integration::fuzzylite ? 100 : 101;
+    if (spec.resolution < 2 || spec.resolution > 100000000) {
+      throw Error("resolution must be between 2 and 1e8, got " + std::to_string(spec.resolution));
+    }
+  }
+  m.resolution = spec.resolution;
+  if (spec.integration == Integration::fuzzylite) {
+    m.eps = fuzzylite_eps;
+    m.fire = fuzzylite_eps;
+  }
+
+  for (const auto& o : spec.outputs) {
+    const bool weighted = o.defuzzifier == Defuzzifier::weighted_average ||
+                          o.defuzzifier == Defuzzifier::weighted_sum;
+    for (const auto& t : o.terms) {
+      if (weighted && !is_singleton(t.mf)) {
+        Error e("output '" + o.name + "' uses " + std::string(name(o.defuzzifier)) +
+                ", which needs singleton terms; term '" + t.name + "' is a " +
+                std::string(type_name(t.mf)));
+        throw (t.where.line > 0 ? e.at(t.where) : e);
+      }
+      if (!weighted && is_singleton(t.mf)) {
+        Error e("singleton term '" + t.name + "' of output '" + o.name +
+                "' has no area: use defuzzifier = weighted_average or weighted_sum");
+        throw (t.where.line > 0 ? e.at(t.where) : e);
+      }
+    }
+  }
+
+  m.input_offset.resize(spec.inputs.size());
+  for (std::size_t i = 0; i < spec.inputs.size(); ++i) {
+    m.input_offset[i] = m.term_count;
+    m.term_count += spec.inputs[i].terms.size();
+  }
+  m.outputs.resize(spec.outputs.size());
+
+  for (const Rule& r : spec.rules) {
+    if (!(r.weight >= 0.0 && r.weight <= 1.0)) {
+      throw rule_error(r, "rule weight must be in [0, 1], got " + std::to_string(r.weight));
+    }
+    if (r.antecedent.empty()) throw rule_error(r, "rule has no antecedent");
+    if (r.consequent.empty()) throw rule_error(r, "rule has no conclusion");
+    Impl::CompiledRule cr{m.program.size(), 0, r.weight, m.concl_slot.size(), 0};
+    std::size_t depth = 0;
+    for (const Step& s : r.antecedent) {
+      Impl::Instr ins{s.kind, s.connective};
+      if (s.kind == Step::Kind::proposition) {
+        const Proposition& p = s.proposition;
+        if (p.variable >= spec.inputs.size()) throw rule_error(r, "proposition on an unknown input index");
+        const bool any = !p.hedges.empty() && p.hedges.back() == Hedge::any;
+        if (p.term == no_term) {
+          if (!any) throw rule_error(r, "proposition without a term");
+          ins.degree = no_term;
+        } else {
+          if (p.term >= spec.inputs[p.variable].terms.size()) {
+            throw rule_error(r, "proposition on an unknown term index of input '" +
+                                    spec.inputs[p.variable].name + "'");
+          }
+          ins.degree = any ? no_term : m.input_offset[p.variable] + p.term;
+        }
+        ins.hedge_begin = m.hedges.size();
+        m.hedges.insert(m.hedges.end(), p.hedges.begin(), p.hedges.end());
+        ins.hedge_end = m.hedges.size();
+        ++depth;
+        m.max_stack = std::max(m.max_stack, depth);
+      } else {
+        if (depth < 2) throw rule_error(r, "malformed antecedent: a connective needs two operands");
+        --depth;
+      }
+      m.program.push_back(ins);
+    }
+    if (depth != 1) throw rule_error(r, "malformed antecedent: operands left without a connective");
+    cr.end = m.program.size();
+    for (const Conclusion& c : r.consequent) {
+      if (c.variable >= spec.outputs.size()) throw rule_error(r, "conclusion on an unknown output index");
+      if (c.term >= spec.outputs[c.variable].terms.size()) {
+        throw rule_error(r, "conclusion on an unknown term index of output '" +
+                                spec.outputs[c.variable].name + "'");
+      }
+      if (std::find(c.hedges.begin(), c.hedges.end(), Hedge::any) != c.hedges.end()) {
+        throw rule_error(r, "'any' cannot be used in a conclusion");
+      }
+      std::size_t slot = m.slots.size();
+      for (std::size_t s = 0; s < m.slots.size(); ++s) {
+        if (m.slots[s].output == c.variable && m.slots[s].term == c.term && m.slots[s].hedges == c.hedges) {
+          slot = s;
+          break;
+        }
+      }
+      if (slot == m.slots.size()) {
+        Impl::Slot s{c.variable, c.term, c.hedges, false, {}, {}};
+        const OutputVariable& ov = spec.outputs[c.variable];
+        const Membership& mf = ov.terms[c.term].mf;
+        s.linear = is_piecewise_linear(mf) && shape_hedges_ok(c.hedges);
+        if (s.linear) s.shape = make_shape(mf, c.hedges, ov.min, ov.max);
+        std::vector<double> pts = is_piecewise_linear(mf) ? vertices(mf) : parameters(mf);
+        for (double p : pts) {
+          if (p > ov.min && p < ov.max) s.split.push_back(p);
+        }
+        m.slots.push_back(std::move(s));
+      }
+      m.outputs[c.variable].conclusions.push_back(m.concl_slot.size());
+      m.concl_slot.push_back(slot);
+    }
+    cr.concl_end = m.concl_slot.size();
+    m.rules.push_back(cr);
+  }
+
+  const bool exact_ops =
+      (spec.implication == TNorm::minimum || spec.implication == TNorm::product) &&
+      (spec.aggregation == SNorm::maximum || spec.aggregation == SNorm::probabilistic_sum ||
+       spec.aggregation == SNorm::bounded_sum || spec.aggregation == SNorm::unbounded_sum);
+  for (std::size_t o = 0; o < spec.outputs.size(); ++o) {
+    auto& oi = m.outputs[o];
+    const Defuzzifier d = spec.outputs[o].defuzzifier;
+    const bool weighted = d == Defuzzifier::weighted_average || d == Defuzzifier::weighted_sum;
+    oi.merge = spec.aggregation == SNorm::maximum && !weighted;
+    oi.exact = exact_ops;
+    std::size_t points = 2, active = 0;
+    std::vector<std::size_t> seen;
+    for (std::size_t c : oi.conclusions) {
+      const auto& s = m.slots[m.concl_slot[c]];
+      if (!s.linear) oi.exact = false;
+      const bool fresh = std::find(seen.begin(), seen.end(), m.concl_slot[c]) == seen.end();
+      if (oi.merge && !fresh) continue;
+      seen.push_back(m.concl_slot[c]);
+      ++active;
+      points += s.shape.x.size() + 2 * s.shape.x.size() + s.split.size() + 2;
+    }
+    m.max_points = std::max(m.max_points, points);
+    m.max_active = std::max(m.max_active, std::max<std::size_t>(active, 1));
+  }
+  if (m.max_active > kMaxGauss * 2 - 3 && spec.aggregation == SNorm::probabilistic_sum) {
+    for (auto& oi : m.outputs) oi.exact = false;  // polynomial degree too high for the table
+  }
+  m.spec = std::move(spec);
+  impl_ = std::move(impl);
+}
+
+const EngineSpec& Engine::spec() const noexcept { return impl_->spec; }
+std::size_t Engine::input_count() const noexcept { return impl_->spec.inputs.size(); }
+std::size_t Engine::output_count() const noexcept { return impl_->spec.outputs.size(); }
+
+std::size_t Engine::input_index(std::string_view n) const {
+  const auto& in = impl_->spec.inputs;
+  std::vector<std::string> known;
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    if (in[i].name == n) return i;
+    known.push_back(in[i].name);
+  }
+  throw Error("unknown input '" + std::string(n) + "'" + suggest(n, known));
+}
+
+std::size_t Engine::output_index(std::string_view n) const {
+  const auto& out = impl_->spec.outputs;
+  std::vector<std::string> known;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    if (out[i].name == n) return i;
+    known.push_back(out[i].name);
+  }
+  throw Error("unknown output '" + std::string(n) + "'" + suggest(n, known));
+}
+
+Workspace Engine::make_workspace() const {
+  const Impl& m = *impl_;
+  Workspace ws;
+  ws.degrees_.assign(std::max<std::size_t>(m.term_count, 1), 0.0);
+  ws.stack_.assign(m.max_stack + 1, 0.0);
+  ws.activation_.assign(std::max<std::size_t>(m.concl_slot.size(), 1), 0.0);
+  const std::size_t act = std::max<std::size_t>(m.concl_slot.size(), 1);
+  ws.act_degree_.assign(act, 0.0);
+  ws.act_slot_.assign(act, 0);
+  std::size_t points = m.max_points;
+  if (!m.spec.outputs.empty()) {
+    // Non-merged outputs may activate every conclusion: bound by all of them.
+    std::size_t all = 2;
+    for (const auto& s : m.slots) all += 3 * s.shape.x.size() + s.split.size() + 2;
+    all += 3 * m.concl_slot.size();
+    for (std::size_t c = 0; c < m.concl_slot.size(); ++c) {
+      all += 3 * m.slots[m.concl_slot[c]].shape.x.size() + m.slots[m.concl_slot[c]].split.size();
+    }
+    points = std::max(points, all);
+  }
+  ws.points_.assign(points, 0.0);
+  ws.line_l_.assign(act, 0.0);
+  ws.line_r_.assign(act, 0.0);
+  const std::size_t slots = std::max<std::size_t>(m.slots.size(), 1);
+  ws.cross_.assign(slots * (slots + 1) / 2 + 2, 0.0);
+  ws.stack2_.assign(2 * (points + 200), 0.0);
+  return ws;
+}
+
+Engine Engine::with_integration(Integration mode, int resolution) const {
+  EngineSpec s = impl_->spec;
+  s.integration = mode;
+  s.resolution = resolution;
+  return Engine(std::move(s));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Evaluation
+
+Status Engine::Impl::fuzzify_and_fire(std::span<const double> in, Workspace& ws) const noexcept {
+  for (std::size_t i = 0; i < spec.inputs.size(); ++i) {
+    double x = in[i];
+    const InputVariable& v = spec.inputs[i];
+    if (std::isnan(x)) return Status::nan_input;
+    if (x < v.min || x > v.max) {
+      if (spec.out_of_range == OutOfRange::error) return Status::out_of_range;
+      if (spec.out_of_range == OutOfRange::clamp) x = std::clamp(x, v.min, v.max);
+    }
+    double* d = ws.degrees_.data() + input_offset[i];
+    for (std::size_t t = 0; t < v.terms.size(); ++t) {
+      const double mu = membership(v.terms[t].mf, x, eps);
+      d[t] = std::isnan(mu) ? 0.0 : mu;
+    }
+  }
+  double* stack = ws.stack_.data();
+  for (const CompiledRule& r : rules) {
+    std::size_t sp = 0;
+    for (std::size_t k = r.begin; k < r.end; ++k) {
+      const Instr& ins = program[k];
+      if (ins.kind == Step::Kind::proposition) {
+        double mu = ins.degree == no_term ? 1.0 : ws.degrees_[ins.degree];
+        for (std::size_t h = ins.hedge_end; h > ins.hedge_begin; --h) mu = apply(hedges[h - 1], mu);
+        stack[sp++] = mu;
+      } else {
+        const double b = stack[--sp];
+        const double a = stack[sp - 1];
+        stack[sp - 1] = ins.connective == Connective::and_ ? apply(spec.conjunction, a, b)
+                                                          : apply(spec.disjunction, a, b);
+      }
+    }
+    double degree = r.weight * stack[0];
+    if (!(degree > fire)) degree = 0.0;
+    for (std::size_t c = r.concl_begin; c < r.concl_end; ++c) ws.activation_[c] = degree;
+  }
+  return Status::ok;
+}
+
+std::size_t Engine::Impl::gather(std::size_t o, Workspace& ws) const noexcept {
+  std::size_t n = 0;
+  const OutputInfo& oi = outputs[o];
+  for (std::size_t c : oi.conclusions) {
+    const double d = ws.activation_[c];
+    if (!(d > 0.0)) continue;
+    const std::size_t s = concl_slot[c];
+    if (oi.merge) {
+      std::size_t k = 0;
+      while (k < n && ws.act_slot_[k] != s) ++k;
+      if (k < n) {
+        ws.act_degree_[k] = std::max(ws.act_degree_[k], d);
+        continue;
+      }
+    }
+    ws.act_slot_[n] = s;
+    ws.act_degree_[n] = d;
+    ++n;
+  }
+  return n;
+}
+
+namespace {
+
+// Sorts a small array in place (insertion sort is fastest for the sizes seen here) and removes
+// duplicates; returns the new size.
+std::size_t sort_unique(double* p, std::size_t n) noexcept {
+  if (n > 64) {
+    std::sort(p, p + n);
+  } else {
+    for (std::size_t i = 1; i < n; ++i) {
+      const double v = p[i];
+      std::size_t j = i;
+      while (j > 0 && p[j - 1] > v) {
+        p[j] = p[j - 1];
+        --j;
+      }
+      p[j] = v;
+    }
+  }
+  return static_cast<std::size_t>(std::unique(p, p + n) - p);
+}
+
+// Accumulates area and first moment of linear and polynomial pieces, exactly.
+struct CentroidVisitor {
+  double area = 0.0, moment = 0.0;
+  void linear(double a, double b, double fa, double fb) noexcept {
+    const double w = b - a;
+    area += 0.5 * w * (fa + fb);
+    moment += w * (a * (2.0 * fa + fb) + b * (fa + 2.0 * fb)) / 6.0;
+  }
+  template <class F>
+  void poly(double a, double b, int degree, F&& f) noexcept {
+    const int n = std::min(kMaxGauss, (degree + 3) / 2);
+    const auto& g = gauss();
+    const double w = b - a;
+    for (int i = 0; i < n; ++i) {
+      const double z = a + w * g.node[n][i];
+      const double y = f(z);
+      area += w * g.weight[n][i] * y;
+      moment += w * g.weight[n][i] * y * z;
+    }
+  }
+};
+
+struct AreaVisitor {  // bisector, second pass: find where the cumulative area reaches `target`
+  double target = 0.0, cum = 0.0, result = nan;
+  bool done = false;
+  void linear(double a, double b, double fa, double fb) noexcept {
+    if (done) return;
+    const double w = b - a;
+    const double piece = 0.5 * w * (fa + fb);
+    if (cum + piece >= target && piece > 0.0) {
+      const double r = target - cum;
+      const double k = (fb - fa) / (2.0 * w);
+      const double disc = std::max(0.0, fa * fa + 4.0 * k * r);
+      double u = (fa + std::sqrt(disc)) > 0.0 ? 2.0 * r / (fa + std::sqrt(disc)) : 0.0;
+      result = a + std::clamp(u, 0.0, w);
+      done = true;
+      return;
+    }
+    cum += piece;
+  }
+  template <class F>
+  void poly(double a, double b, int degree, F&& f) noexcept {
+    if (done) return;
+    auto integral = [&](double lo, double hi) {
+      CentroidVisitor c;
+      c.poly(lo, hi, degree, f);
+      return c.area;
+    };
+    const double piece = integral(a, b);
+    if (cum + piece >= target && piece > 0.0) {
+      double lo = a, hi = b;
+      for (int it = 0; it < 200 && hi - lo > 0.0; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        if (mid == lo || mid == hi) break;
+        if (cum + integral(a, mid) < target) lo = mid; else hi = mid;
+      }
+      result = 0.5 * (lo + hi);
+      done = true;
+      return;
+    }
+    cum += piece;
+  }
+};
+
+struct MaxVisitor {  // smallest and largest maximiser; values compared with a relative 1e-12
+  double height = -1.0, smallest = nan, largest = nan;
+  void point(double z, double v) noexcept {
+    const double tol = 1e-12 * std::max(1.0, std::fabs(height));
+    if (v > height + tol) {
+      height = v;
+      smallest = largest = z;
+    } else if (v >= height - tol) {
+      if (v > height) height = v;
+      largest = std::max(largest, z);
+      smallest = std::min(smallest, z);
+    }
+  }
+  void linear(double a, double b, double fa, double fb) noexcept {
+    point(a, fa);
+    point(b, fb);
+  }
+  template <class F>
+  void poly(double a, double b, int, F&& f) noexcept {
+    // 1 − Π(1 − f_k) with f_k linear: Π of non-negative linear functions is log-concave, so the
+    // maximum of the aggregate on a piece is at one of its ends.
+    point(a, f(a));
+    point(b, f(b));
+  }
+};
+
+}  // namespace
+
+template <class Visitor>
+void Engine::Impl::walk_exact(std::size_t o, Workspace& ws, std::size_t n, Visitor& v) const noexcept {
+  const OutputVariable& ov = spec.outputs[o];
+  const double lo = ov.min, hi = ov.max;
+  double* P = ws.points_.data();
+  std::size_t np = 0;
+  P[np++] = lo;
+  P[np++] = hi;
+  const bool clip = spec.implication == TNorm::minimum;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Shape& s = slots[ws.act_slot_[k]].shape;
+    const double d = ws.act_degree_[k];
+    for (std::size_t i = 1; i + 1 < s.x.size(); ++i) P[np++] = s.x[i];
+    if (clip) {
+      for (std::size_t i = 0; i + 1 < s.x.size(); ++i) {
+        const double y0 = s.yr[i], y1 = s.yl[i + 1];
+        if ((y0 - d) * (y1 - d) < 0.0) {
+          P[np++] = s.x[i] + (d - y0) / (y1 - y0) * (s.x[i + 1] - s.x[i]);
+        }
+      }
+    }
+  }
+  np = sort_unique(P, np);
+
+  double* L = ws.line_l_.data();
+  double* R = ws.line_r_.data();
+  double* X = ws.cross_.data();
+  for (std::size_t j = 0; j + 1 < np; ++j) {
+    const double p = P[j], q = P[j + 1];
+    if (!(q > p)) continue;
+    const double mid = 0.5 * (p + q);
+    int degree = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const Shape& s = slots[ws.act_slot_[k]].shape;
+      // segment containing mid: last node <= mid
+      const auto it = std::upper_bound(s.x.begin(), s.x.end(), mid);
+      const std::size_t i = static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - s.x.begin() - 1, 0));
+      const std::size_t i1 = std::min(i + 1, s.x.size() - 1);
+      const double x0 = s.x[i], x1 = s.x[i1];
+      const double y0 = s.yr[i], y1 = s.yl[i1];
+      const double slope = x1 > x0 ? (y1 - y0) / (x1 - x0) : 0.0;
+      const double gp = p == x0 ? y0 : y0 + slope * (p - x0);
+      const double gq = q == x1 ? y1 : y0 + slope * (q - x0);
+      const double d = ws.act_degree_[k];
+      L[k] = clip ? std::min(d, gp) : d * gp;
+      R[k] = clip ? std::min(d, gq) : d * gq;
+      if (L[k] > 0.0 || R[k] > 0.0) ++degree;
+    }
+    switch (spec.aggregation) {
+      case SNorm::maximum: {
+        std::size_t nc = 0;
+        for (std::size_t a = 0; a < n; ++a) {
+          for (std::size_t b = a + 1; b < n; ++b) {
+            const double da = L[a] - L[b], db = R[a] - R[b];
+            if ((da < 0.0 && db > 0.0) || (da > 0.0 && db < 0.0)) {
+              const double t = da / (da - db);
+              if (t > 0.0 && t < 1.0) X[nc++] = t;
+            }
+          }
+        }
+        nc = sort_unique(X, nc);
+        double ta = 0.0;
+        auto env = [&](double t) {
+          double m = 0.0;
+          for (std::size_t k = 0; k < n; ++k) m = std::max(m, L[k] + (R[k] - L[k]) * t);
+          return m;
+        };
+        double fa = 0.0;
+        for (std::size_t k = 0; k < n; ++k) fa = std::max(fa, L[k]);
+        for (std::size_t c = 0; c <= nc; ++c) {
+          const double tb = c < nc ? X[c] : 1.0;
+          double fb;
+          if (c < nc) {
+            fb = env(tb);
+          } else {
+            fb = 0.0;
+            for (std::size_t k = 0; k < n; ++k) fb = std::max(fb, R[k]);
+          }
+          const double za = ta == 0.0 ? p : p + (q - p) * ta;
+          const double zb = c < nc ? p + (q - p) * tb : q;
+          v.linear(za, zb, fa, fb);
+          ta = tb;
+          fa = fb;
+        }
+        break;
+      }
+      case SNorm::unbounded_sum:
+      case SNorm::bounded_sum: {
+        double s0 = 0.0, s1 = 0.0;
+        for (std::size_t k = 0; k < n; ++k) {
+          s0 += L[k];
+          s1 += R[k];
+        }
+        if (spec.aggregation == SNorm::bounded_sum && (s0 - 1.0) * (s1 - 1.0) < 0.0) {
+          const double z = p + (q - p) * (1.0 - s0) / (s1 - s0);
+          v.linear(p, z, std::min(1.0, s0), 1.0);
+          v.linear(z, q, 1.0, std::min(1.0, s1));
+        } else if (spec.aggregation == SNorm::bounded_sum) {
+          v.linear(p, q, std::min(1.0, s0), std::min(1.0, s1));
+        } else {
+          v.linear(p, q, s0, s1);
+        }
+        break;
+      }
+      default: {  // probabilistic sum: polynomial of degree <= number of non-zero pieces
+        const double w = q - p;
+        auto f = [&](double z) {
+          const double t = (z - p) / w;
+          double prod = 1.0;
+          for (std::size_t k = 0; k < n; ++k) prod *= 1.0 - (L[k] + (R[k] - L[k]) * t);
+          return 1.0 - prod;
+        };
+        v.poly(p, q, std::max(degree, 1), f);
+        break;
+      }
+    }
+  }
+}
+
+namespace {
+struct GK {
+  double area, moment, err_area, err_moment;
+};
+template <class F>
+GK gauss_kronrod(double a, double b, F&& f) noexcept {
+  const double c = 0.5 * (a + b), h = 0.5 * (b - a);
+  const double fc = f(c);
+  double ka = fc * kWgk[7], km = fc * c * kWgk[7];
+  double ga = fc * kWg[3], gm = fc * c * kWg[3];
+  for (int j = 0; j < 7; ++j) {
+    const double dx = h * kXgk[j];
+    const double x1 = c - dx, x2 = c + dx;
+    const double f1 = f(x1), f2 = f(x2);
+    ka += kWgk[j] * (f1 + f2);
+    km += kWgk[j] * (f1 * x1 + f2 * x2);
+    if (j % 2 == 1) {
+      ga += kWg[j / 2] * (f1 + f2);
+      gm += kWg[j / 2] * (f1 * x1 + f2 * x2);
+    }
+  }
+  return {ka * h, km * h, std::fabs((ka - ga) * h), std::fabs((km - gm) * h)};
+}
+}  // namespace
+
+// Adaptive Gauss-Kronrod over the output range, split first at every known vertex and parameter
+// of the activated terms. Accepted intervals are reported to the visitor in ascending order as
+// polynomial pieces of the aggregated function (a visitor integrates them with its own rule).
+template <class Visitor>
+void Engine::Impl::walk_adaptive(std::size_t o, Workspace& ws, std::size_t n, Visitor& v) const noexcept {
+  const OutputVariable& ov = spec.outputs[o];
+  const double lo = ov.min, hi = ov.max;
+  double* P = ws.points_.data();
+  std::size_t np = 0;
+  P[np++] = lo;
+  P[np++] = hi;
+  for (std::size_t k = 0; k < n; ++k) {
+    for (double s : slots[ws.act_slot_[k]].split) {
+      if (np < ws.points_.size()) P[np++] = s;
+    }
+  }
+  np = sort_unique(P, np);
+  auto f = [&](double z) { return aggregated(ws, n, z); };
+  // First estimate of the totals sets the tolerance.
+  double area0 = 0.0, moment0 = 0.0;
+  for (std::size_t j = 0; j + 1 < np; ++j) {
+    const GK g = gauss_kronrod(P[j], P[j + 1], f);
+    area0 += g.area;
+    moment0 += std::fabs(g.moment);
+  }
+  const double scale = std::max(std::fabs(lo), std::fabs(hi));
+  const double tol_area = 1e-14 * std::max(area0, 1e-300);
+  const double tol_moment = 1e-14 * std::max(moment0 + area0 * scale, 1e-300);
+  const double width = hi - lo;
+  double* S = ws.stack2_.data();
+  const std::size_t cap = ws.stack2_.size() / 2;
+  for (std::size_t j = 0; j + 1 < np; ++j) {
+    std::size_t sp = 0;
+    S[0] = P[j];
+    S[1] = P[j + 1];
+    sp = 1;
+    while (sp > 0) {
+      --sp;
+      const double a = S[2 * sp], b = S[2 * sp + 1];
+      const GK g = gauss_kronrod(a, b, f);
+      const double share = (b - a) / width;
+      const double mid = 0.5 * (a + b);
+      const bool tiny = !(mid > a && mid < b) || (b - a) < 1e-15 * std::max(1.0, scale);
+      if (tiny || sp + 2 >= cap ||
+          (g.err_area <= tol_area * share && g.err_moment <= tol_moment * share)) {
+        v.poly(a, b, 13, f);  // degree 13 -> 8-point Gauss; accepted pieces are smooth enough
+        continue;
+      }
+      // push right then left so the left half is processed first (ascending order)
+      S[2 * sp] = mid;
+      S[2 * sp + 1] = b;
+      ++sp;
+      S[2 * sp] = a;
+      S[2 * sp + 1] = mid;
+      ++sp;
+    }
+  }
+}
+
+double Engine::Impl::exact_or_adaptive(std::size_t o, Workspace& ws, std::size_t n) const noexcept {
+  const OutputVariable& ov = spec.outputs[o];
+  const bool exact = outputs[o].exact;
+  auto walk = [&](auto& vis) {
+    if (exact) walk_exact(o, ws, n, vis);
+    else walk_adaptive(o, ws, n, vis);
+  };
+  switch (ov.defuzzifier) {
+    case Defuzzifier::centroid: {
+      CentroidVisitor c;
+      walk(c);
+      if (!(c.area > 0.0)) return ov.fallback();
+      return std::clamp(c.moment / c.area, ov.min, ov.max);
+    }
+    case Defuzzifier::bisector: {
+      CentroidVisitor c;
+      walk(c);
+      if (!(c.area > 0.0)) return ov.fallback();
+      AreaVisitor a;
+      a.target = 0.5 * c.area;
+      walk(a);
+      return std::isnan(a.result) ? ov.max : a.result;
+    }
+    case Defuzzifier::mean_of_maximum:
+    case Defuzzifier::smallest_of_maximum:
+    case Defuzzifier::largest_of_maximum: {
+      MaxVisitor m;
+      walk(m);
+      if (!(m.height > 0.0)) return ov.fallback();
+      if (ov.defuzzifier == Defuzzifier::smallest_of_maximum) return m.smallest;
+      if (ov.defuzzifier == Defuzzifier::largest_of_maximum) return m.largest;
+      return 0.5 * (m.smallest + m.largest);
+    }
+    default: return ov.fallback();
+  }
+}
+
+// fuzzylite 6.0's integral defuzzifiers, sample for sample (midpoint rule, its 1e-6 comparisons).
+double Engine::Impl::sampled_fuzzylite(std::size_t o, const Workspace& ws, std::size_t n) const noexcept {
+  const OutputVariable& ov = spec.outputs[o];
+  const double lo = ov.min, hi = ov.max;
+  const int N = resolution;
+  const double dx = (hi - lo) / N;
+  auto f = [&](double z) { return aggregated(ws, n, z); };
+  const double e = fuzzylite_eps;
+  auto eq = [e](double a, double b) { return a == b || std::fabs(a - b) < e; };
+  switch (ov.defuzzifier) {
+    case Defuzzifier::centroid: {
+      double area = 0.0, xc = 0.0;
+      for (int i = 0; i < N; ++i) {
+        const double x = lo + (i + 0.5) * dx;
+        const double y = f(x);
+        xc += y * x;
+        area += y;
+      }
+      return xc / area;
+    }
+    case Defuzzifier::bisector: {
+      int counter = N, left = 0, right = 0;
+      double left_area = 0.0, right_area = 0.0, x_left = lo, x_right = hi;
+      while (counter-- > 0) {
+        if (eq(left_area, right_area) || left_area < right_area) {
+          x_left = lo + (left + 0.5) * dx;
+          left_area += f(x_left);
+          ++left;
+        } else {
+          x_right = hi - (right + 0.5) * dx;
+          right_area += f(x_right);
+          ++right;
+        }
+      }
+      return (left_area * x_right + right_area * x_left) / (left_area + right_area);
+    }
+    case Defuzzifier::mean_of_maximum: {
+      double ymax = -1.0, xs = lo, xl = hi;
+      bool same = false;
+      for (int i = 0; i < N; ++i) {
+        const double x = lo + (i + 0.5) * dx;
+        const double y = f(x);
+        if (!eq(y, ymax) && y > ymax) {
+          ymax = y;
+          xs = xl = x;
+          same = true;
+        } else if (eq(y, ymax) && same) {
+          xl = x;
+        } else if (!eq(y, ymax) && y < ymax) {
+          same = false;
+        }
+      }
+      return 0.5 * (xl + xs);
+    }
+    case Defuzzifier::smallest_of_maximum: {
+      double ymax = -1.0, xs = hi;
+      for (int i = 0; i < N; ++i) {
+        const double x = lo + (i + 0.5) * dx;
+        const double y = f(x);
+        if (!eq(y, ymax) && y > ymax) {
+          xs = x;
+          ymax = y;
+        }
+      }
+      return xs;
+    }
+    case Defuzzifier::largest_of_maximum: {
+      double ymax = -1.0, xl = lo;
+      for (int i = 0; i < N; ++i) {
+        const double x = lo + (i + 0.5) * dx;
+        const double y = f(x);
+        if (eq(y, ymax) || y > ymax) {
+          ymax = y;
+          xl = x;
+        }
+      }
+      return xl;
+    }
+    default: return ov.fallback();
+  }
+}
+
+// Octave fuzzy-logic-toolkit 0.4.6 (evalfis/defuzz): N samples linspace(lo, hi, N).
+double Engine::Impl::sampled_octave(std::size_t o, const Workspace& ws, std::size_t n) const noexcept {
+  const OutputVariable& ov = spec.outputs[o];
+  const double lo = ov.min, hi = ov.max;
+  const int N = resolution;
+  const double delta = (hi - lo) / (N - 1);
+  auto xs = [&](int i) { return i == N - 1 ? hi : lo + i * delta; };
+  auto f = [&](double z) { return aggregated(ws, n, z); };
+  switch (ov.defuzzifier) {
+    case Defuzzifier::centroid: {
+      double num = 0.0, den = 0.0;
+      double xp = xs(0), yp = f(xp);
+      for (int i = 1; i < N; ++i) {
+        const double x = xs(i), y = f(x);
+        num += (x - xp) * (x * y + xp * yp);
+        den += (x - xp) * (y + yp);
+        xp = x;
+        yp = y;
+      }
+      return num / den;
+    }
+    case Defuzzifier::bisector: {
+      // The toolkit's bisection over sample indices; it returns the index itself (a bug in 0.4.6),
+      // here the sample at that index is returned.
+      auto left_area = [&](int m) {  // trapz over the first m samples (others zeroed)
+        double s = 0.0;
+        double xp = xs(0), yp = m >= 1 ? f(xp) : 0.0;
+        for (int i = 1; i < N; ++i) {
+          const double x = xs(i), y = i < m ? f(x) : 0.0;
+          s += (x - xp) * (y + yp);
+          xp = x;
+          yp = y;
+        }
+        return 0.5 * s;
+      };
+      const double half = 0.5 * left_area(N);
+      int upper = N, lower = 1, count = 1, midpoint = 1;
+      while (lower <= upper && count++ < N) {
+        midpoint = static_cast<int>(std::round(0.5 * (lower + upper)));
+        if (left_area(midpoint) - half > 0.0) upper = midpoint; else lower = midpoint;
+      }
+      return xs(midpoint - 1);
+    }
+    case Defuzzifier::mean_of_maximum:
+    case Defuzzifier::smallest_of_maximum:
+    case Defuzzifier::largest_of_maximum: {
+      double ymax = -std::numeric_limits<double>::infinity();
+      for (int i = 0; i < N; ++i) ymax = std::max(ymax, f(xs(i)));
+      double sum = 0.0, count = 0.0, smallest = nan, largest = nan;
+      for (int i = 0; i < N; ++i) {
+        const double x = xs(i);
+        if (f(x) == ymax) {
+          sum += x;
+          count += 1.0;
+          if (std::isnan(smallest)) smallest = x;
+          largest = x;
+        }
+      }
+      if (ov.defuzzifier == Defuzzifier::smallest_of_maximum) return smallest;
+      if (ov.defuzzifier == Defuzzifier::largest_of_maximum) return largest;
+      return sum / count;
+    }
+    default: return ov.fallback();
+  }
+}
+
+double Engine::Impl::defuzzify(std::size_t o, Workspace& ws) const noexcept {
+  const OutputVariable& ov = spec.outputs[o];
+  const std::size_t n = gather(o, ws);
+  if (n == 0) return ov.fallback();
+  if (ov.defuzzifier == Defuzzifier::weighted_average || ov.defuzzifier == Defuzzifier::weighted_sum) {
+    double num = 0.0, den = 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const Slot& s = slots[ws.act_slot_[k]];
+      const double z = std::get<Singleton>(ov.terms[s.term].mf).value;
+      num += ws.act_degree_[k] * z;
+      den += ws.act_degree_[k];
+    }
+    if (ov.defuzzifier == Defuzzifier::weighted_sum) return num;
+    return den > 0.0 ? num / den : ov.fallback();
+  }
+  switch (spec.integration) {
+    case Integration::fuzzylite: return sampled_fuzzylite(o, ws, n);
+    case Integration::octave: return sampled_octave(o, ws, n);
+    case Integration::exact: break;
+  }
+  return exact_or_adaptive(o, ws, n);
+}
+
+Status Engine::evaluate(std::span<const double> inputs, std::span<double> outputs,
+                        Workspace& ws) const noexcept {
+  const Impl& m = *impl_;
+  assert(inputs.size() >= m.spec.inputs.size());
+  assert(outputs.size() >= m.spec.outputs.size());
+  const Status st = m.fuzzify_and_fire(inputs, ws);
+  if (st != Status::ok) {
+    for (std::size_t o = 0; o < m.spec.outputs.size(); ++o) outputs[o] = nan;
+    return st;
+  }
+  for (std::size_t o = 0; o < m.spec.outputs.size(); ++o) outputs[o] = m.defuzzify(o, ws);
+  return Status::ok;
+}
+
+std::map<std::string, double> Engine::evaluate(const std::map<std::string, double>& inputs) const {
+  const Impl& m = *impl_;
+  std::vector<double> in(m.spec.inputs.size(), nan);
+  std::vector<bool> given(in.size(), false);
+  for (const auto& [k, v] : inputs) {
+    const std::size_t i = input_index(k);
+    in[i] = v;
+    given[i] = true;
+  }
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    if (!given[i]) throw Error("missing value for input '" + m.spec.inputs[i].name + "'");
+  }
+  std::vector<double> out(m.spec.outputs.size());
+  Workspace ws = make_workspace();
+  const Status st = evaluate(in, out, ws);
+  if (st == Status::nan_input) throw Error("an input is NaN");
+  if (st == Status::out_of_range) {
+    for (std::size_t i = 0; i < in.size(); ++i) {
+      const auto& v = m.spec.inputs[i];
+      if (in[i] < v.min || in[i] > v.max) {
+        throw Error("input '" + v.name + "' = " + std::to_string(in[i]) + " is outside its range [" +
+                    std::to_string(v.min) + ", " + std::to_string(v.max) + "]");
+      }
+    }
+  }
+  std::map<std::string, double> result;
+  for (std::size_t o = 0; o < out.size(); ++o) result[m.spec.outputs[o].name] = out[o];
+  return result;
+}
+
+Trace Engine::trace(std::span<const double> inputs) const {
+  const Impl& m = *impl_;
+  Workspace ws = make_workspace();
+  Trace t;
+  t.outputs.assign(m.spec.outputs.size(), nan);
+  t.status = evaluate(inputs, t.outputs, ws);
+  if (t.status != Status::ok) return t;
+  for (std::size_t i = 0; i < m.spec.inputs.size(); ++i) {
+    t.input_degrees.emplace_back(ws.degrees_.begin() + static_cast<std::ptrdiff_t>(m.input_offset[i]),
+                                 ws.degrees_.begin() + static_cast<std::ptrdiff_t>(m.input_offset[i] +
+                                                                                   m.spec.inputs[i].terms.size()));
+  }
+  for (const auto& r : m.rules) {
+    t.rule_degrees.push_back(r.concl_begin < r.concl_end ? ws.activation_[r.concl_begin] : 0.0);
+  }
+  for (std::size_t o = 0; o < m.spec.outputs.size(); ++o) {
+    std::vector<double> levels(m.spec.outputs[o].terms.size(), 0.0);
+    for (std::size_t c : m.outputs[o].conclusions) {
+      const auto& s = m.slots[m.concl_slot[c]];
+      levels[s.term] = apply(m.spec.aggregation, levels[s.term], ws.activation_[c]);
+    }
+    t.term_activation.push_back(std::move(levels));
+  }
+  return t;
+}
+
+double Engine::aggregated_membership(std::span<const double> inputs, std::size_t output, double z) const {
+  const Impl& m = *impl_;
+  if (output >= m.spec.outputs.size()) throw Error("output index out of range");
+  Workspace ws = make_workspace();
+  if (m.fuzzify_and_fire(inputs, ws) != Status::ok) return nan;
+  const std::size_t n = m.gather(output, ws);
+  return m.aggregated(ws, n, z);
+}
+
+}  // namespace fuzzy

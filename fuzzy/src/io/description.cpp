@@ -1,0 +1,818 @@
+/// \file io/description.cpp
+/// Engine description files (docs/engine-files.md). All three formats end up in one tree layout:
+///
+///     engine            name, conjunction, disjunction, implication, aggregation, out_of_range,
+///                       integration, resolution, rules, rule (repeatable)
+///     input NAME        range, term NAME (repeatable)
+///     output NAME       range, term NAME (repeatable), defuzzifier, default
+///
+/// INI is read by a small reader of our own (Boost's keeps no line numbers) that records where each
+/// section, key and value starts, so that every diagnostic points at file:line:column. JSON and XML
+/// are read with Boost.PropertyTree and normalised into the same layout; their diagnostics name the
+/// file and the key path.
+///
+/// Order of checks: the whole file's syntax first, then the sections and keys in file order, then
+/// the variables, then the rule files (against the variables just read).
+#include "fuzzy/io/description.hpp"
+
+// Boost.PropertyTree's JSON parser includes the deprecated <boost/bind.hpp>; keep it quiet.
+#ifndef BOOST_BIND_GLOBAL_PLACEHOLDERS
+#define BOOST_BIND_GLOBAL_PLACEHOLDERS
+#endif
+#include <algorithm>
+#include <boost/property_tree/json_parser.hpp>
+#include <boost/property_tree/ptree.hpp>
+#include <boost/property_tree/xml_parser.hpp>
+#include <charconv>
+#include <cmath>
+#include <cstddef>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <system_error>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "fuzzy/error.hpp"
+#include "fuzzy/membership.hpp"
+#include "fuzzy/rule_parser.hpp"
+#include "fuzzy/variable.hpp"
+
+namespace fuzzy {
+namespace {
+
+using boost::property_tree::ptree;
+
+// ------------------------------------------------------------------------------------------------
+// Text helpers
+
+bool is_space(char c) noexcept { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+
+char lower(char c) noexcept { return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c; }
+
+std::string lowercase(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) c = lower(c);
+  return out;
+}
+
+bool iequal(std::string_view a, std::string_view b) noexcept {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (lower(a[i]) != lower(b[i])) return false;
+  return true;
+}
+
+/// A word of a value and where it starts in that value (0-based).
+struct Word {
+  std::string_view text;
+  std::size_t offset = 0;
+};
+
+std::vector<Word> split_words(std::string_view s) {
+  std::vector<Word> out;
+  std::size_t i = 0;
+  while (i < s.size()) {
+    while (i < s.size() && is_space(s[i])) ++i;
+    if (i >= s.size()) break;
+    const std::size_t start = i;
+    while (i < s.size() && !is_space(s[i])) ++i;
+    out.push_back({s.substr(start, i - start), start});
+  }
+  return out;
+}
+
+std::string join_words(const std::vector<Word>& words) {
+  std::string out;
+  for (const Word& w : words) {
+    if (!out.empty()) out += ' ';
+    out += w.text;
+  }
+  return out;
+}
+
+/// [first, last) of `s` without surrounding white space.
+std::pair<std::size_t, std::size_t> trimmed(std::string_view s) noexcept {
+  std::size_t b = 0;
+  std::size_t e = s.size();
+  while (b < e && is_space(s[b])) ++b;
+  while (e > b && is_space(s[e - 1])) --e;
+  return {b, e};
+}
+
+int to_int(std::size_t v) noexcept {
+  return v > static_cast<std::size_t>(std::numeric_limits<int>::max())
+             ? std::numeric_limits<int>::max()
+             : static_cast<int>(v);
+}
+
+/// Parses a finite decimal number, with an optional leading '+'.
+bool parse_decimal(std::string_view s, double& out) noexcept {
+  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  if (s.empty() || s.front() == '+') return false;
+  const char* first = s.data();
+  const char* last = s.data() + s.size();
+  const auto [ptr, ec] = std::from_chars(first, last, out, std::chars_format::general);
+  return ec == std::errc() && ptr == last && std::isfinite(out);
+}
+
+/// A number as written in description files: a decimal ("-0.5", "1e-3"), a fraction of two
+/// decimals computed as one double division ("1/3", "-4/3"), or nan, inf, +inf, -inf.
+/// On failure `why` says what is wrong.
+bool parse_number(std::string_view s, double& out, std::string& why) {
+  const std::string low = lowercase(s);
+  if (low == "nan" || low == "+nan" || low == "-nan") {
+    out = std::numeric_limits<double>::quiet_NaN();
+    return true;
+  }
+  if (low == "inf" || low == "+inf" || low == "infinity" || low == "+infinity") {
+    out = std::numeric_limits<double>::infinity();
+    return true;
+  }
+  if (low == "-inf" || low == "-infinity") {
+    out = -std::numeric_limits<double>::infinity();
+    return true;
+  }
+  if (const std::size_t slash = s.find('/'); slash != std::string_view::npos) {
+    double num = 0.0;
+    double den = 0.0;
+    if (!parse_decimal(s.substr(0, slash), num) || !parse_decimal(s.substr(slash + 1), den)) {
+      why = "expected a number or a fraction such as 1/3, found '" + std::string(s) + "'";
+      return false;
+    }
+    if (den == 0.0) {
+      why = "division by zero in '" + std::string(s) + "'";
+      return false;
+    }
+    out = num / den;
+    return true;
+  }
+  if (!parse_decimal(s, out)) {
+    why = "expected a number, found '" + std::string(s) + "'";
+    return false;
+  }
+  return true;
+}
+
+// ------------------------------------------------------------------------------------------------
+// The document: a tree in the common layout, and (INI only) where each node was written.
+
+/// Where a node was written (1-based; 0 = none).
+struct Origin {
+  int line = 0;
+  int key_column = 0;    ///< first character of the key, or of the section name
+  int name_column = 0;   ///< the NAME in "term NAME" or "[input NAME]"
+  int value_column = 0;  ///< first character of the value
+};
+
+struct Document {
+  std::string file;
+  ptree tree;
+  bool positions = false;  ///< true for INI: every node has an origin
+  std::vector<std::string> lines;
+  std::unordered_map<const ptree*, Origin> origins;
+
+  SourceLocation at(int line, int column) const {
+    SourceLocation where{file, line, column, {}};
+    if (line > 0 && static_cast<std::size_t>(line) <= lines.size())
+      where.line_text = lines[static_cast<std::size_t>(line - 1)];
+    return where;
+  }
+};
+
+std::vector<std::string> split_lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    std::string line = text.substr(start, end - start);
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    lines.push_back(std::move(line));
+    if (end == text.size()) break;
+    start = end + 1;
+  }
+  if (!lines.empty() && lines.front().rfind("\xEF\xBB\xBF", 0) == 0) lines.front().erase(0, 3);
+  return lines;
+}
+
+/// Position of an inline comment in a value: ';' or '#' at its start or after white space.
+std::size_t comment_start(std::string_view line, std::size_t from) noexcept {
+  for (std::size_t j = from; j < line.size(); ++j) {
+    if ((line[j] == ';' || line[j] == '#') && (j == from || is_space(line[j - 1]))) return j;
+  }
+  return line.size();
+}
+
+/// The INI reader: "[section]" headers, "key = value" lines, ';' and '#' comments (whole lines,
+/// or after white space in a value). Section and key names are normalised to single spaces.
+Document parse_ini(const std::string& file, const std::string& text) {
+  Document doc;
+  doc.file = file;
+  doc.positions = true;
+  doc.lines = split_lines(text);
+  ptree* section = nullptr;
+  for (std::size_t i = 0; i < doc.lines.size(); ++i) {
+    const std::string& line = doc.lines[i];
+    const int ln = to_int(i + 1);
+    std::size_t p = 0;
+    while (p < line.size() && is_space(line[p])) ++p;
+    if (p == line.size() || line[p] == ';' || line[p] == '#') continue;
+
+    if (line[p] == '[') {
+      const std::size_t close = line.find(']', p);
+      if (close == std::string::npos) {
+        std::size_t end = line.size();
+        while (end > p && is_space(line[end - 1])) --end;
+        throw Error("expected ']' to close the section header", doc.at(ln, to_int(end + 1)));
+      }
+      std::size_t after = close + 1;
+      while (after < line.size() && is_space(line[after])) ++after;
+      if (after < line.size() && line[after] != ';' && line[after] != '#')
+        throw Error("unexpected text after the section header", doc.at(ln, to_int(after + 1)));
+      const std::string_view inner = std::string_view(line).substr(p + 1, close - p - 1);
+      const std::vector<Word> words = split_words(inner);
+      if (words.empty()) throw Error("empty section name", doc.at(ln, to_int(p + 1)));
+      section = &doc.tree.push_back(ptree::value_type(join_words(words), ptree()))->second;
+      Origin o;
+      o.line = ln;
+      o.key_column = to_int(p + 2 + words[0].offset);
+      o.name_column = words.size() > 1 ? to_int(p + 2 + words[1].offset) : 0;
+      doc.origins[section] = o;
+      continue;
+    }
+
+    const std::size_t eq = line.find('=', p);
+    if (eq == std::string::npos) {
+      throw Error("expected 'key = value' or a '[section]' header", doc.at(ln, to_int(p + 1)));
+    }
+    const std::vector<Word> key_words = split_words(std::string_view(line).substr(p, eq - p));
+    if (key_words.empty()) throw Error("missing key before '='", doc.at(ln, to_int(p + 1)));
+    const std::string key = join_words(key_words);
+    if (section == nullptr) {
+      throw Error("key '" + key + "' before any section header (start with a section such as [engine])",
+                  doc.at(ln, to_int(p + 1)));
+    }
+    std::size_t v = eq + 1;
+    while (v < line.size() && is_space(line[v])) ++v;
+    std::size_t end = comment_start(line, v);
+    while (end > v && is_space(line[end - 1])) --end;
+    ptree& node = section->push_back(ptree::value_type(key, ptree(line.substr(v, end - v))))->second;
+    Origin o;
+    o.line = ln;
+    o.key_column = to_int(p + 1);
+    o.name_column = key_words.size() > 1 ? to_int(p + 1 + key_words[1].offset) : 0;
+    o.value_column = to_int(v + 1);
+    doc.origins[&node] = o;
+  }
+  return doc;
+}
+
+[[noreturn]] void fail_at_path(const std::string& file, const std::string& path, const std::string& message) {
+  throw Error(path + ": " + message, SourceLocation{file, 0, 0, {}});
+}
+
+bool is_array(const ptree& node) {
+  if (node.empty()) return false;
+  return std::all_of(node.begin(), node.end(), [](const ptree::value_type& c) { return c.first.empty(); });
+}
+
+/// JSON: {"engine": {...}, "input e": {"range": "-1 1", "term NB": "triangle -1.5 -1 -0.5"}}.
+/// Arrays are accepted for values: words are joined with spaces ("range": [-1, 1]), "rules" files
+/// with commas, and each element of "rule" is one rule.
+ptree normalize_json(const ptree& raw, const std::string& file) {
+  ptree out;
+  for (const auto& [section, body] : raw) {
+    if (section.empty()) fail_at_path(file, "(top level)", "expected an object of sections, not an array");
+    if (body.empty() && !body.data().empty())
+      fail_at_path(file, section, "expected a section (an object of keys), not a value");
+    if (is_array(body)) fail_at_path(file, section, "expected a section (an object of keys), not an array");
+    ptree& sec = out.push_back(ptree::value_type(section, ptree()))->second;
+    for (const auto& [key, value] : body) {
+      const std::string path = section + "." + key;
+      if (value.empty()) {
+        sec.push_back(ptree::value_type(key, ptree(value.data())));
+        continue;
+      }
+      if (!is_array(value)) fail_at_path(file, path, "expected a value or an array of values, not an object");
+      std::vector<std::string> items;
+      for (const auto& item : value) {
+        if (!item.second.empty()) fail_at_path(file, path, "expected an array of plain values");
+        items.push_back(item.second.data());
+      }
+      if (key == "rule") {
+        for (const std::string& r : items) sec.push_back(ptree::value_type(key, ptree(r)));
+        continue;
+      }
+      std::string joined;
+      for (const std::string& s : items) {
+        if (!joined.empty()) joined += key == "rules" ? ", " : " ";
+        joined += s;
+      }
+      sec.push_back(ptree::value_type(key, ptree(joined)));
+    }
+  }
+  return out;
+}
+
+/// The name="..." attribute of an XML element, appended to its tag ("input" -> "input e").
+std::string xml_key(const std::string& tag, const ptree& element, const std::string& file,
+                    const std::string& path) {
+  const auto attrs = element.get_child_optional("<xmlattr>");
+  if (!attrs) return tag;
+  std::string key = tag;
+  for (const auto& [attr, value] : *attrs) {
+    if (attr != "name") fail_at_path(file, path, "unknown attribute '" + attr + "' (only 'name' is allowed)");
+    key += " " + value.data();
+  }
+  return key;
+}
+
+/// XML: <fuzzy><engine><name>kp</name>...</engine><input name="e"><range>-1 1</range>
+/// <term name="NB">triangle -1.5 -1 -0.5</term></input>...</fuzzy>. The root's tag is free.
+ptree normalize_xml(const ptree& raw, const std::string& file) {
+  const ptree* root = nullptr;
+  for (const auto& [tag, element] : raw) {
+    if (tag == "<xmlcomment>") continue;
+    if (root != nullptr) fail_at_path(file, tag, "expected a single root element");
+    root = &element;
+  }
+  if (root == nullptr) fail_at_path(file, "(document)", "no root element");
+  ptree out;
+  for (const auto& [tag, element] : *root) {
+    if (tag == "<xmlcomment>") continue;
+    if (tag == "<xmlattr>") fail_at_path(file, "(root)", "the root element takes no attributes");
+    const std::string section = xml_key(tag, element, file, tag);
+    ptree& sec = out.push_back(ptree::value_type(section, ptree()))->second;
+    for (const auto& [child_tag, child] : element) {
+      if (child_tag == "<xmlattr>" || child_tag == "<xmlcomment>") continue;
+      const std::string path = section + "." + child_tag;
+      const std::string key = xml_key(child_tag, child, file, path);
+      for (const auto& [grandchild, unused] : child) {
+        if (grandchild != "<xmlattr>" && grandchild != "<xmlcomment>")
+          fail_at_path(file, section + "." + key, "expected text, found element <" + grandchild + ">");
+      }
+      sec.push_back(ptree::value_type(key, ptree(child.data())));
+    }
+  }
+  return out;
+}
+
+std::string read_file(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec))
+    throw Error("cannot read engine description '" + path + "': no such file");
+  if (std::filesystem::is_directory(path, ec))
+    throw Error("cannot read engine description '" + path + "': it is a directory");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error("cannot read engine description '" + path + "'");
+  std::ostringstream content;
+  content << in.rdbuf();
+  if (in.bad()) throw Error("cannot read engine description '" + path + "'");
+  return content.str();
+}
+
+Document parse_document(const std::string& path) {
+  const std::string text = read_file(path);
+  const std::string ext = lowercase(std::filesystem::path(path).extension().string());
+  if (ext != ".json" && ext != ".xml") return parse_ini(path, text);
+
+  Document doc;
+  doc.file = path;
+  doc.lines = split_lines(text);
+  std::istringstream in(text);
+  ptree raw;
+  try {
+    if (ext == ".json") {
+      boost::property_tree::read_json(in, raw);
+      doc.tree = normalize_json(raw, path);
+    } else {
+      namespace xml = boost::property_tree::xml_parser;
+      xml::read_xml(in, raw, xml::no_comments | xml::trim_whitespace);
+      doc.tree = normalize_xml(raw, path);
+    }
+  } catch (const boost::property_tree::file_parser_error& e) {
+    throw Error(e.message(), doc.at(to_int(e.line()), 0));
+  }
+  return doc;
+}
+
+// ------------------------------------------------------------------------------------------------
+// From the tree to an EngineSpec
+
+enum class Part { key, name, value };
+
+/// A node of the tree with its key path ("input e.term NB") for JSON and XML messages.
+struct Node {
+  const ptree* tree = nullptr;
+  std::string key;
+  std::string path;
+};
+
+/// A rule file named by `rules`, and where it was named.
+struct RuleFileRef {
+  std::string name;
+  Node node;
+  std::size_t offset = 0;
+};
+
+struct InlineRule {
+  Node node;
+  std::size_t index = 0;  ///< 1-based among the inline rules (JSON/XML messages)
+};
+
+const std::vector<std::string> section_kinds{"engine", "input", "output"};
+const std::vector<std::string> engine_keys{"name",         "conjunction", "disjunction", "implication",
+                                           "aggregation",  "out_of_range", "integration", "resolution",
+                                           "rules",        "rule"};
+const std::vector<std::string> input_keys{"range", "term"};
+const std::vector<std::string> output_keys{"range", "term", "defuzzifier", "default"};
+
+bool contains(const std::vector<std::string>& v, std::string_view s) {
+  return std::find(v.begin(), v.end(), s) != v.end();
+}
+
+class Interpreter {
+ public:
+  explicit Interpreter(const Document& doc) : doc_(doc) {}
+
+  EngineSpec run() {
+    spec_.name = std::filesystem::path(doc_.file).stem().string();
+    if (spec_.name.empty()) spec_.name = "engine";
+    spec_.sources.push_back(doc_.file);
+    for (const auto& [key, body] : doc_.tree) read_section(Node{&body, key, key});
+    read_rule_files();
+    read_inline_rules();
+    return std::move(spec_);
+  }
+
+ private:
+  // ---------------------------------------------------------------------------- positions, errors
+
+  SourceLocation where(const Node& n, Part part, std::size_t offset = 0) const {
+    if (!doc_.positions) return SourceLocation{doc_.file, 0, 0, {}};
+    const auto it = doc_.origins.find(n.tree);
+    if (it == doc_.origins.end()) return SourceLocation{doc_.file, 0, 0, {}};
+    const Origin& o = it->second;
+    int column = o.key_column;
+    if (part == Part::name && o.name_column > 0) column = o.name_column;
+    if (part == Part::value) column = o.value_column;
+    return doc_.at(o.line, column + to_int(offset));
+  }
+
+  int line_of(const Node& n) const {
+    if (!doc_.positions) return 0;
+    const auto it = doc_.origins.find(n.tree);
+    return it == doc_.origins.end() ? 0 : it->second.line;
+  }
+
+  /// "first ... on line N" for duplicates, when lines are known.
+  std::string first_on(const Node& n) const {
+    const int line = line_of(n);
+    return line > 0 ? " (first on line " + std::to_string(line) + ")" : std::string{};
+  }
+
+  Error error(const Node& n, Part part, std::size_t offset, const std::string& message) const {
+    if (doc_.positions) return Error(message, where(n, part, offset));
+    return Error(n.path + ": " + message, SourceLocation{doc_.file, 0, 0, {}});
+  }
+
+  /// A library error without a position (parse_tnorm, make_membership, ...) put at a node.
+  Error relocate(const Error& e, const Node& n, Part part, std::size_t offset = 0,
+                 const std::string& prefix = {}) const {
+    if (e.location()) return e;
+    return error(n, part, offset, prefix + e.message());
+  }
+
+  /// The value of a key node, trimmed, with the offset of its first character.
+  std::pair<std::string_view, std::size_t> value_of(const Node& n, bool allow_empty = false) const {
+    const std::string& data = n.tree->data();
+    const auto [b, e] = trimmed(data);
+    if (b == e && !allow_empty) throw error(n, Part::value, 0, "missing value for '" + n.key + "'");
+    return {std::string_view(data).substr(b, e - b), b};
+  }
+
+  double number(const Node& n, std::string_view text, std::size_t offset) const {
+    double v = 0.0;
+    std::string why;
+    if (!parse_number(text, v, why)) throw error(n, Part::value, offset, why);
+    return v;
+  }
+
+  // ---------------------------------------------------------------------------- sections
+
+  void read_section(const Node& sec) {
+    const std::vector<Word> words = split_words(sec.key);
+    if (words.empty()) throw error(sec, Part::key, 0, "empty section name");
+    const std::string kind(words[0].text);
+    if (!contains(section_kinds, kind)) {
+      throw error(sec, Part::key, 0, "unknown section [" + sec.key + "]" + suggest(kind, section_kinds));
+    }
+    if (!sec.tree->data().empty() && sec.tree->empty())
+      throw error(sec, Part::key, 0, "expected a section of keys");
+    if (kind == "engine") {
+      if (words.size() > 1) throw error(sec, Part::name, 0, "section [engine] takes no name");
+      if (engine_) throw error(sec, Part::key, 0, "duplicate section [engine]" + first_on(*engine_));
+      engine_ = sec;
+      read_engine(sec);
+      return;
+    }
+    if (words.size() != 2) {
+      throw error(sec, words.size() < 2 ? Part::key : Part::name, 0,
+                  "section [" + kind + "] needs one variable name, as in [" + kind + " NAME]");
+    }
+    const std::string name(words[1].text);
+    if (!is_identifier(name)) {
+      throw error(sec, Part::name, 0,
+                  "variable name '" + name + "' is not an identifier (a letter or '_', then letters, digits or '_')");
+    }
+    if (const auto it = variables_.find(name); it != variables_.end()) {
+      throw error(sec, Part::name, 0,
+                  "variable '" + name + "' is already defined" + first_on(it->second));
+    }
+    variables_.emplace(name, sec);
+    if (kind == "input") {
+      InputVariable v;
+      read_variable(sec, name, v, false);
+      spec_.inputs.push_back(std::move(v));
+    } else {
+      OutputVariable v;
+      read_variable(sec, name, v, true);
+      spec_.outputs.push_back(std::move(v));
+    }
+  }
+
+  /// The key's first word, checked against `known`; a second word only for "term".
+  std::string key_name(const Node& n, const std::vector<std::string>& known, const std::string& section,
+                       std::string* term_name) const {
+    const std::vector<Word> words = split_words(n.key);
+    if (words.empty()) throw error(n, Part::key, 0, "empty key");
+    const std::string k(words[0].text);
+    if (!contains(known, k)) {
+      std::string msg = "unknown key '" + k + "' in [" + section + "]";
+      if (k == "defuzzifier" || k == "default") msg += " (only [output] sections have it)";
+      else msg += suggest(k, known);
+      throw error(n, Part::key, 0, msg);
+    }
+    if (k == "term") {
+      if (words.size() != 2) {
+        throw error(n, words.size() < 2 ? Part::key : Part::name, 0,
+                    "expected one term name: 'term NAME = TYPE PARAMETERS...'");
+      }
+      *term_name = std::string(words[1].text);
+    } else if (words.size() > 1) {
+      throw error(n, Part::name, 0, "key '" + k + "' takes no name");
+    }
+    return k;
+  }
+
+  void read_engine(const Node& sec) {
+    std::map<std::string, Node> seen;
+    for (const auto& [key, value] : *sec.tree) {
+      const Node n{&value, key, sec.path + "." + key};
+      const std::string k = key_name(n, engine_keys, "engine", nullptr);
+      if (k != "rule") {
+        if (const auto it = seen.find(k); it != seen.end())
+          throw error(n, Part::key, 0, "duplicate key '" + k + "' in [engine]" + first_on(it->second));
+        seen.emplace(k, n);
+      }
+      const auto [text, offset] = value_of(n);
+      const std::string s(text);
+      try {
+        if (k == "name") spec_.name = s;
+        else if (k == "conjunction") spec_.conjunction = parse_tnorm(s);
+        else if (k == "disjunction") spec_.disjunction = parse_snorm(s);
+        else if (k == "implication") spec_.implication = parse_tnorm(s);
+        else if (k == "aggregation") spec_.aggregation = parse_snorm(s);
+        else if (k == "out_of_range") spec_.out_of_range = parse_out_of_range(s);
+        else if (k == "integration") spec_.integration = parse_integration(s);
+      } catch (const Error& e) {
+        throw relocate(e, n, Part::value, offset);
+      }
+      if (k == "resolution") {
+        int r = 0;
+        const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), r);
+        if (ec != std::errc() || ptr != s.data() + s.size() || r < 0) {
+          throw error(n, Part::value, offset,
+                      "resolution must be a non-negative integer (0 = the mode's default), found '" + s + "'");
+        }
+        spec_.resolution = r;
+      } else if (k == "rules") {
+        read_rules_list(n, text, offset);
+      } else if (k == "rule") {
+        inline_rules_.push_back({n, inline_rules_.size() + 1});
+      }
+    }
+  }
+
+  void read_rules_list(const Node& n, std::string_view text, std::size_t offset) {
+    std::size_t start = 0;
+    while (start <= text.size()) {
+      std::size_t comma = text.find(',', start);
+      if (comma == std::string_view::npos) comma = text.size();
+      const std::string_view item = text.substr(start, comma - start);
+      const auto [b, e] = trimmed(item);
+      if (b == e) {
+        throw error(n, Part::value, offset + start,
+                    "empty file name in 'rules' (a comma-separated list of rule files)");
+      }
+      rule_files_.push_back({std::string(item.substr(b, e - b)), n, offset + start + b});
+      if (comma == text.size()) break;
+      start = comma + 1;
+    }
+  }
+
+  template <class Var>
+  void read_variable(const Node& sec, const std::string& name, Var& v, bool output) {
+    const std::string kind = output ? "output" : "input";
+    v.name = name;
+    v.where = where(sec, Part::name);
+    std::map<std::string, Node> seen;
+    std::map<std::string, Node> terms;
+    bool have_range = false;
+    for (const auto& [key, value] : *sec.tree) {
+      const Node n{&value, key, sec.path + "." + key};
+      std::string term;
+      const std::string k = key_name(n, output ? output_keys : input_keys, sec.key, &term);
+      if (k == "term") {
+        if (!is_identifier(term)) {
+          throw error(n, Part::name, 0,
+                      "term name '" + term + "' is not an identifier (a letter or '_', then letters, digits or '_')");
+        }
+        if (const auto it = terms.find(term); it != terms.end()) {
+          throw error(n, Part::name, 0,
+                      "duplicate term '" + term + "' in " + kind + " '" + name + "'" + first_on(it->second));
+        }
+        terms.emplace(term, n);
+        v.terms.push_back(read_term(n, term, kind + " '" + name + "'"));
+        continue;
+      }
+      if (const auto it = seen.find(k); it != seen.end())
+        throw error(n, Part::key, 0, "duplicate key '" + k + "' in [" + sec.key + "]" + first_on(it->second));
+      seen.emplace(k, n);
+      const auto [text, offset] = value_of(n);
+      if (k == "range") {
+        read_range(n, text, offset, v.min, v.max);
+        have_range = true;
+      } else if constexpr (std::is_same_v<Var, OutputVariable>) {
+        if (k == "defuzzifier") {
+          try {
+            v.defuzzifier = parse_defuzzifier(text);
+          } catch (const Error& e) {
+            throw relocate(e, n, Part::value, offset);
+          }
+        } else if (k == "default") {
+          v.default_value = number(n, text, offset);
+          if (std::isinf(*v.default_value))
+            throw error(n, Part::value, offset, "default must be a finite number or nan");
+        }
+      }
+    }
+    if (!have_range) {
+      throw error(sec, Part::name, 0, kind + " '" + name + "' has no range (add 'range = MIN MAX')");
+    }
+    if (v.terms.empty()) {
+      throw error(sec, Part::name, 0, kind + " '" + name + "' has no terms (add 'term NAME = TYPE PARAMETERS...')");
+    }
+    try {
+      validate(v);
+    } catch (const Error& e) {
+      throw relocate(e, sec, Part::name);
+    }
+  }
+
+  void read_range(const Node& n, std::string_view text, std::size_t offset, double& lo, double& hi) const {
+    const std::vector<Word> words = split_words(text);
+    if (words.size() != 2) {
+      throw error(n, Part::value, offset,
+                  "expected two numbers 'MIN MAX' for the range, found " + std::to_string(words.size()));
+    }
+    double ends[2] = {0.0, 0.0};
+    for (std::size_t i = 0; i < 2; ++i) {
+      ends[i] = number(n, words[i].text, offset + words[i].offset);
+      if (!std::isfinite(ends[i]))
+        throw error(n, Part::value, offset + words[i].offset, "the range must be finite");
+    }
+    lo = ends[0];
+    hi = ends[1];
+    if (lo == hi) {
+      throw error(n, Part::value, offset,
+                  "empty range: MIN (" + std::string(words[0].text) + ") equals MAX (" +
+                      std::string(words[1].text) + ")");
+    }
+    if (lo > hi) {
+      throw error(n, Part::value, offset,
+                  "inverted range: MIN (" + std::string(words[0].text) + ") is above MAX (" +
+                      std::string(words[1].text) + ")");
+    }
+  }
+
+  Term read_term(const Node& n, const std::string& name, const std::string& owner) const {
+    const auto [text, offset] = value_of(n);
+    const std::vector<Word> words = split_words(text);
+    const std::string type(words[0].text);
+    const auto known = membership_type_names();
+    if (std::none_of(known.begin(), known.end(), [&](const std::string& k) { return iequal(k, type); })) {
+      throw error(n, Part::value, offset,
+                  "unknown membership function type '" + type + "'" + suggest(type, known));
+    }
+    std::vector<double> params;
+    for (std::size_t i = 1; i < words.size(); ++i)
+      params.push_back(number(n, words[i].text, offset + words[i].offset));
+    Term t;
+    t.name = name;
+    t.where = where(n, Part::name);
+    try {
+      t.mf = make_membership(type, params);
+    } catch (const Error& e) {
+      throw relocate(e, n, Part::value, offset, "term '" + name + "' of " + owner + ": ");
+    }
+    return t;
+  }
+
+  // ---------------------------------------------------------------------------- rules
+
+  void read_rule_files() {
+    const std::filesystem::path base = std::filesystem::path(doc_.file).parent_path();
+    for (const RuleFileRef& ref : rule_files_) {
+      std::filesystem::path p(ref.name);
+      if (p.is_relative() && !base.empty()) p = (base / p).lexically_normal();
+      const std::string path = p.string();
+      std::error_code ec;
+      std::ifstream probe(path);
+      if (!probe || std::filesystem::is_directory(p, ec)) {
+        throw error(ref.node, Part::value, ref.offset,
+                    "cannot read rule file '" + path + "' (named here, relative to the description's directory)");
+      }
+      std::vector<Rule> rules;
+      try {
+        rules = read_rules(path, spec_.inputs, spec_.outputs);
+      } catch (const Error& e) {
+        throw relocate(e, ref.node, Part::value, ref.offset);
+      }
+      spec_.sources.push_back(path);
+      for (Rule& r : rules) spec_.rules.push_back(std::move(r));
+    }
+  }
+
+  /// Inline rules are parsed at their own line and column, so positions point into the file.
+  void read_inline_rules() {
+    for (const InlineRule& ir : inline_rules_) {
+      const auto [text, offset] = value_of(ir.node);
+      const SourceLocation at = where(ir.node, Part::value, offset);
+      std::string padded;
+      if (at.line > 0) {
+        padded.assign(static_cast<std::size_t>(at.line - 1), '\n');
+        padded.append(static_cast<std::size_t>(at.column - 1), ' ');
+      }
+      padded += text;
+      std::vector<Rule> rules;
+      try {
+        rules = parse_rules(padded, doc_.file, spec_.inputs, spec_.outputs);
+      } catch (const Error& e) {
+        if (!doc_.positions) {
+          std::string msg = "engine.rule #" + std::to_string(ir.index) + ": " + e.message();
+          if (e.location() && e.location()->column > 0)
+            msg += " (column " + std::to_string(e.location()->column) + " of the rule)";
+          throw Error(msg, SourceLocation{doc_.file, 0, 0, {}});
+        }
+        if (!e.location() || e.location()->line == 0) throw relocate(e, ir.node, Part::value, offset);
+        SourceLocation loc = *e.location();
+        loc.line_text = doc_.at(loc.line, 0).line_text;
+        throw Error(e.message(), loc);
+      }
+      for (Rule& r : rules) {
+        if (doc_.positions) {
+          if (r.where.line > 0) r.where.line_text = doc_.at(r.where.line, 0).line_text;
+        } else {
+          r.where = SourceLocation{doc_.file, 0, 0, {}};
+        }
+        spec_.rules.push_back(std::move(r));
+      }
+    }
+  }
+
+  const Document& doc_;
+  EngineSpec spec_;
+  std::optional<Node> engine_;
+  std::map<std::string, Node> variables_;
+  std::vector<RuleFileRef> rule_files_;
+  std::vector<InlineRule> inline_rules_;
+};
+
+}  // namespace
+
+EngineSpec read_engine_spec(const std::string& path) {
+  const Document doc = parse_document(path);
+  return Interpreter(doc).run();
+}
+
+Engine load_engine(const std::string& path) { return Engine(read_engine_spec(path)); }
+
+}  // namespace fuzzy

@@ -1,0 +1,155 @@
+#include "fuzzy/norms.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "fuzzy/error.hpp"
+
+namespace fuzzy {
+namespace {
+
+// fuzzylite 6.0 compares with 1e-6 in the drastic, Hamacher and nilpotent norms; exact semantics
+// compare exactly. The difference only shows within 1e-6 of the switching points.
+template <class E, std::size_t N>
+E parse_name(std::string_view what, std::string_view name,
+             const std::array<std::pair<std::string_view, E>, N>& table) {
+  std::string low(name);
+  for (auto& ch : low) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  for (const auto& [n, e] : table) {
+    if (n == low) return e;
+  }
+  std::vector<std::string> known;
+  for (const auto& [n, e] : table) known.emplace_back(n);
+  throw Error("unknown " + std::string(what) + " '" + std::string(name) + "'" + suggest(name, known));
+}
+
+constexpr std::array<std::pair<std::string_view, TNorm>, 20> tnorm_names{{
+    {"minimum", TNorm::minimum},
+    {"min", TNorm::minimum},
+    {"product", TNorm::product},
+    {"prod", TNorm::product},
+    {"algebraic_product", TNorm::product},
+    {"algebraicproduct", TNorm::product},
+    {"bounded_difference", TNorm::bounded_difference},
+    {"boundeddifference", TNorm::bounded_difference},
+    {"lukasiewicz", TNorm::bounded_difference},
+    {"drastic", TNorm::drastic},
+    {"drastic_product", TNorm::drastic},
+    {"drasticproduct", TNorm::drastic},
+    {"einstein", TNorm::einstein},
+    {"einstein_product", TNorm::einstein},
+    {"einsteinproduct", TNorm::einstein},
+    {"hamacher", TNorm::hamacher},
+    {"hamacher_product", TNorm::hamacher},
+    {"hamacherproduct", TNorm::hamacher},
+    {"nilpotent_minimum", TNorm::nilpotent_minimum},
+    {"nilpotentminimum", TNorm::nilpotent_minimum},
+}};
+
+constexpr std::array<std::pair<std::string_view, SNorm>, 26> snorm_names{{
+    {"maximum", SNorm::maximum},
+    {"max", SNorm::maximum},
+    {"probabilistic_sum", SNorm::probabilistic_sum},
+    {"probor", SNorm::probabilistic_sum},
+    {"algebraic_sum", SNorm::probabilistic_sum},
+    {"algebraicsum", SNorm::probabilistic_sum},
+    {"bounded_sum", SNorm::bounded_sum},
+    {"boundedsum", SNorm::bounded_sum},
+    {"bsum", SNorm::bounded_sum},
+    {"drastic", SNorm::drastic},
+    {"drastic_sum", SNorm::drastic},
+    {"drasticsum", SNorm::drastic},
+    {"einstein", SNorm::einstein},
+    {"einstein_sum", SNorm::einstein},
+    {"einsteinsum", SNorm::einstein},
+    {"hamacher", SNorm::hamacher},
+    {"hamacher_sum", SNorm::hamacher},
+    {"hamachersum", SNorm::hamacher},
+    {"nilpotent_maximum", SNorm::nilpotent_maximum},
+    {"nilpotentmaximum", SNorm::nilpotent_maximum},
+    {"normalized_sum", SNorm::normalized_sum},
+    {"normalizedsum", SNorm::normalized_sum},
+    {"unbounded_sum", SNorm::unbounded_sum},
+    {"unboundedsum", SNorm::unbounded_sum},
+    {"sum", SNorm::unbounded_sum},
+    {"algebraic_sum_bounded", SNorm::bounded_sum},
+}};
+
+}  // namespace
+
+double apply(TNorm t, double a, double b) noexcept {
+  switch (t) {
+    case TNorm::minimum: return std::min(a, b);
+    case TNorm::product: return a * b;
+    case TNorm::bounded_difference: return std::max(0.0, a + b - 1.0);
+    case TNorm::drastic:
+      if (std::max(a, b) == 1.0) return std::min(a, b);
+      return 0.0;
+    case TNorm::einstein: return (a * b) / (2.0 - (a + b - a * b));
+    case TNorm::hamacher:
+      if (a + b == 0.0) return 0.0;
+      return (a * b) / (a + b - a * b);
+    case TNorm::nilpotent_minimum:
+      if (a + b > 1.0) return std::min(a, b);
+      return 0.0;
+  }
+  return std::min(a, b);
+}
+
+double apply(SNorm s, double a, double b) noexcept {
+  switch (s) {
+    case SNorm::maximum: return std::max(a, b);
+    case SNorm::probabilistic_sum: return a + b - a * b;
+    case SNorm::bounded_sum: return std::min(1.0, a + b);
+    case SNorm::drastic:
+      if (std::min(a, b) == 0.0) return std::max(a, b);
+      return 1.0;
+    case SNorm::einstein: return (a + b) / (1.0 + a * b);
+    case SNorm::hamacher:
+      if (a * b == 1.0) return 1.0;
+      return (a + b - 2.0 * a * b) / (1.0 - a * b);
+    case SNorm::nilpotent_maximum:
+      if (a + b < 1.0) return std::max(a, b);
+      return 1.0;
+    case SNorm::normalized_sum: return (a + b) / std::max(1.0, a + b);
+    case SNorm::unbounded_sum: return a + b;
+  }
+  return std::max(a, b);
+}
+
+TNorm parse_tnorm(std::string_view n) { return parse_name("t-norm", n, tnorm_names); }
+SNorm parse_snorm(std::string_view n) { return parse_name("s-norm", n, snorm_names); }
+
+std::string_view name(TNorm t) noexcept {
+  switch (t) {
+    case TNorm::minimum: return "minimum";
+    case TNorm::product: return "product";
+    case TNorm::bounded_difference: return "bounded_difference";
+    case TNorm::drastic: return "drastic";
+    case TNorm::einstein: return "einstein";
+    case TNorm::hamacher: return "hamacher";
+    case TNorm::nilpotent_minimum: return "nilpotent_minimum";
+  }
+  return "minimum";
+}
+
+std::string_view name(SNorm s) noexcept {
+  switch (s) {
+    case SNorm::maximum: return "maximum";
+    case SNorm::probabilistic_sum: return "probabilistic_sum";
+    case SNorm::bounded_sum: return "bounded_sum";
+    case SNorm::drastic: return "drastic";
+    case SNorm::einstein: return "einstein";
+    case SNorm::hamacher: return "hamacher";
+    case SNorm::nilpotent_maximum: return "nilpotent_maximum";
+    case SNorm::normalized_sum: return "normalized_sum";
+    case SNorm::unbounded_sum: return "unbounded_sum";
+  }
+  return "maximum";
+}
+
+}  // namespace fuzzy

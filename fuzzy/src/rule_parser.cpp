@@ -1,0 +1,797 @@
+/// \file rule_parser.cpp
+/// The rule language (grammar in fuzzy/rule_parser.hpp, users' guide in docs/rule-language.md):
+/// a lexer that keeps positions, and a recursive-descent parser emitting postfix antecedents.
+#include "fuzzy/rule_parser.hpp"
+
+#include <charconv>
+#include <cstddef>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+namespace fuzzy {
+
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// Small helpers
+
+char lower(char c) noexcept { return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c; }
+
+bool iequal(std::string_view a, std::string_view b) noexcept {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (lower(a[i]) != lower(b[i])) return false;
+  return true;
+}
+
+bool is_letter(char c) noexcept { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_'; }
+bool is_digit(char c) noexcept { return c >= '0' && c <= '9'; }
+bool is_space(char c) noexcept { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+
+/// Hedge keywords, in the order of fuzzy::Hedge.
+struct HedgeName {
+  Hedge hedge;
+  std::string_view name;
+};
+constexpr HedgeName hedge_names[] = {
+    {Hedge::not_, "not"},           {Hedge::very, "very"},     {Hedge::somewhat, "somewhat"},
+    {Hedge::extremely, "extremely"}, {Hedge::seldom, "seldom"}, {Hedge::any, "any"},
+};
+
+std::optional<Hedge> hedge_keyword(std::string_view word) noexcept {
+  for (const HedgeName& h : hedge_names)
+    if (iequal(word, h.name)) return h.hedge;
+  return std::nullopt;
+}
+
+std::string_view hedge_text(Hedge h) noexcept {
+  for (const HedgeName& hn : hedge_names)
+    if (hn.hedge == h) return hn.name;
+  return "?";
+}
+
+/// Reserved words (case-insensitive): they cannot be variable or term names.
+bool is_keyword(std::string_view word) noexcept {
+  static constexpr std::string_view words[] = {"if", "then", "and", "or", "is", "with", "table", "end"};
+  for (std::string_view w : words)
+    if (iequal(word, w)) return true;
+  return hedge_keyword(word).has_value();
+}
+
+/// Shortest text that reads back to the same double.
+std::string format_number(double x) {
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, x);
+  return std::string(buffer, result.ptr);
+}
+
+template <class Variable>
+std::vector<std::string> names_of(std::span<const Variable> variables) {
+  std::vector<std::string> out;
+  out.reserve(variables.size());
+  for (const Variable& v : variables) out.push_back(v.name);
+  return out;
+}
+
+template <class Variable>
+std::vector<std::string> term_names(const Variable& v) {
+  std::vector<std::string> out;
+  out.reserve(v.terms.size());
+  for (const Term& t : v.terms) out.push_back(t.name);
+  return out;
+}
+
+template <class Variable>
+std::optional<std::size_t> find_variable(std::span<const Variable> variables, std::string_view name) {
+  for (std::size_t i = 0; i < variables.size(); ++i)
+    if (variables[i].name == name) return i;
+  return std::nullopt;
+}
+
+template <class Variable>
+std::optional<std::size_t> find_term_index(const Variable& v, std::string_view name) {
+  for (std::size_t i = 0; i < v.terms.size(); ++i)
+    if (v.terms[i].name == name) return i;
+  return std::nullopt;
+}
+
+std::string join(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) {
+    if (!out.empty()) out += ", ";
+    out += n;
+  }
+  return out.empty() ? std::string("none") : out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Lexer
+
+enum class Kind { identifier, number, lparen, rparen, backslash, arrow, dash, newline, end_of_file, invalid };
+
+struct Token {
+  Kind kind = Kind::invalid;
+  std::string_view text;  ///< as written (for invalid tokens: the offending character)
+  int line = 1;           ///< 1-based
+  int column = 1;         ///< 1-based byte column
+  int end_column = 1;     ///< one past the last byte
+  std::string message{};  ///< for invalid tokens: the lexer's error
+};
+
+int to_int(std::size_t n) noexcept {
+  return n >= static_cast<std::size_t>(std::numeric_limits<int>::max())
+             ? std::numeric_limits<int>::max()
+             : static_cast<int>(n);
+}
+
+/// "unexpected character" message, naming non-ASCII characters by their code point.
+std::string bad_character(std::string_view line, std::size_t i, std::size_t& length) {
+  const auto byte = static_cast<unsigned char>(line[i]);
+  length = 1;
+  if (byte >= 0x80) {
+    std::size_t count = 0;
+    unsigned code = 0;
+    if (byte >= 0xC2 && byte <= 0xDF) {
+      count = 1;
+      code = byte & 0x1FU;
+    } else if (byte >= 0xE0 && byte <= 0xEF) {
+      count = 2;
+      code = byte & 0x0FU;
+    } else if (byte >= 0xF0 && byte <= 0xF4) {
+      count = 3;
+      code = byte & 0x07U;
+    }
+    bool valid = count > 0 && i + count < line.size();
+    for (std::size_t k = 1; valid && k <= count; ++k) {
+      const auto next = static_cast<unsigned char>(line[i + k]);
+      valid = (next & 0xC0U) == 0x80U;
+      code = (code << 6U) | (next & 0x3FU);
+    }
+    if (valid && count == 2) valid = code >= 0x800 && (code < 0xD800 || code > 0xDFFF);
+    if (valid && count == 3) valid = code >= 0x10000 && code <= 0x10FFFF;
+    if (valid) {
+      length = count + 1;
+      static constexpr char hex_digits[] = "0123456789ABCDEF";
+      std::string digits;
+      for (unsigned rest = code; rest != 0; rest >>= 4U) digits.insert(digits.begin(), hex_digits[rest & 0xFU]);
+      while (digits.size() < 4) digits.insert(digits.begin(), '0');
+      return "unexpected character '" + std::string(line.substr(i, length)) + "' (U+" + digits +
+             "); names are ASCII letters, digits and '_'";
+    }
+  }
+  if (byte < 0x20 || byte >= 0x7F) {
+    static constexpr char hex_digits[] = "0123456789ABCDEF";
+    std::string shown = "\\x";
+    shown += hex_digits[byte >> 4U];
+    shown += hex_digits[byte & 0xFU];
+    return "unexpected byte '" + shown + "'";
+  }
+  std::string message = "unexpected character '" + std::string(1, line[i]) + "'";
+  if (line[i] == '=' || line[i] == ':') message += " (write 'variable is term')";
+  if (line[i] == '&' || line[i] == '|' || line[i] == '!')
+    message += " (the connectives are 'and', 'or' and the hedge 'not')";
+  return message;
+}
+
+/// Splits `text` into lines (without "\n" and a trailing "\r") and tokens, keeping positions.
+/// Lexical errors become `invalid` tokens, reported when the parser reaches them, so that errors
+/// come out in file order.
+void lex(std::string_view text, std::vector<std::string_view>& lines, std::vector<Token>& tokens) {
+  if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // UTF-8 BOM
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    std::size_t stop = text.find('\n', start);
+    const bool last = stop == std::string_view::npos;
+    if (last) stop = text.size();
+    std::string_view line = text.substr(start, stop - start);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    lines.push_back(line);
+    const int line_number = to_int(lines.size());
+    int last_end = 1;
+
+    std::size_t i = 0;
+    while (i < line.size()) {
+      const char c = line[i];
+      if (is_space(c)) { ++i; continue; }
+      if (c == '#' || (c == '/' && i + 1 < line.size() && line[i + 1] == '/')) break;  // comment
+      Token t;
+      t.line = line_number;
+      t.column = to_int(i + 1);
+      std::size_t length = 1;
+      if (is_letter(c)) {
+        t.kind = Kind::identifier;
+        while (i + length < line.size() && (is_letter(line[i + length]) || is_digit(line[i + length])))
+          ++length;
+      } else if (is_digit(c) || c == '.' ||
+                 ((c == '-' || c == '+') && i + 1 < line.size() &&
+                  (is_digit(line[i + 1]) || line[i + 1] == '.'))) {
+        // A number, taken generously (digits, letters, '.', exponent signs) and checked when used.
+        t.kind = Kind::number;
+        while (i + length < line.size()) {
+          const char d = line[i + length];
+          const char previous = line[i + length - 1];
+          if (is_letter(d) || is_digit(d) || d == '.' ||
+              ((d == '+' || d == '-') && (previous == 'e' || previous == 'E')))
+            ++length;
+          else
+            break;
+        }
+      } else if (c == '(') {
+        t.kind = Kind::lparen;
+      } else if (c == ')') {
+        t.kind = Kind::rparen;
+      } else if (c == '\\') {
+        t.kind = Kind::backslash;
+      } else if (c == '-' && i + 1 < line.size() && line[i + 1] == '>') {
+        t.kind = Kind::arrow;
+        length = 2;
+      } else if (c == '-') {
+        t.kind = Kind::dash;
+      } else {
+        t.kind = Kind::invalid;
+        t.message = bad_character(line, i, length);
+      }
+      if (t.kind == Kind::identifier && i + length < line.size() &&
+          static_cast<unsigned char>(line[i + length]) >= 0x80) {
+        // A name running into a non-ASCII letter (e.g. a Cyrillic 'М' in "PМ"): report that letter.
+        i += length;
+        t.kind = Kind::invalid;
+        t.column = to_int(i + 1);
+        t.message = bad_character(line, i, length);
+      }
+      t.text = line.substr(i, length);
+      t.end_column = to_int(i + length + 1);
+      last_end = t.end_column;
+      tokens.push_back(std::move(t));
+      i += length;
+    }
+    Token nl;
+    nl.kind = last ? Kind::end_of_file : Kind::newline;
+    nl.line = line_number;
+    nl.column = nl.end_column = last_end;
+    if (last) {
+      // Point end-of-file errors just after the last token of the file.
+      for (auto it = tokens.rbegin(); it != tokens.rend(); ++it) {
+        if (it->kind != Kind::newline) {
+          nl.line = it->line;
+          nl.column = nl.end_column = it->end_column;
+          break;
+        }
+      }
+    }
+    tokens.push_back(std::move(nl));
+    if (last) break;
+    start = stop + 1;
+  }
+}
+
+std::string describe(const Token& t) {
+  switch (t.kind) {
+    case Kind::newline: return "the end of the line";
+    case Kind::end_of_file: return "the end of the file";
+    default: return "'" + std::string(t.text) + "'";
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Parser
+
+constexpr int max_depth = 200;  // parentheses nesting (keeps the recursion bounded)
+
+class Parser {
+ public:
+  Parser(std::string_view text, std::string_view file, std::span<const InputVariable> inputs,
+         std::span<const OutputVariable> outputs)
+      : file_(file), inputs_(inputs), outputs_(outputs) {
+    lex(text, lines_, tokens_);
+  }
+
+  std::vector<Rule> parse_file() {
+    std::vector<Rule> rules;
+    for (;;) {
+      const Token& t = peek(true);
+      if (t.kind == Kind::end_of_file) break;
+      if (keyword(t, "if")) {
+        rules.push_back(parse_rule());
+      } else if (keyword(t, "table")) {
+        parse_table(rules);
+      } else if (keyword(t, "end")) {
+        fail(t, "'end' without 'table'");
+      } else {
+        std::string message = "expected a rule ('if ...') or a table ('table ...'), found " + describe(t);
+        if (keyword(t, "and") || keyword(t, "or") || keyword(t, "then") || keyword(t, "with"))
+          message += "; a rule continues on the next line only when its line ends inside it "
+                     "(before 'then' or after a connective)";
+        else if (is_name(t) && pos_ + 1 < tokens_.size() && keyword(tokens_[pos_ + 1], "is"))
+          message += " (a rule starts with 'if')";
+        fail(t, message);
+      }
+    }
+    return rules;
+  }
+
+ private:
+  // --- token access -------------------------------------------------------------------------
+
+  /// The next token; newlines are skipped when `skip_newlines`. Lexical errors throw here.
+  const Token& peek(bool skip_newlines) {
+    if (skip_newlines)
+      while (tokens_[pos_].kind == Kind::newline) ++pos_;
+    const Token& t = tokens_[pos_];
+    if (t.kind == Kind::invalid) fail(t, t.message);
+    return t;
+  }
+
+  const Token& take(bool skip_newlines) {
+    const Token& t = peek(skip_newlines);
+    if (t.kind != Kind::end_of_file) ++pos_;
+    return t;
+  }
+
+  static bool keyword(const Token& t, std::string_view word) noexcept {
+    return t.kind == Kind::identifier && iequal(t.text, word);
+  }
+
+  static bool is_name(const Token& t) noexcept {
+    return t.kind == Kind::identifier && !is_keyword(t.text);
+  }
+
+  SourceLocation location(int line, int column) const {
+    SourceLocation where;
+    where.file = std::string(file_);
+    where.line = line;
+    where.column = column;
+    if (line >= 1 && static_cast<std::size_t>(line) <= lines_.size())
+      where.line_text = std::string(lines_[static_cast<std::size_t>(line - 1)]);
+    return where;
+  }
+  SourceLocation location(const Token& t) const { return location(t.line, t.column); }
+
+  [[noreturn]] void fail(const Token& t, const std::string& message) const {
+    throw Error(message, location(t));
+  }
+
+  /// The source text of tokens [first, last], one segment per line, joined by a space.
+  std::string source_text(std::size_t first, std::size_t last) const {
+    std::string out;
+    std::size_t i = first;
+    while (i <= last && i < tokens_.size()) {
+      if (tokens_[i].kind == Kind::newline || tokens_[i].kind == Kind::end_of_file) { ++i; continue; }
+      const int line = tokens_[i].line;
+      const int begin = tokens_[i].column;
+      int end = tokens_[i].end_column;
+      while (i <= last && i < tokens_.size() && tokens_[i].line == line &&
+             tokens_[i].kind != Kind::newline && tokens_[i].kind != Kind::end_of_file) {
+        end = tokens_[i].end_column;
+        ++i;
+      }
+      const std::string_view l = lines_[static_cast<std::size_t>(line - 1)];
+      if (!out.empty()) out += ' ';
+      out += l.substr(static_cast<std::size_t>(begin - 1), static_cast<std::size_t>(end - begin));
+    }
+    return out;
+  }
+
+  // --- names --------------------------------------------------------------------------------
+
+  std::size_t resolve_input(const Token& t, std::string_view role) const {
+    if (auto i = find_variable(inputs_, t.text)) return *i;
+    if (find_variable(outputs_, t.text))
+      fail(t, "output variable '" + std::string(t.text) + "' used " + std::string(role) +
+                  " (inputs: " + join(names_of(inputs_)) + ")");
+    fail(t, "unknown input variable '" + std::string(t.text) + "'" +
+                suggest(t.text, names_of(inputs_)));
+  }
+
+  std::size_t resolve_output(const Token& t, std::string_view role) const {
+    if (auto i = find_variable(outputs_, t.text)) return *i;
+    if (find_variable(inputs_, t.text))
+      fail(t, "input variable '" + std::string(t.text) + "' used " + std::string(role) +
+                  " (outputs: " + join(names_of(outputs_)) + ")");
+    fail(t, "unknown output variable '" + std::string(t.text) + "'" +
+                suggest(t.text, names_of(outputs_)));
+  }
+
+  template <class Variable>
+  std::size_t resolve_term(const Token& t, const Variable& v, std::string_view kind) const {
+    if (auto i = find_term_index(v, t.text)) return *i;
+    fail(t, "unknown term '" + std::string(t.text) + "' of " + std::string(kind) + " '" + v.name +
+                "'" + suggest(t.text, term_names(v)));
+  }
+
+  /// A variable name where one is expected (not a keyword, not punctuation).
+  const Token& expect_name(bool skip_newlines, const std::string& what) {
+    const Token& t = peek(skip_newlines);
+    if (!is_name(t)) fail(t, "expected " + what + ", found " + describe(t));
+    return take(skip_newlines);
+  }
+
+  /// "is" after the variable `variable`.
+  void expect_is(const Token& variable, bool skip_newlines) {
+    const Token& t = peek(skip_newlines);
+    if (!keyword(t, "is"))
+      fail(t, "missing 'is' after '" + std::string(variable.text) + "', found " + describe(t));
+    take(skip_newlines);
+  }
+
+  /// { hedge } and the term name; returns the term token, or nullptr after "any".
+  const Token* hedges_and_term(std::vector<Hedge>& hedges, bool allow_any) {
+    std::string_view previous = "is";
+    for (;;) {
+      const Token& t = peek(true);
+      const std::optional<Hedge> h = t.kind == Kind::identifier ? hedge_keyword(t.text) : std::nullopt;
+      if (!h) break;
+      if (*h == Hedge::any && !allow_any)
+        fail(t, "'any' cannot be used in a conclusion (it has no term to reshape)");
+      hedges.push_back(*h);
+      previous = t.text;
+      take(true);
+      if (*h == Hedge::any) return nullptr;
+    }
+    const Token& t = peek(true);
+    if (!is_name(t)) fail(t, "missing term after '" + std::string(previous) + "', found " + describe(t));
+    return &take(true);
+  }
+
+  // --- rules --------------------------------------------------------------------------------
+
+  Rule parse_rule() {
+    const std::size_t first = pos_;
+    const Token& if_token = take(true);
+    Rule rule;
+    rule.where = location(if_token);
+
+    parse_disjunction(rule.antecedent, 0);
+    {
+      const Token& t = peek(true);
+      if (t.kind == Kind::rparen) fail(t, "unbalanced parentheses: ')' without a matching '('");
+      if (!keyword(t, "then")) {
+        if (t.kind == Kind::end_of_file) fail(t, "missing 'then': the file ends inside the rule");
+        fail(t, "missing 'then' (or 'and', 'or') before " + describe(t));
+      }
+      take(true);
+    }
+
+    // Consequent: newlines are skipped inside a conclusion; after one, a newline ends the rule.
+    for (;;) {
+      parse_conclusion(rule.consequent);
+      const Token& t = peek(false);
+      if (keyword(t, "and")) {
+        take(false);
+        continue;
+      }
+      if (keyword(t, "with")) {
+        take(false);
+        rule.weight = parse_weight();
+        const Token& after = peek(false);
+        if (after.kind != Kind::newline && after.kind != Kind::end_of_file)
+          fail(after, "unexpected " + describe(after) + " after the weight; a rule ends with its weight");
+        break;
+      }
+      if (t.kind == Kind::newline || t.kind == Kind::end_of_file) break;
+      if (keyword(t, "or")) fail(t, "conclusions are joined with 'and', not 'or'");
+      fail(t, "unexpected " + describe(t) +
+                  " after the conclusion; expected 'and', 'with' or the end of the line");
+    }
+    rule.text = source_text(first, pos_ - 1);
+    return rule;
+  }
+
+  void parse_disjunction(std::vector<Step>& out, int depth) {
+    parse_conjunction(out, depth);
+    while (keyword(peek(true), "or")) {
+      take(true);
+      parse_conjunction(out, depth);
+      out.push_back(Step::op(Connective::or_));
+    }
+  }
+
+  void parse_conjunction(std::vector<Step>& out, int depth) {
+    parse_primary(out, depth);
+    while (keyword(peek(true), "and")) {
+      take(true);
+      parse_primary(out, depth);
+      out.push_back(Step::op(Connective::and_));
+    }
+  }
+
+  void parse_primary(std::vector<Step>& out, int depth) {
+    const Token& t = peek(true);
+    if (t.kind == Kind::lparen) {
+      if (depth >= max_depth) fail(t, "parentheses nested too deeply (more than 200 levels)");
+      const Token& open = take(true);
+      parse_disjunction(out, depth + 1);
+      const Token& close = peek(true);
+      if (close.kind != Kind::rparen)
+        fail(close, "unbalanced parentheses: missing ')' before " + describe(close) +
+                        " to close the '(' at " + std::to_string(open.line) + ":" +
+                        std::to_string(open.column));
+      take(true);
+      return;
+    }
+    if (t.kind == Kind::rparen) fail(t, "unbalanced parentheses: ')' without a matching '('");
+    if (!is_name(t)) fail(t, "expected a condition 'variable is term', found " + describe(t));
+    const Token& variable = take(true);
+    Proposition p;
+    p.variable = resolve_input(variable, "in a condition");
+    expect_is(variable, true);
+    const Token* term = hedges_and_term(p.hedges, true);
+    p.term = term ? resolve_term(*term, inputs_[p.variable], "input") : no_term;
+    out.push_back(Step::prop(std::move(p)));
+  }
+
+  void parse_conclusion(std::vector<Conclusion>& out) {
+    const Token& t = peek(true);
+    if (!is_name(t)) fail(t, "expected a conclusion 'output is term', found " + describe(t));
+    const Token& variable = take(true);
+    Conclusion c;
+    c.variable = resolve_output(variable, "in a conclusion");
+    expect_is(variable, true);
+    const Token* term = hedges_and_term(c.hedges, false);
+    c.term = resolve_term(*term, outputs_[c.variable], "output");
+    out.push_back(std::move(c));
+  }
+
+  /// The number after "with" (which may be on the next line).
+  double parse_weight() {
+    const Token& t = peek(true);
+    if (t.kind != Kind::number) fail(t, "weight must be a number in [0, 1], found " + describe(t));
+    std::string_view s = t.text;
+    bool ok = true;
+    if (!s.empty() && s.front() == '+') {
+      s.remove_prefix(1);
+      ok = !s.empty() && s.front() != '+' && s.front() != '-';
+    }
+    double w = 0.0;
+    const auto r = std::from_chars(s.data(), s.data() + s.size(), w);
+    if (!ok || r.ec == std::errc::invalid_argument || r.ptr != s.data() + s.size())
+      fail(t, "weight must be a number in [0, 1], found '" + std::string(t.text) + "'");
+    if (r.ec == std::errc::result_out_of_range || !(w >= 0.0 && w <= 1.0))
+      fail(t, "weight " + std::string(t.text) + " is outside [0, 1]");
+    w += 0.0;  // -0 reads as 0
+    take(true);
+    return w;
+  }
+
+  // --- tables -------------------------------------------------------------------------------
+
+  /// Expects the end of the line (or file) after a table's header or row.
+  void expect_line_end(const std::string& after) {
+    const Token& t = peek(false);
+    if (t.kind != Kind::newline && t.kind != Kind::end_of_file)
+      fail(t, "unexpected " + describe(t) + " after " + after);
+    take(false);
+  }
+
+  void parse_table(std::vector<Rule>& rules) {
+    const Token& table = take(true);
+    const Token& row_token = expect_name(false, "the row variable after 'table'");
+    const std::size_t row_var = resolve_input(row_token, "as a table's row variable");
+    {
+      const Token& t = peek(false);
+      if (t.kind != Kind::backslash)
+        fail(t, "expected '\\' between the row and column variables ('table e \\ de -> out'), found " +
+                    describe(t));
+      take(false);
+    }
+    const Token& col_token = expect_name(false, "the column variable after '\\'");
+    const std::size_t col_var = resolve_input(col_token, "as a table's column variable");
+    if (col_var == row_var)
+      fail(col_token, "a table's row and column variables are the same ('" + inputs_[row_var].name + "')");
+    {
+      const Token& t = peek(false);
+      if (t.kind != Kind::arrow)
+        fail(t, "expected '->' and the output variable after '" + std::string(col_token.text) +
+                    "', found " + describe(t));
+      take(false);
+    }
+    const Token& out_token = expect_name(false, "the output variable after '->'");
+    const std::size_t out_var = resolve_output(out_token, "as a table's output");
+    double weight = 1.0;
+    if (keyword(peek(false), "with")) {
+      take(false);
+      weight = parse_weight();
+    }
+    expect_line_end("the table header");
+
+    const InputVariable& rows = inputs_[row_var];
+    const InputVariable& cols = inputs_[col_var];
+    const OutputVariable& output = outputs_[out_var];
+    const auto missing_end = [&](const Token& t) {
+      if (t.kind == Kind::end_of_file) fail(table, "table without 'end' (the file ends inside it)");
+      fail(t, "missing 'end' of the table started at line " + std::to_string(table.line));
+    };
+
+    // Header row: the column terms.
+    std::vector<std::size_t> columns;
+    std::vector<int> column_at;
+    {
+      const Token& first = peek(true);
+      if (first.kind == Kind::end_of_file || keyword(first, "if") || keyword(first, "table"))
+        missing_end(first);
+      if (keyword(first, "end"))
+        fail(first, "table without a header row (expected the terms of '" + cols.name + "')");
+      while (peek(false).kind != Kind::newline && peek(false).kind != Kind::end_of_file) {
+        const Token& t = peek(false);
+        if (!is_name(t))
+          fail(t, "expected a term of '" + cols.name + "' in the table's header row, found " + describe(t));
+        const std::size_t term = resolve_term(t, cols, "input");
+        for (std::size_t k = 0; k < columns.size(); ++k)
+          if (columns[k] == term)
+            fail(t, "duplicate column '" + std::string(t.text) + "' in the table's header row (first at column " +
+                        std::to_string(column_at[k]) + ")");
+        columns.push_back(term);
+        column_at.push_back(t.column);
+        take(false);
+      }
+      take(false);
+    }
+
+    // Rows until "end".
+    std::vector<std::size_t> seen_rows;
+    std::vector<int> seen_at;
+    for (;;) {
+      const Token& head = peek(true);
+      if (head.kind == Kind::end_of_file || keyword(head, "if") || keyword(head, "table")) missing_end(head);
+      if (keyword(head, "end")) {
+        take(false);
+        expect_line_end("'end'");
+        return;
+      }
+      if (!is_name(head))
+        fail(head, "expected a term of '" + rows.name + "' starting a table row, or 'end', found " + describe(head));
+      const std::size_t row = resolve_term(head, rows, "input");
+      for (std::size_t k = 0; k < seen_rows.size(); ++k)
+        if (seen_rows[k] == row)
+          fail(head, "duplicate row '" + std::string(head.text) + "' in the table (first at line " +
+                         std::to_string(seen_at[k]) + ")");
+      seen_rows.push_back(row);
+      seen_at.push_back(head.line);
+      take(false);
+
+      std::size_t count = 0;
+      for (;;) {
+        const Token& cell = peek(false);
+        if (cell.kind == Kind::newline || cell.kind == Kind::end_of_file) {
+          if (count != columns.size())
+            fail(cell, "table row '" + std::string(head.text) + "' has " + std::to_string(count) +
+                           " cell" + (count == 1 ? "" : "s") + " but the header has " +
+                           std::to_string(columns.size()) + " column" + (columns.size() == 1 ? "" : "s"));
+          take(false);
+          break;
+        }
+        if (count == columns.size())
+          fail(cell, "table row '" + std::string(head.text) + "' has more cells than the header's " +
+                         std::to_string(columns.size()) + " column" + (columns.size() == 1 ? "" : "s"));
+        if (cell.kind == Kind::dash) {
+          take(false);
+          ++count;
+          continue;
+        }
+        if (!is_name(cell))
+          fail(cell, "expected a term of '" + output.name + "' or '-' in a table cell, found " + describe(cell));
+        const std::size_t term = resolve_term(cell, output, "output");
+        const std::size_t col = columns[count];
+        Rule rule;
+        rule.antecedent = {Step::prop({row_var, row, {}}), Step::prop({col_var, col, {}}),
+                           Step::op(Connective::and_)};
+        rule.consequent = {Conclusion{out_var, term, {}}};
+        rule.weight = weight;
+        rule.where = location(cell);
+        rule.text = "if " + rows.name + " is " + rows.terms[row].name + " and " + cols.name + " is " +
+                    cols.terms[col].name + " then " + output.name + " is " + output.terms[term].name;
+        if (weight != 1.0) rule.text += " with " + format_number(weight);
+        rules.push_back(std::move(rule));
+        take(false);
+        ++count;
+      }
+    }
+  }
+
+  std::string_view file_;
+  std::span<const InputVariable> inputs_;
+  std::span<const OutputVariable> outputs_;
+  std::vector<std::string_view> lines_;
+  std::vector<Token> tokens_;
+  std::size_t pos_ = 0;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Writing rules back
+
+std::string proposition_text(const std::string& variable, const std::vector<Hedge>& hedges,
+                             const std::string* term) {
+  std::string out = variable + " is";
+  bool ends_with_any = false;
+  for (Hedge h : hedges) {
+    out += ' ';
+    out += hedge_text(h);
+    ends_with_any = h == Hedge::any;
+  }
+  if (term) out += " " + *term;
+  else if (!ends_with_any) out += " any";
+  return out;
+}
+
+}  // namespace
+
+std::vector<Rule> parse_rules(std::string_view text, std::string_view file,
+                              std::span<const InputVariable> inputs,
+                              std::span<const OutputVariable> outputs) {
+  Parser parser(text, file, inputs, outputs);
+  return parser.parse_file();
+}
+
+std::vector<Rule> read_rules(const std::string& path, std::span<const InputVariable> inputs,
+                             std::span<const OutputVariable> outputs) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw Error("cannot read file '" + path + "': it is a directory");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error("cannot read file '" + path + "'");
+  std::ostringstream content;
+  content << in.rdbuf();
+  if (in.bad()) throw Error("cannot read file '" + path + "'");
+  return parse_rules(content.str(), path, inputs, outputs);
+}
+
+std::string to_string(const Rule& rule, std::span<const InputVariable> inputs,
+                      std::span<const OutputVariable> outputs) {
+  // Postfix to infix: each stack entry keeps its precedence (1 = or, 2 = and, 3 = proposition).
+  // Connectives are left-associative, so a right operand of the same precedence is parenthesised
+  // ("a and (b and c)"); that keeps parse(to_string(r)) identical to r.
+  struct Part {
+    std::string text;
+    int precedence;
+  };
+  std::vector<Part> stack;
+  for (const Step& step : rule.antecedent) {
+    if (step.kind == Step::Kind::proposition) {
+      const Proposition& p = step.proposition;
+      if (p.variable >= inputs.size())
+        throw Error("rule refers to input " + std::to_string(p.variable) + " but there are " +
+                    std::to_string(inputs.size()) + " inputs", rule.where);
+      const InputVariable& v = inputs[p.variable];
+      if (p.term != no_term && p.term >= v.terms.size())
+        throw Error("rule refers to term " + std::to_string(p.term) + " of input '" + v.name +
+                    "', which has " + std::to_string(v.terms.size()) + " terms", rule.where);
+      stack.push_back({proposition_text(v.name, p.hedges, p.term == no_term ? nullptr : &v.terms[p.term].name), 3});
+      continue;
+    }
+    if (stack.size() < 2) throw Error("malformed rule antecedent (a connective lacks an operand)", rule.where);
+    Part right = std::move(stack.back());
+    stack.pop_back();
+    Part left = std::move(stack.back());
+    stack.pop_back();
+    const int precedence = step.connective == Connective::and_ ? 2 : 1;
+    if (left.precedence < precedence) left.text = "(" + left.text + ")";
+    if (right.precedence <= precedence) right.text = "(" + right.text + ")";
+    stack.push_back({left.text + (precedence == 2 ? " and " : " or ") + right.text, precedence});
+  }
+  if (stack.size() != 1) throw Error("malformed rule antecedent (not a single condition)", rule.where);
+  if (rule.consequent.empty()) throw Error("rule has no conclusion", rule.where);
+
+  std::string out = "if " + stack.back().text + " then ";
+  for (std::size_t i = 0; i < rule.consequent.size(); ++i) {
+    const Conclusion& c = rule.consequent[i];
+    if (c.variable >= outputs.size())
+      throw Error("rule refers to output " + std::to_string(c.variable) + " but there are " +
+                  std::to_string(outputs.size()) + " outputs", rule.where);
+    const OutputVariable& v = outputs[c.variable];
+    if (c.term >= v.terms.size())
+      throw Error("rule refers to term " + std::to_string(c.term) + " of output '" + v.name +
+                  "', which has " + std::to_string(v.terms.size()) + " terms", rule.where);
+    if (i > 0) out += " and ";
+    out += proposition_text(v.name, c.hedges, &v.terms[c.term].name);
+  }
+  if (rule.weight != 1.0) out += " with " + format_number(rule.weight);
+  return out;
+}
+
+}  // namespace fuzzy

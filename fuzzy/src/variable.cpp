@@ -1,0 +1,86 @@
+#include "fuzzy/variable.hpp"
+
+#include <cctype>
+#include <cmath>
+#include <string>
+
+namespace fuzzy {
+namespace {
+
+template <class V>
+std::optional<std::size_t> find(const V& v, std::string_view term) noexcept {
+  for (std::size_t i = 0; i < v.terms.size(); ++i) {
+    if (v.terms[i].name == term) return i;
+  }
+  return std::nullopt;
+}
+
+Error located(std::string message, const SourceLocation& where) {
+  if (where.line > 0 || !where.file.empty()) return Error(std::move(message), where);
+  return Error(std::move(message));
+}
+
+template <class V>
+void validate_common(const V& v, std::string_view kind) {
+  const std::string who = std::string(kind) + " '" + v.name + "'";
+  if (!is_identifier(v.name)) {
+    throw located(std::string(kind) + " name '" + v.name +
+                      "' is not an identifier (a letter or '_', then letters, digits or '_')",
+                  v.where);
+  }
+  if (!std::isfinite(v.min) || !std::isfinite(v.max)) {
+    throw located("range of " + who + " must be finite", v.where);
+  }
+  if (!(v.min < v.max)) {
+    throw located("empty range of " + who + ": min (" + std::to_string(v.min) +
+                      ") must be below max (" + std::to_string(v.max) + ")",
+                  v.where);
+  }
+  if (v.terms.empty()) throw located(who + " has no terms", v.where);
+  for (std::size_t i = 0; i < v.terms.size(); ++i) {
+    const Term& t = v.terms[i];
+    if (!is_identifier(t.name)) {
+      throw located("term name '" + t.name + "' of " + who + " is not an identifier", t.where);
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      if (v.terms[j].name == t.name) {
+        std::string msg = "duplicate term '" + t.name + "' in " + who;
+        if (v.terms[j].where.line > 0) {
+          msg += " (first defined on line " + std::to_string(v.terms[j].where.line) + ")";
+        }
+        throw located(msg, t.where);
+      }
+    }
+  }
+}
+
+}  // namespace
+
+std::optional<std::size_t> InputVariable::find_term(std::string_view term) const noexcept {
+  return find(*this, term);
+}
+std::optional<std::size_t> OutputVariable::find_term(std::string_view term) const noexcept {
+  return find(*this, term);
+}
+
+void validate(const InputVariable& v) { validate_common(v, "input"); }
+
+void validate(const OutputVariable& v) {
+  validate_common(v, "output");
+  if (v.default_value && std::isinf(*v.default_value)) {
+    throw located("default of output '" + v.name + "' must be finite or nan", v.where);
+  }
+}
+
+bool is_identifier(std::string_view s) noexcept {
+  if (s.empty()) return false;
+  const auto first = static_cast<unsigned char>(s.front());
+  if (!(std::isalpha(first) || first == '_')) return false;
+  for (char ch : s) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (!(std::isalnum(c) || c == '_')) return false;
+  }
+  return true;
+}
+
+}  // namespace fuzzy

@@ -1,0 +1,65 @@
+#pragma once
+/// \file experiment.hpp
+/// Builds the controllers a scenario names (loading the rule files once) and runs its cases.
+///
+///     robot::Scenario s = robot::load_scenario("rules/scenarios/paper.ini");
+///     robot::Experiment ex{s};                               // loads the engines; throws here
+///     robot::Run r = ex.run(s.cases[0], "fpid");             // r.metrics.RMS_p_lap2, r.log
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <fuzzy/engine.hpp>
+
+#include "robot/controller.hpp"
+#include "robot/metrics.hpp"
+#include "robot/scenario.hpp"
+#include "robot/simulation_log.hpp"
+#include "robot/simulator.hpp"
+
+namespace robot {
+
+struct Run {
+  std::string case_name;
+  std::string controller;
+  SimulationLog log;
+  Metrics metrics{};
+};
+
+class Experiment {
+ public:
+  /// Loads every engine the scenario's controllers need and checks the reference (v_r > 0 on the
+  /// horizon, so φ_r exists). @throws fuzzy::Error naming the file at fault.
+  explicit Experiment(Scenario scenario);
+
+  /// A fresh controller `name` (one of controller_names). @throws std::invalid_argument otherwise.
+  std::unique_ptr<TrackingController> make_controller(std::string_view name) const;
+
+  /// One closed-loop run; `seed`, when given, replaces the case's noise seed.
+  Run run(const CaseConfig& c, std::string_view controller, std::optional<std::uint32_t> seed = {},
+          const ProgressCallback& progress = {}) const;
+
+  const Scenario& scenario() const noexcept { return scenario_; }
+
+ private:
+  Scenario scenario_;
+  std::map<std::filesystem::path, fuzzy::Engine> engines_;  // by resolved file
+};
+
+/// A seeded variant of a disturbance (unchanged if it has no seed).
+DisturbanceConfig with_seed(DisturbanceConfig d, std::uint32_t seed);
+/// True when the disturbance draws random numbers.
+bool is_random(const DisturbanceConfig& d) noexcept;
+
+/// Mean, sample standard deviation, minimum and maximum of one metric over runs.
+struct MetricSummary {
+  double mean = 0.0, stddev = 0.0, min = 0.0, max = 0.0;
+};
+/// Per metric name, over `metrics` (non-empty).
+std::vector<std::pair<std::string_view, MetricSummary>> summarize(const std::vector<Metrics>& metrics);
+
+}  // namespace robot

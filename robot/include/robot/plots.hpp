@@ -1,0 +1,43 @@
+#pragma once
+/// \file plots.hpp
+/// gnuplot scripts for the figures of one case, generated from the CSV layout of simulation_log.hpp:
+/// trajectories against the reference (paper Fig. 8), the disturbance (Fig. 9), e_x, e_y, e_φ
+/// against time (Figs. 10-12), v and w, and the F-PID gain factors. Each script writes a PNG and an
+/// SVG. Text generation only; running gnuplot is the caller's job.
+///
+///     auto scripts = robot::plot_scripts(plot_case, {.png_terminal = "pngcairo"});
+///     // scripts[0].name == "trajectory_dist", scripts[0].text == "set terminal pngcairo ..."
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace robot {
+
+struct PlotRun {
+  std::string controller;     ///< legend label
+  std::filesystem::path csv;  ///< written by write_csv
+  bool has_factors = false;   ///< the CSV has the F_* columns
+};
+
+struct PlotCase {
+  std::string name;        ///< case name, used in titles and file names
+  std::string scenario;    ///< scenario name, used in titles
+  bool disturbed = false;  ///< draw the disturbance figure
+  double steady_from = 30.0;  ///< start of the lap-2 window [s] (zoom panels)
+  std::vector<PlotRun> runs;
+};
+
+struct PlotOptions {
+  std::string png_terminal = "pngcairo";  ///< "pngcairo" or "png"; "" = no PNG
+  bool svg = true;
+  std::filesystem::path out_dir = ".";    ///< where the images go
+};
+
+struct PlotScript {
+  std::string name;  ///< e.g. "errors_dist": the images are <name>.png and <name>.svg
+  std::string text;  ///< the gnuplot script
+};
+
+std::vector<PlotScript> plot_scripts(const PlotCase& c, const PlotOptions& options);
+
+}  // namespace robot

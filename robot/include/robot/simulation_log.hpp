@@ -1,0 +1,48 @@
+#pragma once
+/// \file simulation_log.hpp
+/// The time series of one closed-loop run (spec Sec. 10), one record per sample k = 0..N, and its
+/// CSV form. At k = N only the state, reference and error exist; the command and disturbance
+/// columns hold NaN there.
+///
+///     robot::write_csv(std::cout, log);   // header "t,x,y,phi,x_r,...", %.17g numbers
+#include <array>
+#include <cstddef>
+#include <ostream>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "robot/pid_channel.hpp"
+#include "robot/tracking_error.hpp"
+#include "robot/trajectory.hpp"
+#include "robot/unicycle.hpp"
+
+namespace robot {
+
+struct StepRecord {
+  double t = 0.0;            ///< t_k [s]
+  Pose q = Pose::Zero();     ///< robot pose ζ_k
+  ReferenceState ref{};      ///< ζ_r, v_r, w_r at t_k
+  TrackingError e{};         ///< e_k
+  double v = 0.0, w = 0.0;   ///< applied (saturated) command [m/s, rad/s]
+  double v_ff = 0.0, w_ff = 0.0;  ///< feedforward parts [m/s, rad/s]
+  Velocity d = Velocity::Zero();  ///< disturbance over [t_k, t_k+1)
+  std::array<GainFactors, 3> factors{};  ///< F-PID gain factors per channel (NaN otherwise)
+};
+
+struct SimulationLog {
+  std::vector<StepRecord> records;  ///< k = 0..N
+  double step = 0.01;               ///< Ts [s]
+  bool has_gain_factors = false;    ///< the factors columns are meaningful (PID family)
+  std::size_t steps() const noexcept { return records.empty() ? 0 : records.size() - 1; }
+};
+
+/// Column names of the CSV, in order; the 9 gain-factor columns (F_kp_x, F_ki_x, F_kd_x, F_kp_y,
+/// ..., F_kd_phi) only when `with_factors`.
+std::vector<std::string_view> csv_columns(bool with_factors);
+
+/// Writes a header line then one line per record, every number with %.17g (round-trip exact, so
+/// the same run gives byte-identical files); "nan" where a value does not exist.
+void write_csv(std::ostream& os, const SimulationLog& log, bool with_factors);
+
+}  // namespace robot

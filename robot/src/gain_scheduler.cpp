@@ -1,0 +1,77 @@
+#include "robot/gain_scheduler.hpp"
+
+#include <string>
+
+#include <fuzzy/error.hpp>
+#include <fuzzy/io/description.hpp>
+
+namespace robot {
+
+namespace {
+
+std::string engine_file(const fuzzy::Engine& e) {
+  const auto& sources = e.spec().sources;
+  return sources.empty() ? "engine '" + e.spec().name + "'" : sources.front();
+}
+
+std::size_t find_input(const fuzzy::Engine& e, const char* name) {
+  const auto& inputs = e.spec().inputs;
+  for (std::size_t i = 0; i < inputs.size(); ++i)
+    if (inputs[i].name == name) return i;
+  std::vector<std::string> known;
+  for (const auto& v : inputs) known.push_back(v.name);
+  throw fuzzy::Error(engine_file(e) + ": a gain engine needs the input '" + name + "'" +
+                     fuzzy::suggest(name, known));
+}
+
+std::size_t find_output(const fuzzy::Engine& e, const char* name) {
+  const auto& outputs = e.spec().outputs;
+  for (std::size_t i = 0; i < outputs.size(); ++i)
+    if (outputs[i].name == name) return i;
+  if (outputs.size() == 1) return 0;
+  std::vector<std::string> known;
+  for (const auto& v : outputs) known.push_back(v.name);
+  throw fuzzy::Error(engine_file(e) + ": expected one output, or one named '" + name + "'" +
+                     fuzzy::suggest(name, known));
+}
+
+}  // namespace
+
+FuzzyGainScheduler::Gain::Gain(const fuzzy::Engine& e, const char* output)
+    : engine(e),
+      workspace(e.make_workspace()),
+      e_index(find_input(e, "e")),
+      de_index(find_input(e, "de")),
+      output_index(find_output(e, output)),
+      in(e.input_count(), 0.0),
+      out(e.output_count(), 0.0) {}
+
+double FuzzyGainScheduler::Gain::operator()(double E, double DE) noexcept {
+  in[e_index] = E;
+  in[de_index] = DE;
+  engine.evaluate(in, out, workspace);
+  return out[output_index];
+}
+
+FuzzyGainScheduler::FuzzyGainScheduler(const fuzzy::Engine& kp, const fuzzy::Engine& ki,
+                                       const fuzzy::Engine& kd)
+    : gains_{Gain(kp, "kp"), Gain(ki, "ki"), Gain(kd, "kd")} {}
+
+FuzzyGainScheduler FuzzyGainScheduler::from_files(const std::filesystem::path& kp,
+                                                  const std::filesystem::path& ki,
+                                                  const std::filesystem::path& kd) {
+  return FuzzyGainScheduler(fuzzy::load_engine(kp.string()), fuzzy::load_engine(ki.string()),
+                            fuzzy::load_engine(kd.string()));
+}
+
+GainFactors FuzzyGainScheduler::factors(double E, double DE) noexcept {
+  // paper Eq. 11: F_KP = f_P(e, de/dt), F_KI = f_I(e, de/dt), F_KD = f_D(e, de/dt), on the
+  // normalised inputs of spec Sec. 5
+  return {gains_[0](E, DE), gains_[1](E, DE), gains_[2](E, DE)};
+}
+
+GainFactors schedule(GainScheduler& s, double E, double DE) noexcept {
+  return std::visit([&](auto& g) { return g.factors(E, DE); }, s);
+}
+
+}  // namespace robot

@@ -1,0 +1,53 @@
+#include "robot/simulator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace robot {
+
+std::size_t step_count(const SimulationConfig& c) noexcept {
+  return static_cast<std::size_t>(std::llround(c.horizon / c.step));
+}
+
+SimulationLog simulate(const Trajectory& reference, TrackingController& controller,
+                       const DisturbanceSignal& disturbance, const SimulationConfig& c,
+                       const ProgressCallback& progress) {
+  const std::size_t n = step_count(c);
+  SimulationLog log;
+  log.step = c.step;
+  log.has_gain_factors = controller.reports_gain_factors();
+  log.records.resize(n + 1);  // the only allocation; the loop below does none
+  controller.reset();
+  const std::size_t report_every = std::max<std::size_t>(1, n / 100);
+
+  Pose q = c.initial;
+  for (std::size_t k = 0;; ++k) {  // spec Sec. 10, order of operations
+    StepRecord& r = log.records[k];
+    r.t = static_cast<double>(k) * c.step;
+    r.ref = reference.at(r.t);
+    r.q = q;
+    r.e = tracking_error(q, r.ref.pose());
+    if (k == n) {
+      constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+      r.v = r.w = r.v_ff = r.w_ff = nan;
+      r.d = Velocity::Constant(nan);
+      r.factors = {ControlOutput::nan_factors(), ControlOutput::nan_factors(),
+                   ControlOutput::nan_factors()};
+      break;
+    }
+    const ControlOutput u = controller.update({r.e, r.ref.v, r.ref.w});
+    r.v = std::clamp(u.v, -c.v_max, c.v_max);  // saturation (spec Sec. 4)
+    r.w = std::clamp(u.w, -c.w_max, c.w_max);
+    r.v_ff = u.v_ff;
+    r.w_ff = u.w_ff;
+    r.factors = u.factors;
+    r.d = disturbance.at(k);
+    q = rk4_step(q, {r.v, r.w}, r.d, c.step);
+    if (progress && k % report_every == 0) progress(static_cast<double>(k) / static_cast<double>(n));
+  }
+  if (progress) progress(1.0);
+  return log;
+}
+
+}  // namespace robot
