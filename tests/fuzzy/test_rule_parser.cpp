@@ -179,7 +179,7 @@ TEST_CASE("weights", "[fuzzy][parser]") {
   CHECK(parse_one("if e is NB then kp is PM with 0.30000000000000004").weight == 0.1 + 0.2);
   CHECK_THROWS_WITH(parse("if e is NB then kp is PM with 1.0000001"), Catch::Contains("outside [0, 1]"));
   CHECK_THROWS_WITH(parse("if e is NB then kp is PM with 1e999"), Catch::Contains("outside [0, 1]"));
-  CHECK_THROWS_WITH(parse("if e is NB then kp is PM with ++1"), Catch::Contains("must be a number"));
+  CHECK_THROWS_WITH(parse("if e is NB then kp is PM with ++1"), Catch::Contains("unexpected character '+'"));
   CHECK_THROWS_WITH(parse("if e is NB then kp is PM with 0.5.5"), Catch::Contains("must be a number"));
   CHECK_THROWS_WITH(parse("if e is NB then kp is PM with nan"), Catch::Contains("must be a number"));
   CHECK_THROWS_WITH(parse("if e is NB then kp is PM with"), Catch::Contains("must be a number"));

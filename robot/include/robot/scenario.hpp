@@ -58,7 +58,7 @@ struct Scenario {
   SamsonConfig samson{};
 
   /// The case called `name`, or nullptr.
-  const CaseConfig* find_case(std::string_view name) const noexcept;
+  const CaseConfig* find_case(std::string_view case_name) const noexcept;
 };
 
 /// Reads and validates a scenario (unknown sections or keys, malformed or out-of-range numbers,

@@ -1,11 +1,14 @@
 % Membership values computed by GNU Octave's fuzzy-logic-toolkit, for tests/data/.
 %
-%   octave --no-gui --quiet --eval "cases='CASES.csv'; out='OUT.csv'; run('octave_membership.m')"
+%   octave-cli --quiet octave_membership.m CASES.csv OUT.csv
 %
 % CASES: type,params,x with MATLAB names (trimf, gaussmf, ...) and MATLAB's parameter order, as
 % written by membership_cases.py. Each value is the toolkit's function (trimf.m, gaussmf.m, ...)
 % evaluated at x; parameters and x are echoed as read. Numbers are printed with %.17g.
 pkg load fuzzy-logic-toolkit
+args = argv();
+cases = args{1};
+out = args{2};
 fin = fopen(cases, 'r');
 fout = fopen(out, 'w');
 fgetl(fin);  % header
