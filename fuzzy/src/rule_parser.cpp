@@ -511,7 +511,7 @@ class Parser {
       const Token& close = peek(true);
       if (close.kind != Kind::rparen)
         fail(close, "unbalanced parentheses: missing ')' before " + describe(close) +
-                        " to close the '(' at " + std::to_string(open.line) + ":" +
+                        " to close the '(' at line " + std::to_string(open.line) + ", column " +
                         std::to_string(open.column));
       take(true);
       return;
