@@ -47,6 +47,18 @@ std::size_t name_width(const Var& v) {
   return w;
 }
 
+/// "  * Z   0.4       ########": a degree, marked and drawn when nonzero.
+std::string degree_line(const std::string& term, std::size_t width, double mu) {
+  std::string s = std::string("  ") + (mu > 0.0 ? '*' : ' ') + " " + pad(term, width) + "  ";
+  if (mu > 0.0) {
+    s += pad(short_number(mu), 10);
+    s += std::string(static_cast<std::size_t>(std::lround(std::min(mu, 1.0) * 20)), '#');
+  } else {
+    s += short_number(mu);
+  }
+  return s + "\n";
+}
+
 /// μ of a proposition at x, hedges applied right to left ("not very A" = not(very(A))).
 double hedged(const Proposition& p, const InputVariable& v, double x) noexcept {
   double mu = p.term == no_term ? 1.0 : membership(v.terms[p.term].mf, x);
@@ -261,8 +273,7 @@ void check_coverage(const EngineSpec& spec, std::vector<Diagnostic>& out) {
     for (const auto& [a, b] : uncovered_regions(v)) {
       const std::string where = a == b ? "at " + v.name + " = " + short_number(a, 10) : "on " + interval_text(a, b);
       out.push_back({Diagnostic::Kind::uncovered_input,
-                     "no term of input '" + v.name + "' covers it " + where + " (every membership is 0 there)",
-                     v.where});
+                     "input '" + v.name + "' is not covered " + where + ": every term is 0 there", v.where});
     }
   }
 }
@@ -579,7 +590,7 @@ std::string summary(const EngineSpec& spec) {
   for (const OutputVariable& v : spec.outputs) {
     out << "  output " << v.name << " on [" << short_number(v.min) << ", " << short_number(v.max) << "], "
         << v.terms.size() << " terms, defuzzifier " << name(v.defuzzifier) << ", default "
-        << (v.default_value ? short_number(*v.default_value, 17) : short_number(v.fallback()) + " (midpoint)")
+        << (v.default_value ? format_number(*v.default_value) : short_number(v.fallback()) + " (midpoint)")
         << "\n";
     terms(v);
   }
@@ -650,7 +661,7 @@ std::string explain(const Engine& engine, std::span<const double> inputs, int wi
   for (std::size_t i = 0; i < spec.inputs.size(); ++i) {
     const InputVariable& v = spec.inputs[i];
     const double x = inputs[i];
-    out << "\ninput " << v.name << " = " << short_number(x, 17);
+    out << "\ninput " << v.name << " = " << format_number(x);
     if (x < v.min || x > v.max) {
       out << "  (outside [" << short_number(v.min) << ", " << short_number(v.max) << "]";
       if (spec.out_of_range == OutOfRange::clamp) out << ": clamped to " << short_number(x < v.min ? v.min : v.max);
@@ -662,9 +673,7 @@ std::string explain(const Engine& engine, std::span<const double> inputs, int wi
     const std::size_t w = name_width(v);
     for (std::size_t k = 0; k < v.terms.size(); ++k) {
       const double mu = t.input_degrees[i][k];
-      out << "  " << (mu > 0.0 ? '*' : ' ') << " " << pad(v.terms[k].name, w) << "  " << pad(short_number(mu), 10);
-      if (mu > 0.0) out << std::string(static_cast<std::size_t>(std::lround(std::min(mu, 1.0) * 20)), '#');
-      out << "\n";
+      out << degree_line(v.terms[k].name, w, mu);
     }
   }
 
@@ -698,9 +707,7 @@ std::string explain(const Engine& engine, std::span<const double> inputs, int wi
     for (std::size_t k = 0; k < v.terms.size(); ++k) {
       const double a = t.term_activation[o][k];
       any = any || a > 0.0;
-      out << "  " << (a > 0.0 ? '*' : ' ') << " " << pad(v.terms[k].name, w) << "  " << pad(short_number(a), 10);
-      if (a > 0.0) out << std::string(static_cast<std::size_t>(std::lround(std::min(a, 1.0) * 20)), '#');
-      out << "\n";
+      out << degree_line(v.terms[k].name, w, a);
     }
     out << "aggregated set over [" << short_number(v.min) << ", " << short_number(v.max) << "] ("
         << name(v.defuzzifier) << ")\n";

@@ -70,6 +70,7 @@ constexpr std::array<double, 4> kWg = {0.129484966168869693270611432679082, 0.27
 // right limits of μ at each node (jumps allowed). Hedges `not` and `any` keep it piecewise linear.
 struct Shape {
   std::vector<double> x, yl, yr;
+  std::size_t first = 0, last = 0;  // nodes bounding the support: μ = 0 outside [x[first], x[last]]
 };
 
 Shape make_shape(const Membership& mf, const std::vector<Hedge>& hedges, double lo, double hi) {
@@ -103,6 +104,11 @@ Shape make_shape(const Membership& mf, const std::vector<Hedge>& hedges, double 
   }
   s.yl[0] = s.yr[0];
   s.yr.back() = s.yl.back();
+  const std::size_t n = nodes.size();
+  s.first = 0;
+  while (s.first + 1 < n && s.yr[s.first] == 0.0 && s.yl[s.first + 1] == 0.0) ++s.first;
+  s.last = n - 1;
+  while (s.last > s.first && s.yl[s.last] == 0.0 && s.yr[s.last - 1] == 0.0) --s.last;
   return s;
 }
 
@@ -129,6 +135,8 @@ struct Engine::Impl {
     std::size_t begin, end;           // program range
     double weight;
     std::size_t concl_begin, concl_end;
+    bool simple = false;              // a plain conjunction of hedge-free propositions:
+    std::size_t simple_begin = 0, simple_end = 0;  // their degree indices in `simple_index`
   };
   struct Slot {  // a distinct (output, term, hedges) consequent set
     std::size_t output, term;
@@ -148,6 +156,7 @@ struct Engine::Impl {
   std::vector<Instr> program;
   std::vector<Hedge> hedges;
   std::vector<CompiledRule> rules;
+  std::vector<std::size_t> simple_index;
   std::vector<std::size_t> concl_slot;  // per conclusion
   std::vector<Slot> slots;
   std::vector<OutputInfo> outputs;
@@ -318,6 +327,19 @@ Engine::Engine(EngineSpec spec) {
     }
     if (depth != 1) throw rule_error(r, "malformed antecedent: operands left without a connective");
     cr.end = m.program.size();
+    cr.simple = true;
+    cr.simple_begin = m.simple_index.size();
+    for (std::size_t k = cr.begin; k < cr.end; ++k) {
+      const Impl::Instr& ins = m.program[k];
+      if (ins.kind == Step::Kind::proposition) {
+        if (ins.hedge_begin != ins.hedge_end || ins.degree == no_term) cr.simple = false;
+        else m.simple_index.push_back(ins.degree);
+      } else if (ins.connective != Connective::and_) {
+        cr.simple = false;
+      }
+    }
+    if (!cr.simple) m.simple_index.resize(cr.simple_begin);
+    cr.simple_end = m.simple_index.size();
     for (const Conclusion& c : r.consequent) {
       if (c.variable >= spec.outputs.size()) throw rule_error(r, "conclusion on an unknown output index");
       if (c.term >= spec.outputs[c.variable].terms.size()) {
@@ -430,6 +452,7 @@ Workspace Engine::make_workspace() const {
   }
   ws.points_.assign(points, 0.0);
   ws.line_l_.assign(act, 0.0);
+  ws.cursor_.assign(act, 0);
   ws.line_r_.assign(act, 0.0);
   const std::size_t slots = std::max<std::size_t>(m.slots.size(), 1);
   ws.cross_.assign(slots * (slots + 1) / 2 + 2, 0.0);
@@ -458,12 +481,32 @@ Status Engine::Impl::fuzzify_and_fire(std::span<const double> in, Workspace& ws)
     }
     double* d = ws.degrees_.data() + input_offset[i];
     for (std::size_t t = 0; t < v.terms.size(); ++t) {
-      const double mu = membership(v.terms[t].mf, x, eps);
+      const Membership& mf = v.terms[t].mf;
+      const Triangle* tri = std::get_if<Triangle>(&mf);
+      if (tri != nullptr && eps == 0.0 && std::isfinite(tri->a) && std::isfinite(tri->c)) {
+        d[t] = x < tri->a || x > tri->c ? 0.0
+               : x == tri->b            ? 1.0
+               : x < tri->b             ? (x - tri->a) / (tri->b - tri->a)
+                                        : (tri->c - x) / (tri->c - tri->b);
+        continue;
+      }
+      const double mu = membership(mf, x, eps);
       d[t] = std::isnan(mu) ? 0.0 : mu;
     }
   }
   double* stack = ws.stack_.data();
   for (const CompiledRule& r : rules) {
+    if (r.simple) {
+      // Zero is absorbing for every t-norm: stop at the first proposition that does not hold.
+      double degree = ws.degrees_[simple_index[r.simple_begin]];
+      for (std::size_t k = r.simple_begin + 1; k < r.simple_end && degree > 0.0; ++k) {
+        degree = apply(spec.conjunction, degree, ws.degrees_[simple_index[k]]);
+      }
+      degree *= r.weight;
+      if (!(degree > fire)) degree = 0.0;
+      for (std::size_t c = r.concl_begin; c < r.concl_end; ++c) ws.activation_[c] = degree;
+      continue;
+    }
     std::size_t sp = 0;
     for (std::size_t k = r.begin; k < r.end; ++k) {
       const Instr& ins = program[k];
@@ -632,9 +675,11 @@ void Engine::Impl::walk_exact(std::size_t o, Workspace& ws, std::size_t n, Visit
   for (std::size_t k = 0; k < n; ++k) {
     const Shape& s = slots[ws.act_slot_[k]].shape;
     const double d = ws.act_degree_[k];
-    for (std::size_t i = 1; i + 1 < s.x.size(); ++i) P[np++] = s.x[i];
+    for (std::size_t i = std::max<std::size_t>(s.first, 1); i <= s.last && i + 1 < s.x.size(); ++i) {
+      P[np++] = s.x[i];
+    }
     if (clip) {
-      for (std::size_t i = 0; i + 1 < s.x.size(); ++i) {
+      for (std::size_t i = s.first; i < s.last; ++i) {
         const double y0 = s.yr[i], y1 = s.yl[i + 1];
         if ((y0 - d) * (y1 - d) < 0.0) {
           P[np++] = s.x[i] + (d - y0) / (y1 - y0) * (s.x[i + 1] - s.x[i]);
@@ -647,6 +692,8 @@ void Engine::Impl::walk_exact(std::size_t o, Workspace& ws, std::size_t n, Visit
   double* L = ws.line_l_.data();
   double* R = ws.line_r_.data();
   double* X = ws.cross_.data();
+  std::size_t* cursor = ws.cursor_.data();
+  for (std::size_t k = 0; k < n; ++k) cursor[k] = 0;
   for (std::size_t j = 0; j + 1 < np; ++j) {
     const double p = P[j], q = P[j + 1];
     if (!(q > p)) continue;
@@ -654,10 +701,15 @@ void Engine::Impl::walk_exact(std::size_t o, Workspace& ws, std::size_t n, Visit
     int degree = 0;
     for (std::size_t k = 0; k < n; ++k) {
       const Shape& s = slots[ws.act_slot_[k]].shape;
-      // segment containing mid: last node <= mid
-      const auto it = std::upper_bound(s.x.begin(), s.x.end(), mid);
-      const std::size_t i = static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - s.x.begin() - 1, 0));
-      const std::size_t i1 = std::min(i + 1, s.x.size() - 1);
+      if (mid < s.x[s.first] || mid > s.x[s.last]) {  // outside the support: zero here
+        L[k] = R[k] = 0.0;
+        continue;
+      }
+      // segment containing mid (the pieces are visited left to right: a cursor suffices)
+      std::size_t i = cursor[k];
+      while (i + 2 < s.x.size() && s.x[i + 1] <= mid) ++i;
+      cursor[k] = i;
+      const std::size_t i1 = i + 1;
       const double x0 = s.x[i], x1 = s.x[i1];
       const double y0 = s.yr[i], y1 = s.yl[i1];
       const double slope = x1 > x0 ? (y1 - y0) / (x1 - x0) : 0.0;

@@ -6,20 +6,6 @@
 
 namespace fuzzy {
 
-double apply(Hedge h, double mu) noexcept {
-  switch (h) {
-    case Hedge::not_: return 1.0 - mu;
-    case Hedge::very: return mu * mu;
-    case Hedge::somewhat: return std::sqrt(mu);
-    case Hedge::extremely:
-      return mu <= 0.5 ? 2.0 * mu * mu : 1.0 - 2.0 * (1.0 - mu) * (1.0 - mu);
-    case Hedge::seldom:
-      return mu <= 0.5 ? std::sqrt(0.5 * mu) : 1.0 - std::sqrt(0.5 * (1.0 - mu));
-    case Hedge::any: return 1.0;
-  }
-  return mu;
-}
-
 bool parse_hedge(std::string_view word, Hedge& out) noexcept {
   std::string w;
   for (char ch : word) w.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(ch))));

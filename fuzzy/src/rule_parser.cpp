@@ -3,6 +3,7 @@
 /// a lexer that keeps positions, and a recursive-descent parser emitting postfix antecedents.
 #include "fuzzy/rule_parser.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cstddef>
 #include <filesystem>
@@ -374,7 +375,8 @@ class Parser {
       }
       const std::string_view l = lines_[static_cast<std::size_t>(line - 1)];
       if (!out.empty()) out += ' ';
-      out += l.substr(static_cast<std::size_t>(begin - 1), static_cast<std::size_t>(end - begin));
+      const auto from = std::min(static_cast<std::size_t>(begin - 1), l.size());
+      out += l.substr(from, static_cast<std::size_t>(end - begin));
     }
     return out;
   }
@@ -544,14 +546,10 @@ class Parser {
     const Token& t = peek(true);
     if (t.kind != Kind::number) fail(t, "weight must be a number in [0, 1], found " + describe(t));
     std::string_view s = t.text;
-    bool ok = true;
-    if (!s.empty() && s.front() == '+') {
-      s.remove_prefix(1);
-      ok = !s.empty() && s.front() != '+' && s.front() != '-';
-    }
+    if (s.front() == '+') s.remove_prefix(1);  // from_chars takes no '+'; the lexer allows one
     double w = 0.0;
     const auto r = std::from_chars(s.data(), s.data() + s.size(), w);
-    if (!ok || r.ec == std::errc::invalid_argument || r.ptr != s.data() + s.size())
+    if (r.ec == std::errc::invalid_argument || r.ptr != s.data() + s.size())
       fail(t, "weight must be a number in [0, 1], found '" + std::string(t.text) + "'");
     if (r.ec == std::errc::result_out_of_range || !(w >= 0.0 && w <= 1.0))
       fail(t, "weight " + std::string(t.text) + " is outside [0, 1]");

@@ -1,6 +1,7 @@
 #include "robot/plots.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <sstream>
 
@@ -55,7 +56,8 @@ const char* preamble =
     "set encoding utf8\n"
     "set datafile separator ','\n"
     "set datafile missing 'nan'\n"
-    "set key top right box opaque samplen 2 spacing 1.1\n"
+    "set datafile columnheaders\n"
+    "set key outside right top vertical samplen 2.5 spacing 1.15 box\n"
     "set grid lc rgb '#d8d8d8' lw 1\n"
     "set border lw 1.2\n"
     "set tics nomirror out\n"
@@ -88,33 +90,57 @@ std::string case_title(const PlotCase& c) {
   return "scenario " + c.scenario + ", case " + c.name;
 }
 
-Figure trajectory_figure(const PlotCase& c) {
-  std::ostringstream b;
+std::string trajectory_plot(const PlotCase& c) {
   const PlotRun& first = c.runs.front();
-  b << "set title " << quote("Trajectories against the reference (cf. paper Fig. 8) — " + case_title(c))
-    << " font ',13'\n"
-    << "set xlabel 'x [m]'\nset ylabel 'y [m]'\nset size ratio -1\nset key outside right top\n"
-    << "plot " << quote(first.csv.string()) << " using " << column("x_r", first.has_factors) << ':'
+  std::ostringstream b;
+  b << "plot " << quote(first.csv.string()) << " using " << column("x_r", first.has_factors) << ':'
     << column("y_r", first.has_factors)
-    << " with lines lw 3 dt (8,6) lc rgb '#000000' title 'reference', \\\n     " << curves(c, "x", "y")
+    << " with lines lw 3.5 dt (6,4) lc rgb '#000000' title 'reference', \\\n     " << curves(c, "x", "y")
     << ", \\\n     " << quote(first.csv.string()) << " every ::0::0 using " << column("x", first.has_factors)
     << ':' << column("y", first.has_factors)
-    << " with points pt 7 ps 1.5 lc rgb '#000000' title 'start q_0', \\\n     "
+    << " with points pt 7 ps 1.6 lc rgb '#000000' title 'robot at t = 0', \\\n     "
     << quote(first.csv.string()) << " every ::0::0 using " << column("x_r", first.has_factors) << ':'
     << column("y_r", first.has_factors)
-    << " with points pt 6 ps 2 lw 2 lc rgb '#000000' title 'reference at t = 0'\n";
-  return {"trajectory_" + c.name, 1100, 800, b.str()};
+    << " with points pt 6 ps 2.2 lw 2 lc rgb '#000000' title 'reference at t = 0'\n";
+  return b.str();
+}
+
+Figure trajectory_figure(const PlotCase& c) {
+  std::ostringstream b;
+  const bool zoom = c.transient_box.size() == 4;
+  b << "set multiplot layout 1," << (zoom ? 2 : 1) << " title "
+    << quote("Trajectories against the reference (cf. paper Fig. 8) — " + case_title(c)) << " font ',13'\n"
+    << "set xlabel 'x [m]'\nset ylabel 'y [m]'\nset size ratio -1\n";
+  if (zoom) b << "set key off\n";
+  else b << "set key inside top center maxrows 4 opaque box\nset offsets 0, 0, 0.25, 0\n";
+  b << "set title 'whole run'\n" << trajectory_plot(c);
+  if (zoom) {
+    const auto& z = c.transient_box;
+    b << "set title 'start: the transient, zoomed'\nset key outside right top\nset xrange [" << z[0] << ':'
+      << z[1] << "]\nset yrange [" << z[2] << ':' << z[3] << "]\n" << trajectory_plot(c);
+  }
+  return {"trajectory_" + c.name, zoom ? 1500 : 1100, 780, b.str()};
 }
 
 Figure disturbance_figure(const PlotCase& c) {
   const PlotRun& r = c.runs.front();
   std::ostringstream b;
   b << "set multiplot layout 2,1 title " << quote("Input disturbance (cf. paper Fig. 9) — " + case_title(c))
-    << " font ',13'\nset xlabel 'time t [s]'\nset key off\n"
-    << "set ylabel 'd_1 (on v) [m/s]'\nplot " << quote(r.csv.string()) << " using 1:" << column("d_v", false)
-    << " with steps lw 1.4 lc rgb '#1f77b4' notitle\n"
-    << "set ylabel 'd_2 (on w) [rad/s]'\nplot " << quote(r.csv.string()) << " using 1:" << column("d_w", false)
-    << " with steps lw 1.4 lc rgb '#d62728' notitle\n";
+    << " font ',13'\nset xlabel 'time t [s]'\n"
+    << "set key outside right top\n";
+  auto panel = [&](const char* col, const char* label, const char* color, double bias) {
+    b << "set ylabel " << quote(label) << '\n';
+    if (std::isfinite(c.bound)) b << "set yrange [" << -1.15 * c.bound << ':' << 1.15 * c.bound << "]\n";
+    b << "plot " << quote(r.csv.string()) << " using 1:" << column(col, r.has_factors)
+      << " with steps lw 1.2 lc rgb '" << color << "' title 'd'";
+    if (std::isfinite(bias)) b << ", \\\n     " << bias << " with lines lw 2 dt 2 lc rgb '#000000' title 'bias b'";
+    if (std::isfinite(c.bound))
+      b << ", \\\n     " << c.bound << " with lines lw 1.5 dt 3 lc rgb '#777777' title '±ε', \\\n     "
+        << -c.bound << " with lines lw 1.5 dt 3 lc rgb '#777777' notitle";
+    b << '\n';
+  };
+  panel("d_v", "d_1 (on v) [m/s]", "#1f77b4", c.bias_v);
+  panel("d_w", "d_2 (on w) [rad/s]", "#d62728", c.bias_w);
   return {"disturbance_" + c.name, 1100, 700, b.str()};
 }
 
@@ -133,40 +159,70 @@ Figure error_figure(const PlotCase& c, std::string_view col, const std::string& 
 
 Figure commands_figure(const PlotCase& c) {
   std::ostringstream b;
-  b << "set multiplot layout 2,2 title " << quote("Commands v and w (saturated) — " + case_title(c))
+  auto limit = [&](double m) {
+    std::ostringstream l;
+    if (std::isfinite(m))
+      l << ", \\\n     " << m << " with lines lw 1.5 dt 3 lc rgb '#777777' title 'saturation', \\\n     " << -m
+        << " with lines lw 1.5 dt 3 lc rgb '#777777' notitle";
+    return l.str();
+  };
+  auto range = [&](double m) {
+    return std::isfinite(m) ? "set yrange [" + std::to_string(-1.1 * m) + ":" + std::to_string(1.1 * m) + "]\n"
+                            : std::string("set yrange [*:*]\n");
+  };
+  b << "set multiplot layout 2,2 title " << quote("Commands v and w as applied (after saturation) — " + case_title(c))
     << " font ',13'\nset xlabel 'time t [s]'\n"
-    << "set title 'first 5 s'\nset xrange [0:5]\nset ylabel 'v [m/s]'\nplot " << curves(c, "t", "v") << '\n'
+    << "set ylabel 'v [m/s]'\nset yrange [*:*]\n"
+    << "set title 'first 5 s'\nset xrange [0:5]\nplot " << curves(c, "t", "v") << '\n'
     << "set title 'whole run'\nset xrange [*:*]\nplot " << curves(c, "t", "v") << '\n'
-    << "set title 'first 5 s'\nset xrange [0:5]\nset ylabel 'w [rad/s]'\nplot " << curves(c, "t", "w") << '\n'
-    << "set title 'whole run'\nset xrange [*:*]\nplot " << curves(c, "t", "w") << '\n';
-  return {"commands_" + c.name, 1400, 900, b.str()};
+    << "set ylabel 'w [rad/s]'\n" << range(c.w_max)
+    << "set title 'first 5 s'\nset xrange [0:5]\nplot " << curves(c, "t", "w") << limit(c.w_max) << '\n'
+    << "set yrange [*:*]\nset title 'whole run'\nset xrange [*:*]\nplot " << curves(c, "t", "w") << '\n';
+  return {"commands_" + c.name, 1500, 900, b.str()};
 }
 
 Figure gains_figure(const PlotCase& c, const PlotRun& r, std::size_t index) {
   const Style s = style_of(r.controller, index);
   std::ostringstream b;
-  b << "set multiplot layout 3,1 title " << quote("Gain factors F_{KP}, F_{KI}, F_{KD} of " + s.label +
+  b << "set multiplot layout 3,2 title " << quote("Fuzzy gain factors F_{KP}, F_{KI}, F_{KD} of " + s.label +
                                                    " per channel — " + case_title(c))
     << " font ',13'\nset xlabel 'time t [s]'\nset ylabel 'factor [-]'\nset yrange [0:1]\n"
-    << "set key outside right top\n";
+    << "set key inside right bottom opaque box\n";
   const char* ch[3] = {"x", "y", "phi"};
   const char* title[3] = {"channel x (e_x → v)", "channel y (e_y → w)", "channel φ (e_φ → w)"};
   for (int i = 0; i < 3; ++i) {
     const std::string cs = ch[i];
-    b << "set title " << quote(title[i]) << "\nplot " << quote(r.csv.string()) << " using 1:"
-      << column("F_kp_" + cs, true) << " with lines lw 1.4 lc rgb '#1f77b4' title 'F_{KP}', \\\n     "
-      << quote(r.csv.string()) << " using 1:" << column("F_ki_" + cs, true)
-      << " with lines lw 1.4 lc rgb '#2ca02c' title 'F_{KI}', \\\n     " << quote(r.csv.string())
-      << " using 1:" << column("F_kd_" + cs, true)
-      << " with lines lw 1.4 lc rgb '#d62728' title 'F_{KD}', \\\n     "
-      << "2.0/3 with lines lw 1 dt 2 lc rgb '#1f77b4' title 'F_{KP}(0,0) = 2/3', \\\n     "
-      << "0.5 with lines lw 1 dt 2 lc rgb '#555555' title 'F_{KI,KD}(0,0) = 1/2'\n";
+    for (int part = 0; part < 2; ++part) {
+      b << "set title " << quote(std::string(title[i]) + (part == 0 ? ", first 5 s" : ", whole run")) << '\n'
+        << (part == 0 ? "set xrange [0:5]\n" : "set xrange [*:*]\n") << "plot " << quote(r.csv.string())
+        << " using 1:" << column("F_ki_" + cs, true) << " with lines lw 3 lc rgb '#2ca02c' title 'F_{KI}', \\\n     "
+        << quote(r.csv.string()) << " using 1:" << column("F_kd_" + cs, true)
+        << " with lines lw 1.6 dt (4,3) lc rgb '#d62728' title 'F_{KD}', \\\n     " << quote(r.csv.string())
+        << " using 1:" << column("F_kp_" + cs, true) << " with lines lw 1.6 lc rgb '#1f77b4' title 'F_{KP}'\n";
+    }
   }
   const std::string suffix = r.controller == "fpid" ? "" : "_" + r.controller;
-  return {"gains_" + c.name + suffix, 1200, 1000, b.str()};
+  return {"gains_" + c.name + suffix, 1500, 1050, b.str()};
 }
 
 }  // namespace
+
+std::vector<double> transient_box(const std::vector<const SimulationLog*>& logs, double until) {
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  for (const SimulationLog* log : logs)
+    for (const StepRecord& r : log->records) {
+      if (r.t > until) break;
+      for (const auto& [x, y] : {std::pair{r.q[0], r.q[1]}, std::pair{r.ref.x, r.ref.y}}) {
+        x0 = std::min(x0, x);
+        x1 = std::max(x1, x);
+        y0 = std::min(y0, y);
+        y1 = std::max(y1, y);
+      }
+    }
+  if (!(x1 > x0) || !(y1 > y0)) return {};
+  const double m = 0.08 * std::max(x1 - x0, y1 - y0);
+  return {x0 - m, x1 + m, y0 - m, y1 + m};
+}
 
 std::vector<PlotScript> plot_scripts(const PlotCase& c, const PlotOptions& o) {
   std::vector<PlotScript> out;

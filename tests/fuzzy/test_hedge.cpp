@@ -53,13 +53,13 @@ TEST_CASE("hedge properties", "[fuzzy][hedge]") {
     INFO("mu = " << mu);
     using fuzzy::apply;
     using H = fuzzy::Hedge;
-    CHECK(apply(H::not_, apply(H::not_, mu)) == Approx(mu).margin(kTolerance));
+    CHECK(std::abs(apply(H::not_, apply(H::not_, mu)) - mu) <= kTolerance);
     CHECK(apply(H::very, mu) <= mu + kTolerance);  // concentration
     CHECK(apply(H::somewhat, mu) >= mu - kTolerance);  // dilation
-    CHECK(apply(H::very, apply(H::somewhat, mu)) == Approx(mu).margin(kTolerance));
+    CHECK(std::abs(apply(H::very, apply(H::somewhat, mu)) - mu) <= kTolerance);
     // extremely and seldom are inverse S-curves of each other
-    CHECK(apply(H::extremely, apply(H::seldom, mu)) == Approx(mu).margin(1e-14));
-    CHECK(apply(H::seldom, apply(H::extremely, mu)) == Approx(mu).margin(1e-14));
+    CHECK(std::abs(apply(H::extremely, apply(H::seldom, mu)) - mu) <= 1e-14);
+    CHECK(std::abs(apply(H::seldom, apply(H::extremely, mu)) - mu) <= 1e-14);
     CHECK(apply(H::any, mu) == 1.0);
     for (const H h : kHedges) {
       const double v = apply(h, mu);

@@ -94,11 +94,11 @@ TEST_CASE("type names are case-insensitive", "[fuzzy][membership]") {
 TEST_CASE("an alias takes MATLAB's parameter order, the long name ours", "[fuzzy][membership]") {
   // gaussmf: sigma mean; gaussian: mean sigma. exp(-(x-m)^2/(2 s^2)) with m = 1, s = 2 at x = 1 + 2:
   const double at_one_sigma = std::exp(-0.5);
-  CHECK(fuzzy::membership(make("gaussmf", {2, 1}), 3.0) == Approx(at_one_sigma).margin(1e-15));
-  CHECK(fuzzy::membership(make("gaussian", {1, 2}), 3.0) == Approx(at_one_sigma).margin(1e-15));
+  CHECK(std::abs(fuzzy::membership(make("gaussmf", {2, 1}), 3.0) - at_one_sigma) <= 1e-15);
+  CHECK(std::abs(fuzzy::membership(make("gaussian", {1, 2}), 3.0) - at_one_sigma) <= 1e-15);
   // sigmf: slope inflection; sigmoid: inflection slope. 0.5 at the inflection.
-  CHECK(fuzzy::membership(make("sigmf", {4, 0.25}), 0.25) == Approx(0.5).margin(1e-15));
-  CHECK(fuzzy::membership(make("sigmoid", {0.25, 4}), 0.25) == Approx(0.5).margin(1e-15));
+  CHECK(std::abs(fuzzy::membership(make("sigmf", {4, 0.25}), 0.25) - 0.5) <= 1e-15);
+  CHECK(std::abs(fuzzy::membership(make("sigmoid", {0.25, 4}), 0.25) - 0.5) <= 1e-15);
 }
 
 TEST_CASE("make_membership rejects bad parameters with fuzzy::Error", "[fuzzy][membership][errors]") {

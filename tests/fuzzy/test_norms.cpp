@@ -18,6 +18,10 @@ using fuzzytrack::test::read_csv;
 namespace {
 
 constexpr double kTolerance = 1e-15;
+// For the algebraic properties: the formulas (fuzzylite's, documented in norms.hpp) lose a few ulps
+// in places, e.g. the Hamacher sum (a + b - 2ab) / (1 - ab) gives 1 - 1.1e-15 at (0.9, 1), exactly as
+// fuzzylite does (norms_hedges_fuzzylite.csv). Properties are checked to 1e-14.
+constexpr double kRounding = 1e-14;
 
 constexpr std::array kTNorms{fuzzy::TNorm::minimum,  fuzzy::TNorm::product,  fuzzy::TNorm::bounded_difference,
                              fuzzy::TNorm::drastic,  fuzzy::TNorm::einstein, fuzzy::TNorm::hamacher,
@@ -77,17 +81,17 @@ TEST_CASE("t-norms: commutative, 1 is the identity, 0 absorbs, monotone, below m
     INFO("t-norm " << fuzzy::name(t));
     for (double a : g) {
       INFO("a = " << a);
-      CHECK(fuzzy::apply(t, a, 1.0) == Approx(a).margin(kTolerance));
-      CHECK(fuzzy::apply(t, 1.0, a) == Approx(a).margin(kTolerance));
-      CHECK(fuzzy::apply(t, a, 0.0) == Approx(0.0).margin(kTolerance));
+      CHECK(std::abs(fuzzy::apply(t, a, 1.0) - a) <= kTolerance);
+      CHECK(std::abs(fuzzy::apply(t, 1.0, a) - a) <= kTolerance);
+      CHECK(std::abs(fuzzy::apply(t, a, 0.0) - 0.0) <= kTolerance);
       for (double b : g) {
         INFO("b = " << b);
         const double v = fuzzy::apply(t, a, b);
-        CHECK(v == Approx(fuzzy::apply(t, b, a)).margin(kTolerance));
-        CHECK(v <= std::min(a, b) + kTolerance);
-        CHECK(v >= -kTolerance);
+        CHECK(std::abs(v - fuzzy::apply(t, b, a)) <= kTolerance);
+        CHECK(v <= std::min(a, b) + kRounding);
+        CHECK(v >= -kRounding);
         for (double a2 : g) {
-          if (a2 >= a) CHECK(fuzzy::apply(t, a2, b) >= v - kTolerance);
+          if (a2 >= a) CHECK(fuzzy::apply(t, a2, b) >= v - kRounding);
         }
       }
     }
@@ -100,21 +104,21 @@ TEST_CASE("s-norms: commutative, 0 is the identity, monotone, above max", "[fuzz
     INFO("s-norm " << fuzzy::name(s));
     for (double a : g) {
       INFO("a = " << a);
-      CHECK(fuzzy::apply(s, a, 0.0) == Approx(a).margin(kTolerance));
-      CHECK(fuzzy::apply(s, 0.0, a) == Approx(a).margin(kTolerance));
+      CHECK(std::abs(fuzzy::apply(s, a, 0.0) - a) <= kTolerance);
+      CHECK(std::abs(fuzzy::apply(s, 0.0, a) - a) <= kTolerance);
       if (s != fuzzy::SNorm::unbounded_sum) {  // a + 1 by definition
-        CHECK(fuzzy::apply(s, a, 1.0) == Approx(1.0).margin(kTolerance));
+        CHECK(std::abs(fuzzy::apply(s, a, 1.0) - 1.0) <= kRounding);
       }
       for (double b : g) {
         INFO("b = " << b);
         const double v = fuzzy::apply(s, a, b);
-        CHECK(v == Approx(fuzzy::apply(s, b, a)).margin(kTolerance));
-        CHECK(v >= std::max(a, b) - kTolerance);
+        CHECK(std::abs(v - fuzzy::apply(s, b, a)) <= kTolerance);
+        CHECK(v >= std::max(a, b) - kRounding);
         if (s != fuzzy::SNorm::unbounded_sum) {
-          CHECK(v <= 1.0 + kTolerance);
+          CHECK(v <= 1.0 + kRounding);
         }
         for (double a2 : g) {
-          if (a2 >= a) CHECK(fuzzy::apply(s, a2, b) >= v - kTolerance);
+          if (a2 >= a) CHECK(fuzzy::apply(s, a2, b) >= v - kRounding);
         }
       }
     }

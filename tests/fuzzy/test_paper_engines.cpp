@@ -103,12 +103,12 @@ TEST_CASE("paper engines: closed forms", "[fuzzy][paper][closed_form]") {
   const fuzzy::Engine ki = fuzzy::load_engine(ini("ki"));
   const fuzzy::Engine kd = fuzzy::load_engine(ini("kd"));
   // Only rule (Z, Z) fires at (0, 0): the full middle triangle, centroid at its peak.
-  CHECK(evaluate(kp, 0, 0) == Approx(2.0 / 3.0).margin(1e-15));
-  CHECK(evaluate(ki, 0, 0) == Approx(0.5).margin(1e-15));
-  CHECK(evaluate(kd, 0, 0) == Approx(0.5).margin(1e-15));
+  CHECK(std::abs(evaluate(kp, 0, 0) - 2.0 / 3.0) <= 1e-15);
+  CHECK(std::abs(evaluate(ki, 0, 0) - 0.5) <= 1e-15);
+  CHECK(std::abs(evaluate(kd, 0, 0) - 0.5) <= 1e-15);
   // Only (NB, NB) fires at (-1, -1): ZE truncated at 0, a right triangle of base w: centroid w/3.
-  CHECK(evaluate(kp, -1, -1) == Approx(1.0 / 9.0).margin(1e-15));
-  CHECK(evaluate(ki, -1, -1) == Approx(1.0 / 6.0).margin(1e-15));
+  CHECK(std::abs(evaluate(kp, -1, -1) - 1.0 / 9.0) <= 1e-15);
+  CHECK(std::abs(evaluate(ki, -1, -1) - 1.0 / 6.0) <= 1e-15);
 }
 
 TEST_CASE("paper engines: exact centroid", "[fuzzy][paper][exact]") {

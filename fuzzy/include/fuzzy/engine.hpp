@@ -77,6 +77,7 @@ class Workspace {
   std::vector<double> points_;       // breakpoints of the aggregated set
   std::vector<double> line_l_;       // per activated term: value at the left end of a piece
   std::vector<double> line_r_;       // ... and at its right end
+  std::vector<std::size_t> cursor_;  // per activated term: current segment of its shape
   std::vector<double> cross_;        // crossings inside one elementary interval
   std::vector<double> stack2_;       // adaptive integration work stack
 };

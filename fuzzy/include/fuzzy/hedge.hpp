@@ -12,13 +12,27 @@
 /// | any       | 1 (the proposition always holds; no term)    |
 ///
 /// Hedges written before a term apply right to left: "not very PS" is not(very(μ_PS)).
+#include <cmath>
 #include <string_view>
 
 namespace fuzzy {
 
 enum class Hedge { not_, very, somewhat, extremely, seldom, any };
 
-double apply(Hedge h, double mu) noexcept;
+inline double apply(Hedge h, double mu) noexcept {
+  switch (h) {
+    case Hedge::not_: return 1.0 - mu;
+    case Hedge::very: return mu * mu;
+    case Hedge::somewhat: return std::sqrt(mu);
+    case Hedge::extremely:
+      return mu <= 0.5 ? 2.0 * mu * mu : 1.0 - 2.0 * (1.0 - mu) * (1.0 - mu);
+    case Hedge::seldom:
+      return mu <= 0.5 ? std::sqrt(0.5 * mu) : 1.0 - std::sqrt(0.5 * (1.0 - mu));
+    case Hedge::any: return 1.0;
+  }
+  return mu;
+}
+
 /// Parses a hedge keyword; returns false if `word` is not one.
 bool parse_hedge(std::string_view word, Hedge& out) noexcept;
 std::string_view name(Hedge h) noexcept;

@@ -5,6 +5,7 @@
 ///
 ///     fuzzy::apply(fuzzy::TNorm::product, 0.5, 0.4);            // 0.2
 ///     fuzzy::apply(fuzzy::SNorm::probabilistic_sum, 0.5, 0.4);  // 0.7
+#include <algorithm>
 #include <string_view>
 
 namespace fuzzy {
@@ -31,8 +32,46 @@ enum class SNorm {
   unbounded_sum,       ///< a + b (may exceed 1; Octave's "sum")
 };
 
-double apply(TNorm t, double a, double b) noexcept;
-double apply(SNorm s, double a, double b) noexcept;
+inline double apply(TNorm t, double a, double b) noexcept {
+  switch (t) {
+    case TNorm::minimum: return std::min(a, b);
+    case TNorm::product: return a * b;
+    case TNorm::bounded_difference: return std::max(0.0, a + b - 1.0);
+    case TNorm::drastic:
+      if (std::max(a, b) == 1.0) return std::min(a, b);
+      return 0.0;
+    case TNorm::einstein: return (a * b) / (2.0 - (a + b - a * b));
+    case TNorm::hamacher:
+      if (a + b == 0.0) return 0.0;
+      return (a * b) / (a + b - a * b);
+    case TNorm::nilpotent_minimum:
+      if (a + b > 1.0) return std::min(a, b);
+      return 0.0;
+  }
+  return std::min(a, b);
+}
+
+inline double apply(SNorm s, double a, double b) noexcept {
+  switch (s) {
+    case SNorm::maximum: return std::max(a, b);
+    case SNorm::probabilistic_sum: return a + b - a * b;
+    case SNorm::bounded_sum: return std::min(1.0, a + b);
+    case SNorm::drastic:
+      if (std::min(a, b) == 0.0) return std::max(a, b);
+      return 1.0;
+    case SNorm::einstein: return (a + b) / (1.0 + a * b);
+    case SNorm::hamacher:
+      if (a * b == 1.0) return 1.0;
+      return (a + b - 2.0 * a * b) / (1.0 - a * b);
+    case SNorm::nilpotent_maximum:
+      if (a + b < 1.0) return std::max(a, b);
+      return 1.0;
+    case SNorm::normalized_sum: return (a + b) / std::max(1.0, a + b);
+    case SNorm::unbounded_sum: return a + b;
+  }
+  return std::max(a, b);
+}
+
 
 /// Names: the snake_case enumerator names above, plus common aliases ("min", "prod", "max",
 /// "probor", "sum" = unbounded_sum, "bsum" ...). @throws fuzzy::Error with a suggestion.

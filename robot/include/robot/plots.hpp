@@ -7,9 +7,13 @@
 ///
 ///     auto scripts = robot::plot_scripts(plot_case, {.png_terminal = "pngcairo"});
 ///     // scripts[0].name == "trajectory_dist", scripts[0].text == "set terminal pngcairo ..."
+#include <array>
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <vector>
+
+#include "robot/simulation_log.hpp"
 
 namespace robot {
 
@@ -24,8 +28,18 @@ struct PlotCase {
   std::string scenario;    ///< scenario name, used in titles
   bool disturbed = false;  ///< draw the disturbance figure
   double steady_from = 30.0;  ///< start of the lap-2 window [s] (zoom panels)
+  double v_max = std::numeric_limits<double>::quiet_NaN();  ///< drawn as saturation lines
+  double w_max = std::numeric_limits<double>::quiet_NaN();
+  /// Bias and bound ε of the disturbance, drawn on its figure (NaN = not drawn).
+  double bias_v = std::numeric_limits<double>::quiet_NaN(), bias_w = bias_v, bound = bias_v;
+  /// [x_min, x_max, y_min, y_max] of the transient, for the zoomed trajectory panel (empty = none).
+  std::vector<double> transient_box;
   std::vector<PlotRun> runs;
 };
+
+/// The bounding box of the robots' and the reference's paths over t ≤ until, with a margin
+/// (for PlotCase::transient_box).
+std::vector<double> transient_box(const std::vector<const SimulationLog*>& logs, double until);
 
 struct PlotOptions {
   std::string png_terminal = "pngcairo";  ///< "pngcairo" or "png"; "" = no PNG

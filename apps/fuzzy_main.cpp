@@ -1,0 +1,452 @@
+/// \file fuzzy_main.cpp
+/// The `fuzzy` command-line tool (docs/cli.md): flags and I/O only; the algorithms are in
+/// fuzzy/analysis.hpp (check, explain, surface) and fuzzy/io/description.hpp (engine files).
+///
+///     fuzzy eval rules/paper/kp.ini points.csv      # CSV in, CSV out
+///     fuzzy check rules/paper/kp.ini                # summary and warnings
+///     fuzzy explain rules/paper/kp.ini e=0.3 de=-0.7
+///     fuzzy surface rules/paper/kp.ini --out plots/
+///
+/// Exit codes: 0 success, 1 error (engine, data, I/O; or warnings with check --werror), 2 usage.
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "fuzzy/analysis.hpp"
+#include "fuzzy/fuzzy.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+/// A mistake on the command line (exit code 2).
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// A decimal number, nan or inf ("+" allowed), as in CSV cells and NAME=VALUE arguments.
+bool parse_value(std::string_view s, double& out) {
+  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  if (s.empty() || s.front() == '+') return false;
+  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), out, std::chars_format::general);
+  return ec == std::errc() && ptr == s.data() + s.size();
+}
+
+std::string join(const std::vector<std::string>& v, const char* sep) {
+  std::string s;
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? sep : "") + v[i];
+  return s;
+}
+
+std::vector<std::string> input_names(const fuzzy::Engine& engine) {
+  std::vector<std::string> names;
+  for (const auto& v : engine.spec().inputs) names.push_back(v.name);
+  return names;
+}
+
+/// --compat and --resolution applied to a loaded engine.
+fuzzy::Engine with_mode(fuzzy::Engine engine, const std::string& compat, int resolution) {
+  if (!compat.empty()) return engine.with_integration(fuzzy::parse_integration(compat), resolution);
+  if (resolution > 0) {
+    if (engine.spec().integration == fuzzy::Integration::exact) {
+      std::cerr << "fuzzy: warning: --resolution has no effect with exact integration (add --compat fuzzylite "
+                   "or --compat octave)\n";
+      return engine;
+    }
+    return engine.with_integration(engine.spec().integration, resolution);
+  }
+  return engine;
+}
+
+// ------------------------------------------------------------------------------------------------
+// eval
+
+struct Field {
+  std::string text;
+  int column = 0;  ///< 1-based
+};
+
+/// Comma-separated fields, trimmed, surrounding double quotes removed.
+std::vector<Field> split_csv(const std::string& line) {
+  std::vector<Field> out;
+  std::size_t start = 0;
+  while (true) {
+    std::size_t end = line.find(',', start);
+    if (end == std::string::npos) end = line.size();
+    std::size_t b = start;
+    std::size_t e = end;
+    while (b < e && (line[b] == ' ' || line[b] == '\t')) ++b;
+    while (e > b && (line[e - 1] == ' ' || line[e - 1] == '\t')) --e;
+    if (e - b >= 2 && line[b] == '"' && line[e - 1] == '"') {
+      ++b;
+      --e;
+    }
+    out.push_back({line.substr(b, e - b), static_cast<int>(b + 1)});
+    if (end == line.size()) break;
+    start = end + 1;
+  }
+  return out;
+}
+
+fuzzy::SourceLocation csv_at(const std::string& file, int line, int column, const std::string& text) {
+  return fuzzy::SourceLocation{file, line, column, text};
+}
+
+int run_eval(const std::string& engine_path, const std::string& csv_path, const std::string& compat,
+             int resolution) {
+  const fuzzy::Engine engine = with_mode(fuzzy::load_engine(engine_path), compat, resolution);
+  const std::string file = csv_path.empty() || csv_path == "-" ? "<stdin>" : csv_path;
+  std::ifstream in_file;
+  if (file != "<stdin>") {
+    in_file.open(csv_path, std::ios::binary);
+    if (!in_file || fs::is_directory(csv_path)) throw fuzzy::Error("cannot read CSV file '" + csv_path + "'");
+  }
+  std::istream& in = file == "<stdin>" ? std::cin : in_file;
+
+  std::string header;
+  int line_no = 1;
+  if (!std::getline(in, header)) {
+    throw fuzzy::Error("empty CSV input: the first line must name the inputs (" + join(input_names(engine), ",") + ")",
+                       fuzzy::SourceLocation{file, 0, 0, {}});
+  }
+  if (!header.empty() && header.back() == '\r') header.pop_back();
+  if (header.rfind("\xEF\xBB\xBF", 0) == 0) header.erase(0, 3);
+
+  const std::vector<std::string> known = input_names(engine);
+  const std::vector<Field> columns = split_csv(header);
+  std::vector<std::size_t> index;  // column -> engine input
+  std::map<std::string, int> seen;
+  for (const Field& f : columns) {
+    const auto it = std::find(known.begin(), known.end(), f.text);
+    if (it == known.end()) {
+      throw fuzzy::Error("unknown column '" + f.text + "': not an input of engine '" + engine.spec().name + "'" +
+                             fuzzy::suggest(f.text, known),
+                         csv_at(file, 1, f.column, header));
+    }
+    if (seen.count(f.text))
+      throw fuzzy::Error("duplicate column '" + f.text + "'", csv_at(file, 1, f.column, header));
+    seen[f.text] = f.column;
+    index.push_back(static_cast<std::size_t>(it - known.begin()));
+  }
+  for (const std::string& name : known) {
+    if (!seen.count(name)) {
+      throw fuzzy::Error("missing column for input '" + name + "' (the first line must name every input: " +
+                             join(known, ",") + ")",
+                         csv_at(file, 1, static_cast<int>(header.size()) + 1, header));
+    }
+  }
+
+  std::string out;
+  for (const Field& f : columns) out += f.text + ",";
+  for (std::size_t o = 0; o < engine.output_count(); ++o)
+    out += engine.spec().outputs[o].name + (o + 1 < engine.output_count() ? "," : "\n");
+  std::fputs(out.c_str(), stdout);
+
+  fuzzy::Workspace ws = engine.make_workspace();
+  std::vector<double> inputs(engine.input_count());
+  std::vector<double> read(columns.size());
+  std::vector<double> outputs(engine.output_count());
+  std::string line;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.find_first_not_of(" \t") == std::string::npos) continue;
+    const std::vector<Field> fields = split_csv(line);
+    if (fields.size() != columns.size()) {
+      throw fuzzy::Error("expected " + std::to_string(columns.size()) + " fields as in the header, found " +
+                             std::to_string(fields.size()),
+                         csv_at(file, line_no, 1, line));
+    }
+    for (std::size_t c = 0; c < fields.size(); ++c) {
+      if (!parse_value(fields[c].text, read[c])) {
+        throw fuzzy::Error("expected a number for '" + columns[c].text + "', found '" + fields[c].text + "'",
+                           csv_at(file, line_no, fields[c].column, line));
+      }
+      inputs[index[c]] = read[c];
+    }
+    const fuzzy::Status status = engine.evaluate(inputs, outputs, ws);
+    if (status == fuzzy::Status::out_of_range) {
+      std::cerr << file << ":" << line_no << ": warning: an input is outside its range (out_of_range = error): "
+                << "the outputs are nan\n";
+    }
+    out.clear();
+    for (double v : read) out += fuzzy::format_number(v) + ",";
+    for (std::size_t o = 0; o < outputs.size(); ++o)
+      out += fuzzy::format_number(outputs[o]) + (o + 1 < outputs.size() ? "," : "\n");
+    std::fputs(out.c_str(), stdout);
+  }
+  return 0;
+}
+
+// ------------------------------------------------------------------------------------------------
+// check
+
+int run_check(const std::string& engine_path, bool werror) {
+  const fuzzy::Engine engine = fuzzy::load_engine(engine_path);  // validates everything
+  std::cout << fuzzy::summary(engine.spec()) << std::flush;
+  const std::vector<fuzzy::Diagnostic> warnings = fuzzy::check_engine(engine.spec());
+  for (const fuzzy::Diagnostic& d : warnings) std::cerr << fuzzy::format(d) << "\n";
+  std::cerr << std::flush;
+  if (warnings.empty()) {
+    std::cout << "valid, no warnings\n";
+    return 0;
+  }
+  std::cout << "valid, " << warnings.size() << (warnings.size() == 1 ? " warning" : " warnings")
+            << (werror ? " (errors with --werror)" : "") << "\n";
+  return werror ? 1 : 0;
+}
+
+// ------------------------------------------------------------------------------------------------
+// explain
+
+int run_explain(const std::string& engine_path, const std::vector<std::string>& assignments,
+                const std::string& compat, int resolution, int width, int height) {
+  const fuzzy::Engine engine = with_mode(fuzzy::load_engine(engine_path), compat, resolution);
+  const std::vector<std::string> known = input_names(engine);
+  std::vector<std::optional<double>> values(known.size());
+  for (const std::string& a : assignments) {
+    const std::size_t eq = a.find('=');
+    if (eq == std::string::npos)
+      throw UsageError("expected NAME=VALUE, found '" + a + "' (inputs: " + join(known, ", ") + ")");
+    const std::string name = a.substr(0, eq);
+    const auto it = std::find(known.begin(), known.end(), name);
+    if (it == known.end())
+      throw UsageError("unknown input '" + name + "'" + fuzzy::suggest(name, known));
+    double v = 0.0;
+    if (!parse_value(a.substr(eq + 1), v))
+      throw UsageError("expected a number for input '" + name + "', found '" + a.substr(eq + 1) + "'");
+    auto& slot = values[static_cast<std::size_t>(it - known.begin())];
+    if (slot) throw UsageError("input '" + name + "' given twice");
+    slot = v;
+  }
+  std::vector<double> inputs;
+  for (std::size_t i = 0; i < known.size(); ++i) {
+    if (!values[i]) throw UsageError("missing value for input '" + known[i] + "' (give " + known[i] + "=VALUE)");
+    inputs.push_back(*values[i]);
+  }
+  std::cout << fuzzy::explain(engine, inputs, width, height);
+  return 0;
+}
+
+// ------------------------------------------------------------------------------------------------
+// surface
+
+std::string shell_quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string gnuplot_quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+std::optional<fs::path> find_in_path(const std::string& program) {
+  const char* path = std::getenv("PATH");
+  if (path == nullptr) return std::nullopt;
+  std::stringstream dirs(path);
+  std::string dir;
+  while (std::getline(dirs, dir, ':')) {
+    if (dir.empty()) continue;
+    const fs::path candidate = fs::path(dir) / program;
+    std::error_code ec;
+    if (fs::is_regular_file(candidate, ec) && ::access(candidate.c_str(), X_OK) == 0) return candidate;
+  }
+  return std::nullopt;
+}
+
+fuzzy::PlotTerminals gnuplot_terminals(const fs::path& gnuplot) {
+  fuzzy::PlotTerminals t;
+  const std::string cmd = shell_quote(gnuplot.string()) + " -e 'set terminal' 2>&1 </dev/null";
+  FILE* p = ::popen(cmd.c_str(), "r");
+  if (p == nullptr) return t;
+  std::string listing;
+  char buf[4096];
+  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) listing.append(buf, n);
+  ::pclose(p);
+  std::set<std::string> names;
+  std::istringstream lines(listing);
+  std::string line;
+  while (std::getline(lines, line)) {
+    std::istringstream words(line);
+    std::string first;
+    if (words >> first) names.insert(first);
+  }
+  t.png = names.count("pngcairo") ? "pngcairo" : names.count("png") ? "png" : "";
+  t.svg = names.count("svg") > 0;
+  return t;
+}
+
+void write_file(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  if (!out) throw fuzzy::Error("cannot write '" + path.string() + "'");
+}
+
+/// Runs gnuplot on DIR/stem.gp from DIR; false when it failed.
+bool run_gnuplot(const fs::path& gnuplot, const fs::path& dir, const std::string& stem) {
+  FILE* p = ::popen((shell_quote(gnuplot.string()) + " >/dev/null").c_str(), "w");
+  if (p == nullptr) return false;
+  const std::string commands = "cd " + gnuplot_quote(dir.string()) + "\nload " + gnuplot_quote(stem + ".gp") + "\n";
+  std::fputs(commands.c_str(), p);
+  return ::pclose(p) == 0;
+}
+
+int run_surface(const std::string& engine_path, int grid, const std::string& out_dir) {
+  const fuzzy::Engine engine = fuzzy::load_engine(engine_path);
+  const fuzzy::Surface s = fuzzy::sample_surface(engine, grid);
+  std::string csv = join(s.columns, ",") + "\n";
+  for (const auto& row : s.rows) {
+    for (std::size_t c = 0; c < row.size(); ++c) csv += fuzzy::format_number(row[c]) + (c + 1 < row.size() ? "," : "\n");
+  }
+  if (out_dir.empty()) {
+    std::fputs(csv.c_str(), stdout);
+    return 0;
+  }
+  const fs::path dir(out_dir);
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw fuzzy::Error("cannot create directory '" + out_dir + "': " + ec.message());
+  write_file(dir / "surface.csv", csv);
+  std::cout << "wrote " << (dir / "surface.csv").string() << "\n";
+
+  const std::optional<fs::path> gnuplot = find_in_path("gnuplot");
+  if (!gnuplot) {
+    std::cerr << "fuzzy: warning: gnuplot not found in PATH: wrote the CSV only (apt-get install gnuplot)\n";
+    return 0;
+  }
+  const fuzzy::PlotTerminals terminals = gnuplot_terminals(*gnuplot);
+  if (terminals.png.empty() && !terminals.svg) {
+    std::cerr << "fuzzy: warning: gnuplot has neither a png nor an svg terminal: wrote the CSV and scripts only\n";
+  }
+  const fuzzy::EngineSpec& spec = engine.spec();
+  std::vector<std::pair<std::string, std::string>> scripts;  // stem, text
+  for (std::size_t o = 0; o < spec.outputs.size(); ++o) {
+    const std::string stem = spec.outputs.size() == 1 ? "surface" : "surface_" + spec.outputs[o].name;
+    scripts.emplace_back(stem, fuzzy::gnuplot_surface_script(s, o, stem, terminals));
+  }
+  for (const auto& v : spec.inputs)
+    scripts.emplace_back("terms_" + v.name, fuzzy::gnuplot_terms_script(v.name, v.min, v.max, v.terms,
+                                                                         "terms_" + v.name, terminals));
+  for (const auto& v : spec.outputs)
+    scripts.emplace_back("terms_" + v.name, fuzzy::gnuplot_terms_script(v.name, v.min, v.max, v.terms,
+                                                                         "terms_" + v.name, terminals));
+  int failures = 0;
+  for (const auto& [stem, text] : scripts) {
+    write_file(dir / (stem + ".gp"), text);
+    if (terminals.png.empty() && !terminals.svg) continue;
+    if (!run_gnuplot(*gnuplot, dir, stem)) {
+      std::cerr << "fuzzy: warning: gnuplot failed on " << (dir / (stem + ".gp")).string() << "\n";
+      ++failures;
+      continue;
+    }
+    for (const char* ext : {".png", ".svg"}) {
+      if (fs::exists(dir / (stem + ext))) std::cout << "wrote " << (dir / (stem + ext)).string() << "\n";
+    }
+  }
+  return failures > 0 ? 1 : 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string version = "fuzzy " FUZZYTRACK_VERSION;
+  CLI::App app{"Evaluate, check, explain and plot fuzzy engines described in .ini/.json/.xml files "
+               "(docs/cli.md, docs/engine-files.md).",
+               "fuzzy"};
+  app.set_version_flag("--version", version);
+  app.require_subcommand(1);
+
+  std::string engine_path;
+  std::string compat;
+  int resolution = 0;
+  auto add_mode_options = [&](CLI::App* sub) {
+    sub->add_option("--compat", compat, "integrate like a peer: fuzzylite (midpoint rule, 100 samples) or octave "
+                                        "(trapezoid rule, 101 samples); exact by default")
+        ->check(CLI::IsMember({"fuzzylite", "octave", "exact"}));
+    sub->add_option("--resolution", resolution, "samples of the --compat mode (0 = its default)")
+        ->check(CLI::NonNegativeNumber);
+  };
+
+  CLI::App* eval = app.add_subcommand("eval", "evaluate the engine on CSV rows (first line: input names)");
+  std::string csv_path;
+  eval->add_option("ENGINE", engine_path, "engine description (.ini, .json, .xml)")->required();
+  eval->add_option("FILE", csv_path, "CSV input (default: standard input)");
+  add_mode_options(eval);
+
+  CLI::App* check = app.add_subcommand("check", "validate the engine, print a summary and warnings");
+  bool werror = false;
+  check->add_option("ENGINE", engine_path, "engine description (.ini, .json, .xml)")->required();
+  check->add_flag("--werror", werror, "exit with status 1 when there are warnings");
+
+  CLI::App* explain = app.add_subcommand("explain", "show how one evaluation comes about (text rule viewer)");
+  std::vector<std::string> assignments;
+  int width = 60;
+  int height = 12;
+  explain->add_option("ENGINE", engine_path, "engine description (.ini, .json, .xml)")->required();
+  explain->add_option("INPUTS", assignments, "one NAME=VALUE per input, e.g. e=0.3 de=-0.7")->required();
+  explain->add_option("--width", width, "columns of the plot of the aggregated set")->check(CLI::Range(10, 400));
+  explain->add_option("--height", height, "rows of the plot of the aggregated set")->check(CLI::Range(2, 100));
+  add_mode_options(explain);
+
+  CLI::App* surface = app.add_subcommand("surface", "control surface of a one- or two-input engine as CSV, "
+                                                    "and with --out gnuplot PNG/SVG plots");
+  int grid = 41;
+  std::string out_dir;
+  surface->add_option("ENGINE", engine_path, "engine description (.ini, .json, .xml)")->required();
+  surface->add_option("--grid", grid, "points per input (default 41)")->check(CLI::Range(2, 10000));
+  surface->add_option("--out", out_dir, "directory for surface.csv, gnuplot scripts and plots "
+                                        "(default: CSV to standard output)");
+
+  for (CLI::App* sub : {eval, check, explain, surface}) sub->set_version_flag("--version", version);
+
+  if (argc > 1 && argv[1][0] != '-') {
+    const std::vector<std::string> commands{"eval", "check", "explain", "surface"};
+    if (std::find(commands.begin(), commands.end(), argv[1]) == commands.end()) {
+      std::cerr << "fuzzy: error: unknown command '" << argv[1] << "'" << fuzzy::suggest(argv[1], commands)
+                << "\nRun with --help for more information.\n";
+      return 2;
+    }
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : 2;
+  }
+
+  try {
+    if (eval->parsed()) return run_eval(engine_path, csv_path, compat, resolution);
+    if (check->parsed()) return run_check(engine_path, werror);
+    if (explain->parsed()) return run_explain(engine_path, assignments, compat, resolution, width, height);
+    if (surface->parsed()) return run_surface(engine_path, grid, out_dir);
+  } catch (const UsageError& e) {
+    std::cerr << "fuzzy: error: " << e.what() << "\nRun with --help for more information.\n";
+    return 2;
+  } catch (const fuzzy::Error& e) {
+    std::cerr << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "fuzzy: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 2;
+}

@@ -1,0 +1,42 @@
+# fuzzy_bench: this engine and fuzzylite 6.0 side by side, in one binary, on the same points
+# (issue 5; docs/performance.md). Built by default when fuzzytrack is the top-level project.
+#
+#   cmake --build build --target fuzzy_bench && build/bench/fuzzy_bench --benchmark_repetitions=5
+
+find_package(benchmark QUIET)  # libbenchmark-dev
+if(NOT benchmark_FOUND)
+  message(STATUS "fuzzy_bench: Google Benchmark not found (apt-get install libbenchmark-dev): not built")
+  return()
+endif()
+
+# fuzzylite 6.0 (libfuzzylite-dev): no CMake package or version file, so look for it directly.
+find_path(FUZZYLITE_INCLUDE_DIR NAMES fl/Headers.h)
+find_library(FUZZYLITE_LIBRARY NAMES fuzzylite)
+if(FUZZYLITE_INCLUDE_DIR AND FUZZYLITE_LIBRARY AND NOT TARGET fuzzylite::fuzzylite)
+  add_library(fuzzylite::fuzzylite UNKNOWN IMPORTED)
+  set_target_properties(fuzzylite::fuzzylite PROPERTIES IMPORTED_LOCATION "${FUZZYLITE_LIBRARY}"
+                        INTERFACE_INCLUDE_DIRECTORIES "${FUZZYLITE_INCLUDE_DIR}")
+endif()
+
+add_executable(fuzzy_bench fuzzy_bench.cpp)
+target_link_libraries(fuzzy_bench PRIVATE fuzzy::fuzzy benchmark::benchmark fuzzytrack_warnings)
+target_compile_definitions(fuzzy_bench PRIVATE FUZZYTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+if(TARGET fuzzylite::fuzzylite)
+  message(STATUS "fuzzy_bench: fuzzylite found (${FUZZYLITE_LIBRARY})")
+  target_link_libraries(fuzzy_bench PRIVATE fuzzylite::fuzzylite)
+  target_compile_definitions(fuzzy_bench PRIVATE FUZZY_BENCH_HAVE_FUZZYLITE=1)
+else()
+  message(STATUS "fuzzy_bench: fuzzylite not found (apt-get install libfuzzylite-dev): "
+                 "built without the fuzzylite cases")
+endif()
+
+# The 60 s tracking run needs the robotics library (robot::robot with sources, not the interface stub).
+if(TARGET robot)
+  get_target_property(_fuzzy_bench_robot_type robot TYPE)
+  if(NOT _fuzzy_bench_robot_type STREQUAL "INTERFACE_LIBRARY"
+     AND EXISTS ${PROJECT_SOURCE_DIR}/robot/include/robot/experiment.hpp)
+    target_link_libraries(fuzzy_bench PRIVATE robot::robot)
+    target_compile_definitions(fuzzy_bench PRIVATE FUZZY_BENCH_HAVE_ROBOT=1)
+  endif()
+endif()

@@ -1,0 +1,636 @@
+// fuzzy_bench: this engine against fuzzylite 6.0, side by side in one process, on one fixed seeded
+// set of random points (issue 5, docs/performance.md).
+//
+//   build/bench/fuzzy_bench --benchmark_repetitions=5
+//
+// Cases (each Google Benchmark iteration is one evaluation of the next point, cycling through the
+// same points from the first one in every repetition; the three schedulers and the simulation
+// count one control step / one run per iteration):
+//   K_P/...          the paper's K_P engine (rules/paper/kp.ini)
+//   KP+KI+KD/...     the three gain schedulers of one control step (rules/paper/{kp,ki,kd}.ini)
+//   FLC/...          the conventional fuzzy PD controller (rules/paper/flc.ini)
+//   343rules/...     3 inputs x 7 terms, a generated 343-rule table (built in code)
+//   gaussian/...     K_P with gaussian output terms (our centroid is integrated adaptively)
+//   K_P/specialised  a hand-written evaluator of the K_P table only (the floor)
+//   fpid_60s/ours    one 60 s run at 100 Hz of the F-PID tracking controller (needs robot::robot)
+// Engines: ours (fuzzy::Engine, exact centroid), fuzzylite@100 (its default Centroid resolution),
+// fuzzylite@2000 (the resolution at which it reaches ~1e-6 on K_P). The fuzzylite engines are
+// written as FLL text from the same EngineSpec (same triangles, printed with 17 digits; --dump-fll
+// prints them) and read with fl::FllImporter.
+//
+// After the table: the median CPU time per case over the repetitions of this run (computed here
+// from the individual repetitions), then one line per ratio "speedup K_P vs fuzzylite@100: 57.3x"
+// (the other engine's median over ours), then the accuracy on the points.
+//
+// Extra options (removed before Google Benchmark sees the arguments):
+//   --dump-fll        print the FLL text given to fuzzylite and exit
+//   --show-all-rows   print every repetition, not only the median and cv rows
+// Defaults added before the user's arguments (so the user's win): --benchmark_repetitions=5,
+// --benchmark_enable_random_interleaving=true.
+#include <benchmark/benchmark.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <memory>
+#include <new>
+#include <optional>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "fuzzy/fuzzy.hpp"
+
+#ifdef FUZZY_BENCH_HAVE_FUZZYLITE
+#include <fl/Headers.h>
+#endif
+#ifdef FUZZY_BENCH_HAVE_ROBOT
+#include <robot/experiment.hpp>
+#include <robot/scenario.hpp>
+#include <robot/simulator.hpp>
+#endif
+
+// ---------------------------------------------------------------------------------------------
+// Counting global allocation functions: every operator new in this binary (ours, fuzzylite's,
+// the standard library's) goes through here.
+
+// GCC 12 flags free() in a replaced operator delete as mismatched (a false positive).
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
+namespace {
+std::atomic<std::uint64_t> g_allocations{0};
+std::uint64_t allocations() noexcept { return g_allocations.load(std::memory_order_relaxed); }
+}  // namespace
+
+void* operator new(std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return std::malloc(n ? n : 1);
+}
+void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return std::malloc(n ? n : 1);
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
+
+namespace {
+
+using Point = std::array<double, 3>;
+
+// ---------------------------------------------------------------------------------------------
+// The points: uniform in [-1, 1]^3 from a fixed seed, generated once. Two-input engines use the
+// first two coordinates. The conversion to double is written out (not std::uniform_real_distribution)
+// so the points are the same with every standard library.
+constexpr std::size_t kPointCount = 4096;
+constexpr std::uint64_t kSeed = 20160512;
+
+std::vector<Point> make_points() {
+  std::mt19937_64 gen(kSeed);
+  auto u = [&] { return -1.0 + 2.0 * (static_cast<double>(gen() >> 11) * 0x1.0p-53); };
+  std::vector<Point> p(kPointCount);
+  for (Point& x : p) x = {u(), u(), u()};
+  return p;
+}
+
+const std::vector<Point>& points() {
+  static const std::vector<Point> p = make_points();
+  return p;
+}
+
+std::string root() {
+  if (const char* r = std::getenv("FUZZYTRACK_SOURCE_DIR")) return r;
+  return FUZZYTRACK_SOURCE_DIR;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Engines built in code.
+
+// K_P with gaussian output terms of the same half-width at half maximum as its triangles (1/6).
+fuzzy::EngineSpec gaussian_spec(fuzzy::EngineSpec kp) {
+  const double sigma = (1.0 / 6.0) / std::sqrt(2.0 * std::log(2.0));
+  kp.name = "kp_gaussian";
+  for (fuzzy::Term& t : kp.outputs.at(0).terms) {
+    const auto& tri = std::get<fuzzy::Triangle>(t.mf);
+    t.mf = fuzzy::Gaussian{tri.b, sigma};
+  }
+  return kp;
+}
+
+// 3 inputs x 7 triangle terms (a uniform partition of [-1, 1], shoulders reaching past the range as
+// in the paper's engines), output u with the same 7 terms, and the generated table
+// u = term round((i + j + k) / 3): a 3-D diagonal table like the MacVicar-Whelan FLC's.
+fuzzy::EngineSpec rules343_spec() {
+  static const char* const names[7] = {"NB", "NM", "NS", "Z", "PS", "PM", "PB"};
+  auto terms = [] {
+    std::vector<fuzzy::Term> t;
+    for (int k = 0; k < 7; ++k) {
+      const double p = -1.0 + k / 3.0;
+      t.push_back({names[k], fuzzy::Triangle{p - 1.0 / 3.0, p, p + 1.0 / 3.0}});
+    }
+    return t;
+  };
+  fuzzy::EngineSpec s;
+  s.name = "rules343";
+  for (const char* v : {"x1", "x2", "x3"}) s.inputs.push_back({v, -1.0, 1.0, terms()});
+  s.outputs.push_back({"u", -1.0, 1.0, terms()});
+  s.outputs[0].default_value = 0.0;
+  using fuzzy::Step;
+  for (std::size_t i = 0; i < 7; ++i) {
+    for (std::size_t j = 0; j < 7; ++j) {
+      for (std::size_t k = 0; k < 7; ++k) {
+        fuzzy::Rule r;
+        r.antecedent = {Step::prop({0, i}), Step::prop({1, j}), Step::op(fuzzy::Connective::and_),
+                        Step::prop({2, k}), Step::op(fuzzy::Connective::and_)};
+        r.consequent = {{0, (i + j + k + 1) / 3}};
+        s.rules.push_back(std::move(r));
+      }
+    }
+  }
+  return s;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The floor: an evaluator specialised by hand to the K_P table. Inputs are uniform triangle
+// partitions of [-1, 1] (peaks every 0.5), so exactly two adjacent terms are nonzero, found by
+// arithmetic, and only the 2x2 block of rules they index can fire. The output terms are a uniform
+// partition with peaks c_k = k/3: on each cell [c_k, c_k+1] only terms k (falling) and k+1 (rising)
+// are nonzero, and with s = (z - c_k)/h the aggregated set is g(s) = max(min(A, 1-s), min(B, s)).
+// Since max(f, g) = f + g - min(f, g) and min(min(A, 1-s), min(B, s)) = min(A, B, s, 1-s), its
+// area and first moment on the cell are closed form:
+//   ∫g = F0(A) + F0(B) - H(m),  ∫s·g = F1(A) + F0(B) - F1(B) - H(m)/2,  m = min(A, B),
+//   F0(a) = a - a²/2, F1(a) = (1 - (1-a)³)/6, H(m) = m - m² (m < 1/2), 1/4 otherwise.
+namespace specialised {
+
+// kp.rules: rows e, columns de; 0 = ZE, 1 = PS, 2 = PM, 3 = PL.
+constexpr int kTable[5][5] = {
+    {0, 1, 1, 1, 0}, {1, 1, 2, 1, 1}, {2, 1, 2, 2, 2}, {2, 2, 2, 1, 3}, {3, 2, 2, 1, 3}};
+
+inline void locate(double x, int& i, double& f) noexcept {
+  x = x < -1.0 ? -1.0 : (x > 1.0 ? 1.0 : x);  // the engine clamps out-of-range inputs
+  const double t = (x + 1.0) * 2.0;
+  int k = static_cast<int>(t);
+  if (k > 3) k = 3;
+  i = k;
+  f = t - k;
+}
+inline double F0(double a) noexcept { return a - 0.5 * a * a; }
+inline double F1(double a) noexcept {
+  const double u = 1.0 - a;
+  return (1.0 - u * u * u) * (1.0 / 6.0);
+}
+inline double H(double m) noexcept { return m >= 0.5 ? 0.25 : m - m * m; }
+
+inline double kp(double e, double de) noexcept {
+  int i, j;
+  double fe, fd;
+  locate(e, i, fe);
+  locate(de, j, fd);
+  const double me[2] = {1.0 - fe, fe}, md[2] = {1.0 - fd, fd};
+  double a[4] = {0.0, 0.0, 0.0, 0.0};
+  for (int r = 0; r < 2; ++r) {
+    for (int c = 0; c < 2; ++c) {
+      const double d = std::min(me[r], md[c]);
+      double& t = a[kTable[i + r][j + c]];
+      t = std::max(t, d);
+    }
+  }
+  double num = 0.0, den = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    const double A = a[k], B = a[k + 1];
+    const double hm = H(std::min(A, B));
+    const double i0 = F0(A) + F0(B) - hm;
+    const double i1 = F1(A) + F0(B) - F1(B) - 0.5 * hm;
+    num += k * i0 + i1;
+    den += i0;
+  }
+  return (1.0 / 3.0) * num / den;
+}
+
+}  // namespace specialised
+
+// ---------------------------------------------------------------------------------------------
+// Our engine: one engine and its workspace.
+struct Ours {
+  fuzzy::Engine engine;
+  fuzzy::Workspace ws;
+  explicit Ours(fuzzy::EngineSpec spec) : engine(std::move(spec)), ws(engine.make_workspace()) {}
+  double operator()(const Point& p) noexcept {
+    double out[1];
+    engine.evaluate(std::span<const double>(p.data(), engine.input_count()), out, ws);
+    return out[0];
+  }
+};
+
+// ---------------------------------------------------------------------------------------------
+// fuzzylite: the same spec as FLL text.
+std::string fmt(double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+
+std::string fll_term(const fuzzy::Term& t) {
+  if (const auto* tr = std::get_if<fuzzy::Triangle>(&t.mf)) {
+    return "  term: " + t.name + " Triangle " + fmt(tr->a) + " " + fmt(tr->b) + " " + fmt(tr->c) + "\n";
+  }
+  if (const auto* g = std::get_if<fuzzy::Gaussian>(&t.mf)) {
+    return "  term: " + t.name + " Gaussian " + fmt(g->mean) + " " + fmt(g->sigma) + "\n";
+  }
+  throw std::runtime_error("fll_term: only triangles and gaussians are written");
+}
+
+std::string to_fll(const fuzzy::EngineSpec& s, int resolution) {
+  if (s.conjunction != fuzzy::TNorm::minimum || s.disjunction != fuzzy::SNorm::maximum ||
+      s.implication != fuzzy::TNorm::minimum || s.aggregation != fuzzy::SNorm::maximum) {
+    throw std::runtime_error("to_fll: only min/max/min/max engines are written");
+  }
+  std::string o = "Engine: " + s.name + "\n";
+  for (const auto& v : s.inputs) {
+    o += "InputVariable: " + v.name + "\n  enabled: true\n  range: " + fmt(v.min) + " " + fmt(v.max) +
+         "\n  lock-range: false\n";
+    for (const auto& t : v.terms) o += fll_term(t);
+  }
+  for (const auto& v : s.outputs) {
+    o += "OutputVariable: " + v.name + "\n  enabled: true\n  range: " + fmt(v.min) + " " + fmt(v.max) +
+         "\n  lock-range: false\n  aggregation: Maximum\n  defuzzifier: Centroid " +
+         std::to_string(resolution) + "\n  default: " + fmt(v.fallback()) + "\n  lock-previous: false\n";
+    for (const auto& t : v.terms) o += fll_term(t);
+  }
+  o += "RuleBlock: rules\n  enabled: true\n  conjunction: Minimum\n  disjunction: Maximum\n"
+       "  implication: Minimum\n  activation: General\n";
+  for (const auto& r : s.rules) o += "  rule: " + fuzzy::to_string(r, s.inputs, s.outputs) + "\n";
+  return o;
+}
+
+#ifdef FUZZY_BENCH_HAVE_FUZZYLITE
+struct Fl {
+  std::unique_ptr<fl::Engine> engine;
+  std::vector<fl::InputVariable*> in;
+  fl::OutputVariable* out = nullptr;
+  Fl(const fuzzy::EngineSpec& s, int resolution) {
+    engine.reset(fl::FllImporter().fromString(to_fll(s, resolution)));
+    std::string status;
+    if (!engine->isReady(&status)) throw std::runtime_error("fuzzylite engine not ready: " + status);
+    for (std::size_t i = 0; i < engine->numberOfInputVariables(); ++i) in.push_back(engine->getInputVariable(i));
+    out = engine->getOutputVariable(0);
+  }
+  double operator()(const Point& p) {
+    for (std::size_t i = 0; i < in.size(); ++i) in[i]->setValue(p[i]);
+    engine->process();
+    return out->getValue();
+  }
+};
+#endif
+
+// ---------------------------------------------------------------------------------------------
+// All engines of the run, built once in main before the benchmarks are registered.
+struct Case {
+  std::string label;  // as in the ratio lines
+  std::string key;    // benchmark name prefix
+  fuzzy::EngineSpec spec;
+};
+
+struct World {
+  std::vector<Case> cases;                             // single-engine cases
+  std::map<std::string, std::unique_ptr<Ours>> ours;  // by key
+  std::array<std::unique_ptr<Ours>, 3> sched;          // kp, ki, kd
+#ifdef FUZZY_BENCH_HAVE_FUZZYLITE
+  std::map<std::string, std::unique_ptr<Fl>> fl100, fl2000;
+  std::array<std::unique_ptr<Fl>, 3> sched100, sched2000;
+#endif
+};
+World g;
+
+// One benchmark iteration = one call of `f` on the next point; allocations counted over the loop.
+template <class F>
+void run_points(benchmark::State& state, F& f) {
+  const auto& pts = points();
+  std::size_t i = 0;
+  const std::uint64_t a0 = allocations();
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(f(pts[i]));
+    if (++i == pts.size()) i = 0;
+  }
+  const std::uint64_t a1 = allocations();
+  state.counters["allocs/eval"] =
+      static_cast<double>(a1 - a0) / static_cast<double>(std::max<benchmark::IterationCount>(state.iterations(), 1));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Reporter: the console table (median and cv rows when repeated), and the CPU time of every
+// repetition kept to compute the medians and ratios ourselves.
+class MedianReporter : public benchmark::ConsoleReporter {
+ public:
+  MedianReporter(OutputOptions o, bool all_rows) : ConsoleReporter(o), all_rows_(all_rows) {}
+
+  void ReportRuns(const std::vector<Run>& runs) override {
+    std::vector<Run> shown;
+    for (const Run& r : runs) {
+      if (r.run_type == Run::RT_Iteration) {
+        if (!r.error_occurred) {
+          samples_[r.run_name.function_name].push_back(r.GetAdjustedCPUTime() * 1e9 /
+                                                       benchmark::GetTimeUnitMultiplier(r.time_unit));
+        }
+        if (r.repetitions > 1 && !all_rows_) continue;
+      } else if (!all_rows_ && r.aggregate_name != "median" && r.aggregate_name != "cv") {
+        continue;
+      }
+      shown.push_back(r);
+    }
+    if (!shown.empty()) ConsoleReporter::ReportRuns(shown);
+  }
+
+  /// Median CPU ns per iteration of benchmark `name`, or nullopt when it did not run.
+  std::optional<double> median(const std::string& name) const {
+    auto it = samples_.find(name);
+    if (it == samples_.end() || it->second.empty()) return std::nullopt;
+    std::vector<double> v = it->second;
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+  }
+  std::size_t count(const std::string& name) const {
+    auto it = samples_.find(name);
+    return it == samples_.end() ? 0 : it->second.size();
+  }
+  const std::map<std::string, std::vector<double>>& samples() const { return samples_; }
+
+ private:
+  bool all_rows_;
+  std::map<std::string, std::vector<double>> samples_;
+};
+
+std::string ratio_text(double r) {
+  char b[32];
+  std::snprintf(b, sizeof b, r < 10.0 ? "%.2fx" : "%.1fx", r);
+  return b;
+}
+
+double max_abs_diff(const std::vector<double>& a, const std::vector<double>& b) {
+  double m = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) m = std::max(m, std::fabs(a[i] - b[i]));
+  return m;
+}
+
+template <class F>
+std::vector<double> eval_all(F& f) {
+  std::vector<double> r;
+  r.reserve(points().size());
+  for (const Point& p : points()) r.push_back(f(p));
+  return r;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Our options out, defaults in front of the user's arguments.
+  bool dump_fll = false, all_rows = false;
+  std::vector<char*> args{argv[0]};
+  static char rep[] = "--benchmark_repetitions=5";
+  static char inter[] = "--benchmark_enable_random_interleaving=true";
+  args.push_back(rep);
+  args.push_back(inter);
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--dump-fll") == 0) {
+      dump_fll = true;
+    } else if (std::strcmp(argv[i], "--show-all-rows") == 0) {
+      all_rows = true;
+    } else {
+      args.push_back(argv[i]);
+    }
+  }
+  int n = static_cast<int>(args.size());
+  args.push_back(nullptr);
+  benchmark::Initialize(&n, args.data());
+  if (benchmark::ReportUnrecognizedArguments(n, args.data())) return 1;
+
+  const std::string paper = root() + "/rules/paper/";
+  try {
+    const fuzzy::EngineSpec kp = fuzzy::read_engine_spec(paper + "kp.ini");
+    g.cases.push_back({"K_P", "K_P", kp});
+    g.cases.push_back({"FLC", "FLC", fuzzy::read_engine_spec(paper + "flc.ini")});
+    g.cases.push_back({"343-rule", "343rules", rules343_spec()});
+    g.cases.push_back({"gaussian K_P", "gaussian", gaussian_spec(kp)});
+    const char* sched_files[3] = {"kp.ini", "ki.ini", "kd.ini"};
+    std::array<fuzzy::EngineSpec, 3> sched_specs;
+    for (int k = 0; k < 3; ++k) sched_specs[k] = fuzzy::read_engine_spec(paper + sched_files[k]);
+
+    if (dump_fll) {
+      for (const Case& c : g.cases) std::printf("# %s\n%s\n", c.label.c_str(), to_fll(c.spec, 100).c_str());
+      for (const auto& s : sched_specs) std::printf("# scheduler %s\n%s\n", s.name.c_str(), to_fll(s, 100).c_str());
+      return 0;
+    }
+
+    for (const Case& c : g.cases) g.ours[c.key] = std::make_unique<Ours>(c.spec);
+    for (int k = 0; k < 3; ++k) g.sched[k] = std::make_unique<Ours>(sched_specs[k]);
+#ifdef FUZZY_BENCH_HAVE_FUZZYLITE
+    for (const Case& c : g.cases) {
+      g.fl100[c.key] = std::make_unique<Fl>(c.spec, 100);
+      g.fl2000[c.key] = std::make_unique<Fl>(c.spec, 2000);
+    }
+    for (int k = 0; k < 3; ++k) {
+      g.sched100[k] = std::make_unique<Fl>(sched_specs[k], 100);
+      g.sched2000[k] = std::make_unique<Fl>(sched_specs[k], 2000);
+    }
+#endif
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fuzzy_bench: setup failed: %s\n", e.what());
+    return 1;
+  }
+
+  std::printf("fuzzy_bench: %zu points uniform in [-1, 1]^3, seed %llu (2-input engines use the first two"
+              " coordinates)\n",
+              points().size(), static_cast<unsigned long long>(kSeed));
+#ifdef FUZZY_BENCH_HAVE_FUZZYLITE
+  std::printf("fuzzylite: %s, Centroid resolution 100 (its default) and 2000\n", fl::fuzzylite::version().c_str());
+#else
+  std::printf("fuzzylite: NOT FOUND at build time (install libfuzzylite-dev and reconfigure): the fuzzylite"
+              " cases, their ratios and the accuracy comparison are left out of this binary\n");
+#endif
+
+  // The floor must agree with the engine before it is timed.
+  {
+    Ours& kp = *g.ours["K_P"];
+    double worst = 0.0;
+    for (const Point& p : points()) worst = std::max(worst, std::fabs(specialised::kp(p[0], p[1]) - kp(p)));
+    std::printf("specialised K_P evaluator vs fuzzy::Engine: max |diff| = %.3g on the points (must be <= 1e-12)\n",
+                worst);
+    if (!(worst <= 1e-12)) {
+      std::fprintf(stderr, "fuzzy_bench: the specialised evaluator disagrees with the engine\n");
+      return 1;
+    }
+  }
+
+  // Accuracy against fuzzylite on the same points (ours is exact; for the gaussian engine it is
+  // adaptive to 1e-12 relative).
+  std::vector<std::string> accuracy_lines;
+#ifdef FUZZY_BENCH_HAVE_FUZZYLITE
+  auto accuracy = [&](const std::string& label, auto& ours, auto& f100, auto& f2000) {
+    const auto a = eval_all(ours), b = eval_all(f100), c = eval_all(f2000);
+    char line[200];
+    std::snprintf(line, sizeof line, "max |ours - fuzzylite@100| %s: %.2e   max |ours - fuzzylite@2000| %s: %.2e",
+                  label.c_str(), max_abs_diff(a, b), label.c_str(), max_abs_diff(a, c));
+    accuracy_lines.push_back(line);
+  };
+  for (const Case& c : g.cases) accuracy(c.label, *g.ours[c.key], *g.fl100[c.key], *g.fl2000[c.key]);
+  for (int k = 0; k < 3; ++k) {
+    const std::string label = "scheduler " + g.sched[k]->engine.spec().name;
+    accuracy(label, *g.sched[k], *g.sched100[k], *g.sched2000[k]);
+  }
+  for (const auto& l : accuracy_lines) std::printf("%s\n", l.c_str());
+#endif
+  std::fflush(stdout);
+
+  // ---- registration ------------------------------------------------------------------------
+  using benchmark::kMicrosecond;
+  using benchmark::kNanosecond;
+  for (const Case& c : g.cases) {
+    Ours* o = g.ours[c.key].get();
+    benchmark::RegisterBenchmark((c.key + "/ours").c_str(), [o](benchmark::State& s) { run_points(s, *o); })
+        ->Unit(kNanosecond);
+    if (c.key == "K_P") {
+      benchmark::RegisterBenchmark("K_P/specialised", [](benchmark::State& s) {
+        auto f = [](const Point& p) noexcept { return specialised::kp(p[0], p[1]); };
+        run_points(s, f);
+      })->Unit(kNanosecond);
+    }
+#ifdef FUZZY_BENCH_HAVE_FUZZYLITE
+    Fl* f100 = g.fl100[c.key].get();
+    Fl* f2000 = g.fl2000[c.key].get();
+    benchmark::RegisterBenchmark((c.key + "/fuzzylite@100").c_str(),
+                                 [f100](benchmark::State& s) { run_points(s, *f100); })
+        ->Unit(kNanosecond);
+    benchmark::RegisterBenchmark((c.key + "/fuzzylite@2000").c_str(),
+                                 [f2000](benchmark::State& s) { run_points(s, *f2000); })
+        ->Unit(kNanosecond);
+#endif
+    if (c.key == "K_P") {  // the three schedulers of one control step, right after K_P
+      benchmark::RegisterBenchmark("KP+KI+KD/ours", [](benchmark::State& s) {
+        auto f = [](const Point& p) noexcept { return (*g.sched[0])(p) + (*g.sched[1])(p) + (*g.sched[2])(p); };
+        run_points(s, f);
+      })->Unit(kNanosecond);
+#ifdef FUZZY_BENCH_HAVE_FUZZYLITE
+      benchmark::RegisterBenchmark("KP+KI+KD/fuzzylite@100", [](benchmark::State& s) {
+        auto f = [](const Point& p) { return (*g.sched100[0])(p) + (*g.sched100[1])(p) + (*g.sched100[2])(p); };
+        run_points(s, f);
+      })->Unit(kNanosecond);
+      benchmark::RegisterBenchmark("KP+KI+KD/fuzzylite@2000", [](benchmark::State& s) {
+        auto f = [](const Point& p) { return (*g.sched2000[0])(p) + (*g.sched2000[1])(p) + (*g.sched2000[2])(p); };
+        run_points(s, f);
+      })->Unit(kNanosecond);
+#endif
+    }
+  }
+
+#ifdef FUZZY_BENCH_HAVE_ROBOT
+  // One 60 s run at 100 Hz of the paper's F-PID (rules/scenarios/paper.ini, case "nominal"):
+  // 6000 steps, 9 inferences per step. The simulator allocates its log once per run.
+  struct Sim {
+    robot::Scenario scenario;
+    std::optional<robot::Experiment> experiment;
+    std::unique_ptr<robot::TrackingController> controller;
+    robot::DisturbanceSignal disturbance;
+  };
+  static Sim sim;
+  bool have_sim = false;
+  try {
+    sim.scenario = robot::load_scenario(root() + "/rules/scenarios/paper.ini");
+    sim.experiment.emplace(sim.scenario);
+    sim.controller = sim.experiment->make_controller("fpid");
+    sim.disturbance = robot::make_disturbance(robot::NoDisturbance{}, sim.scenario.simulation.step,
+                                              robot::step_count(sim.scenario.simulation));
+    have_sim = true;
+  } catch (const std::exception& e) {
+    std::printf("fpid_60s: left out (%s)\n", e.what());
+  }
+  if (have_sim) {
+    const double steps = static_cast<double>(robot::step_count(sim.scenario.simulation));
+    std::printf("fpid_60s: one %.0f s run of the F-PID, %.0f steps x 9 inferences (rules/scenarios/paper.ini,"
+                " no disturbance)\n",
+                sim.scenario.simulation.horizon, steps);
+    benchmark::RegisterBenchmark("fpid_60s/ours", [steps](benchmark::State& s) {
+      const std::uint64_t a0 = allocations();
+      for (auto _ : s) {
+        robot::SimulationLog log =
+            robot::simulate(sim.scenario.trajectory, *sim.controller, sim.disturbance, sim.scenario.simulation);
+        benchmark::DoNotOptimize(log.records.back().q);
+      }
+      const std::uint64_t a1 = allocations();
+      s.counters["allocs/run"] = static_cast<double>(a1 - a0) / static_cast<double>(s.iterations());
+      s.counters["ns/inference"] = benchmark::Counter(steps * 9.0, benchmark::Counter::kIsIterationInvariantRate |
+                                                                       benchmark::Counter::kInvert);
+    })->Unit(kMicrosecond);
+  }
+#else
+  std::printf("fpid_60s: left out (robot::robot was not available when this binary was configured)\n");
+#endif
+  std::printf("batch API: not measured (fuzzy::Engine has no batch call yet)\n");
+  std::fflush(stdout);
+
+  MedianReporter reporter(isatty(STDOUT_FILENO) ? benchmark::ConsoleReporter::OO_ColorTabular
+                                                : benchmark::ConsoleReporter::OO_Tabular,
+                          all_rows);
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+
+  // ---- medians and ratios ------------------------------------------------------------------
+  std::printf("\nmedian CPU time per iteration over the repetitions of this run:\n");
+  for (const auto& [name, v] : reporter.samples()) {
+    const double m = *reporter.median(name);
+    if (m >= 1e5) {
+      std::printf("  %-26s %12.1f us  (%zu repetitions)\n", name.c_str(), m / 1e3, v.size());
+    } else {
+      std::printf("  %-26s %12.1f ns  (%zu repetitions)\n", name.c_str(), m, v.size());
+    }
+  }
+  std::printf("\n");
+  auto ratio = [&](const std::string& label, const std::string& key, const std::string& other,
+                   const std::string& other_label) {
+    const auto ours = reporter.median(key + "/ours");
+    const auto them = reporter.median(key + "/" + other);
+    if (ours && them && *ours > 0.0) {
+      std::printf("speedup %s vs %s: %s\n", label.c_str(), other_label.c_str(), ratio_text(*them / *ours).c_str());
+    }
+  };
+  std::vector<std::pair<std::string, std::string>> labels{{"K_P", "K_P"}, {"KP+KI+KD", "KP+KI+KD"}};
+  for (const Case& c : g.cases) {
+    if (c.key != "K_P") labels.push_back({c.label, c.key});
+  }
+  for (const auto& [label, key] : labels) {
+    ratio(label, key, "fuzzylite@100", "fuzzylite@100");
+    ratio(label, key, "fuzzylite@2000", "fuzzylite@2000");
+    if (key == "K_P") ratio(label, key, "specialised", "specialised");
+  }
+  if (const auto sim_median = reporter.median("fpid_60s/ours")) {
+    std::printf("fpid_60s: one 60 s F-PID run in %.2f ms (median)\n", *sim_median / 1e6);
+  }
+  if (!accuracy_lines.empty()) {
+    std::printf("\n");
+    for (const auto& l : accuracy_lines) std::printf("%s\n", l.c_str());
+  }
+  benchmark::Shutdown();
+  return 0;
+}

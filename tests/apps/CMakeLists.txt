@@ -1,0 +1,83 @@
+# Tests of the `fuzzy` command-line tool (docs/cli.md) on the shipped engines. Each runs the built
+# binary through run_fuzzy.cmake, which checks its exit code, stdout, stderr and the files it wrote.
+set(rules ${PROJECT_SOURCE_DIR}/rules)
+set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(descriptions ${PROJECT_SOURCE_DIR}/tests/data)
+set(work ${CMAKE_CURRENT_BINARY_DIR}/work)
+find_program(FUZZYTRACK_GNUPLOT gnuplot)
+string(REPLACE "." "\\." version_regex "${PROJECT_VERSION}")
+
+function(fuzzy_cli_test name)
+  add_test(NAME apps:${name}
+           COMMAND ${CMAKE_COMMAND} -DFUZZY=$<TARGET_FILE:fuzzy_cli> ${ARGN}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzy.cmake)
+endfunction()
+
+# --help and --version, at the top level and per subcommand; usage errors exit with 2
+fuzzy_cli_test(version "-DARGS=--version" "-DOUT1=^fuzzy ${version_regex}\n")
+fuzzy_cli_test(version_check "-DARGS=check|--version" "-DOUT1=^fuzzy ${version_regex}\n")
+fuzzy_cli_test(help "-DARGS=--help" "-DOUT1=eval" "-DOUT2=explain" "-DOUT3=surface")
+fuzzy_cli_test(help_eval "-DARGS=eval|--help" "-DOUT1=ENGINE" "-DOUT2=--compat" "-DOUT3=--resolution")
+fuzzy_cli_test(help_surface "-DARGS=surface|--help" "-DOUT1=--grid" "-DOUT2=--out")
+fuzzy_cli_test(usage_no_command "-DARGS=" -DRC=2)
+fuzzy_cli_test(usage_unknown_command "-DARGS=chek|x.ini" -DRC=2 "-DERR1=did you mean 'check'")
+fuzzy_cli_test(usage_no_engine "-DARGS=eval" -DRC=2)
+fuzzy_cli_test(usage_bad_compat "-DARGS=eval|${rules}/paper/kp.ini|--compat|matlab" -DRC=2)
+
+# eval: closed forms F_KP(0, 0) = 2/3, F_KP(-1, -1) = 1/9, F_KI(-1, -1) = 1/6, F_KI(0, 0) = 1/2,
+# printed as the shortest text that reads back to the same double (or as %.17g)
+fuzzy_cli_test(eval_kp "-DARGS=eval|${rules}/paper/kp.ini|${data}/kp_points.csv"
+               "-DOUT1=^e,de,kp\r?\n0,0,0\\.66666666666666663?\r?\n"
+               "-DOUT2=\n-1,-1,0\\.11111111111111110?\r?\n")
+fuzzy_cli_test(eval_stdin_columns_swapped "-DARGS=eval|${rules}/paper/ki.ini" "-DSTDIN=${data}/ki_swapped.csv"
+               "-DOUT1=^de,e,ki\r?\n-1,-1,0\\.16666666666666666\r?\n" "-DOUT2=\n0,0,0\\.5\r?\n")
+fuzzy_cli_test(eval_json "-DARGS=eval|${descriptions}/description/kp.json|${data}/kp_points.csv"
+               "-DOUT1=\n-1,-1,0\\.11111111111111110?\r?\n")
+fuzzy_cli_test(eval_compat_fuzzylite "-DARGS=eval|${rules}/paper/kp.ini|${data}/kp_points.csv|--compat|fuzzylite"
+               "-DOUT1=\n0,0,0\\.666")
+fuzzy_cli_test(eval_compat_octave
+               "-DARGS=eval|${rules}/paper/kp.ini|${data}/kp_points.csv|--compat|octave|--resolution|1001"
+               "-DOUT1=\n0,0,0\\.666")
+fuzzy_cli_test(eval_missing_engine "-DARGS=eval|${work}/no_such_dir/missing.ini|${data}/kp_points.csv" -DRC=1
+               "-DERR1=cannot read" "-DERR2=no_such_dir/missing\\.ini")
+fuzzy_cli_test(eval_unknown_column "-DARGS=eval|${rules}/paper/kp.ini|${data}/unknown_column.csv" -DRC=1
+               "-DERR1=unknown_column\\.csv:1:3: error: unknown column 'dx'" "-DERR2=did you mean 'de'")
+fuzzy_cli_test(eval_missing_column "-DARGS=eval|${rules}/paper/kp.ini|${data}/missing_column.csv" -DRC=1
+               "-DERR1=missing column for input 'de'")
+fuzzy_cli_test(eval_bad_number "-DARGS=eval|${rules}/paper/kp.ini|${data}/bad_number.csv" -DRC=1
+               "-DERR1=bad_number\\.csv:3:6: error: expected a number for 'de', found '0\\.2x'")
+
+# check: summary, warnings like a compiler's, --werror
+fuzzy_cli_test(check_kp "-DARGS=check|${rules}/paper/kp.ini" "-DOUT1=input  e on \\[-1, 1\\], 5 terms"
+               "-DOUT2=rules: 25" "-DOUT3=valid, no warnings")
+fuzzy_cli_test(check_tipper "-DARGS=check|${rules}/examples/tipper.ini|--werror" "-DOUT1=valid, no warnings")
+fuzzy_cli_test(check_warnings "-DARGS=check|${data}/warnings.ini" "-DOUT1=valid, 4 warnings"
+               "-DERR1=warnings\\.ini:7:8: warning: input 'x' is not covered on \\[3, 7\\]"
+               "-DERR2=warnings\\.rules:5:1: warning: duplicate rule"
+               "-DERR3=missing combination: no rule for 'x is high and z is b'")
+fuzzy_cli_test(check_werror "-DARGS=check|--werror|${data}/warnings.ini" -DRC=1 "-DERR1=unused-output-term")
+fuzzy_cli_test(check_bad_description "-DARGS=check|${descriptions}/bad_description/unknown_key.ini" -DRC=1
+               "-DERR1=unknown_key\\.ini:4:1: error: unknown key 'conjuction'")
+
+# explain: the text rule viewer
+fuzzy_cli_test(explain_kp "-DARGS=explain|${rules}/paper/kp.ini|e=0.3|de=-0.7" "-DOUT1=rules fired: 4 of 25"
+               "-DOUT2=kp\\.rules:7:13: if e is PS and de is NS then kp is PM" "-DOUT3=\\^ kp = 0\\.52")
+fuzzy_cli_test(explain_tipper "-DARGS=explain|${rules}/examples/tipper.ini|food=8|service=3"
+               "-DOUT1=input service = 3" "-DOUT2=\ntip = [0-9.]+\n")
+fuzzy_cli_test(explain_missing_input "-DARGS=explain|${rules}/paper/kp.ini|e=0.3" -DRC=2
+               "-DERR1=missing value for input 'de'")
+
+# surface: CSV to stdout, or files (and gnuplot plots when gnuplot is installed)
+fuzzy_cli_test(surface_csv "-DARGS=surface|${rules}/paper/kp.ini|--grid|5"
+               "-DOUT1=^e,de,kp\r?\n-1,-1,0\\.1111" "-DOUT2=\n0,0,0\\.666" "-DOUT3=\n1,1,[0-9.]+\r?\n$")
+set(surface_files ${work}/surface/surface.csv)
+if(FUZZYTRACK_GNUPLOT)
+  list(APPEND surface_files ${work}/surface/surface.png ${work}/surface/surface.svg ${work}/surface/terms_e.png
+       ${work}/surface/terms_de.svg ${work}/surface/terms_kp.png ${work}/surface/surface.gp)
+endif()
+string(REPLACE ";" "|" surface_files "${surface_files}")
+fuzzy_cli_test(surface_out "-DARGS=surface|${rules}/paper/kp.ini|--grid|11|--out|${work}/surface"
+               "-DCLEAN=${work}/surface" "-DFILES=${surface_files}" "-DOUT1=wrote .*surface\\.csv")
+fuzzy_cli_test(surface_without_gnuplot "-DARGS=surface|${rules}/paper/kp.ini|--grid|5|--out|${work}/surface_nognuplot"
+               "-DCLEAN=${work}/surface_nognuplot" -DNO_PATH=1 "-DERR1=gnuplot not found"
+               "-DFILES=${work}/surface_nognuplot/surface.csv" "-DNO_FILES=${work}/surface_nognuplot/surface.png")

@@ -1,0 +1,36 @@
+#!/bin/bash
+# Regenerates every reference table of tests/data/ made by other programs (tests/data/README.md),
+# then cross-checks them. Needs fuzzylite 6.0 and Octave's fuzzy-logic-toolkit:
+#   apt-get install g++ libfuzzylite-dev octave octave-fuzzy-logic-toolkit python3
+# Run from anywhere: bash tests/data/generate/regenerate.sh   (about 4 minutes, most of it
+# fuzzylite at resolution 1e6).
+set -euo pipefail
+cd "$(dirname "$0")/.."  # tests/data
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+py=/usr/bin/python3
+# Octave prints "error: ignoring const execution_exception& while preparing to exit" when it exits
+# without a display; it is harmless (exit status 0) and filtered here.
+octave() { octave-cli --quiet "$@" 2> >(grep -v 'ignoring const execution_exception' >&2); }
+
+g++ -std=c++17 -O2 -o "$tmp/fl_reference" generate/fl_reference.cpp -lfuzzylite
+
+# 1. membership functions
+$py generate/membership_cases.py
+"$tmp/fl_reference" membership generate/membership_cases_fuzzylite.csv > membership_fuzzylite.csv
+octave generate/octave_membership.m generate/membership_cases_octave.csv membership_octave.csv
+
+# 2. norms and hedges
+"$tmp/fl_reference" operators > norms_hedges_fuzzylite.csv
+
+# 3. the paper's engines
+$py generate/paper_reference.py  # paper_points.csv, paper_exact.csv, engines/*.fll, engines/*.fis
+engines="engines/kp.fll=centroid,bisector,mom,som,lom engines/ki.fll=centroid engines/kd.fll=centroid engines/flc.fll=centroid"
+"$tmp/fl_reference" engines paper_points.csv 100 $engines > paper_fuzzylite100.csv
+"$tmp/fl_reference" engines paper_points.csv 1000000 $engines > paper_fuzzylite1e6.csv
+octave generate/octave_paper.m  # paper_octave101.csv
+
+# cross-checks (exit non-zero on a disagreement)
+$py generate/check_membership.py membership_fuzzylite.csv membership_octave.csv
+$py generate/check_operators.py norms_hedges_fuzzylite.csv
+$py generate/check_paper.py
