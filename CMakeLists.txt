@@ -23,8 +23,10 @@ option(FUZZYTRACK_INSTALL "Generate the install target" ${FUZZYTRACK_TOP_LEVEL})
 
 # Warnings through a build-only interface target: linked PRIVATE, never exported.
 add_library(fuzzytrack_warnings INTERFACE)
+# -Wno-restrict: GCC 12 reports false positives on std::string concatenation at -O2 (GCC PR 105329).
 target_compile_options(fuzzytrack_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
-                       -Wno-sign-conversion $<$<BOOL:${FUZZYTRACK_WERROR}>:-Werror>)
+                       -Wno-sign-conversion $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>
+                       $<$<BOOL:${FUZZYTRACK_WERROR}>:-Werror>)
 
 include(GNUInstallDirs)
 

@@ -20,6 +20,16 @@ Error located(std::string message, const SourceLocation& where) {
   return Error(std::move(message));
 }
 
+bool is_keyword(std::string_view s) noexcept {
+  std::string low(s);
+  for (auto& ch : low) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  for (const char* k : {"if", "then", "and", "or", "is", "with", "table", "end", "not", "very",
+                        "somewhat", "extremely", "seldom", "any"}) {
+    if (low == k) return true;
+  }
+  return false;
+}
+
 template <class V>
 void validate_common(const V& v, std::string_view kind) {
   const std::string who = std::string(kind) + " '" + v.name + "'";
@@ -27,6 +37,9 @@ void validate_common(const V& v, std::string_view kind) {
     throw located(std::string(kind) + " name '" + v.name +
                       "' is not an identifier (a letter or '_', then letters, digits or '_')",
                   v.where);
+  }
+  if (is_keyword(v.name)) {
+    throw located(std::string(kind) + " name '" + v.name + "' is a keyword of the rule language", v.where);
   }
   if (!std::isfinite(v.min) || !std::isfinite(v.max)) {
     throw located("range of " + who + " must be finite", v.where);
@@ -41,6 +54,9 @@ void validate_common(const V& v, std::string_view kind) {
     const Term& t = v.terms[i];
     if (!is_identifier(t.name)) {
       throw located("term name '" + t.name + "' of " + who + " is not an identifier", t.where);
+    }
+    if (is_keyword(t.name)) {
+      throw located("term name '" + t.name + "' of " + who + " is a keyword of the rule language", t.where);
     }
     for (std::size_t j = 0; j < i; ++j) {
       if (v.terms[j].name == t.name) {

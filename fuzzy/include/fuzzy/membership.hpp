@@ -32,7 +32,8 @@ struct Gaussian2 { double mean1, sigma1, mean2, sigma2; };
 struct Bell { double center, width, slope; };
 /// 1/(1+exp(-slope·(x-inflection))).
 struct Sigmoid { double inflection, slope; };
-/// Difference of sigmoids: sig(left) − sig(right), each sig(x) = 1/(1+exp(-slope(x-inflection))).
+/// Difference of sigmoids |sig(left, rising) − sig(right, falling)| (fuzzylite's; Octave's dsigmf
+/// clips the difference to [0, 1] instead), each sig = 1/(1+exp(-slope(x-inflection))).
 struct SigmoidDifference { double left, rising, falling, right; };
 /// Product of sigmoids: sig(left, rising) · sig(right, falling).
 struct SigmoidProduct { double left, rising, falling, right; };

@@ -2,7 +2,7 @@
 # Regenerates every reference table of tests/data/ made by other programs (tests/data/README.md),
 # then cross-checks them. Needs fuzzylite 6.0 and Octave's fuzzy-logic-toolkit:
 #   apt-get install g++ libfuzzylite-dev octave octave-fuzzy-logic-toolkit python3
-# Run from anywhere: bash tests/data/generate/regenerate.sh   (about 4 minutes, most of it
+# Run from anywhere: bash tests/data/generate/regenerate.sh   (about 3.5 minutes, most of it
 # fuzzylite at resolution 1e6).
 set -euo pipefail
 cd "$(dirname "$0")/.."  # tests/data
