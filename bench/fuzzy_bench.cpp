@@ -24,7 +24,7 @@
 //
 // Extra options (removed before Google Benchmark sees the arguments):
 //   --dump-fll        print the FLL text given to fuzzylite and exit
-//   --show-all-rows   print every repetition, not only the median and cv rows
+//   --show-all-rows   print every repetition and aggregate, not only the median rows
 // Defaults added before the user's arguments (so the user's win): --benchmark_repetitions=5,
 // --benchmark_enable_random_interleaving=true.
 #include <benchmark/benchmark.h>
@@ -341,47 +341,77 @@ void run_points(benchmark::State& state, F& f) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Reporter: the console table (median and cv rows when repeated), and the CPU time of every
-// repetition kept to compute the medians and ratios ourselves.
+// Reporter: keeps the CPU time of every repetition (to compute the medians and ratios here) and
+// prints the console table at the end in registration order (with random interleaving the runs
+// arrive shuffled): the median rows when repeated, every row with --show-all-rows.
 class MedianReporter : public benchmark::ConsoleReporter {
  public:
   MedianReporter(OutputOptions o, bool all_rows) : ConsoleReporter(o), all_rows_(all_rows) {}
 
   void ReportRuns(const std::vector<Run>& runs) override {
-    std::vector<Run> shown;
     for (const Run& r : runs) {
       if (r.run_type == Run::RT_Iteration) {
         if (!r.error_occurred) {
           samples_[r.run_name.function_name].push_back(r.GetAdjustedCPUTime() * 1e9 /
                                                        benchmark::GetTimeUnitMultiplier(r.time_unit));
+          for (const auto& [k, c] : r.counters) {
+            if (k.rfind("allocs/", 0) == 0) {
+              double& m = allocs_[r.run_name.function_name];
+              m = std::max(m, c.value);
+            }
+          }
         }
         if (r.repetitions > 1 && !all_rows_) continue;
-      } else if (!all_rows_ && r.aggregate_name != "median" && r.aggregate_name != "cv") {
+      } else if (!all_rows_ && r.aggregate_name != "median") {
         continue;
       }
-      shown.push_back(r);
+      rows_.push_back(r);
     }
-    if (!shown.empty()) ConsoleReporter::ReportRuns(shown);
+  }
+
+  void Finalize() override {
+    std::stable_sort(rows_.begin(), rows_.end(), [](const Run& a, const Run& b) {
+      return a.family_index < b.family_index;
+    });
+    if (!rows_.empty()) ConsoleReporter::ReportRuns(rows_);
+    ConsoleReporter::Finalize();
   }
 
   /// Median CPU ns per iteration of benchmark `name`, or nullopt when it did not run.
   std::optional<double> median(const std::string& name) const {
     auto it = samples_.find(name);
     if (it == samples_.end() || it->second.empty()) return std::nullopt;
-    std::vector<double> v = it->second;
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+    return quantile(it->second, 0.5);
   }
-  std::size_t count(const std::string& name) const {
-    auto it = samples_.find(name);
-    return it == samples_.end() ? 0 : it->second.size();
+  static double quantile(std::vector<double> v, double q) {
+    std::sort(v.begin(), v.end());
+    const double pos = q * static_cast<double>(v.size() - 1);
+    const std::size_t i = static_cast<std::size_t>(pos);
+    const double f = pos - static_cast<double>(i);
+    return i + 1 < v.size() ? v[i] * (1.0 - f) + v[i + 1] * f : v[i];
   }
   const std::map<std::string, std::vector<double>>& samples() const { return samples_; }
+  double allocs(const std::string& name) const {
+    auto it = allocs_.find(name);
+    return it == allocs_.end() ? std::nan("") : it->second;
+  }
+  /// Benchmark names in registration order.
+  std::vector<std::string> order() const {
+    std::vector<std::pair<std::int64_t, std::string>> v;
+    for (const Run& r : rows_) v.push_back({r.family_index, r.run_name.function_name});
+    std::stable_sort(v.begin(), v.end());
+    std::vector<std::string> names;
+    for (const auto& [i, nm] : v) {
+      if (names.empty() || names.back() != nm) names.push_back(nm);
+    }
+    return names;
+  }
 
  private:
   bool all_rows_;
+  std::vector<Run> rows_;
   std::map<std::string, std::vector<double>> samples_;
+  std::map<std::string, double> allocs_;  // the largest allocs/eval (or /run) of any repetition
 };
 
 std::string ratio_text(double r) {
@@ -594,17 +624,22 @@ int main(int argc, char** argv) {
   MedianReporter reporter(isatty(STDOUT_FILENO) ? benchmark::ConsoleReporter::OO_ColorTabular
                                                 : benchmark::ConsoleReporter::OO_Tabular,
                           all_rows);
+  std::fprintf(stderr, "fuzzy_bench: running the benchmarks (the table is printed at the end)...\n");
   benchmark::RunSpecifiedBenchmarks(&reporter);
 
   // ---- medians and ratios ------------------------------------------------------------------
-  std::printf("\nmedian CPU time per iteration over the repetitions of this run:\n");
-  for (const auto& [name, v] : reporter.samples()) {
-    const double m = *reporter.median(name);
-    if (m >= 1e5) {
-      std::printf("  %-26s %12.1f us  (%zu repetitions)\n", name.c_str(), m / 1e3, v.size());
-    } else {
-      std::printf("  %-26s %12.1f ns  (%zu repetitions)\n", name.c_str(), m, v.size());
-    }
+  std::printf("\nCPU time per iteration over the repetitions of this run (iteration = one evaluation;"
+              " KP+KI+KD: one control step of 3; fpid_60s: one run):\n");
+  std::printf("  %-26s %12s %12s %12s %5s %12s\n", "benchmark", "median", "min", "max", "reps", "allocs/it");
+  for (const std::string& name : reporter.order()) {
+    const auto& v = reporter.samples().at(name);
+    const double m = MedianReporter::quantile(v, 0.5);
+    const double lo = *std::min_element(v.begin(), v.end()), hi = *std::max_element(v.begin(), v.end());
+    const bool us = m >= 1e5;
+    const double d = us ? 1e3 : 1.0;
+    const char* unit = us ? "us" : "ns";
+    std::printf("  %-26s %9.1f %s %9.1f %s %9.1f %s %5zu %12.3g\n", name.c_str(), m / d, unit, lo / d, unit,
+                hi / d, unit, v.size(), reporter.allocs(name));
   }
   std::printf("\n");
   auto ratio = [&](const std::string& label, const std::string& key, const std::string& other,

@@ -61,7 +61,7 @@ inline double apply(SNorm s, double a, double b) noexcept {
       return 1.0;
     case SNorm::einstein: return (a + b) / (1.0 + a * b);
     case SNorm::hamacher:
-      if (a == 1.0 || b == 1.0) return 1.0;  // the identity S(a, 1) = 1, exact (no 0.1/0.1)
+      if (a * b == 1.0) return 1.0;  // fuzzylite's formula, rounding included
       return (a + b - 2.0 * a * b) / (1.0 - a * b);
     case SNorm::nilpotent_maximum:
       if (a + b < 1.0) return std::max(a, b);
