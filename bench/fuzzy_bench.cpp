@@ -531,6 +531,22 @@ int main(int argc, char** argv) {
     const std::string label = "scheduler " + g.sched[k]->engine.spec().name;
     accuracy(label, *g.sched[k], *g.sched100[k], *g.sched2000[k]);
   }
+  // An independent reference for our own error: fuzzylite's midpoint rule at resolution 100000
+  // (error ~1e-10 here, falling as 1/N^2) on the first kRefPoints points.
+  {
+    constexpr std::size_t kRefPoints = 256;
+    for (const char* key : {"K_P", "gaussian"}) {
+      const Case& c = *std::find_if(g.cases.begin(), g.cases.end(), [&](const Case& x) { return x.key == key; });
+      Fl ref(c.spec, 100000);
+      Ours& o = *g.ours[c.key];
+      double worst = 0.0;
+      for (std::size_t i = 0; i < kRefPoints; ++i) worst = std::max(worst, std::fabs(o(points()[i]) - ref(points()[i])));
+      char line[200];
+      std::snprintf(line, sizeof line, "max |ours - fuzzylite@100000| %s (first %zu points): %.2e", c.label.c_str(),
+                    kRefPoints, worst);
+      accuracy_lines.push_back(line);
+    }
+  }
   for (const auto& l : accuracy_lines) std::printf("%s\n", l.c_str());
 #endif
   std::fflush(stdout);

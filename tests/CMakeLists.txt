@@ -20,6 +20,7 @@ endif()
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/apps/CMakeLists.txt AND FUZZYTRACK_BUILD_APPS)
   add_subdirectory(apps)
+  add_subdirectory(conformance)
 endif()
 
 # A separate CMake project that finds the installed package, proving find_package(fuzzytrack).

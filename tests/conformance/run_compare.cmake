@@ -1,0 +1,13 @@
+# Runs `fuzzy eval ENGINE POINTS [--compat MODE]` and compares its CSV with a reference table.
+set(args eval ${ENGINE} ${POINTS})
+if(COMPAT)
+  list(APPEND args --compat ${COMPAT})
+endif()
+execute_process(COMMAND ${FUZZY} ${args} OUTPUT_FILE ${OUT} ERROR_VARIABLE err RESULT_VARIABLE rc)
+if(rc)
+  message(FATAL_ERROR "fuzzy eval failed (${rc}): ${err}")
+endif()
+execute_process(COMMAND ${COMPARE} ${REF} ${NAME} centroid ${OUT} ${TOL} RESULT_VARIABLE rc)
+if(rc)
+  message(FATAL_ERROR "fuzzy eval differs from ${REF}")
+endif()
