@@ -134,6 +134,10 @@ int run_eval(const std::string& engine_path, const std::string& csv_path, const 
   std::map<std::string, int> seen;
   for (const Field& f : columns) {
     const auto it = std::find(known.begin(), known.end(), f.text);
+    if (f.text.empty()) {
+      throw fuzzy::Error("empty column name (the first line names the inputs: " + join(known, ",") + ")",
+                         csv_at(file, 1, f.column, header));
+    }
     if (it == known.end()) {
       throw fuzzy::Error("unknown column '" + f.text + "': not an input of engine '" + engine.spec().name + "'" +
                              fuzzy::suggest(f.text, known),

@@ -534,7 +534,7 @@ int main(int argc, char** argv) {
   // An independent reference for our own error: fuzzylite's midpoint rule at resolution 100000
   // (error ~1e-10 here, falling as 1/N^2) on the first kRefPoints points.
   {
-    constexpr std::size_t kRefPoints = 256;
+    constexpr std::size_t kRefPoints = 512;
     for (const char* key : {"K_P", "gaussian"}) {
       const Case& c = *std::find_if(g.cases.begin(), g.cases.end(), [&](const Case& x) { return x.key == key; });
       Fl ref(c.spec, 100000);

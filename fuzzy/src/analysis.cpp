@@ -36,6 +36,8 @@ std::string position(const SourceLocation& w) {
   return s;
 }
 
+std::string terms_count(std::size_t n) { return std::to_string(n) + (n == 1 ? " term" : " terms"); }
+
 std::string pad(const std::string& s, std::size_t width) {
   return s.size() >= width ? s : s + std::string(width - s.size(), ' ');
 }
@@ -283,7 +285,8 @@ void check_unused_input_terms(const EngineSpec& spec, std::vector<Diagnostic>& o
   for (const InputVariable& v : spec.inputs) used.emplace_back(v.terms.size(), false);
   for (const Rule& r : spec.rules) {
     for (const Step& s : r.antecedent) {
-      if (s.kind == Step::Kind::proposition && s.proposition.term != no_term)
+      if (s.kind == Step::Kind::proposition && s.proposition.variable < used.size() &&
+          s.proposition.term < used[s.proposition.variable].size())
         used[s.proposition.variable][s.proposition.term] = true;
     }
   }
@@ -302,7 +305,8 @@ void check_unused_output_terms(const EngineSpec& spec, std::vector<Diagnostic>& 
   std::vector<std::vector<bool>> used;
   for (const OutputVariable& v : spec.outputs) used.emplace_back(v.terms.size(), false);
   for (const Rule& r : spec.rules)
-    for (const Conclusion& c : r.consequent) used[c.variable][c.term] = true;
+    for (const Conclusion& c : r.consequent)
+      if (c.variable < used.size() && c.term < used[c.variable].size()) used[c.variable][c.term] = true;
   for (std::size_t o = 0; o < spec.outputs.size(); ++o) {
     for (std::size_t t = 0; t < spec.outputs[o].terms.size(); ++t) {
       if (used[o][t]) continue;
@@ -584,12 +588,12 @@ std::string summary(const EngineSpec& spec) {
   };
   for (const InputVariable& v : spec.inputs) {
     out << "  input  " << v.name << " on [" << short_number(v.min) << ", " << short_number(v.max) << "], "
-        << v.terms.size() << " terms\n";
+        << terms_count(v.terms.size()) << "\n";
     terms(v);
   }
   for (const OutputVariable& v : spec.outputs) {
     out << "  output " << v.name << " on [" << short_number(v.min) << ", " << short_number(v.max) << "], "
-        << v.terms.size() << " terms, defuzzifier " << name(v.defuzzifier) << ", default "
+        << terms_count(v.terms.size()) << ", defuzzifier " << name(v.defuzzifier) << ", default "
         << (v.default_value ? format_number(*v.default_value) : short_number(v.fallback()) + " (midpoint)")
         << "\n";
     terms(v);

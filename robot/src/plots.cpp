@@ -93,10 +93,9 @@ std::string case_title(const PlotCase& c) {
 std::string trajectory_plot(const PlotCase& c) {
   const PlotRun& first = c.runs.front();
   std::ostringstream b;
-  b << "plot " << quote(first.csv.string()) << " using " << column("x_r", first.has_factors) << ':'
-    << column("y_r", first.has_factors)
-    << " with lines lw 3.5 dt (6,4) lc rgb '#000000' title 'reference', \\\n     " << curves(c, "x", "y")
-    << ", \\\n     " << quote(first.csv.string()) << " every ::0::0 using " << column("x", first.has_factors)
+  b << "plot " << curves(c, "x", "y") << ", \\\n     " << quote(first.csv.string()) << " using "
+    << column("x_r", first.has_factors) << ':' << column("y_r", first.has_factors)
+    << " with lines lw 1.8 dt (5,4) lc rgb '#000000' title 'reference', \\\n     " << quote(first.csv.string()) << " every ::0::0 using " << column("x", first.has_factors)
     << ':' << column("y", first.has_factors)
     << " with points pt 7 ps 1.6 lc rgb '#000000' title 'robot at t = 0', \\\n     "
     << quote(first.csv.string()) << " every ::0::0 using " << column("x_r", first.has_factors) << ':'

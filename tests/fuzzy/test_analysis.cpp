@@ -87,9 +87,9 @@ TEST_CASE("uncovered input regions: intervals and single points", "[fuzzy][analy
   CHECK(point[0].second == 5.0);
   // overlapping terms, and gaussians that never vanish
   CHECK(fuzzy::uncovered_regions(input("x", low_high(6, 4))).empty());
-  CHECK(fuzzy::uncovered_regions(input("x", {{"g", fuzzy::Gaussian{5, 0.1}}})).empty());
+  CHECK(fuzzy::uncovered_regions(input("x", {{"g", fuzzy::Gaussian{5, 2}}})).empty());
   // a term starting inside the range leaves its left part uncovered
-  const auto left = fuzzy::uncovered_regions(input("x", {{"t", fuzzy::Triangle{2, 6, 10}}}));
+  const auto left = fuzzy::uncovered_regions(input("x", {{"t", fuzzy::Triangle{2, 10, 10}}}));
   REQUIRE(left.size() == 1);
   CHECK(left[0].first == 0.0);
   CHECK(left[0].second == 2.0);

@@ -813,6 +813,13 @@ EngineSpec read_engine_spec(const std::string& path) {
   return Interpreter(doc).run();
 }
 
-Engine load_engine(const std::string& path) { return Engine(read_engine_spec(path)); }
+Engine load_engine(const std::string& path) {
+  EngineSpec spec = read_engine_spec(path);
+  try {
+    return Engine(std::move(spec));
+  } catch (const Error& e) {
+    throw e.at(SourceLocation{path, 0, 0, {}});  // errors without a position at least name the file
+  }
+}
 
 }  // namespace fuzzy
