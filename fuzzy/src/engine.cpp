@@ -4,6 +4,7 @@
 #include <array>
 #include <cassert>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 #include <string>
@@ -144,21 +145,49 @@ struct Engine::Impl {
     bool linear = false;  // representable as a Shape
     Shape shape;
     std::vector<double> split;  // points where the adaptive integration should split
+    std::size_t local = 0;      // index among the slots of its output
+  };
+  // The closed-form centroid for max aggregation of clipped (min) or scaled (product)
+  // piecewise-linear sets, with the elementary intervals of the output range and the line of
+  // every consequent set on each of them computed once, at build time.
+  struct FastOutput {
+    bool enabled = false;
+    std::vector<double> p, q;            // elementary intervals
+    std::vector<std::uint32_t> begin;    // lines of interval j: [begin[j], begin[j+1])
+    std::vector<std::uint32_t> local;    // the set (local slot index) of each line
+    std::vector<double> gp, gq;          // its values at the interval's ends (one-sided)
+    std::size_t sets = 0;                // number of local slots
   };
   struct OutputInfo {
     std::vector<std::size_t> conclusions;  // global conclusion indices
     bool exact = false;                    // closed-form path applies
     bool merge = false;                    // max aggregation: merge activations per slot
+    FastOutput fast;
+  };
+  // Rules that are plain conjunctions naming every input once form a table indexed by the
+  // tuple of their terms: only the rules of the nonzero terms are visited.
+  struct RuleTable {
+    bool enabled = false;
+    std::vector<std::size_t> stride;     // per input
+    std::vector<std::uint32_t> begin;    // CSR over keys
+    std::vector<std::uint32_t> rules;
   };
 
   std::vector<std::size_t> input_offset;
   std::size_t term_count = 0;
+  struct FlatTriangle {  // input terms that are finite triangles, evaluated without std::visit
+    bool is = false;
+    double a = 0, b = 0, c = 0;
+  };
+  std::vector<FlatTriangle> flat;  // per input term
   std::vector<Instr> program;
   std::vector<Hedge> hedges;
   std::vector<CompiledRule> rules;
   std::vector<std::size_t> simple_index;
   std::vector<std::size_t> concl_slot;  // per conclusion
+  std::vector<std::size_t> concl_output;
   std::vector<Slot> slots;
+  RuleTable table;
   std::vector<OutputInfo> outputs;
   std::size_t max_stack = 1;
   std::size_t max_points = 2;
@@ -198,6 +227,23 @@ struct Engine::Impl {
   void walk_adaptive(std::size_t o, Workspace& ws, std::size_t n, Visitor& v) const noexcept;
 
   double exact_or_adaptive(std::size_t o, Workspace& ws, std::size_t n) const noexcept;
+  double fast_centroid(std::size_t o, Workspace& ws, std::size_t n) const noexcept;
+  void fire_rule(const CompiledRule& r, double degree, Workspace& ws) const noexcept {
+    degree *= r.weight;
+    if (!(degree > fire)) degree = 0.0;
+    for (std::size_t c = r.concl_begin; c < r.concl_end; ++c) {
+      ws.activation_[c] = degree;
+      if (degree > 0.0) ws.fired_[ws.fired_count_++] = c;
+    }
+  }
+  double simple_degree(const CompiledRule& r, const Workspace& ws) const noexcept {
+    // Zero is absorbing for every t-norm: stop at the first proposition that does not hold.
+    double degree = ws.degrees_[simple_index[r.simple_begin]];
+    for (std::size_t k = r.simple_begin + 1; k < r.simple_end && degree > 0.0; ++k) {
+      degree = apply(spec.conjunction, degree, ws.degrees_[simple_index[k]]);
+    }
+    return degree;
+  }
   double sampled_fuzzylite(std::size_t o, const Workspace& ws, std::size_t n) const noexcept;
   double sampled_octave(std::size_t o, const Workspace& ws, std::size_t n) const noexcept;
 };
@@ -287,6 +333,14 @@ Engine::Engine(EngineSpec spec) {
   for (std::size_t i = 0; i < spec.inputs.size(); ++i) {
     m.input_offset[i] = m.term_count;
     m.term_count += spec.inputs[i].terms.size();
+    for (const Term& t : spec.inputs[i].terms) {
+      Impl::FlatTriangle f;
+      const Triangle* tri = std::get_if<Triangle>(&t.mf);
+      if (tri != nullptr && m.eps == 0.0 && std::isfinite(tri->a) && std::isfinite(tri->c)) {
+        f = {true, tri->a, tri->b, tri->c};
+      }
+      m.flat.push_back(f);
+    }
   }
   m.outputs.resize(spec.outputs.size());
 
@@ -370,6 +424,7 @@ Engine::Engine(EngineSpec spec) {
       }
       m.outputs[c.variable].conclusions.push_back(m.concl_slot.size());
       m.concl_slot.push_back(slot);
+      m.concl_output.push_back(c.variable);
     }
     cr.concl_end = m.concl_slot.size();
     m.rules.push_back(cr);
@@ -401,6 +456,91 @@ Engine::Engine(EngineSpec spec) {
   }
   if (m.max_active > kMaxGauss * 2 - 3 && spec.aggregation == SNorm::probabilistic_sum) {
     for (auto& oi : m.outputs) oi.exact = false;  // polynomial degree too high for the table
+  }
+  // Rule table: every rule a plain conjunction naming each input exactly once.
+  {
+    std::size_t keys = 1;
+    bool ok = !m.rules.empty();
+    m.table.stride.assign(spec.inputs.size(), 0);
+    for (std::size_t i = spec.inputs.size(); i-- > 0;) {
+      m.table.stride[i] = keys;
+      keys *= spec.inputs[i].terms.size();
+      if (keys > (1u << 20)) ok = false;
+    }
+    std::vector<std::size_t> key_of(m.rules.size(), 0);
+    for (std::size_t r = 0; ok && r < m.rules.size(); ++r) {
+      const auto& cr = m.rules[r];
+      if (!cr.simple || cr.simple_end - cr.simple_begin != spec.inputs.size()) {
+        ok = false;
+        break;
+      }
+      std::vector<bool> seen(spec.inputs.size(), false);
+      std::size_t key = 0;
+      for (std::size_t k = cr.simple_begin; k < cr.simple_end; ++k) {
+        const std::size_t deg = m.simple_index[k];
+        std::size_t input = spec.inputs.size() - 1;
+        while (m.input_offset[input] > deg) --input;
+        if (seen[input]) ok = false;
+        seen[input] = true;
+        key += (deg - m.input_offset[input]) * m.table.stride[input];
+      }
+      key_of[r] = key;
+    }
+    if (ok) {
+      m.table.enabled = true;
+      m.table.begin.assign(keys + 1, 0);
+      for (std::size_t r = 0; r < m.rules.size(); ++r) ++m.table.begin[key_of[r] + 1];
+      for (std::size_t k = 0; k < keys; ++k) m.table.begin[k + 1] += m.table.begin[k];
+      m.table.rules.assign(m.rules.size(), 0);
+      std::vector<std::uint32_t> fill(m.table.begin.begin(), m.table.begin.end() - 1);
+      for (std::size_t r = 0; r < m.rules.size(); ++r) m.table.rules[fill[key_of[r]]++] = static_cast<std::uint32_t>(r);
+    }
+  }
+  // Fast closed-form centroid outputs.
+  for (std::size_t o = 0; o < spec.outputs.size(); ++o) {
+    auto& oi = m.outputs[o];
+    std::vector<std::size_t> local_slots;
+    for (std::size_t s = 0; s < m.slots.size(); ++s) {
+      if (m.slots[s].output == o) {
+        m.slots[s].local = local_slots.size();
+        local_slots.push_back(s);
+      }
+    }
+    if (!(oi.exact && oi.merge && spec.aggregation == SNorm::maximum &&
+          spec.outputs[o].defuzzifier == Defuzzifier::centroid && spec.integration == Integration::exact)) {
+      continue;
+    }
+    Impl::FastOutput& f = oi.fast;
+    std::vector<double> nodes;
+    for (std::size_t s : local_slots) nodes.insert(nodes.end(), m.slots[s].shape.x.begin(), m.slots[s].shape.x.end());
+    std::sort(nodes.begin(), nodes.end());
+    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+    bool ok = true;
+    f.begin.push_back(0);
+    for (std::size_t j = 0; j + 1 < nodes.size(); ++j) {
+      const double p = nodes[j], q = nodes[j + 1], mid = 0.5 * (p + q);
+      std::size_t lines = 0;
+      for (std::size_t s : local_slots) {
+        const Shape& sh = m.slots[s].shape;
+        std::size_t i = 0;
+        while (i + 2 < sh.x.size() && sh.x[i + 1] <= mid) ++i;
+        const double x0 = sh.x[i], x1 = sh.x[i + 1], y0 = sh.yr[i], y1 = sh.yl[i + 1];
+        const double slope = (y1 - y0) / (x1 - x0);
+        const double gp = p == x0 ? y0 : y0 + slope * (p - x0);
+        const double gq = q == x1 ? y1 : y0 + slope * (q - x0);
+        if (gp == 0.0 && gq == 0.0) continue;
+        f.local.push_back(static_cast<std::uint32_t>(m.slots[s].local));
+        f.gp.push_back(gp);
+        f.gq.push_back(gq);
+        ++lines;
+      }
+      if (lines > 8) ok = false;  // the local buffers of fast_centroid hold 8
+      f.p.push_back(p);
+      f.q.push_back(q);
+      f.begin.push_back(static_cast<std::uint32_t>(f.local.size()));
+    }
+    f.sets = local_slots.size();
+    f.enabled = ok;
   }
   m.spec = std::move(spec);
   impl_ = std::move(impl);
@@ -453,6 +593,10 @@ Workspace Engine::make_workspace() const {
   ws.points_.assign(points, 0.0);
   ws.line_l_.assign(act, 0.0);
   ws.cursor_.assign(act, 0);
+  ws.fired_.assign(act, 0);
+  ws.nonzero_.assign(std::max<std::size_t>(m.term_count, 1), 0);
+  ws.odometer_.assign(2 * m.spec.inputs.size() + 1, 0);
+  ws.slot_degree_.assign(std::max<std::size_t>(m.slots.size(), 1), 0.0);
   ws.line_r_.assign(act, 0.0);
   const std::size_t slots = std::max<std::size_t>(m.slots.size(), 1);
   ws.cross_.assign(slots * (slots + 1) / 2 + 2, 0.0);
@@ -480,31 +624,57 @@ Status Engine::Impl::fuzzify_and_fire(std::span<const double> in, Workspace& ws)
       if (spec.out_of_range == OutOfRange::clamp) x = std::clamp(x, v.min, v.max);
     }
     double* d = ws.degrees_.data() + input_offset[i];
+    const FlatTriangle* ft = flat.data() + input_offset[i];
     for (std::size_t t = 0; t < v.terms.size(); ++t) {
-      const Membership& mf = v.terms[t].mf;
-      const Triangle* tri = std::get_if<Triangle>(&mf);
-      if (tri != nullptr && eps == 0.0 && std::isfinite(tri->a) && std::isfinite(tri->c)) {
-        d[t] = x < tri->a || x > tri->c ? 0.0
-               : x == tri->b            ? 1.0
-               : x < tri->b             ? (x - tri->a) / (tri->b - tri->a)
-                                        : (tri->c - x) / (tri->c - tri->b);
+      const FlatTriangle& tri = ft[t];
+      if (tri.is) {  // same arithmetic as membership(Triangle): the quotients, not the reciprocals
+        d[t] = x < tri.a || x > tri.c ? 0.0
+               : x == tri.b           ? 1.0
+               : x < tri.b            ? (x - tri.a) / (tri.b - tri.a)
+                                      : (tri.c - x) / (tri.c - tri.b);
         continue;
       }
-      const double mu = membership(mf, x, eps);
+      const double mu = membership(v.terms[t].mf, x, eps);
       d[t] = std::isnan(mu) ? 0.0 : mu;
+    }
+  }
+  ws.fired_count_ = 0;
+  if (table.enabled) {
+    std::fill(ws.activation_.begin(), ws.activation_.end(), 0.0);
+    const std::size_t ni = spec.inputs.size();
+    std::size_t* nz = ws.nonzero_.data();
+    std::size_t* odo = ws.odometer_.data();
+    std::size_t* count = odo + ni;
+    for (std::size_t i = 0; i < ni; ++i) {
+      std::size_t c = 0;
+      const std::size_t off = input_offset[i];
+      for (std::size_t t = 0; t < spec.inputs[i].terms.size(); ++t) {
+        if (ws.degrees_[off + t] > 0.0) nz[off + c++] = t;
+      }
+      if (c == 0) return Status::ok;  // no term of this input holds: no rule fires
+      odo[i] = 0;
+      count[i] = c;
+    }
+    while (true) {
+      std::size_t key = 0;
+      for (std::size_t i = 0; i < ni; ++i) key += nz[input_offset[i] + odo[i]] * table.stride[i];
+      for (std::uint32_t k = table.begin[key]; k < table.begin[key + 1]; ++k) {
+        const CompiledRule& r = rules[table.rules[k]];
+        fire_rule(r, simple_degree(r, ws), ws);
+      }
+      std::size_t i = ni;
+      while (i > 0) {
+        --i;
+        if (++odo[i] < count[i]) break;
+        odo[i] = 0;
+        if (i == 0) return Status::ok;
+      }
     }
   }
   double* stack = ws.stack_.data();
   for (const CompiledRule& r : rules) {
     if (r.simple) {
-      // Zero is absorbing for every t-norm: stop at the first proposition that does not hold.
-      double degree = ws.degrees_[simple_index[r.simple_begin]];
-      for (std::size_t k = r.simple_begin + 1; k < r.simple_end && degree > 0.0; ++k) {
-        degree = apply(spec.conjunction, degree, ws.degrees_[simple_index[k]]);
-      }
-      degree *= r.weight;
-      if (!(degree > fire)) degree = 0.0;
-      for (std::size_t c = r.concl_begin; c < r.concl_end; ++c) ws.activation_[c] = degree;
+      fire_rule(r, simple_degree(r, ws), ws);
       continue;
     }
     std::size_t sp = 0;
@@ -521,9 +691,7 @@ Status Engine::Impl::fuzzify_and_fire(std::span<const double> in, Workspace& ws)
                                                           : apply(spec.disjunction, a, b);
       }
     }
-    double degree = r.weight * stack[0];
-    if (!(degree > fire)) degree = 0.0;
-    for (std::size_t c = r.concl_begin; c < r.concl_end; ++c) ws.activation_[c] = degree;
+    fire_rule(r, stack[0], ws);
   }
   return Status::ok;
 }
@@ -531,9 +699,10 @@ Status Engine::Impl::fuzzify_and_fire(std::span<const double> in, Workspace& ws)
 std::size_t Engine::Impl::gather(std::size_t o, Workspace& ws) const noexcept {
   std::size_t n = 0;
   const OutputInfo& oi = outputs[o];
-  for (std::size_t c : oi.conclusions) {
+  for (std::size_t f = 0; f < ws.fired_count_; ++f) {
+    const std::size_t c = ws.fired_[f];
+    if (concl_output[c] != o) continue;
     const double d = ws.activation_[c];
-    if (!(d > 0.0)) continue;
     const std::size_t s = concl_slot[c];
     if (oi.merge) {
       std::size_t k = 0;
@@ -577,7 +746,7 @@ struct CentroidVisitor {
   void linear(double a, double b, double fa, double fb) noexcept {
     const double w = b - a;
     area += 0.5 * w * (fa + fb);
-    moment += w * (a * (2.0 * fa + fb) + b * (fa + 2.0 * fb)) / 6.0;
+    moment += w * (a * (2.0 * fa + fb) + b * (fa + 2.0 * fb)) * (1.0 / 6.0);
   }
   template <class F>
   void poly(double a, double b, int degree, F&& f) noexcept {
@@ -884,6 +1053,7 @@ double Engine::Impl::exact_or_adaptive(std::size_t o, Workspace& ws, std::size_t
   };
   switch (ov.defuzzifier) {
     case Defuzzifier::centroid: {
+      if (outputs[o].fast.enabled) return fast_centroid(o, ws, n);
       CentroidVisitor c;
       walk(c);
       if (!(c.area > 0.0)) return ov.fallback();
@@ -910,6 +1080,99 @@ double Engine::Impl::exact_or_adaptive(std::size_t o, Workspace& ws, std::size_t
     }
     default: return ov.fallback();
   }
+}
+
+double Engine::Impl::fast_centroid(std::size_t o, Workspace& ws, std::size_t n) const noexcept {
+  const OutputVariable& ov = spec.outputs[o];
+  const FastOutput& f = outputs[o].fast;
+  double* deg = ws.slot_degree_.data();
+  for (std::size_t k = 0; k < f.sets; ++k) deg[k] = 0.0;
+  for (std::size_t k = 0; k < n; ++k) deg[slots[ws.act_slot_[k]].local] = ws.act_degree_[k];
+  const bool clip = spec.implication == TNorm::minimum;
+  CentroidVisitor acc;
+  for (std::size_t j = 0; j < f.p.size(); ++j) {
+    double a0[8], a1[8], dd[8];
+    std::size_t m = 0;
+    for (std::uint32_t l = f.begin[j]; l < f.begin[j + 1]; ++l) {
+      const double d = deg[f.local[l]];
+      if (d > 0.0) {
+        a0[m] = f.gp[l];
+        a1[m] = f.gq[l];
+        dd[m] = d;
+        ++m;
+      }
+    }
+    if (m == 0) continue;
+    const double p = f.p[j], q = f.q[j], w = q - p;
+    auto z = [&](double t) { return t == 0.0 ? p : t == 1.0 ? q : p + w * t; };
+    auto val = [&](std::size_t k, double t) {
+      const double g = a0[k] + (a1[k] - a0[k]) * t;
+      return clip ? std::min(dd[k], g) : dd[k] * g;
+    };
+    // Kinks where a set is clipped: between them every set is linear on the interval.
+    double T[10];
+    std::size_t nt = 0;
+    T[nt++] = 0.0;
+    if (clip) {
+      for (std::size_t k = 0; k < m; ++k) {
+        if ((a0[k] - dd[k]) * (a1[k] - dd[k]) < 0.0) T[nt++] = (dd[k] - a0[k]) / (a1[k] - a0[k]);
+      }
+    }
+    T[nt++] = 1.0;
+    for (std::size_t i = 2; i < nt; ++i) {  // insertion sort of the few kinks; duplicates are harmless
+      const double v = T[i - 1];
+      std::size_t k = i - 1;
+      while (k > 0 && T[k - 1] > v) {
+        T[k] = T[k - 1];
+        --k;
+      }
+      T[k] = v;
+    }
+    for (std::size_t s = 0; s + 1 < nt; ++s) {
+      const double ta = T[s], tb = T[s + 1];
+      if (m == 1) {
+        acc.linear(z(ta), z(tb), val(0, ta), val(0, tb));
+        continue;
+      }
+      double va[8], vb[8];
+      double fa = 0.0, fb = 0.0;
+      for (std::size_t k = 0; k < m; ++k) {
+        va[k] = val(k, ta);
+        vb[k] = val(k, tb);
+        fa = std::max(fa, va[k]);
+        fb = std::max(fb, vb[k]);
+      }
+      // Crossings of two sets inside the sub-interval: the envelope switches lines there.
+      double X[28];
+      std::size_t nx = 0;
+      for (std::size_t a = 0; a < m; ++a) {
+        for (std::size_t b = a + 1; b < m; ++b) {
+          const double da = va[a] - va[b], db = vb[a] - vb[b];
+          if ((da < 0.0 && db > 0.0) || (da > 0.0 && db < 0.0)) {
+            const double u = da / (da - db);
+            if (u > 0.0 && u < 1.0) X[nx++] = u;
+          }
+        }
+      }
+      if (nx > 1) nx = sort_unique(X, nx);
+      double u0 = 0.0, f0 = fa;
+      for (std::size_t c = 0; c <= nx; ++c) {
+        double u1 = 1.0, f1 = fb;
+        if (c < nx) {
+          u1 = X[c];
+          f1 = 0.0;
+          for (std::size_t k = 0; k < m; ++k) f1 = std::max(f1, va[k] + (vb[k] - va[k]) * u1);
+        }
+        const double t0 = u0 == 0.0 ? ta : ta + (tb - ta) * u0;
+        const double t1 = u1 == 1.0 ? tb : ta + (tb - ta) * u1;
+        acc.linear(z(t0), z(t1), f0, f1);
+        u0 = u1;
+        f0 = f1;
+      }
+    }
+  }
+  if (!(acc.area > 0.0)) return ov.fallback();
+  return std::clamp(acc.moment / acc.area, ov.min, ov.max);
 }
 
 // fuzzylite 6.0's integral defuzzifiers, sample for sample (midpoint rule, its 1e-6 comparisons).

@@ -78,6 +78,11 @@ class Workspace {
   std::vector<double> line_l_;       // per activated term: value at the left end of a piece
   std::vector<double> line_r_;       // ... and at its right end
   std::vector<std::size_t> cursor_;  // per activated term: current segment of its shape
+  std::vector<std::size_t> fired_;   // conclusions whose rule fired in this evaluation
+  std::size_t fired_count_ = 0;
+  std::vector<std::size_t> nonzero_; // per input (at its term offset): the terms with μ > 0
+  std::vector<std::size_t> odometer_;// rule-table walk over the nonzero terms
+  std::vector<double> slot_degree_;  // per consequent set of one output: its activation
   std::vector<double> cross_;        // crossings inside one elementary interval
   std::vector<double> stack2_;       // adaptive integration work stack
 };
