@@ -1,4 +1,5 @@
 find_package(Boost 1.74 REQUIRED)  # property_tree (header-only)
+find_package(Threads REQUIRED)     # Engine::evaluate_batch
 
 file(GLOB fuzzy_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*.cpp)
@@ -7,5 +8,5 @@ add_library(fuzzy::fuzzy ALIAS fuzzy)
 target_include_directories(fuzzy PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(fuzzy PUBLIC cxx_std_20)
-target_link_libraries(fuzzy PRIVATE Boost::headers $<BUILD_INTERFACE:fuzzytrack_warnings>)
+target_link_libraries(fuzzy PUBLIC Threads::Threads PRIVATE Boost::headers $<BUILD_INTERFACE:fuzzytrack_warnings>)
 set_target_properties(fuzzy PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME fuzzy)

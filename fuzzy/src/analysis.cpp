@@ -36,7 +36,9 @@ std::string position(const SourceLocation& w) {
   return s;
 }
 
-std::string terms_count(std::size_t n) { return std::to_string(n) + (n == 1 ? " term" : " terms"); }
+std::string terms_count(std::size_t n) {
+  return std::to_string(n) + (n == 1 ? " term" : " terms");
+}
 
 std::string pad(const std::string& s, std::size_t width) {
   return s.size() >= width ? s : s + std::string(width - s.size(), ' ');
@@ -120,7 +122,9 @@ using Box = std::vector<std::pair<std::size_t, Mask>>;  // (input, nonzero mask)
 using Boxes = std::vector<Box>;
 constexpr std::size_t max_boxes = 4096;
 
-bool any_set(const Mask& m) { return std::any_of(m.begin(), m.end(), [](char c) { return c != 0; }); }
+bool any_set(const Mask& m) {
+  return std::any_of(m.begin(), m.end(), [](char c) { return c != 0; });
+}
 
 std::optional<Boxes> conjunction(const Boxes& a, const Boxes& b) {
   Boxes out;
@@ -134,7 +138,8 @@ std::optional<Boxes> conjunction(const Boxes& a, const Boxes& b) {
           z.emplace_back(var, mask);
           continue;
         }
-        for (std::size_t i = 0; i < mask.size(); ++i) it->second[i] = static_cast<char>(it->second[i] && mask[i]);
+        for (std::size_t i = 0; i < mask.size(); ++i)
+          it->second[i] = static_cast<char>(it->second[i] && mask[i]);
         if (!any_set(it->second)) {
           empty = true;
           break;
@@ -158,7 +163,8 @@ class FireCheck {
   Boxes proposition(const Proposition& p) const {
     const std::vector<double>& xs = grids_[p.variable];
     Mask m(xs.size(), 0);
-    for (std::size_t i = 0; i < xs.size(); ++i) m[i] = hedged(p, spec_.inputs[p.variable], xs[i]) > 0.0 ? 1 : 0;
+    for (std::size_t i = 0; i < xs.size(); ++i)
+      m[i] = hedged(p, spec_.inputs[p.variable], xs[i]) > 0.0 ? 1 : 0;
     if (!any_set(m)) return {};
     return {Box{{p.variable, std::move(m)}}};
   }
@@ -182,8 +188,10 @@ class FireCheck {
       } else {
         Boxes u = std::move(*a);
         for (Box& x : *b) u.push_back(std::move(x));
-        if (u.size() > max_boxes) stack.emplace_back(std::nullopt);
-        else stack.emplace_back(std::move(u));
+        if (u.size() > max_boxes)
+          stack.emplace_back(std::nullopt);
+        else
+          stack.emplace_back(std::move(u));
       }
     }
     return stack.size() == 1 && stack.back() && stack.back()->empty();
@@ -273,7 +281,8 @@ std::string interval_text(double a, double b) {
 void check_coverage(const EngineSpec& spec, std::vector<Diagnostic>& out) {
   for (const InputVariable& v : spec.inputs) {
     for (const auto& [a, b] : uncovered_regions(v)) {
-      const std::string where = a == b ? "at " + v.name + " = " + short_number(a, 10) : "on " + interval_text(a, b);
+      const std::string where =
+          a == b ? "at " + v.name + " = " + short_number(a, 10) : "on " + interval_text(a, b);
       out.push_back({Diagnostic::Kind::uncovered_input,
                      "input '" + v.name + "' is not covered " + where + ": every term is 0 there", v.where});
     }
@@ -311,9 +320,10 @@ void check_unused_output_terms(const EngineSpec& spec, std::vector<Diagnostic>& 
     for (std::size_t t = 0; t < spec.outputs[o].terms.size(); ++t) {
       if (used[o][t]) continue;
       const Term& term = spec.outputs[o].terms[t];
-      out.push_back({Diagnostic::Kind::unused_output_term,
-                     "term '" + term.name + "' of output '" + spec.outputs[o].name + "' is concluded by no rule",
-                     term.where});
+      out.push_back(
+          {Diagnostic::Kind::unused_output_term,
+           "term '" + term.name + "' of output '" + spec.outputs[o].name + "' is concluded by no rule",
+           term.where});
     }
   }
 }
@@ -327,13 +337,14 @@ void check_rules(const EngineSpec& spec, std::vector<Diagnostic>& out) {
     if (r.weight == 0.0) {
       out.push_back({Diagnostic::Kind::rule_never_fires, "rule can never fire: its weight is 0", r.where});
     } else if (fire.never_fires(r)) {
-      std::string why = "no input makes its antecedent nonzero (propositions on the same input with disjoint supports)";
+      std::string why =
+          "no input makes its antecedent nonzero (propositions on the same input with disjoint supports)";
       for (const Step& s : r.antecedent) {
         if (s.kind != Step::Kind::proposition) continue;
         if (fire.proposition(s.proposition).empty()) {
           const InputVariable& v = spec.inputs[s.proposition.variable];
-          why = "'" + proposition_text(s.proposition, spec) + "' is 0 over the whole range [" + short_number(v.min) +
-                ", " + short_number(v.max) + "] of " + v.name;
+          why = "'" + proposition_text(s.proposition, spec) + "' is 0 over the whole range [" +
+                short_number(v.min) + ", " + short_number(v.max) + "] of " + v.name;
           break;
         }
       }
@@ -347,8 +358,8 @@ void check_rules(const EngineSpec& spec, std::vector<Diagnostic>& out) {
       const Rule& q = spec.rules[j];
       if (consequent_key(q) == consequent) {
         out.push_back({Diagnostic::Kind::duplicate_rule,
-                       "duplicate rule: same antecedent and consequent as the rule" + at_text(q.where) + " ('" +
-                           rule_text(q, spec) + "')",
+                       "duplicate rule: same antecedent and consequent as the rule" + at_text(q.where) +
+                           " ('" + rule_text(q, spec) + "')",
                        r.where});
         reported = true;
         break;
@@ -406,8 +417,8 @@ void check_table(const EngineSpec& spec, std::vector<Diagnostic>& out) {
     for (std::size_t i = 0; i < row.terms.size(); ++i) {
       for (std::size_t j = 0; j < col.terms.size(); ++j) {
         if (covered[i][j]) continue;
-        std::string msg = "missing combination: no rule for '" + row.name + " is " + row.terms[i].name + " and " +
-                          col.name + " is " + col.terms[j].name + "'";
+        std::string msg = "missing combination: no rule for '" + row.name + " is " + row.terms[i].name +
+                          " and " + col.name + " is " + col.terms[j].name + "'";
         if (spec.outputs.size() > 1) msg += " concluding output '" + spec.outputs[o].name + "'";
         out.push_back({Diagnostic::Kind::missing_combination, msg, where});
       }
@@ -457,13 +468,20 @@ std::string gp_outputs(const std::string& plot, const std::string& stem, const P
 
 std::string_view name(Diagnostic::Kind kind) noexcept {
   switch (kind) {
-    case Diagnostic::Kind::uncovered_input: return "uncovered-input";
-    case Diagnostic::Kind::rule_never_fires: return "rule-never-fires";
-    case Diagnostic::Kind::duplicate_rule: return "duplicate-rule";
-    case Diagnostic::Kind::contradicting_rules: return "contradicting-rules";
-    case Diagnostic::Kind::unused_input_term: return "unused-input-term";
-    case Diagnostic::Kind::unused_output_term: return "unused-output-term";
-    case Diagnostic::Kind::missing_combination: return "missing-combination";
+    case Diagnostic::Kind::uncovered_input:
+      return "uncovered-input";
+    case Diagnostic::Kind::rule_never_fires:
+      return "rule-never-fires";
+    case Diagnostic::Kind::duplicate_rule:
+      return "duplicate-rule";
+    case Diagnostic::Kind::contradicting_rules:
+      return "contradicting-rules";
+    case Diagnostic::Kind::unused_input_term:
+      return "unused-input-term";
+    case Diagnostic::Kind::unused_output_term:
+      return "unused-output-term";
+    case Diagnostic::Kind::missing_combination:
+      return "missing-combination";
   }
   return "warning";
 }
@@ -542,7 +560,8 @@ Surface sample_surface(const Engine& engine, int grid) {
   for (const OutputVariable& v : spec.outputs) s.columns.push_back(v.name);
   auto axis = [&](const InputVariable& v) {
     std::vector<double> xs;
-    for (int k = 0; k < grid; ++k) xs.push_back(k == grid - 1 ? v.max : v.min + (v.max - v.min) * k / (grid - 1));
+    for (int k = 0; k < grid; ++k)
+      xs.push_back(k == grid - 1 ? v.max : v.min + (v.max - v.min) * k / (grid - 1));
     return xs;
   };
   const std::vector<double> first = axis(spec.inputs[0]);
@@ -668,7 +687,8 @@ std::string explain(const Engine& engine, std::span<const double> inputs, int wi
     out << "\ninput " << v.name << " = " << format_number(x);
     if (x < v.min || x > v.max) {
       out << "  (outside [" << short_number(v.min) << ", " << short_number(v.max) << "]";
-      if (spec.out_of_range == OutOfRange::clamp) out << ": clamped to " << short_number(x < v.min ? v.min : v.max);
+      if (spec.out_of_range == OutOfRange::clamp)
+        out << ": clamped to " << short_number(x < v.min ? v.min : v.max);
       if (spec.out_of_range == OutOfRange::extrapolate) out << ": terms evaluated there";
       out << ")";
     }
@@ -746,7 +766,9 @@ std::string gnuplot_surface_script(const Surface& s, std::size_t output, const s
     g << "set pm3d depthorder border lc rgb '#404040' lw 0.3\n";
     g << "set palette rgbformulae 33,13,10\n";
     g << "set contour base\nset cntrparam levels 10\nset key off\n";
-    plot = "splot $surface using 1:2:3 with pm3d notitle, $surface using 1:2:3 with lines nosurface lc rgb 'black' notitle";
+    plot =
+        "splot $surface using 1:2:3 with pm3d notitle, $surface using 1:2:3 with lines nosurface lc rgb "
+        "'black' notitle";
   } else {
     g << "set title " << gp_label(out + "(" + s.columns[0] + ")") << " noenhanced\n";
     g << "set xlabel " << gp_label(s.columns[0]) << " noenhanced\n";
@@ -758,8 +780,9 @@ std::string gnuplot_surface_script(const Surface& s, std::size_t output, const s
   return g.str();
 }
 
-std::string gnuplot_terms_script(const std::string& variable, double lo, double hi, std::span<const Term> terms,
-                                 const std::string& stem, const PlotTerminals& terminals) {
+std::string gnuplot_terms_script(const std::string& variable, double lo, double hi,
+                                 std::span<const Term> terms, const std::string& stem,
+                                 const PlotTerminals& terminals) {
   std::ostringstream g;
   g << "# Terms of '" << variable << "', written by `fuzzy surface`. Run: gnuplot " << stem << ".gp\n";
   g << "$terms << EOD\n" << variable;

@@ -8,6 +8,7 @@
 #include <limits>
 #include <numbers>
 #include <string>
+#include <thread>
 #include <utility>
 
 #include "fuzzy/error.hpp"
@@ -1358,6 +1359,45 @@ Status Engine::evaluate(std::span<const double> inputs, std::span<double> output
   }
   for (std::size_t o = 0; o < m.spec.outputs.size(); ++o) outputs[o] = m.defuzzify(o, ws);
   return Status::ok;
+}
+
+std::size_t Engine::evaluate_batch(std::span<const double> inputs, std::span<double> outputs,
+                                   Workspace& ws) const noexcept {
+  const std::size_t ni = input_count(), no = output_count();
+  const std::size_t rows = std::min(inputs.size() / ni, outputs.size() / no);
+  std::size_t bad = 0;
+  for (std::size_t r = 0; r < rows; ++r) {
+    if (evaluate(inputs.subspan(r * ni, ni), outputs.subspan(r * no, no), ws) != Status::ok) ++bad;
+  }
+  return bad;
+}
+
+std::size_t Engine::evaluate_batch(std::span<const double> inputs, std::span<double> outputs,
+                                   unsigned threads) const {
+  const std::size_t ni = input_count(), no = output_count();
+  const std::size_t rows = std::min(inputs.size() / ni, outputs.size() / no);
+  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  constexpr std::size_t min_rows_per_thread = 2048;
+  threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(1, rows / min_rows_per_thread)));
+  if (threads <= 1) {
+    Workspace ws = make_workspace();
+    return evaluate_batch(inputs, outputs, ws);
+  }
+  std::vector<std::size_t> bad(threads, 0);
+  std::vector<std::thread> pool;
+  const std::size_t chunk = (rows + threads - 1) / threads;
+  for (unsigned t = 0; t < threads; ++t) {
+    const std::size_t begin = std::min(rows, t * chunk), end = std::min(rows, begin + chunk);
+    pool.emplace_back([&, t, begin, end] {
+      Workspace ws = make_workspace();
+      bad[t] = evaluate_batch(inputs.subspan(begin * ni, (end - begin) * ni),
+                              outputs.subspan(begin * no, (end - begin) * no), ws);
+    });
+  }
+  for (auto& th : pool) th.join();
+  std::size_t total = 0;
+  for (std::size_t b : bad) total += b;
+  return total;
 }
 
 std::map<std::string, double> Engine::evaluate(const std::map<std::string, double>& inputs) const {

@@ -325,3 +325,32 @@ TEST_CASE("one engine, many threads: identical results", "[fuzzy][engine][thread
   for (auto& t : threads) t.join();
   for (const auto& r : results) CHECK(r == serial);
 }
+
+TEST_CASE("batch evaluation equals single calls, whatever the thread count", "[fuzzy][engine][batch]") {
+  const Engine kp = load_engine(root + "/rules/paper/kp.ini");
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const std::size_t rows = 10000;
+  std::vector<double> in(2 * rows);
+  for (auto& p : in) p = u(rng);
+  in[6] = std::nan("");  // one bad row
+  std::vector<double> single(rows);
+  Workspace ws = kp.make_workspace();
+  for (std::size_t r = 0; r < rows; ++r) kp.evaluate(std::span<const double>(&in[2 * r], 2), std::span<double>(&single[r], 1), ws);
+  std::vector<double> batch(rows);
+  const long before = g_allocations.load();
+  CHECK(kp.evaluate_batch(in, batch, ws) == 1);
+  CHECK(g_allocations.load() == before);  // the workspace overload allocates nothing
+  auto same = [&](const std::vector<double>& v) {
+    for (std::size_t r = 0; r < rows; ++r) {
+      if (!(v[r] == single[r] || (std::isnan(v[r]) && std::isnan(single[r])))) return false;
+    }
+    return true;
+  };
+  CHECK(same(batch));
+  for (unsigned threads : {1u, 2u, 4u}) {
+    std::vector<double> out(rows);
+    CHECK(kp.evaluate_batch(in, out, threads) == 1);
+    CHECK(same(out));
+  }
+}

@@ -82,8 +82,7 @@ std::string summary(const EngineSpec& spec);
 /// that fire with their strengths and positions, each output term's activation, an ASCII plot of
 /// the aggregated set (`width` × `height` characters) and the result.
 /// @throws fuzzy::Error when inputs.size() differs from the engine's input count.
-std::string explain(const Engine& engine, std::span<const double> inputs, int width = 60,
-                    int height = 12);
+std::string explain(const Engine& engine, std::span<const double> inputs, int width = 60, int height = 12);
 
 /// The aggregated set of `output` after evaluating `inputs`, drawn in `width` × `height` characters
 /// over the output's range, with the result marked below the axis.

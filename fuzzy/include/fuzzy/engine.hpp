@@ -119,6 +119,21 @@ class Engine {
   Status evaluate(std::span<const double> inputs, std::span<double> outputs,
                   Workspace& ws) const noexcept;
 
+  /// Evaluates many rows at once: `inputs` holds rows of input_count() values (row-major),
+  /// `outputs` receives rows of output_count() values. Uses the caller's workspace: noexcept and
+  /// allocation-free. Returns the number of rows whose status was not ok (their outputs are NaN).
+  ///
+  ///     std::vector<double> in(2 * rows), out(rows);
+  ///     engine.evaluate_batch(in, out, ws);
+  std::size_t evaluate_batch(std::span<const double> inputs, std::span<double> outputs,
+                             Workspace& ws) const noexcept;
+
+  /// The same, split into contiguous chunks over `threads` threads (0: all cores, and one thread
+  /// for batches too small to gain). Allocates one workspace per thread; results are identical to
+  /// the single-threaded call whatever the thread count.
+  std::size_t evaluate_batch(std::span<const double> inputs, std::span<double> outputs,
+                             unsigned threads = 0) const;
+
   /// Convenience by name (allocates). Missing inputs are an error.
   /// @throws fuzzy::Error on unknown or missing names, or when evaluation reports a bad status.
   std::map<std::string, double> evaluate(const std::map<std::string, double>& inputs) const;

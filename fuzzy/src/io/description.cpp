@@ -52,9 +52,13 @@ using boost::property_tree::ptree;
 // ------------------------------------------------------------------------------------------------
 // Text helpers
 
-bool is_space(char c) noexcept { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+bool is_space(char c) noexcept {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
+}
 
-char lower(char c) noexcept { return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c; }
+char lower(char c) noexcept {
+  return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c;
+}
 
 std::string lowercase(std::string_view s) {
   std::string out(s);
@@ -107,9 +111,8 @@ std::pair<std::size_t, std::size_t> trimmed(std::string_view s) noexcept {
 }
 
 int to_int(std::size_t v) noexcept {
-  return v > static_cast<std::size_t>(std::numeric_limits<int>::max())
-             ? std::numeric_limits<int>::max()
-             : static_cast<int>(v);
+  return v > static_cast<std::size_t>(std::numeric_limits<int>::max()) ? std::numeric_limits<int>::max()
+                                                                       : static_cast<int>(v);
 }
 
 /// Parses a finite decimal number, with an optional leading '+'.
@@ -428,9 +431,9 @@ struct InlineRule {
 };
 
 const std::vector<std::string> section_kinds{"engine", "input", "output"};
-const std::vector<std::string> engine_keys{"name",         "conjunction", "disjunction", "implication",
-                                           "aggregation",  "out_of_range", "integration", "resolution",
-                                           "rules",        "rule"};
+const std::vector<std::string> engine_keys{"name",        "conjunction",  "disjunction", "implication",
+                                           "aggregation", "out_of_range", "integration", "resolution",
+                                           "rules",       "rule"};
 const std::vector<std::string> input_keys{"range", "term"};
 const std::vector<std::string> output_keys{"range", "term", "defuzzifier", "default"};
 
@@ -529,12 +532,12 @@ class Interpreter {
     }
     const std::string name(words[1].text);
     if (!is_identifier(name)) {
-      throw error(sec, Part::name, 0,
-                  "variable name '" + name + "' is not an identifier (a letter or '_', then letters, digits or '_')");
+      throw error(
+          sec, Part::name, 0,
+          "variable name '" + name + "' is not an identifier (a letter or '_', then letters, digits or '_')");
     }
     if (const auto it = variables_.find(name); it != variables_.end()) {
-      throw error(sec, Part::name, 0,
-                  "variable '" + name + "' is already defined" + first_on(it->second));
+      throw error(sec, Part::name, 0, "variable '" + name + "' is already defined" + first_on(it->second));
     }
     variables_.emplace(name, sec);
     if (kind == "input") {
@@ -556,8 +559,10 @@ class Interpreter {
     const std::string k(words[0].text);
     if (!contains(known, k)) {
       std::string msg = "unknown key '" + k + "' in [" + section + "]";
-      if (k == "defuzzifier" || k == "default") msg += " (only [output] sections have it)";
-      else msg += suggest(k, known);
+      if (k == "defuzzifier" || k == "default")
+        msg += " (only [output] sections have it)";
+      else
+        msg += suggest(k, known);
       throw error(n, Part::key, 0, msg);
     }
     if (k == "term") {
@@ -585,13 +590,20 @@ class Interpreter {
       const auto [text, offset] = value_of(n);
       const std::string s(text);
       try {
-        if (k == "name") spec_.name = s;
-        else if (k == "conjunction") spec_.conjunction = parse_tnorm(s);
-        else if (k == "disjunction") spec_.disjunction = parse_snorm(s);
-        else if (k == "implication") spec_.implication = parse_tnorm(s);
-        else if (k == "aggregation") spec_.aggregation = parse_snorm(s);
-        else if (k == "out_of_range") spec_.out_of_range = parse_out_of_range(s);
-        else if (k == "integration") spec_.integration = parse_integration(s);
+        if (k == "name")
+          spec_.name = s;
+        else if (k == "conjunction")
+          spec_.conjunction = parse_tnorm(s);
+        else if (k == "disjunction")
+          spec_.disjunction = parse_snorm(s);
+        else if (k == "implication")
+          spec_.implication = parse_tnorm(s);
+        else if (k == "aggregation")
+          spec_.aggregation = parse_snorm(s);
+        else if (k == "out_of_range")
+          spec_.out_of_range = parse_out_of_range(s);
+        else if (k == "integration")
+          spec_.integration = parse_integration(s);
       } catch (const Error& e) {
         throw relocate(e, n, Part::value, offset);
       }
@@ -599,8 +611,9 @@ class Interpreter {
         int r = 0;
         const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), r);
         if (ec != std::errc() || ptr != s.data() + s.size() || r < 0) {
-          throw error(n, Part::value, offset,
-                      "resolution must be a non-negative integer (0 = the mode's default), found '" + s + "'");
+          throw error(
+              n, Part::value, offset,
+              "resolution must be a non-negative integer (0 = the mode's default), found '" + s + "'");
         }
         spec_.resolution = r;
       } else if (k == "rules") {
@@ -642,8 +655,9 @@ class Interpreter {
       const std::string k = key_name(n, output ? output_keys : input_keys, sec.key, &term);
       if (k == "term") {
         if (!is_identifier(term)) {
-          throw error(n, Part::name, 0,
-                      "term name '" + term + "' is not an identifier (a letter or '_', then letters, digits or '_')");
+          throw error(
+              n, Part::name, 0,
+              "term name '" + term + "' is not an identifier (a letter or '_', then letters, digits or '_')");
         }
         if (const auto it = terms.find(term); it != terms.end()) {
           throw error(n, Part::name, 0,
@@ -678,7 +692,8 @@ class Interpreter {
       throw error(sec, Part::name, 0, kind + " '" + name + "' has no range (add 'range = MIN MAX')");
     }
     if (v.terms.empty()) {
-      throw error(sec, Part::name, 0, kind + " '" + name + "' has no terms (add 'term NAME = TYPE PARAMETERS...')");
+      throw error(sec, Part::name, 0,
+                  kind + " '" + name + "' has no terms (add 'term NAME = TYPE PARAMETERS...')");
     }
     try {
       validate(v);
@@ -747,8 +762,9 @@ class Interpreter {
       std::error_code ec;
       std::ifstream probe(path);
       if (!probe || std::filesystem::is_directory(p, ec)) {
-        throw error(ref.node, Part::value, ref.offset,
-                    "cannot read rule file '" + path + "' (named here, relative to the description's directory)");
+        throw error(
+            ref.node, Part::value, ref.offset,
+            "cannot read rule file '" + path + "' (named here, relative to the description's directory)");
       }
       std::vector<Rule> rules;
       try {
