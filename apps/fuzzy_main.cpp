@@ -65,8 +65,9 @@ fuzzy::Engine with_mode(fuzzy::Engine engine, const std::string& compat, int res
   if (!compat.empty()) return engine.with_integration(fuzzy::parse_integration(compat), resolution);
   if (resolution > 0) {
     if (engine.spec().integration == fuzzy::Integration::exact) {
-      std::cerr << "fuzzy: warning: --resolution has no effect with exact integration (add --compat fuzzylite "
-                   "or --compat octave)\n";
+      std::cerr
+          << "fuzzy: warning: --resolution has no effect with exact integration (add --compat fuzzylite "
+             "or --compat octave)\n";
       return engine;
     }
     return engine.with_integration(engine.spec().integration, resolution);
@@ -122,8 +123,9 @@ int run_eval(const std::string& engine_path, const std::string& csv_path, const 
   std::string header;
   int line_no = 1;
   if (!std::getline(in, header)) {
-    throw fuzzy::Error("empty CSV input: the first line must name the inputs (" + join(input_names(engine), ",") + ")",
-                       fuzzy::SourceLocation{file, 0, 0, {}});
+    throw fuzzy::Error(
+        "empty CSV input: the first line must name the inputs (" + join(input_names(engine), ",") + ")",
+        fuzzy::SourceLocation{file, 0, 0, {}});
   }
   if (!header.empty() && header.back() == '\r') header.pop_back();
   if (header.rfind("\xEF\xBB\xBF", 0) == 0) header.erase(0, 3);
@@ -139,8 +141,8 @@ int run_eval(const std::string& engine_path, const std::string& csv_path, const 
                          csv_at(file, 1, f.column, header));
     }
     if (it == known.end()) {
-      throw fuzzy::Error("unknown column '" + f.text + "': not an input of engine '" + engine.spec().name + "'" +
-                             fuzzy::suggest(f.text, known),
+      throw fuzzy::Error("unknown column '" + f.text + "': not an input of engine '" + engine.spec().name +
+                             "'" + fuzzy::suggest(f.text, known),
                          csv_at(file, 1, f.column, header));
     }
     if (seen.count(f.text))
@@ -150,8 +152,8 @@ int run_eval(const std::string& engine_path, const std::string& csv_path, const 
   }
   for (const std::string& name : known) {
     if (!seen.count(name)) {
-      throw fuzzy::Error("missing column for input '" + name + "' (the first line must name every input: " +
-                             join(known, ",") + ")",
+      throw fuzzy::Error("missing column for input '" + name +
+                             "' (the first line must name every input: " + join(known, ",") + ")",
                          csv_at(file, 1, static_cast<int>(header.size()) + 1, header));
     }
   }
@@ -186,7 +188,8 @@ int run_eval(const std::string& engine_path, const std::string& csv_path, const 
     }
     const fuzzy::Status status = engine.evaluate(inputs, outputs, ws);
     if (status == fuzzy::Status::out_of_range) {
-      std::cerr << file << ":" << line_no << ": warning: an input is outside its range (out_of_range = error): "
+      std::cerr << file << ":" << line_no
+                << ": warning: an input is outside its range (out_of_range = error): "
                 << "the outputs are nan\n";
     }
     out.clear();
@@ -230,8 +233,7 @@ int run_explain(const std::string& engine_path, const std::vector<std::string>& 
       throw UsageError("expected NAME=VALUE, found '" + a + "' (inputs: " + join(known, ", ") + ")");
     const std::string name = a.substr(0, eq);
     const auto it = std::find(known.begin(), known.end(), name);
-    if (it == known.end())
-      throw UsageError("unknown input '" + name + "'" + fuzzy::suggest(name, known));
+    if (it == known.end()) throw UsageError("unknown input '" + name + "'" + fuzzy::suggest(name, known));
     double v = 0.0;
     if (!parse_value(a.substr(eq + 1), v))
       throw UsageError("expected a number for input '" + name + "', found '" + a.substr(eq + 1) + "'");
@@ -241,7 +243,8 @@ int run_explain(const std::string& engine_path, const std::vector<std::string>& 
   }
   std::vector<double> inputs;
   for (std::size_t i = 0; i < known.size(); ++i) {
-    if (!values[i]) throw UsageError("missing value for input '" + known[i] + "' (give " + known[i] + "=VALUE)");
+    if (!values[i])
+      throw UsageError("missing value for input '" + known[i] + "' (give " + known[i] + "=VALUE)");
     inputs.push_back(*values[i]);
   }
   std::cout << fuzzy::explain(engine, inputs, width, height);
@@ -309,7 +312,8 @@ void write_file(const fs::path& path, const std::string& text) {
 bool run_gnuplot(const fs::path& gnuplot, const fs::path& dir, const std::string& stem) {
   FILE* p = ::popen((shell_quote(gnuplot.string()) + " >/dev/null").c_str(), "w");
   if (p == nullptr) return false;
-  const std::string commands = "cd " + gnuplot_quote(dir.string()) + "\nload " + gnuplot_quote(stem + ".gp") + "\n";
+  const std::string commands =
+      "cd " + gnuplot_quote(dir.string()) + "\nload " + gnuplot_quote(stem + ".gp") + "\n";
   std::fputs(commands.c_str(), p);
   return ::pclose(p) == 0;
 }
@@ -319,7 +323,8 @@ int run_surface(const std::string& engine_path, int grid, const std::string& out
   const fuzzy::Surface s = fuzzy::sample_surface(engine, grid);
   std::string csv = join(s.columns, ",") + "\n";
   for (const auto& row : s.rows) {
-    for (std::size_t c = 0; c < row.size(); ++c) csv += fuzzy::format_number(row[c]) + (c + 1 < row.size() ? "," : "\n");
+    for (std::size_t c = 0; c < row.size(); ++c)
+      csv += fuzzy::format_number(row[c]) + (c + 1 < row.size() ? "," : "\n");
   }
   if (out_dir.empty()) {
     std::fputs(csv.c_str(), stdout);
@@ -339,7 +344,8 @@ int run_surface(const std::string& engine_path, int grid, const std::string& out
   }
   const fuzzy::PlotTerminals terminals = gnuplot_terminals(*gnuplot);
   if (terminals.png.empty() && !terminals.svg) {
-    std::cerr << "fuzzy: warning: gnuplot has neither a png nor an svg terminal: wrote the CSV and scripts only\n";
+    std::cerr
+        << "fuzzy: warning: gnuplot has neither a png nor an svg terminal: wrote the CSV and scripts only\n";
   }
   const fuzzy::EngineSpec& spec = engine.spec();
   std::vector<std::pair<std::string, std::string>> scripts;  // stem, text
@@ -349,10 +355,10 @@ int run_surface(const std::string& engine_path, int grid, const std::string& out
   }
   for (const auto& v : spec.inputs)
     scripts.emplace_back("terms_" + v.name, fuzzy::gnuplot_terms_script(v.name, v.min, v.max, v.terms,
-                                                                         "terms_" + v.name, terminals));
+                                                                        "terms_" + v.name, terminals));
   for (const auto& v : spec.outputs)
     scripts.emplace_back("terms_" + v.name, fuzzy::gnuplot_terms_script(v.name, v.min, v.max, v.terms,
-                                                                         "terms_" + v.name, terminals));
+                                                                        "terms_" + v.name, terminals));
   int failures = 0;
   for (const auto& [stem, text] : scripts) {
     write_file(dir / (stem + ".gp"), text);
@@ -373,9 +379,10 @@ int run_surface(const std::string& engine_path, int grid, const std::string& out
 
 int main(int argc, char** argv) {
   const std::string version = "fuzzy " FUZZYTRACK_VERSION;
-  CLI::App app{"Evaluate, check, explain and plot fuzzy engines described in .ini/.json/.xml files "
-               "(docs/cli.md, docs/engine-files.md).",
-               "fuzzy"};
+  CLI::App app{
+      "Evaluate, check, explain and plot fuzzy engines described in .ini/.json/.xml files "
+      "(docs/cli.md, docs/engine-files.md).",
+      "fuzzy"};
   app.set_version_flag("--version", version);
   app.require_subcommand(1);
 
@@ -383,8 +390,9 @@ int main(int argc, char** argv) {
   std::string compat;
   int resolution = 0;
   auto add_mode_options = [&](CLI::App* sub) {
-    sub->add_option("--compat", compat, "integrate like a peer: fuzzylite (midpoint rule, 100 samples) or octave "
-                                        "(trapezoid rule, 101 samples); exact by default")
+    sub->add_option("--compat", compat,
+                    "integrate like a peer: fuzzylite (midpoint rule, 100 samples) or octave "
+                    "(trapezoid rule, 101 samples); exact by default")
         ->check(CLI::IsMember({"fuzzylite", "octave", "exact"}));
     sub->add_option("--resolution", resolution, "samples of the --compat mode (0 = its default)")
         ->check(CLI::NonNegativeNumber);
@@ -407,18 +415,22 @@ int main(int argc, char** argv) {
   int height = 12;
   explain->add_option("ENGINE", engine_path, "engine description (.ini, .json, .xml)")->required();
   explain->add_option("INPUTS", assignments, "one NAME=VALUE per input, e.g. e=0.3 de=-0.7")->required();
-  explain->add_option("--width", width, "columns of the plot of the aggregated set")->check(CLI::Range(10, 400));
-  explain->add_option("--height", height, "rows of the plot of the aggregated set")->check(CLI::Range(2, 100));
+  explain->add_option("--width", width, "columns of the plot of the aggregated set")
+      ->check(CLI::Range(10, 400));
+  explain->add_option("--height", height, "rows of the plot of the aggregated set")
+      ->check(CLI::Range(2, 100));
   add_mode_options(explain);
 
-  CLI::App* surface = app.add_subcommand("surface", "control surface of a one- or two-input engine as CSV, "
-                                                    "and with --out gnuplot PNG/SVG plots");
+  CLI::App* surface = app.add_subcommand("surface",
+                                         "control surface of a one- or two-input engine as CSV, "
+                                         "and with --out gnuplot PNG/SVG plots");
   int grid = 41;
   std::string out_dir;
   surface->add_option("ENGINE", engine_path, "engine description (.ini, .json, .xml)")->required();
   surface->add_option("--grid", grid, "points per input (default 41)")->check(CLI::Range(2, 10000));
-  surface->add_option("--out", out_dir, "directory for surface.csv, gnuplot scripts and plots "
-                                        "(default: CSV to standard output)");
+  surface->add_option("--out", out_dir,
+                      "directory for surface.csv, gnuplot scripts and plots "
+                      "(default: CSV to standard output)");
 
   for (CLI::App* sub : {eval, check, explain, surface}) sub->set_version_flag("--version", version);
 

@@ -1,8 +1,7 @@
 // Tests of fuzzy/analysis.hpp: the warnings of `fuzzy check` on small crafted engines, the
 // coverage scan, surface sampling and the text views.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -47,7 +46,8 @@ std::vector<fuzzy::Term> low_high(double low_end, double high_start) {
 
 std::vector<fuzzy::Diagnostic> of_kind(const std::vector<fuzzy::Diagnostic>& all, Kind k) {
   std::vector<fuzzy::Diagnostic> out;
-  std::copy_if(all.begin(), all.end(), std::back_inserter(out), [k](const fuzzy::Diagnostic& d) { return d.kind == k; });
+  std::copy_if(all.begin(), all.end(), std::back_inserter(out),
+               [k](const fuzzy::Diagnostic& d) { return d.kind == k; });
   return out;
 }
 
@@ -94,7 +94,8 @@ TEST_CASE("uncovered input regions: intervals and single points", "[fuzzy][analy
   CHECK(left[0].first == 0.0);
   CHECK(left[0].second == 2.0);
 
-  const auto warnings = of_kind(fuzzy::check_engine(engine(low_high(3, 7), full_table)), Kind::uncovered_input);
+  const auto warnings =
+      of_kind(fuzzy::check_engine(engine(low_high(3, 7), full_table)), Kind::uncovered_input);
   REQUIRE(warnings.size() == 1);
   CHECK_THAT(warnings[0].message, Catch::Contains("input 'x'") && Catch::Contains("[3, 7]"));
 }
@@ -103,10 +104,10 @@ TEST_CASE("rules that can never fire", "[fuzzy][analysis][rules]") {
   std::vector<fuzzy::Term> terms = low_high(3, 7);
   terms.push_back({"far", fuzzy::Triangle{20, 25, 30}});  // outside the range [0, 10]
   const std::string rules = std::string(full_table) +
-                            "if x is far then y is big\n"                      // line 5: 0 everywhere
-                            "if x is low and x is high then y is small\n"      // line 6: disjoint supports
-                            "if x is not far then y is small\n"                // line 7: fires (not 0 = 1)
-                            "if x is far or z is a then y is big\n"            // line 8: fires through z
+                            "if x is far then y is big\n"                     // line 5: 0 everywhere
+                            "if x is low and x is high then y is small\n"     // line 6: disjoint supports
+                            "if x is not far then y is small\n"               // line 7: fires (not 0 = 1)
+                            "if x is far or z is a then y is big\n"           // line 8: fires through z
                             "if x is low and z is a then y is big with 0\n";  // line 9: weight 0
   const auto warnings = of_kind(fuzzy::check_engine(engine(terms, rules)), Kind::rule_never_fires);
   REQUIRE(warnings.size() == 3);
@@ -118,13 +119,14 @@ TEST_CASE("rules that can never fire", "[fuzzy][analysis][rules]") {
   CHECK_THAT(warnings[2].message, Catch::Contains("weight is 0"));
 
   // overlapping supports: the conjunction can fire
-  const auto overlap = engine(low_high(6, 4), std::string(full_table) + "if x is low and x is high then y is big\n");
+  const auto overlap =
+      engine(low_high(6, 4), std::string(full_table) + "if x is low and x is high then y is big\n");
   CHECK(of_kind(fuzzy::check_engine(overlap), Kind::rule_never_fires).empty());
 }
 
 TEST_CASE("duplicate and contradicting rules", "[fuzzy][analysis][rules]") {
   const std::string rules = std::string(full_table) +
-                            "if z is a and x is low then y is small\n"  // line 5: duplicate of line 1
+                            "if z is a and x is low then y is small\n"   // line 5: duplicate of line 1
                             "if x is high and z is b then y is small\n"  // line 6: contradicts line 4
                             "if x is low or z is b then y is big\n"      // line 7
                             "if z is b or x is low then y is big\n";     // line 8: duplicate of line 7
@@ -209,8 +211,8 @@ TEST_CASE("control surface of the K_P engine", "[fuzzy][analysis][surface]") {
   y.name = "y";
   y.terms = {{"small", fuzzy::Triangle{0, 0, 1}}, {"big", fuzzy::Triangle{0, 1, 1}}};
   one.outputs.push_back(y);
-  one.rules = fuzzy::parse_rules("if x is low then y is small\nif x is high then y is big\n", "<test>", one.inputs,
-                                 one.outputs);
+  one.rules = fuzzy::parse_rules("if x is low then y is small\nif x is high then y is big\n", "<test>",
+                                 one.inputs, one.outputs);
   const fuzzy::Surface curve = fuzzy::sample_surface(fuzzy::Engine(one), 11);
   CHECK(curve.inputs == 1);
   CHECK(curve.rows.size() == 11);
@@ -231,7 +233,8 @@ TEST_CASE("format_number gives the shortest round trip", "[fuzzy][analysis]") {
     CHECK(std::stod(fuzzy::format_number(v)) == v);
 }
 
-TEST_CASE("explain shows memberships, fired rules, activations and the result", "[fuzzy][analysis][explain]") {
+TEST_CASE("explain shows memberships, fired rules, activations and the result",
+          "[fuzzy][analysis][explain]") {
   const fuzzy::Engine kp = fuzzy::load_engine(source_dir + "/rules/paper/kp.ini");
   const std::vector<double> in{0.3, -0.7};
   const std::string text = fuzzy::explain(kp, in);
@@ -245,7 +248,8 @@ TEST_CASE("explain shows memberships, fired rules, activations and the result", 
   CHECK_THAT(text, Catch::Contains("rules fired: 4 of 25"));
   CHECK_THAT(text, Catch::Contains("kp.rules:7:13: if e is PS and de is NS then kp is PM"));
   CHECK_THAT(text, Catch::Contains("  * PM  0.6 "));
-  CHECK_THAT(text, Catch::Contains("kp = " + fuzzy::format_number(kp.evaluate({{"e", 0.3}, {"de", -0.7}}).at("kp"))));
+  CHECK_THAT(text, Catch::Contains("kp = " +
+                                   fuzzy::format_number(kp.evaluate({{"e", 0.3}, {"de", -0.7}}).at("kp"))));
   CHECK_THROWS_AS(fuzzy::explain(kp, std::vector<double>{0.3}), fuzzy::Error);
 
   // the plot: height rows, the axis, the labels and the marker of the result
@@ -264,8 +268,10 @@ TEST_CASE("summary lists variables, terms, operators and rules", "[fuzzy][analys
   CHECK_THAT(text, Catch::StartsWith("engine 'kp' from "));
   CHECK_THAT(text, Catch::Contains("input  e on [-1, 1], 5 terms"));
   CHECK_THAT(text, Catch::Contains("NB  triangle -1.5 -1 -0.5"));
-  CHECK_THAT(text, Catch::Contains("output kp on [0, 1], 4 terms, defuzzifier centroid, default 0.6666666666666666"));
-  CHECK_THAT(text, Catch::Contains("conjunction minimum, disjunction maximum, implication minimum, aggregation maximum"));
+  CHECK_THAT(text, Catch::Contains(
+                       "output kp on [0, 1], 4 terms, defuzzifier centroid, default 0.6666666666666666"));
+  CHECK_THAT(text, Catch::Contains(
+                       "conjunction minimum, disjunction maximum, implication minimum, aggregation maximum"));
   CHECK_THAT(text, Catch::Contains("rules: 25"));
 }
 
@@ -282,7 +288,8 @@ TEST_CASE("gnuplot scripts carry their data and name their outputs", "[fuzzy][an
   // a blank line between the blocks of the first input, as pm3d needs
   CHECK_THAT(script, Catch::Contains("\n\n0 -1 "));
   const auto& e = kp.spec().inputs[0];
-  const std::string terms = fuzzy::gnuplot_terms_script(e.name, e.min, e.max, e.terms, "terms_e", {"png", false});
+  const std::string terms =
+      fuzzy::gnuplot_terms_script(e.name, e.min, e.max, e.terms, "terms_e", {"png", false});
   CHECK_THAT(terms, Catch::Contains("$terms << EOD\ne NB NS Z PS PB\n-1 "));
   CHECK_THAT(terms, Catch::Contains("set output 'terms_e.png'"));
   CHECK_THAT(terms, !Catch::Contains("svg"));

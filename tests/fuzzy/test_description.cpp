@@ -2,7 +2,6 @@
 // number syntax, rule files and inline rules, and one malformed file per diagnostic
 // (tests/data/bad_description/) with its expected line and column.
 #include <catch2/catch.hpp>
-
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -67,9 +66,10 @@ term big = triangle 0 1 1
 /// Everything that defines the engine, as text, to compare specs read from different formats.
 std::string describe(const fuzzy::EngineSpec& s) {
   std::string d = s.name + "|" + std::string(fuzzy::name(s.conjunction)) + "|" +
-                  std::string(fuzzy::name(s.disjunction)) + "|" + std::string(fuzzy::name(s.implication)) + "|" +
-                  std::string(fuzzy::name(s.aggregation)) + "|" + std::string(fuzzy::name(s.out_of_range)) + "|" +
-                  std::string(fuzzy::name(s.integration)) + "|" + std::to_string(s.resolution) + "\n";
+                  std::string(fuzzy::name(s.disjunction)) + "|" + std::string(fuzzy::name(s.implication)) +
+                  "|" + std::string(fuzzy::name(s.aggregation)) + "|" +
+                  std::string(fuzzy::name(s.out_of_range)) + "|" + std::string(fuzzy::name(s.integration)) +
+                  "|" + std::to_string(s.resolution) + "\n";
   auto terms = [&](const auto& v) {
     for (const fuzzy::Term& t : v.terms) {
       d += "  " + t.name + " " + std::string(fuzzy::type_name(t.mf));
@@ -226,7 +226,8 @@ term big = triangle 0 1 1
   CHECK(s.rules[1].where.column == 8);
 }
 
-TEST_CASE("rule files: comma-separated, relative to the description, then inline rules", "[fuzzy][description]") {
+TEST_CASE("rule files: comma-separated, relative to the description, then inline rules",
+          "[fuzzy][description]") {
   TempDir dir;
   dir.write("rules/a.rules", "if x is low then y is small\n");
   dir.write("rules/b.rules", "if x is high then y is big\n");
@@ -284,10 +285,18 @@ struct Expected {
 
 TEST_CASE("one malformed description per diagnostic, with its position", "[fuzzy][description][errors]") {
   const std::vector<Expected> cases{
-      {"unknown_key.ini", "unknown_key.ini", 4, 1, {"unknown key 'conjuction'", "did you mean 'conjunction'?"}},
+      {"unknown_key.ini",
+       "unknown_key.ini",
+       4,
+       1,
+       {"unknown key 'conjuction'", "did you mean 'conjunction'?"}},
       {"unknown_output_key.ini", "unknown_output_key.ini", 13, 1, {"did you mean 'defuzzifier'?"}},
       {"default_in_input.ini", "default_in_input.ini", 8, 1, {"unknown key 'default'", "[output]"}},
-      {"unknown_section.ini", "unknown_section.ini", 6, 2, {"unknown section [inptu x]", "did you mean 'input'?"}},
+      {"unknown_section.ini",
+       "unknown_section.ini",
+       6,
+       2,
+       {"unknown section [inptu x]", "did you mean 'input'?"}},
       {"engine_with_name.ini", "engine_with_name.ini", 2, 9, {"[engine] takes no name"}},
       {"bad_variable_name.ini", "bad_variable_name.ini", 6, 8, {"'1x' is not an identifier"}},
       {"term_without_name.ini", "term_without_name.ini", 8, 1, {"expected one term name"}},
@@ -310,10 +319,18 @@ TEST_CASE("one malformed description per diagnostic, with its position", "[fuzzy
       {"unknown_out_of_range.ini", "unknown_out_of_range.ini", 4, 16, {"'clip'"}},
       {"unknown_integration.ini", "unknown_integration.ini", 4, 15, {"'exakt'", "did you mean 'exact'?"}},
       {"bad_resolution.ini", "bad_resolution.ini", 4, 14, {"non-negative integer"}},
-      {"unknown_defuzzifier.ini", "unknown_defuzzifier.ini", 13, 15, {"'centriod'", "did you mean 'centroid'?"}},
+      {"unknown_defuzzifier.ini",
+       "unknown_defuzzifier.ini",
+       13,
+       15,
+       {"'centriod'", "did you mean 'centroid'?"}},
       {"missing_rules_file.ini", "missing_rules_file.ini", 4, 19, {"cannot read rule file", "missing.rules"}},
       {"rule_error.ini", "rule_error.rules", 3, 9, {"unknown term 'lwo'", "did you mean 'low'?"}},
-      {"inline_rule_error.ini", "inline_rule_error.ini", 5, 30, {"unknown term 'smal'", "did you mean 'small'?"}},
+      {"inline_rule_error.ini",
+       "inline_rule_error.ini",
+       5,
+       30,
+       {"unknown term 'smal'", "did you mean 'small'?"}},
       {"missing_bracket.ini", "missing_bracket.ini", 11, 10, {"expected ']'"}},
       {"no_equals.ini", "no_equals.ini", 7, 1, {"expected 'key = value'"}},
       {"key_outside_section.ini", "key_outside_section.ini", 1, 1, {"before any section"}},
@@ -342,7 +359,8 @@ TEST_CASE("one malformed description per diagnostic, with its position", "[fuzzy
           CHECK_FALSE(e.location()->line_text.empty());
           // printed like a compiler: file:line:col: error: message, the line, a caret
           const std::string prefix = e.location()->file + ":" + std::to_string(c.line) +
-                                     (c.column > 0 ? ":" + std::to_string(c.column) : std::string()) + ": error: ";
+                                     (c.column > 0 ? ":" + std::to_string(c.column) : std::string()) +
+                                     ": error: ";
           CHECK_THAT(std::string(e.what()), Catch::StartsWith(prefix));
         }
       }
