@@ -168,6 +168,7 @@ int run_eval(const std::string& engine_path, const std::string& csv_path, const 
   std::vector<double> inputs(engine.input_count());
   std::vector<double> read(columns.size());
   std::vector<double> outputs(engine.output_count());
+  std::size_t bad_rows = 0;
   std::string line;
   while (std::getline(in, line)) {
     ++line_no;
@@ -187,10 +188,21 @@ int run_eval(const std::string& engine_path, const std::string& csv_path, const 
       inputs[index[c]] = read[c];
     }
     const fuzzy::Status status = engine.evaluate(inputs, outputs, ws);
-    if (status == fuzzy::Status::out_of_range) {
-      std::cerr << file << ":" << line_no
-                << ": warning: an input is outside its range (out_of_range = error): "
-                << "the outputs are nan\n";
+    if (status != fuzzy::Status::ok) {
+      // The row is still written (NaN outputs) so nothing is lost; the run exits with 1.
+      ++bad_rows;
+      std::size_t c = 0;
+      while (c + 1 < fields.size() &&
+             !(status == fuzzy::Status::nan_input ? std::isnan(read[c])
+                                                  : read[c] < engine.spec().inputs[index[c]].min ||
+                                                        read[c] > engine.spec().inputs[index[c]].max)) {
+        ++c;
+      }
+      const std::string what = status == fuzzy::Status::nan_input
+                                   ? "input '" + columns[c].text + "' is nan: the outputs are nan"
+                                   : "input '" + columns[c].text +
+                                         "' is outside its range (out_of_range = error): the outputs are nan";
+      std::cerr << fuzzy::Error(what, csv_at(file, line_no, fields[c].column, line)).what() << "\n";
     }
     out.clear();
     for (double v : read) out += fuzzy::format_number(v) + ",";
@@ -198,7 +210,7 @@ int run_eval(const std::string& engine_path, const std::string& csv_path, const 
       out += fuzzy::format_number(outputs[o]) + (o + 1 < outputs.size() ? "," : "\n");
     std::fputs(out.c_str(), stdout);
   }
-  return 0;
+  return bad_rows == 0 ? 0 : 1;
 }
 
 // ------------------------------------------------------------------------------------------------

@@ -7,26 +7,26 @@
 // Flags and I/O only; the experiment is robot::Experiment.
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <fuzzy/error.hpp>
 #include <iostream>
 #include <map>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
-
-#include <CLI/CLI.hpp>
-#include <fuzzy/error.hpp>
-#include <nlohmann/json.hpp>
 
 #include "robot/experiment.hpp"
 #include "robot/metrics.hpp"
@@ -69,11 +69,11 @@ struct Units {
   const char* unit;
 };
 const std::map<std::string_view, const char*> metric_units{
-    {"IAE_p", "m s"},      {"ISE_p", "m² s"},   {"RMS_p", "m"},         {"MAX_p", "m"},
-    {"RMS_p_lap2", "m"},   {"MAX_p_lap2", "m"}, {"IAE_phi", "rad s"},   {"ISE_phi", "rad² s"},
-    {"RMS_phi", "rad"},    {"MAX_phi", "rad"},  {"RMS_phi_lap2", "rad"}, {"MAX_phi_lap2", "rad"},
-    {"IAE_ex", "m s"},     {"IAE_ey", "m s"},   {"Ts_p", "s"},          {"Ts_phi", "s"},
-    {"TV_v", "m/s"},       {"TV_w", "rad/s"},   {"E_u", "SI² s"},       {"E_fb", "SI² s"}};
+    {"IAE_p", "m s"},    {"ISE_p", "m² s"},   {"RMS_p", "m"},          {"MAX_p", "m"},
+    {"RMS_p_lap2", "m"}, {"MAX_p_lap2", "m"}, {"IAE_phi", "rad s"},    {"ISE_phi", "rad² s"},
+    {"RMS_phi", "rad"},  {"MAX_phi", "rad"},  {"RMS_phi_lap2", "rad"}, {"MAX_phi_lap2", "rad"},
+    {"IAE_ex", "m s"},   {"IAE_ey", "m s"},   {"Ts_p", "s"},           {"Ts_phi", "s"},
+    {"TV_v", "m/s"},     {"TV_w", "rad/s"},   {"E_u", "SI² s"},        {"E_fb", "SI² s"}};
 
 // %-width column text; UTF-8 aware enough for the superscripts in the unit strings.
 std::string pad(const std::string& s, std::size_t width, bool right) {
@@ -134,8 +134,10 @@ std::optional<std::string> gnuplot_png_terminal(bool& has_svg) {
   std::string out;
   const int rc = run_command("gnuplot -e 'set terminal'", out);
   if (rc != 0) return std::nullopt;
-  auto has = [&](const char* t) { return out.find(std::string("\n") + t + " ") != std::string::npos ||
-                                         out.find(std::string(" ") + t + " ") != std::string::npos; };
+  auto has = [&](const char* t) {
+    return out.find(std::string("\n") + t + " ") != std::string::npos ||
+           out.find(std::string(" ") + t + " ") != std::string::npos;
+  };
   has_svg = has("svg");
   if (has("pngcairo")) return std::string("pngcairo");
   if (has("png")) return std::string("png");
@@ -148,8 +150,18 @@ class Progress {
   void step(const std::string& what) {
     std::lock_guard<std::mutex> lock(mutex_);
     ++done_;
+    what_ = what;
     if (!enabled_) return;
     std::fprintf(stderr, "\r\033[K[%zu/%zu] %s", done_, total_, what.c_str());
+    std::fflush(stderr);
+  }
+  /// Fraction done of the current run (single-threaded use).
+  void within(double fraction) {
+    if (!enabled_) return;
+    const auto now = std::chrono::steady_clock::now();  // at most 10 updates a second
+    if (now - last_ < std::chrono::milliseconds(100) && fraction < 1.0) return;
+    last_ = now;
+    std::fprintf(stderr, "\r\033[K[%zu/%zu] %s %3.0f%%", done_, total_, what_.c_str(), 100.0 * fraction);
     std::fflush(stderr);
   }
   void finish() {
@@ -159,6 +171,8 @@ class Progress {
  private:
   bool enabled_;
   std::size_t total_, done_ = 0;
+  std::string what_;
+  std::chrono::steady_clock::time_point last_{};
   std::mutex mutex_;
 };
 
@@ -183,15 +197,22 @@ int main(int argc, char** argv) {
   std::optional<std::uint32_t> seed;
   unsigned seeds = 0;
   bool no_plots = false, quiet = false;
-  app.add_option("-s,--scenario", scenario_file, "scenario file (INI); default: the shipped paper.ini");
+  app.add_option("-s,--scenario", scenario_file, "scenario file (INI); default: the shipped paper.ini")
+      ->type_name("FILE");
   app.add_option("-o,--out", out_dir,
-                 "write metrics.json, <case>_<controller>.csv and plots/ (PNG, SVG, gnuplot scripts) here");
-  app.add_option("--case", only_cases, "run only these cases (repeatable)");
-  app.add_option("--controller", only_controllers, "run only these controllers (repeatable)");
-  app.add_option("--seed", seed, "noise seed for every random case (replaces the scenario's)");
+                 "write metrics.json, <case>_<controller>.csv and plots/ (PNG, SVG, gnuplot scripts) here")
+      ->type_name("DIR");
+  app.add_option("--case", only_cases, "run only this case (repeatable)")->type_name("NAME")->take_first();
+  app.add_option("--controller", only_controllers,
+                 "run only this controller: kanayama, samson, pid, fpid, flc (repeatable)")
+      ->type_name("NAME")
+      ->take_first();
+  app.add_option("--seed", seed, "noise seed for every random case (replaces the scenario's)")
+      ->type_name("SEED");
   app.add_option("--seeds", seeds,
                  "also run an ensemble of N noise seeds (seed, seed+1, ...) of every random case and print "
                  "mean ± std; with --out, writes ensemble.json")
+      ->type_name("N")
       ->check(CLI::Range(1u, 100000u));
   app.add_flag("--no-plots", no_plots, "with --out: write data only, no gnuplot figures");
   app.add_flag("-q,--quiet", quiet, "no tables, no progress (errors still go to stderr)");
@@ -254,19 +275,21 @@ int main(int argc, char** argv) {
     for (const auto& c : sc.cases)
       for (const auto& ctrl : sc.controllers) {
         progress.step(c.name + " / " + ctrl);
-        runs.push_back(experiment.run(c, ctrl, robot::is_random(c.disturbance) ? seed : std::nullopt));
+        runs.push_back(experiment.run(c, ctrl, robot::is_random(c.disturbance) ? seed : std::nullopt,
+                                      [&progress](double f) { progress.within(f); }));
       }
     progress.finish();
 
     if (!quiet) {
       std::cout << "scenario " << sc.name << " (" << scenario_path.string() << "): " << sc.trajectory.kind()
-                << ", Ts = " << sc.simulation.step << " s, T_end = " << sc.simulation.horizon << " s, lap-2 window from "
-                << sc.metrics.steady_from << " s\n\n";
+                << ", Ts = " << sc.simulation.step << " s, T_end = " << sc.simulation.horizon
+                << " s, lap-2 window from " << sc.metrics.steady_from << " s\n\n";
       for (const auto& c : sc.cases) {
         std::vector<const robot::Run*> row;
         for (const auto& r : runs)
           if (r.case_name == c.name) row.push_back(&r);
-        std::string title = "case " + c.name + " (disturbance: " + std::string(robot::disturbance_kind(c.disturbance));
+        std::string title =
+            "case " + c.name + " (disturbance: " + std::string(robot::disturbance_kind(c.disturbance));
         if (const auto* b = std::get_if<robot::BiasNoise>(&c.disturbance))
           title += ", seed " + std::to_string(seed.value_or(b->seed));
         print_table(std::cout, title + ")", row);
@@ -330,8 +353,8 @@ int main(int argc, char** argv) {
           if (quiet) continue;
           const auto* b = std::get_if<robot::BiasNoise>(&c.disturbance);
           const std::uint32_t s0 = seed.value_or(b->seed);
-          std::cout << "ensemble: case " << c.name << ", " << seeds << " seeds " << s0 << ".." << s0 + seeds - 1
-                    << " (mean ± sample std)\n";
+          std::cout << "ensemble: case " << c.name << ", " << seeds << " seeds " << s0 << ".."
+                    << s0 + seeds - 1 << " (mean ± sample std)\n";
           std::ostringstream head;
           head << pad("metric", 14, false);
           for (const auto& ctrl : sc.controllers) head << pad(ctrl, 20, true);
@@ -356,7 +379,8 @@ int main(int argc, char** argv) {
     nlohmann::ordered_json metrics_json = nlohmann::ordered_json::object();
     for (const auto& r : runs) {
       auto& j = metrics_json[r.case_name][r.controller];
-      for (const auto& [name, value] : robot::named_metrics(r.metrics)) j[std::string(name)] = json_number(value);
+      for (const auto& [name, value] : robot::named_metrics(r.metrics))
+        j[std::string(name)] = json_number(value);
     }
     write_text(out / "metrics.json", metrics_json.dump(2) + "\n");
     if (!ensemble_json.is_null()) write_text(out / "ensemble.json", ensemble_json.dump(2) + "\n");
@@ -392,13 +416,16 @@ int main(int argc, char** argv) {
         }
       pc.transient_box = robot::transient_box(logs, std::min(until, 10.0));
     }
-    if (!quiet) std::cerr << "track: wrote " << (out / "metrics.json").string() << " and " << runs.size() << " CSV files\n";
+    if (!quiet)
+      std::cerr << "track: wrote " << (out / "metrics.json").string() << " and " << runs.size()
+                << " CSV files\n";
 
     if (no_plots) return 0;
     bool has_svg = false;
     const auto png = gnuplot_png_terminal(has_svg);
     if (!png) {
-      std::cerr << "track: warning: gnuplot not found (or it failed); skipping the plots (the data is written)\n";
+      std::cerr
+          << "track: warning: gnuplot not found (or it failed); skipping the plots (the data is written)\n";
       return 0;
     }
     if (png->empty() && !has_svg) {

@@ -83,3 +83,7 @@ fuzzy_cli_test(surface_out "-DARGS=surface|${rules}/paper/kp.ini|--grid|11|--out
 fuzzy_cli_test(surface_without_gnuplot "-DARGS=surface|${rules}/paper/kp.ini|--grid|5|--out|${work}/surface_nognuplot"
                "-DCLEAN=${work}/surface_nognuplot" -DNO_PATH=1 "-DERR1=gnuplot not found"
                "-DFILES=${work}/surface_nognuplot/surface.csv" "-DNO_FILES=${work}/surface_nognuplot/surface.png")
+
+# a NaN input: the row is still written (NaN output), the error names file, line and column, exit 1
+fuzzy_cli_test(eval_nan_row "-DARGS=eval|${rules}/paper/kp.ini|${data}/nan_row.csv" -DRC=1
+               "-DOUT1=\n0\\.3,nan,nan" "-DERR1=nan_row\\.csv:3:5: error: input 'de' is nan")
