@@ -155,9 +155,10 @@ struct Engine::Impl {
     bool enabled = false;
     std::vector<double> p, q;            // elementary intervals
     std::vector<std::uint32_t> begin;    // lines of interval j: [begin[j], begin[j+1])
-    std::vector<std::uint32_t> local;    // the set (local slot index) of each line
+    std::vector<std::uint32_t> local;    // the set (slot index) of each line
     std::vector<double> gp, gq;          // its values at the interval's ends (one-sided)
-    std::size_t sets = 0;                // number of local slots
+    std::size_t sets = 0;                // number of slots of the output
+    std::vector<std::size_t> slots;      // their indices
   };
   struct OutputInfo {
     std::vector<std::size_t> conclusions;  // global conclusion indices
@@ -189,6 +190,9 @@ struct Engine::Impl {
   std::vector<std::size_t> concl_output;
   std::vector<Slot> slots;
   RuleTable table;
+  // Table rules and fast outputs only: firing writes the merged (max) degree of each consequent
+  // set directly, with no list of fired conclusions to gather.
+  bool direct = false;
   std::vector<OutputInfo> outputs;
   std::size_t max_stack = 1;
   std::size_t max_points = 2;
@@ -234,7 +238,14 @@ struct Engine::Impl {
     if (!(degree > fire)) degree = 0.0;
     for (std::size_t c = r.concl_begin; c < r.concl_end; ++c) {
       ws.activation_[c] = degree;
-      if (degree > 0.0) ws.fired_[ws.fired_count_++] = c;
+      if (degree > 0.0) {
+        if (direct) {
+          double& sd = ws.slot_degree_[concl_slot[c]];
+          sd = std::max(sd, degree);
+        } else {
+          ws.fired_[ws.fired_count_++] = c;
+        }
+      }
     }
   }
   double simple_degree(const CompiledRule& r, const Workspace& ws) const noexcept {
@@ -530,7 +541,7 @@ Engine::Engine(EngineSpec spec) {
         const double gp = p == x0 ? y0 : y0 + slope * (p - x0);
         const double gq = q == x1 ? y1 : y0 + slope * (q - x0);
         if (gp == 0.0 && gq == 0.0) continue;
-        f.local.push_back(static_cast<std::uint32_t>(m.slots[s].local));
+        f.local.push_back(static_cast<std::uint32_t>(s));
         f.gp.push_back(gp);
         f.gq.push_back(gq);
         ++lines;
@@ -542,7 +553,10 @@ Engine::Engine(EngineSpec spec) {
     }
     f.sets = local_slots.size();
     f.enabled = ok;
+    f.slots = local_slots;
   }
+  m.direct = m.table.enabled && std::all_of(m.outputs.begin(), m.outputs.end(),
+                                            [](const Impl::OutputInfo& oi) { return oi.fast.enabled; });
   m.spec = std::move(spec);
   impl_ = std::move(impl);
 }
@@ -640,8 +654,10 @@ Status Engine::Impl::fuzzify_and_fire(std::span<const double> in, Workspace& ws)
     }
   }
   ws.fired_count_ = 0;
+  if (direct) std::fill(ws.slot_degree_.begin(), ws.slot_degree_.end(), 0.0);
   if (table.enabled) {
-    std::fill(ws.activation_.begin(), ws.activation_.end(), 0.0);
+    // Only fired conclusions are written: gather() reads the fired list, and trace() starts from
+    // a fresh workspace, so the others need no clearing.
     const std::size_t ni = spec.inputs.size();
     std::size_t* nz = ws.nonzero_.data();
     std::size_t* odo = ws.odometer_.data();
@@ -700,6 +716,16 @@ Status Engine::Impl::fuzzify_and_fire(std::span<const double> in, Workspace& ws)
 std::size_t Engine::Impl::gather(std::size_t o, Workspace& ws) const noexcept {
   std::size_t n = 0;
   const OutputInfo& oi = outputs[o];
+  if (direct) {  // firing merged the degrees per set already
+    for (std::size_t s : oi.fast.slots) {
+      if (ws.slot_degree_[s] > 0.0) {
+        ws.act_slot_[n] = s;
+        ws.act_degree_[n] = ws.slot_degree_[s];
+        ++n;
+      }
+    }
+    return n;
+  }
   for (std::size_t f = 0; f < ws.fired_count_; ++f) {
     const std::size_t c = ws.fired_[f];
     if (concl_output[c] != o) continue;
@@ -1087,8 +1113,10 @@ double Engine::Impl::fast_centroid(std::size_t o, Workspace& ws, std::size_t n) 
   const OutputVariable& ov = spec.outputs[o];
   const FastOutput& f = outputs[o].fast;
   double* deg = ws.slot_degree_.data();
-  for (std::size_t k = 0; k < f.sets; ++k) deg[k] = 0.0;
-  for (std::size_t k = 0; k < n; ++k) deg[slots[ws.act_slot_[k]].local] = ws.act_degree_[k];
+  if (!direct) {  // from the gathered list; in the direct mode firing wrote them already
+    for (std::size_t s : f.slots) deg[s] = 0.0;
+    for (std::size_t k = 0; k < n; ++k) deg[ws.act_slot_[k]] = ws.act_degree_[k];
+  }
   const bool clip = spec.implication == TNorm::minimum;
   CentroidVisitor acc;
   for (std::size_t j = 0; j < f.p.size(); ++j) {
@@ -1326,6 +1354,7 @@ double Engine::Impl::sampled_octave(std::size_t o, const Workspace& ws, std::siz
 
 double Engine::Impl::defuzzify(std::size_t o, Workspace& ws) const noexcept {
   const OutputVariable& ov = spec.outputs[o];
+  if (direct) return fast_centroid(o, ws, 0);  // no fired set: zero area, the default
   const std::size_t n = gather(o, ws);
   if (n == 0) return ov.fallback();
   if (ov.defuzzifier == Defuzzifier::weighted_average || ov.defuzzifier == Defuzzifier::weighted_sum) {
