@@ -12,21 +12,29 @@
 //   343rules/...     3 inputs x 7 terms, a generated 343-rule table (built in code)
 //   gaussian/...     K_P with gaussian output terms (our centroid is integrated adaptively)
 //   K_P/specialised  a hand-written evaluator of the K_P table only (the floor)
+//   K_P/ours-batch*  Engine::evaluate_batch on the points: 4096 rows with the caller's workspace
+//                    (CPU time), 65536 rows with 1 thread and with all cores (wall-clock time)
 //   fpid_60s/ours    one 60 s run at 100 Hz of the F-PID tracking controller (needs robot::robot)
 // Engines: ours (fuzzy::Engine, exact centroid), fuzzylite@100 (its default Centroid resolution),
 // fuzzylite@2000 (the resolution at which it reaches ~1e-6 on K_P). The fuzzylite engines are
 // written as FLL text from the same EngineSpec (same triangles, printed with 17 digits; --dump-fll
 // prints them) and read with fl::FllImporter.
 //
-// After the table: the median CPU time per case over the repetitions of this run (computed here
-// from the individual repetitions), then one line per ratio "speedup K_P vs fuzzylite@100: 57.3x"
-// (the other engine's median over ours), then the accuracy on the points.
+// After the table: every case is timed again in short interleaved rounds (each round times every
+// case once, ~20 ms each, in a shuffled order; thread CPU time), because on a shared machine the
+// load changes between Google Benchmark's long repetitions. Then a table of both medians, one line
+// per ratio "speedup K_P vs fuzzylite@100: 57.3x" (the other engine's median over ours, from the
+// interleaved rounds of this run), the same ratios from the Google Benchmark medians, and the
+// accuracy on the points.
 //
 // Extra options (removed before Google Benchmark sees the arguments):
 //   --dump-fll        print the FLL text given to fuzzylite and exit
 //   --show-all-rows   print every repetition and aggregate, not only the median rows
+//   --rounds=N        interleaved rounds after the table (default 21; 0: ratios from the Google
+//                     Benchmark medians)
+//   --block-ms=T      target CPU time per case per round (default 20)
 // Defaults added before the user's arguments (so the user's win): --benchmark_repetitions=5,
-// --benchmark_enable_random_interleaving=true.
+// --benchmark_enable_random_interleaving=true. Times are CPU times (the benchmark thread's).
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
@@ -38,14 +46,18 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
+#include <functional>
 #include <map>
 #include <memory>
 #include <new>
 #include <optional>
 #include <random>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <variant>
 #include <vector>
 
@@ -245,6 +257,31 @@ struct Ours {
   }
 };
 
+// The batch call on the points (first two coordinates), `copies` times over, as contiguous rows.
+// threads == 1: the caller's-workspace overload (noexcept, allocation-free); otherwise the threaded
+// overload (threads == 0: all cores).
+struct Batch {
+  const fuzzy::Engine* engine;
+  unsigned threads;
+  fuzzy::Workspace ws;
+  std::vector<double> in, out;
+  Batch(const fuzzy::Engine& e, std::size_t copies, unsigned t) : engine(&e), threads(t), ws(e.make_workspace()) {
+    for (std::size_t c = 0; c < copies; ++c) {
+      for (const Point& p : points()) in.insert(in.end(), p.begin(), p.begin() + static_cast<std::ptrdiff_t>(e.input_count()));
+    }
+    out.resize(in.size() / e.input_count() * e.output_count());
+  }
+  std::size_t rows() const { return out.size() / engine->output_count(); }
+  double run() {
+    if (threads == 1) {
+      engine->evaluate_batch(in, out, ws);
+    } else {
+      engine->evaluate_batch(in, out, threads);
+    }
+    return out[out.size() / 2];
+  }
+};
+
 // ---------------------------------------------------------------------------------------------
 // fuzzylite: the same spec as FLL text.
 std::string fmt(double v) {
@@ -314,13 +351,27 @@ struct Case {
   fuzzy::EngineSpec spec;
 };
 
+// The three schedulers of one control step, evaluated at the same point.
+template <class E>
+struct Sum3 {
+  std::array<E*, 3> e{};
+  double operator()(const Point& p) { return (*e[0])(p) + (*e[1])(p) + (*e[2])(p); }
+};
+
+struct SpecialisedKP {
+  double operator()(const Point& p) const noexcept { return specialised::kp(p[0], p[1]); }
+};
+
 struct World {
   std::vector<Case> cases;                             // single-engine cases
   std::map<std::string, std::unique_ptr<Ours>> ours;  // by key
   std::array<std::unique_ptr<Ours>, 3> sched;          // kp, ki, kd
+  SpecialisedKP specialised;
+  Sum3<Ours> sched_ours;
 #ifdef FUZZY_BENCH_HAVE_FUZZYLITE
   std::map<std::string, std::unique_ptr<Fl>> fl100, fl2000;
   std::array<std::unique_ptr<Fl>, 3> sched100, sched2000;
+  Sum3<Fl> sched_fl100, sched_fl2000;
 #endif
 };
 World g;
@@ -340,6 +391,42 @@ void run_points(benchmark::State& state, F& f) {
       static_cast<double>(a1 - a0) / static_cast<double>(std::max<benchmark::IterationCount>(state.iterations(), 1));
 }
 
+// The cases as functors: registered with Google Benchmark and kept for the interleaved re-timing.
+struct Timed {
+  std::string name;
+  std::function<double(std::size_t count, std::size_t& cursor)> block;  // `count` iterations
+  bool wall = false;  // timed in wall-clock time (multi-threaded cases); else thread CPU time
+};
+std::vector<Timed> g_timed;
+std::set<std::string> g_wall;  // names of the wall-clock cases
+
+template <class F>
+void add_case(const std::string& name, F* f) {
+  benchmark::RegisterBenchmark(name.c_str(), [f](benchmark::State& s) { run_points(s, *f); })
+      ->Unit(benchmark::kNanosecond);
+  g_timed.push_back({name, [f](std::size_t count, std::size_t& cursor) {
+                       const auto& pts = points();
+                       double acc = 0.0;
+                       for (std::size_t k = 0; k < count; ++k) {
+                         acc += (*f)(pts[cursor]);
+                         if (++cursor == pts.size()) cursor = 0;
+                       }
+                       return acc;
+                     }});
+}
+
+double wall_ns() noexcept {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e9 + static_cast<double>(ts.tv_nsec);
+}
+
+double thread_cpu_ns() noexcept {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e9 + static_cast<double>(ts.tv_nsec);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Reporter: keeps the CPU time of every repetition (to compute the medians and ratios here) and
 // prints the console table at the end in registration order (with random interleaving the runs
@@ -352,8 +439,8 @@ class MedianReporter : public benchmark::ConsoleReporter {
     for (const Run& r : runs) {
       if (r.run_type == Run::RT_Iteration) {
         if (!r.error_occurred) {
-          samples_[r.run_name.function_name].push_back(r.GetAdjustedCPUTime() * 1e9 /
-                                                       benchmark::GetTimeUnitMultiplier(r.time_unit));
+          const double t = g_wall.count(r.run_name.function_name) ? r.GetAdjustedRealTime() : r.GetAdjustedCPUTime();
+          samples_[r.run_name.function_name].push_back(t * 1e9 / benchmark::GetTimeUnitMultiplier(r.time_unit));
           for (const auto& [k, c] : r.counters) {
             if (k.rfind("allocs/", 0) == 0) {
               double& m = allocs_[r.run_name.function_name];
@@ -420,6 +507,7 @@ std::string ratio_text(double r) {
   return b;
 }
 
+#ifdef FUZZY_BENCH_HAVE_FUZZYLITE
 double max_abs_diff(const std::vector<double>& a, const std::vector<double>& b) {
   double m = 0.0;
   for (std::size_t i = 0; i < a.size(); ++i) m = std::max(m, std::fabs(a[i] - b[i]));
@@ -433,22 +521,29 @@ std::vector<double> eval_all(F& f) {
   for (const Point& p : points()) r.push_back(f(p));
   return r;
 }
+#endif
 
 }  // namespace
 
 int main(int argc, char** argv) {
   // Our options out, defaults in front of the user's arguments.
   bool dump_fll = false, all_rows = false;
+  int rounds = 21;
+  double block_ms = 20.0;
   std::vector<char*> args{argv[0]};
   static char rep[] = "--benchmark_repetitions=5";
-  static char inter[] = "--benchmark_enable_random_interleaving=true";
+  static char interleave[] = "--benchmark_enable_random_interleaving=true";
   args.push_back(rep);
-  args.push_back(inter);
+  args.push_back(interleave);
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--dump-fll") == 0) {
       dump_fll = true;
     } else if (std::strcmp(argv[i], "--show-all-rows") == 0) {
       all_rows = true;
+    } else if (std::strncmp(argv[i], "--rounds=", 9) == 0) {
+      rounds = std::max(0, std::atoi(argv[i] + 9));
+    } else if (std::strncmp(argv[i], "--block-ms=", 11) == 0) {
+      block_ms = std::max(0.1, std::atof(argv[i] + 11));
     } else {
       args.push_back(argv[i]);
     }
@@ -552,54 +647,79 @@ int main(int argc, char** argv) {
   std::fflush(stdout);
 
   // ---- registration ------------------------------------------------------------------------
+  // Every case is registered with Google Benchmark and kept in g_timed for the interleaved
+  // re-timing after it.
   using benchmark::kMicrosecond;
   using benchmark::kNanosecond;
   for (const Case& c : g.cases) {
-    Ours* o = g.ours[c.key].get();
-    benchmark::RegisterBenchmark((c.key + "/ours").c_str(), [o](benchmark::State& s) { run_points(s, *o); })
-        ->Unit(kNanosecond);
-    if (c.key == "K_P") {
-      benchmark::RegisterBenchmark("K_P/specialised", [](benchmark::State& s) {
-        auto f = [](const Point& p) noexcept { return specialised::kp(p[0], p[1]); };
-        run_points(s, f);
-      })->Unit(kNanosecond);
-    }
+    add_case(c.key + "/ours", g.ours[c.key].get());
+    if (c.key == "K_P") add_case("K_P/specialised", &g.specialised);
 #ifdef FUZZY_BENCH_HAVE_FUZZYLITE
-    Fl* f100 = g.fl100[c.key].get();
-    Fl* f2000 = g.fl2000[c.key].get();
-    benchmark::RegisterBenchmark((c.key + "/fuzzylite@100").c_str(),
-                                 [f100](benchmark::State& s) { run_points(s, *f100); })
-        ->Unit(kNanosecond);
-    benchmark::RegisterBenchmark((c.key + "/fuzzylite@2000").c_str(),
-                                 [f2000](benchmark::State& s) { run_points(s, *f2000); })
-        ->Unit(kNanosecond);
+    add_case(c.key + "/fuzzylite@100", g.fl100[c.key].get());
+    add_case(c.key + "/fuzzylite@2000", g.fl2000[c.key].get());
 #endif
     if (c.key == "K_P") {  // the three schedulers of one control step, right after K_P
-      benchmark::RegisterBenchmark("KP+KI+KD/ours", [](benchmark::State& s) {
-        auto f = [](const Point& p) noexcept { return (*g.sched[0])(p) + (*g.sched[1])(p) + (*g.sched[2])(p); };
-        run_points(s, f);
-      })->Unit(kNanosecond);
+      g.sched_ours = {{g.sched[0].get(), g.sched[1].get(), g.sched[2].get()}};
+      add_case("KP+KI+KD/ours", &g.sched_ours);
 #ifdef FUZZY_BENCH_HAVE_FUZZYLITE
-      benchmark::RegisterBenchmark("KP+KI+KD/fuzzylite@100", [](benchmark::State& s) {
-        auto f = [](const Point& p) { return (*g.sched100[0])(p) + (*g.sched100[1])(p) + (*g.sched100[2])(p); };
-        run_points(s, f);
-      })->Unit(kNanosecond);
-      benchmark::RegisterBenchmark("KP+KI+KD/fuzzylite@2000", [](benchmark::State& s) {
-        auto f = [](const Point& p) { return (*g.sched2000[0])(p) + (*g.sched2000[1])(p) + (*g.sched2000[2])(p); };
-        run_points(s, f);
-      })->Unit(kNanosecond);
+      g.sched_fl100 = {{g.sched100[0].get(), g.sched100[1].get(), g.sched100[2].get()}};
+      g.sched_fl2000 = {{g.sched2000[0].get(), g.sched2000[1].get(), g.sched2000[2].get()}};
+      add_case("KP+KI+KD/fuzzylite@100", &g.sched_fl100);
+      add_case("KP+KI+KD/fuzzylite@2000", &g.sched_fl2000);
 #endif
     }
   }
 
+  // The batch call (Engine::evaluate_batch) on K_P: the 4096 points as one batch with the caller's
+  // workspace (CPU time, compared per row with the single calls), and 16 copies of them (65536 rows)
+  // with 1 thread and with all cores (wall-clock time, compared with each other).
+  static std::vector<std::unique_ptr<Batch>> batches;
+  {
+    const fuzzy::Engine& kp = g.ours["K_P"]->engine;
+    struct B {
+      const char* name;
+      std::size_t copies;
+      unsigned threads;
+    };
+    for (const B b : {B{"K_P/ours-batch4096", 1, 1}, B{"K_P/ours-batch65536-1thread", 16, 1},
+                      B{"K_P/ours-batch65536-allcores", 16, 0}}) {
+      batches.push_back(std::make_unique<Batch>(kp, b.copies, b.threads));
+      Batch* bp = batches.back().get();
+      const bool wall = b.copies > 1;
+      auto* reg = benchmark::RegisterBenchmark(b.name, [bp](benchmark::State& s) {
+        const std::uint64_t a0 = allocations();
+        for (auto _ : s) benchmark::DoNotOptimize(bp->run());
+        const std::uint64_t a1 = allocations();
+        s.counters["allocs/call"] = static_cast<double>(a1 - a0) / static_cast<double>(s.iterations());
+        s.counters["rows"] = static_cast<double>(bp->rows());
+      });
+      reg->Unit(kMicrosecond);
+      if (wall) {
+        reg->UseRealTime();
+        g_wall.insert(b.name);
+      }
+      g_timed.push_back({b.name,
+                         [bp](std::size_t count, std::size_t&) {
+                           double acc = 0.0;
+                           for (std::size_t k = 0; k < count; ++k) acc += bp->run();
+                           return acc;
+                         },
+                         wall});
+    }
+  }
+
 #ifdef FUZZY_BENCH_HAVE_ROBOT
-  // One 60 s run at 100 Hz of the paper's F-PID (rules/scenarios/paper.ini, case "nominal"):
-  // 6000 steps, 9 inferences per step. The simulator allocates its log once per run.
+  // One 60 s run at 100 Hz of the paper's F-PID (rules/scenarios/paper.ini, controller fpid, no
+  // disturbance): 6000 steps, 9 inferences per step. The simulator allocates its log once per run.
   struct Sim {
     robot::Scenario scenario;
     std::optional<robot::Experiment> experiment;
     std::unique_ptr<robot::TrackingController> controller;
     robot::DisturbanceSignal disturbance;
+    double run() {
+      robot::SimulationLog log = robot::simulate(scenario.trajectory, *controller, disturbance, scenario.simulation);
+      return log.records.back().q.x();
+    }
   };
   static Sim sim;
   bool have_sim = false;
@@ -620,21 +740,21 @@ int main(int argc, char** argv) {
                 sim.scenario.simulation.horizon, steps);
     benchmark::RegisterBenchmark("fpid_60s/ours", [steps](benchmark::State& s) {
       const std::uint64_t a0 = allocations();
-      for (auto _ : s) {
-        robot::SimulationLog log =
-            robot::simulate(sim.scenario.trajectory, *sim.controller, sim.disturbance, sim.scenario.simulation);
-        benchmark::DoNotOptimize(log.records.back().q);
-      }
+      for (auto _ : s) benchmark::DoNotOptimize(sim.run());
       const std::uint64_t a1 = allocations();
       s.counters["allocs/run"] = static_cast<double>(a1 - a0) / static_cast<double>(s.iterations());
       s.counters["ns/inference"] = benchmark::Counter(steps * 9.0, benchmark::Counter::kIsIterationInvariantRate |
                                                                        benchmark::Counter::kInvert);
     })->Unit(kMicrosecond);
+    g_timed.push_back({"fpid_60s/ours", [](std::size_t count, std::size_t&) {
+                         double acc = 0.0;
+                         for (std::size_t k = 0; k < count; ++k) acc += sim.run();
+                         return acc;
+                       }});
   }
 #else
   std::printf("fpid_60s: left out (robot::robot was not available when this binary was configured)\n");
 #endif
-  std::printf("batch API: not measured (fuzzy::Engine has no batch call yet)\n");
   std::fflush(stdout);
 
   MedianReporter reporter(isatty(STDOUT_FILENO) ? benchmark::ConsoleReporter::OO_ColorTabular
@@ -643,40 +763,109 @@ int main(int argc, char** argv) {
   std::fprintf(stderr, "fuzzy_bench: running the benchmarks (the table is printed at the end)...\n");
   benchmark::RunSpecifiedBenchmarks(&reporter);
 
+  // ---- interleaved re-timing ----------------------------------------------------------------
+  // Google Benchmark's repetitions are long (>= 0.5 s each) and land at different moments for
+  // different cases; on a shared machine the load changes in between. So every case that ran is
+  // timed again in `rounds` short rounds: each round times every case once (a block of ~block_ms,
+  // sized from its Google Benchmark median; cases with long blocks continue where the previous
+  // block stopped, so they cycle through the points), in a fresh shuffled order, thread CPU time.
+  // The speedup lines use the medians over these rounds.
+  std::map<std::string, std::vector<double>> rt;  // ns per iteration, one sample per round
+  {
+    struct Active {
+      const Timed* t;
+      std::size_t count, cursor;
+    };
+    std::vector<Active> active;
+    for (const Timed& t : g_timed) {
+      if (const auto m = reporter.median(t.name)) {
+        const double c = std::floor(block_ms * 1e6 / std::max(*m, 1.0));
+        active.push_back({&t, static_cast<std::size_t>(std::max(1.0, c)), 0});
+      }
+    }
+    std::mt19937 rng(static_cast<std::uint32_t>(kSeed));
+    double sink = 0.0;
+    for (int r = 0; r < rounds && !active.empty(); ++r) {
+      std::shuffle(active.begin(), active.end(), rng);
+      for (Active& a : active) {
+        const double t0 = a.t->wall ? wall_ns() : thread_cpu_ns();
+        sink += a.t->block(a.count, a.cursor);
+        const double t1 = a.t->wall ? wall_ns() : thread_cpu_ns();
+        rt[a.t->name].push_back((t1 - t0) / static_cast<double>(a.count));
+      }
+    }
+    benchmark::DoNotOptimize(sink);
+  }
+
   // ---- medians and ratios ------------------------------------------------------------------
-  std::printf("\nCPU time per iteration over the repetitions of this run (iteration = one evaluation;"
-              " KP+KI+KD: one control step of 3; fpid_60s: one run):\n");
-  std::printf("  %-26s %12s %12s %12s %5s %12s\n", "benchmark", "median", "min", "max", "reps", "allocs/it");
+  auto median_of = [&](const std::string& name) -> std::optional<double> {
+    auto it = rt.find(name);
+    if (it == rt.end() || it->second.empty()) return reporter.median(name);  // --rounds=0
+    return MedianReporter::quantile(it->second, 0.5);
+  };
+  auto show = [](double ns) {
+    char b[32];
+    if (ns >= 1e5) std::snprintf(b, sizeof b, "%9.1f us", ns / 1e3);
+    else std::snprintf(b, sizeof b, "%9.1f ns", ns);
+    return std::string(b);
+  };
+  std::printf("\nCPU time per iteration (one evaluation; KP+KI+KD: one control step of 3 evaluations; fpid_60s: one"
+              " run)\n  Google Benchmark: median of its repetitions; interleaved: median of %d rounds of ~%g ms"
+              " per case (min..max in brackets)\n",
+              rounds, block_ms);
+  std::printf("  %-24s %13s %13s %28s %10s\n", "benchmark", "Google Bench.", "interleaved", "", "allocs/it");
   for (const std::string& name : reporter.order()) {
-    const auto& v = reporter.samples().at(name);
-    const double m = MedianReporter::quantile(v, 0.5);
-    const double lo = *std::min_element(v.begin(), v.end()), hi = *std::max_element(v.begin(), v.end());
-    const bool us = m >= 1e5;
-    const double d = us ? 1e3 : 1.0;
-    const char* unit = us ? "us" : "ns";
-    std::printf("  %-26s %9.1f %s %9.1f %s %9.1f %s %5zu %12.3g\n", name.c_str(), m / d, unit, lo / d, unit,
-                hi / d, unit, v.size(), reporter.allocs(name));
+    const double gm = *reporter.median(name);
+    std::string inter = "-", range;
+    if (auto it = rt.find(name); it != rt.end() && !it->second.empty()) {
+      const auto& v = it->second;
+      inter = show(MedianReporter::quantile(v, 0.5));
+      range = "[" + show(*std::min_element(v.begin(), v.end())) + " .." + show(*std::max_element(v.begin(), v.end())) + "]";
+    }
+    std::printf("  %-24s %13s %13s %28s %10.3g\n", name.c_str(), show(gm).c_str(), inter.c_str(), range.c_str(),
+                reporter.allocs(name));
   }
   std::printf("\n");
-  auto ratio = [&](const std::string& label, const std::string& key, const std::string& other,
-                   const std::string& other_label) {
-    const auto ours = reporter.median(key + "/ours");
-    const auto them = reporter.median(key + "/" + other);
-    if (ours && them && *ours > 0.0) {
-      std::printf("speedup %s vs %s: %s\n", label.c_str(), other_label.c_str(), ratio_text(*them / *ours).c_str());
-    }
-  };
   std::vector<std::pair<std::string, std::string>> labels{{"K_P", "K_P"}, {"KP+KI+KD", "KP+KI+KD"}};
   for (const Case& c : g.cases) {
     if (c.key != "K_P") labels.push_back({c.label, c.key});
   }
+  std::vector<std::string> others{"fuzzylite@100", "fuzzylite@2000", "specialised"};
+  std::string gb_line;
   for (const auto& [label, key] : labels) {
-    ratio(label, key, "fuzzylite@100", "fuzzylite@100");
-    ratio(label, key, "fuzzylite@2000", "fuzzylite@2000");
-    if (key == "K_P") ratio(label, key, "specialised", "specialised");
+    for (const std::string& other : others) {
+      const auto ours = median_of(key + "/ours"), them = median_of(key + "/" + other);
+      if (ours && them && *ours > 0.0) {
+        std::printf("speedup %s vs %s: %s\n", label.c_str(), other.c_str(), ratio_text(*them / *ours).c_str());
+      }
+      const auto gours = reporter.median(key + "/ours"), gthem = reporter.median(key + "/" + other);
+      if (gours && gthem && *gours > 0.0) {
+        gb_line += "  " + label + " vs " + other + " " + ratio_text(*gthem / *gours) + "\n";
+      }
+    }
   }
-  if (const auto sim_median = reporter.median("fpid_60s/ours")) {
-    std::printf("fpid_60s: one 60 s F-PID run in %.2f ms (median)\n", *sim_median / 1e6);
+#ifndef FUZZY_BENCH_HAVE_FUZZYLITE
+  std::printf("fuzzylite ratios: none (fuzzylite was not found when this binary was configured)\n");
+#endif
+  if (const auto sim_median = median_of("fpid_60s/ours")) {
+    std::printf("fpid_60s: one 60 s F-PID run (6000 steps, 54000 inferences) in %.2f ms\n", *sim_median / 1e6);
+  }
+  {
+    const auto single = median_of("K_P/ours"), b1 = median_of("K_P/ours-batch4096");
+    if (single && b1) {
+      const double per_row = *b1 / 4096.0;
+      std::printf("batch K_P (4096 rows, caller's workspace): %.1f ns per row, %s the single calls' speed\n", per_row,
+                  ratio_text(*single / per_row).c_str());
+    }
+    const auto m1 = median_of("K_P/ours-batch65536-1thread"), mall = median_of("K_P/ours-batch65536-allcores");
+    if (m1 && mall) {
+      std::printf("batch K_P (65536 rows, wall time): 1 thread %.1f ns per row, all cores (%u) %.1f ns per row:"
+                  " %s\n",
+                  *m1 / 65536.0, std::thread::hardware_concurrency(), *mall / 65536.0, ratio_text(*m1 / *mall).c_str());
+    }
+  }
+  if (!gb_line.empty() && !rt.empty()) {
+    std::printf("\nthe same ratios from the Google Benchmark medians of this run:\n%s", gb_line.c_str());
   }
   if (!accuracy_lines.empty()) {
     std::printf("\n");
