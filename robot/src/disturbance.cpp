@@ -15,10 +15,14 @@ double NumpyUniform::sample() noexcept {
 
 std::string_view disturbance_kind(const DisturbanceConfig& c) noexcept {
   switch (c.index()) {
-    case 0: return "none";
-    case 1: return "bias_noise";
-    case 2: return "sinusoid";
-    default: return "step";
+    case 0:
+      return "none";
+    case 1:
+      return "bias_noise";
+    case 2:
+      return "sinusoid";
+    default:
+      return "step";
   }
 }
 

@@ -2,10 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
-
 #include <fuzzy/error.hpp>
 #include <fuzzy/io/description.hpp>
+#include <stdexcept>
 
 #include "robot/flc_controller.hpp"
 #include "robot/kanayama.hpp"
@@ -40,9 +39,9 @@ Experiment::Experiment(Scenario scenario) : scenario_(std::move(scenario)) {
     const double t = static_cast<double>(k) * sim.step;
     const double v = scenario_.trajectory.at(t).v;
     if (!(v > 1e-9))
-      throw fuzzy::Error("the reference stops at t = " + std::to_string(t) +
-                             " s (v_r = 0), where its heading is undefined",
-                         {scenario_.file.string(), 0, 0, {}});
+      throw fuzzy::Error(
+          "the reference stops at t = " + std::to_string(t) + " s (v_r = 0), where its heading is undefined",
+          {scenario_.file.string(), 0, 0, {}});
   }
 }
 
@@ -72,7 +71,9 @@ DisturbanceConfig with_seed(DisturbanceConfig d, std::uint32_t seed) {
   return d;
 }
 
-bool is_random(const DisturbanceConfig& d) noexcept { return std::holds_alternative<BiasNoise>(d); }
+bool is_random(const DisturbanceConfig& d) noexcept {
+  return std::holds_alternative<BiasNoise>(d);
+}
 
 Run Experiment::run(const CaseConfig& c, std::string_view controller, std::optional<std::uint32_t> seed,
                     const ProgressCallback& progress) const {

@@ -1,9 +1,8 @@
 #include "robot/flc_controller.hpp"
 
 #include <algorithm>
-#include <string>
-
 #include <fuzzy/error.hpp>
+#include <string>
 
 namespace robot {
 

@@ -1,9 +1,8 @@
 #include "robot/gain_scheduler.hpp"
 
-#include <string>
-
 #include <fuzzy/error.hpp>
 #include <fuzzy/io/description.hpp>
+#include <string>
 
 namespace robot {
 

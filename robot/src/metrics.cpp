@@ -52,8 +52,7 @@ template <class F>
 double settling_time(const std::vector<StepRecord>& r, double threshold, F f) {
   const std::size_t n = r.size() - 1;
   for (std::size_t k = n + 1; k-- > 0;) {
-    if (f(r[k]) > threshold)
-      return k == n ? std::numeric_limits<double>::infinity() : r[k + 1].t;
+    if (f(r[k]) > threshold) return k == n ? std::numeric_limits<double>::infinity() : r[k + 1].t;
   }
   return 0.0;
 }

@@ -16,11 +16,13 @@ ControlOutput PidTrackingController::update(const ControlInput& in) noexcept {
   ControlOutput out;
   for (int c = 0; c < 3; ++c) {  // channels x, y, φ (spec Sec. 10: order x, y, φ)
     const PidSignals& s = channels_[c].advance(e[c]);
-    out.factors[c] = schedule(schedulers_[c], s.E, s.DE);  // paper Eq. 11: 3 inferences
-    u[c] = channels_[c].output(out.factors[c]);            // paper Eqs. 12, 13
+    // paper Eq. 11: each channel infers its own F_KP, F_KI, F_KD from its own (E, DE): 3 inferences
+    out.factors[c] = schedule(schedulers_[c], s.E, s.DE);
+    // paper Eqs. 12, 13; Eq. 12 as corrected in docs/tracking.md ("PID channels"): x_FPID acts on e_x
+    u[c] = channels_[c].output(out.factors[c]);
   }
   // mapping onto (v, w) (docs/tracking.md, "Mapping three channels onto (v, w)");
-  // paper Eq. 7: u = u_ff + u_fb
+  // paper Eq. 7 as corrected in docs/tracking.md ("PID channels"): u = u_ff + u_fb
   out.v_ff = ff.v;
   out.w_ff = ff.w;
   out.v = ff.v + u[0];

@@ -61,7 +61,8 @@ const char* preamble =
     "set grid lc rgb '#d8d8d8' lw 1\n"
     "set border lw 1.2\n"
     "set tics nomirror out\n"
-    "set mxtics 5\n";
+    "set mxtics 5\n"
+    "set lmargin 12\n";
 
 struct Figure {
   std::string name;
@@ -82,7 +83,8 @@ std::string render(const Figure& f, const PlotOptions& o) {
     one("pngcairo" + size + " enhanced font 'DejaVu Sans,11' linewidth 1.2 background '#ffffff'", ".png");
   else if (!o.png_terminal.empty())
     one(o.png_terminal + size + " enhanced", ".png");
-  if (o.svg) one("svg" + size + " dynamic enhanced font 'DejaVu Sans,11' linewidth 1.2 background '#ffffff'", ".svg");
+  if (o.svg)
+    one("svg" + size + " dynamic enhanced font 'DejaVu Sans,11' linewidth 1.2 background '#ffffff'", ".svg");
   return os.str();
 }
 
@@ -95,8 +97,9 @@ std::string trajectory_plot(const PlotCase& c) {
   std::ostringstream b;
   b << "plot " << curves(c, "x", "y") << ", \\\n     " << quote(first.csv.string()) << " using "
     << column("x_r", first.has_factors) << ':' << column("y_r", first.has_factors)
-    << " with lines lw 1.8 dt (5,4) lc rgb '#000000' title 'reference', \\\n     " << quote(first.csv.string()) << " every ::0::0 using " << column("x", first.has_factors)
-    << ':' << column("y", first.has_factors)
+    << " with lines lw 1.8 dt (5,4) lc rgb '#000000' title 'reference', \\\n     "
+    << quote(first.csv.string()) << " every ::0::0 using " << column("x", first.has_factors) << ':'
+    << column("y", first.has_factors)
     << " with points pt 7 ps 1.6 lc rgb '#000000' title 'robot at t = 0', \\\n     "
     << quote(first.csv.string()) << " every ::0::0 using " << column("x_r", first.has_factors) << ':'
     << column("y_r", first.has_factors)
@@ -110,13 +113,16 @@ Figure trajectory_figure(const PlotCase& c) {
   b << "set multiplot layout 1," << (zoom ? 2 : 1) << " title "
     << quote("Trajectories against the reference (cf. paper Fig. 8) — " + case_title(c)) << " font ',13'\n"
     << "set xlabel 'x [m]'\nset ylabel 'y [m]'\nset size ratio -1\n";
-  if (zoom) b << "set key off\n";
-  else b << "set key inside top center maxrows 4 opaque box\nset offsets 0, 0, 0.25, 0\n";
+  if (zoom)
+    b << "set key off\n";
+  else
+    b << "set key inside top center maxrows 4 opaque box\nset offsets 0, 0, 0.25, 0\n";
   b << "set title 'whole run'\n" << trajectory_plot(c);
   if (zoom) {
     const auto& z = c.transient_box;
     b << "set title 'start: the transient, zoomed'\nset key outside right top\nset xrange [" << z[0] << ':'
-      << z[1] << "]\nset yrange [" << z[2] << ':' << z[3] << "]\n" << trajectory_plot(c);
+      << z[1] << "]\nset yrange [" << z[2] << ':' << z[3] << "]\n"
+      << trajectory_plot(c);
   }
   return {"trajectory_" + c.name, zoom ? 1500 : 1100, 780, b.str()};
 }
@@ -132,7 +138,8 @@ Figure disturbance_figure(const PlotCase& c) {
     if (std::isfinite(c.bound)) b << "set yrange [" << -1.15 * c.bound << ':' << 1.15 * c.bound << "]\n";
     b << "plot " << quote(r.csv.string()) << " using 1:" << column(col, r.has_factors)
       << " with steps lw 1.2 lc rgb '" << color << "' title 'd'";
-    if (std::isfinite(bias)) b << ", \\\n     " << bias << " with lines lw 2 dt 2 lc rgb '#000000' title 'bias b'";
+    if (std::isfinite(bias))
+      b << ", \\\n     " << bias << " with lines lw 2 dt 2 lc rgb '#000000' title 'bias b'";
     if (std::isfinite(c.bound))
       b << ", \\\n     " << c.bound << " with lines lw 1.5 dt 3 lc rgb '#777777' title '±ε', \\\n     "
         << -c.bound << " with lines lw 1.5 dt 3 lc rgb '#777777' notitle";
@@ -146,9 +153,8 @@ Figure disturbance_figure(const PlotCase& c) {
 Figure error_figure(const PlotCase& c, std::string_view col, const std::string& label,
                     const std::string& unit, const std::string& fig) {
   std::ostringstream b;
-  b << "set multiplot layout 2,1 title " << quote("Tracking error " + label + " (cf. paper " + fig + ") — " +
-                                                   case_title(c))
-    << " font ',13'\n"
+  b << "set multiplot layout 2,1 title "
+    << quote("Tracking error " + label + " (cf. paper " + fig + ") — " + case_title(c)) << " font ',13'\n"
     << "set xlabel 'time t [s]'\nset ylabel " << quote(label + " [" + unit + "]") << '\n'
     << "set title 'whole run'\nset xrange [*:*]\nplot " << curves(c, "t", col) << '\n'
     << "set title " << quote("lap 2 (t ≥ " + std::to_string(static_cast<int>(c.steady_from)) + " s), zoomed")
@@ -161,21 +167,24 @@ Figure commands_figure(const PlotCase& c) {
   auto limit = [&](double m) {
     std::ostringstream l;
     if (std::isfinite(m))
-      l << ", \\\n     " << m << " with lines lw 1.5 dt 3 lc rgb '#777777' title 'saturation', \\\n     " << -m
-        << " with lines lw 1.5 dt 3 lc rgb '#777777' notitle";
+      l << ", \\\n     " << m << " with lines lw 1.5 dt 3 lc rgb '#777777' title 'saturation', \\\n     "
+        << -m << " with lines lw 1.5 dt 3 lc rgb '#777777' notitle";
     return l.str();
   };
   auto range = [&](double m) {
-    return std::isfinite(m) ? "set yrange [" + std::to_string(-1.1 * m) + ":" + std::to_string(1.1 * m) + "]\n"
-                            : std::string("set yrange [*:*]\n");
+    return std::isfinite(m)
+               ? "set yrange [" + std::to_string(-1.1 * m) + ":" + std::to_string(1.1 * m) + "]\n"
+               : std::string("set yrange [*:*]\n");
   };
-  b << "set multiplot layout 2,2 title " << quote("Commands v and w as applied (after saturation) — " + case_title(c))
+  b << "set multiplot layout 2,2 title "
+    << quote("Commands v and w as applied (after saturation) — " + case_title(c))
     << " font ',13'\nset xlabel 'time t [s]'\n"
     << "set ylabel 'v [m/s]'\nset yrange [*:*]\n"
     << "set title 'first 5 s'\nset xrange [0:5]\nplot " << curves(c, "t", "v") << '\n'
     << "set title 'whole run'\nset xrange [*:*]\nplot " << curves(c, "t", "v") << '\n'
-    << "set ylabel 'w [rad/s]'\n" << range(c.w_max)
-    << "set title 'first 5 s'\nset xrange [0:5]\nplot " << curves(c, "t", "w") << limit(c.w_max) << '\n'
+    << "set ylabel 'w [rad/s]'\n"
+    << range(c.w_max) << "set title 'first 5 s'\nset xrange [0:5]\nplot " << curves(c, "t", "w")
+    << limit(c.w_max) << '\n'
     << "set yrange [*:*]\nset title 'whole run'\nset xrange [*:*]\nplot " << curves(c, "t", "w") << '\n';
   return {"commands_" + c.name, 1500, 900, b.str()};
 }
@@ -183,8 +192,8 @@ Figure commands_figure(const PlotCase& c) {
 Figure gains_figure(const PlotCase& c, const PlotRun& r, std::size_t index) {
   const Style s = style_of(r.controller, index);
   std::ostringstream b;
-  b << "set multiplot layout 3,2 title " << quote("Fuzzy gain factors F_{KP}, F_{KI}, F_{KD} of " + s.label +
-                                                   " per channel — " + case_title(c))
+  b << "set multiplot layout 3,2 title "
+    << quote("Fuzzy gain factors F_{KP}, F_{KI}, F_{KD} of " + s.label + " per channel — " + case_title(c))
     << " font ',13'\nset xlabel 'time t [s]'\nset ylabel 'factor [-]'\nset yrange [0:1]\n"
     << "set key inside right bottom opaque box\n";
   const char* ch[3] = {"x", "y", "phi"};
@@ -194,10 +203,12 @@ Figure gains_figure(const PlotCase& c, const PlotRun& r, std::size_t index) {
     for (int part = 0; part < 2; ++part) {
       b << "set title " << quote(std::string(title[i]) + (part == 0 ? ", first 5 s" : ", whole run")) << '\n'
         << (part == 0 ? "set xrange [0:5]\n" : "set xrange [*:*]\n") << "plot " << quote(r.csv.string())
-        << " using 1:" << column("F_ki_" + cs, true) << " with lines lw 3 lc rgb '#2ca02c' title 'F_{KI}', \\\n     "
-        << quote(r.csv.string()) << " using 1:" << column("F_kd_" + cs, true)
+        << " using 1:" << column("F_ki_" + cs, true)
+        << " with lines lw 3 lc rgb '#2ca02c' title 'F_{KI}', \\\n     " << quote(r.csv.string())
+        << " using 1:" << column("F_kd_" + cs, true)
         << " with lines lw 1.6 dt (4,3) lc rgb '#d62728' title 'F_{KD}', \\\n     " << quote(r.csv.string())
-        << " using 1:" << column("F_kp_" + cs, true) << " with lines lw 1.6 lc rgb '#1f77b4' title 'F_{KP}'\n";
+        << " using 1:" << column("F_kp_" + cs, true)
+        << " with lines lw 1.6 lc rgb '#1f77b4' title 'F_{KP}'\n";
     }
   }
   const std::string suffix = r.controller == "fpid" ? "" : "_" + r.controller;
@@ -234,7 +245,8 @@ std::vector<PlotScript> plot_scripts(const PlotCase& c, const PlotOptions& o) {
   figures.push_back(error_figure(c, "e_phi", "e_φ", "rad", "Fig. 12"));
   figures.push_back(commands_figure(c));
   for (std::size_t i = 0; i < c.runs.size(); ++i)
-    if (c.runs[i].has_factors && c.runs[i].controller != "pid") figures.push_back(gains_figure(c, c.runs[i], i));
+    if (c.runs[i].has_factors && c.runs[i].controller != "pid")
+      figures.push_back(gains_figure(c, c.runs[i], i));
   for (const auto& f : figures) out.push_back({f.name, render(f, o)});
   return out;
 }

@@ -4,7 +4,9 @@
 
 namespace robot {
 
-double sinc(double x) noexcept { return std::abs(x) < 1e-8 ? 1.0 - x * x / 6.0 : std::sin(x) / x; }
+double sinc(double x) noexcept {
+  return std::abs(x) < 1e-8 ? 1.0 - x * x / 6.0 : std::sin(x) / x;
+}
 
 ControlOutput SamsonController::update(const ControlInput& in) noexcept {
   const Feedforward ff = feedforward(in);  // paper Eq. 8

@@ -1,18 +1,16 @@
 #include "robot/scenario.hpp"
 
 #include <algorithm>
+#include <boost/property_tree/ini_parser.hpp>
+#include <boost/property_tree/ptree.hpp>
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <fuzzy/error.hpp>
 #include <limits>
 #include <map>
 #include <set>
 #include <sstream>
-
-#include <boost/property_tree/ini_parser.hpp>
-#include <boost/property_tree/ptree.hpp>
-
-#include <fuzzy/error.hpp>
 
 namespace robot {
 
@@ -95,7 +93,13 @@ class Reader {
       pt::read_ini(in, tree_);
     } catch (const pt::ini_parser_error& e) {
       const int line = static_cast<int>(e.line());
-      throw fuzzy::Error(e.message(), where(line, 1));
+      std::string what = e.message();
+      for (const auto& sec : pos_.sections) {  // name the key or section of a duplicate
+        if (sec.line == line) what += " [" + sec.name + "]";
+        for (const auto& [key, p] : sec.keys)
+          if (p.line == line) what += " '" + key + "' in [" + sec.name + "]";
+      }
+      throw fuzzy::Error(what, where(line, 1));
     }
     for (const auto& [key, child] : tree_)
       if (child.empty() && !child.data().empty())
@@ -321,7 +325,8 @@ DisturbanceConfig read_disturbance(Reader& r, const std::string& section) {
   if (type == "bias_noise") {
     BiasNoise d;
     d.bias = r.pair(section, "bias_v", "bias_w", d.bias);
-    d.sigma = {r.non_negative(section, "sigma_v", d.sigma[0]), r.non_negative(section, "sigma_w", d.sigma[1])};
+    d.sigma = {r.non_negative(section, "sigma_v", d.sigma[0]),
+               r.non_negative(section, "sigma_w", d.sigma[1])};
     d.bound = r.non_negative(section, "bound", d.bound);
     d.hold = static_cast<int>(r.integer(section, "hold", d.hold, 1, 1'000'000'000));
     d.seed = static_cast<std::uint32_t>(r.integer(section, "seed", d.seed, 0, 4294967295LL));
@@ -351,8 +356,8 @@ DisturbanceConfig read_disturbance(Reader& r, const std::string& section) {
 void check_multiple(Reader& r, const char* section, const char* key, double value, double step) {
   const double n = value / step;
   if (std::abs(n - std::round(n)) > 1e-9 * std::max(1.0, n))
-    r.fail(section, key, "expected a whole number of steps of " + Reader::show(step) + " s, found " +
-                             Reader::show(value));
+    r.fail(section, key,
+           "expected a whole number of steps of " + Reader::show(step) + " s, found " + Reader::show(value));
 }
 
 }  // namespace
@@ -369,7 +374,8 @@ Scenario parse_scenario(std::string_view text, const std::filesystem::path& file
   for (std::size_t i = 0; i < sc.controllers.size(); ++i) {
     const auto& c = sc.controllers[i];
     if (std::find(all_controllers.begin(), all_controllers.end(), c) == all_controllers.end())
-      r.fail("scenario", "controllers", "unknown controller '" + c + "'" + fuzzy::suggest(c, all_controllers));
+      r.fail("scenario", "controllers",
+             "unknown controller '" + c + "'" + fuzzy::suggest(c, all_controllers));
     if (std::find(sc.controllers.begin(), sc.controllers.begin() + static_cast<long>(i), c) !=
         sc.controllers.begin() + static_cast<long>(i))
       r.fail("scenario", "controllers", "controller '" + c + "' listed twice");
@@ -403,7 +409,8 @@ Scenario parse_scenario(std::string_view text, const std::filesystem::path& file
   MetricsConfig& m = sc.metrics;
   m.steady_from = r.non_negative("metrics", "steady_from", m.steady_from);
   if (m.steady_from >= sim.horizon)
-    r.fail("metrics", "steady_from", "expected a time before the horizon " + Reader::show(sim.horizon) + " s");
+    r.fail("metrics", "steady_from",
+           "expected a time before the horizon " + Reader::show(sim.horizon) + " s");
   check_multiple(r, "metrics", "steady_from", m.steady_from, sim.step);
   m.settle_position = r.positive("metrics", "settle_position", m.settle_position);
   m.settle_heading = r.positive("metrics", "settle_heading", m.settle_heading);
@@ -420,9 +427,12 @@ Scenario parse_scenario(std::string_view text, const std::filesystem::path& file
   for (const auto& name : case_names) ordered.push_back(*sc.find_case(name));
   sc.cases = std::move(ordered);
 
-  const bool wants_pid = std::find(sc.controllers.begin(), sc.controllers.end(), "pid") != sc.controllers.end();
-  const bool wants_fpid = std::find(sc.controllers.begin(), sc.controllers.end(), "fpid") != sc.controllers.end();
-  const bool wants_flc = std::find(sc.controllers.begin(), sc.controllers.end(), "flc") != sc.controllers.end();
+  const bool wants_pid =
+      std::find(sc.controllers.begin(), sc.controllers.end(), "pid") != sc.controllers.end();
+  const bool wants_fpid =
+      std::find(sc.controllers.begin(), sc.controllers.end(), "fpid") != sc.controllers.end();
+  const bool wants_flc =
+      std::find(sc.controllers.begin(), sc.controllers.end(), "flc") != sc.controllers.end();
 
   // [pid], [pid x|y|phi]: shared by pid and fpid
   sc.pid.step = sim.step;
@@ -448,7 +458,7 @@ Scenario parse_scenario(std::string_view text, const std::filesystem::path& file
   for (std::size_t g = 0; g < 3; ++g) {
     const std::filesystem::path fallback = rules / (std::string(gain_keys[g]) + ".ini");
     shared[g] = wants_fpid || r.has("fpid", gain_keys[g]) ? r.existing_file("fpid", gain_keys[g], fallback)
-                                                         : std::filesystem::path{};
+                                                          : std::filesystem::path{};
   }
   for (std::size_t c = 0; c < 3; ++c) {
     const std::string s = "fpid " + std::string(channel_names[c]);
@@ -459,7 +469,8 @@ Scenario parse_scenario(std::string_view text, const std::filesystem::path& file
   // [flc], [flc x|y|phi]
   sc.flc.step = sim.step;
   sc.flc.derivative_tau = r.non_negative("flc", "derivative_tau", sc.flc.derivative_tau);
-  if (wants_flc || r.has("flc", "engine")) sc.flc_engine = r.existing_file("flc", "engine", rules / "flc.ini");
+  if (wants_flc || r.has("flc", "engine"))
+    sc.flc_engine = r.existing_file("flc", "engine", rules / "flc.ini");
   for (std::size_t c = 0; c < 3; ++c) {
     const std::string s = "flc " + std::string(channel_names[c]);
     FlcChannelConfig& ch = sc.flc.channels[c];

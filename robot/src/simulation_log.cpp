@@ -7,9 +7,9 @@ namespace robot {
 
 namespace {
 
-constexpr std::string_view base_columns[] = {
-    "t",   "x",   "y",     "phi", "x_r", "y_r",  "phi_r", "v_r", "w_r",
-    "e_x", "e_y", "e_phi", "v",   "w",   "v_ff", "w_ff",  "d_v", "d_w"};
+constexpr std::string_view base_columns[] = {"t",     "x",   "y",    "phi",  "x_r", "y_r",
+                                             "phi_r", "v_r", "w_r",  "e_x",  "e_y", "e_phi",
+                                             "v",     "w",   "v_ff", "w_ff", "d_v", "d_w"};
 constexpr std::string_view factor_columns[] = {"F_kp_x", "F_ki_x",   "F_kd_x",   "F_kp_y",  "F_ki_y",
                                                "F_kd_y", "F_kp_phi", "F_ki_phi", "F_kd_phi"};
 
@@ -36,9 +36,8 @@ void write_csv(std::ostream& os, const SimulationLog& log, bool with_factors) {
   for (std::size_t i = 0; i < cols.size(); ++i) os << (i ? "," : "") << cols[i];
   os << '\n';
   for (const StepRecord& r : log.records) {
-    const double values[] = {r.t,     r.q[0], r.q[1],   r.q[2], r.ref.x, r.ref.y,
-                             r.ref.phi, r.ref.v, r.ref.w, r.e.x,  r.e.y,   r.e.phi,
-                             r.v,     r.w,    r.v_ff,   r.w_ff, r.d[0],  r.d[1]};
+    const double values[] = {r.t,   r.q[0], r.q[1],  r.q[2], r.ref.x, r.ref.y, r.ref.phi, r.ref.v, r.ref.w,
+                             r.e.x, r.e.y,  r.e.phi, r.v,    r.w,     r.v_ff,  r.w_ff,    r.d[0],  r.d[1]};
     bool first = true;
     for (double v : values) {
       if (!first) os << ',';

@@ -32,8 +32,7 @@ SimulationLog simulate(const Trajectory& reference, TrackingController& controll
       constexpr double nan = std::numeric_limits<double>::quiet_NaN();
       r.v = r.w = r.v_ff = r.w_ff = nan;
       r.d = Velocity::Constant(nan);
-      r.factors = {ControlOutput::nan_factors(), ControlOutput::nan_factors(),
-                   ControlOutput::nan_factors()};
+      r.factors = {ControlOutput::nan_factors(), ControlOutput::nan_factors(), ControlOutput::nan_factors()};
       break;
     }
     const ControlOutput u = controller.update({r.e, r.ref.v, r.ref.w});

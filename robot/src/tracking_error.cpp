@@ -4,7 +4,9 @@
 
 namespace robot {
 
-double wrap_angle(double a) noexcept { return std::atan2(std::sin(a), std::cos(a)); }
+double wrap_angle(double a) noexcept {
+  return std::atan2(std::sin(a), std::cos(a));
+}
 
 Eigen::Matrix3d world_to_robot(double phi) noexcept {
   const double c = std::cos(phi), s = std::sin(phi);

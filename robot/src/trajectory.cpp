@@ -4,11 +4,10 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <fuzzy/error.hpp>
 #include <numbers>
 #include <stdexcept>
 #include <string>
-
-#include <fuzzy/error.hpp>
 
 namespace robot {
 
@@ -177,10 +176,14 @@ PathPoint Trajectory::path(double t) const noexcept {
 
 std::string_view Trajectory::kind() const noexcept {
   switch (shape_.index()) {
-    case 0: return "lemniscate";
-    case 1: return "circle";
-    case 2: return "line";
-    default: return "waypoints";
+    case 0:
+      return "lemniscate";
+    case 1:
+      return "circle";
+    case 2:
+      return "line";
+    default:
+      return "waypoints";
   }
 }
 

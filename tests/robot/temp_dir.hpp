@@ -1,13 +1,13 @@
 #pragma once
 // A scratch directory for one test, removed at scope exit; and paths into the source tree.
+#include <unistd.h>
+
 #include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <system_error>
-
-#include <unistd.h>
 
 namespace robot_test {
 

@@ -1,11 +1,11 @@
 // Tests of robot/disturbance.hpp: the bit-exact generator and the held, bounded noise.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 
 #include "robot/disturbance.hpp"
 
-TEST_CASE("the generator reproduces numpy RandomState(2016).uniform(-1, 1) bit for bit", "[robot][disturbance]") {
+TEST_CASE("the generator reproduces numpy RandomState(2016).uniform(-1 1) bit for bit",
+          "[robot][disturbance]") {
   // spec Sec. 9: the first values of numpy's legacy stream
   robot::NumpyUniform rng(2016);
   CHECK(rng.uniform(-1.0, 1.0) == 0.7934107129886905);

@@ -1,6 +1,5 @@
 // Tests of robot/trajectory.hpp: the reference velocities against finite differences of the path.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <sstream>
 

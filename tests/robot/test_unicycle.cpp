@@ -1,6 +1,5 @@
 // Tests of robot/unicycle.hpp: the plant and its RK4 integrator.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 
 #include "robot/unicycle.hpp"
@@ -13,8 +12,8 @@ namespace {
 // Exact solution of ẋ = v cos φ, ẏ = v sin φ, φ̇ = w for constant v, w ≠ 0: a circular arc.
 Pose arc(const Pose& q0, double v, double w, double t) {
   const double phi = q0[2] + w * t;
-  return {q0[0] + v / w * (std::sin(phi) - std::sin(q0[2])), q0[1] - v / w * (std::cos(phi) - std::cos(q0[2])),
-          phi};
+  return {q0[0] + v / w * (std::sin(phi) - std::sin(q0[2])),
+          q0[1] - v / w * (std::cos(phi) - std::cos(q0[2])), phi};
 }
 
 double integrate_error(double h, double horizon) {

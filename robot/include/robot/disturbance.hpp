@@ -24,7 +24,7 @@ namespace robot {
 class NumpyUniform {
  public:
   explicit NumpyUniform(std::uint32_t seed) : generator_(seed) {}
-  double sample() noexcept;                       ///< u ∈ [0, 1)
+  double sample() noexcept;  ///< u ∈ [0, 1)
   double uniform(double low, double high) noexcept { return low + (high - low) * sample(); }
 
  private:
@@ -71,9 +71,7 @@ class DisturbanceSignal {
   DisturbanceSignal() = default;
   explicit DisturbanceSignal(std::vector<Velocity> table) : table_(std::move(table)) {}
   /// d[k]; zero past the end of the table.
-  Velocity at(std::size_t k) const noexcept {
-    return k < table_.size() ? table_[k] : Velocity::Zero();
-  }
+  Velocity at(std::size_t k) const noexcept { return k < table_.size() ? table_[k] : Velocity::Zero(); }
   std::size_t size() const noexcept { return table_.size(); }
 
  private:

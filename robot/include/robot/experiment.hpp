@@ -6,14 +6,13 @@
 ///     robot::Experiment ex{s};                               // loads the engines; throws here
 ///     robot::Run r = ex.run(s.cases[0], "fpid");             // r.metrics.RMS_p_lap2, r.log
 #include <cstdint>
+#include <fuzzy/engine.hpp>
 #include <map>
 #include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <fuzzy/engine.hpp>
 
 #include "robot/controller.hpp"
 #include "robot/metrics.hpp"

@@ -7,9 +7,8 @@
 ///
 ///     robot::FuzzyPdController c{robot::FlcConfig{}, fuzzy::load_engine("rules/paper/flc.ini")};
 #include <array>
-#include <vector>
-
 #include <fuzzy/engine.hpp>
+#include <vector>
 
 #include "robot/controller.hpp"
 #include "robot/pid_channel.hpp"

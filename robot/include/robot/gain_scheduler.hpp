@@ -10,10 +10,9 @@
 ///     robot::GainFactors f = s.factors(0.0, 0.0);   // {2/3, 1/2, 1/2}
 #include <array>
 #include <filesystem>
+#include <fuzzy/engine.hpp>
 #include <variant>
 #include <vector>
-
-#include <fuzzy/engine.hpp>
 
 #include "robot/pid_channel.hpp"
 

@@ -17,10 +17,9 @@ namespace robot {
 
 struct PidTrackingConfig {
   /// Channels x (→ v), y (→ w), φ (→ w); defaults of spec Sec. 5.1.
-  std::array<PidChannelConfig, 3> channels{
-      PidChannelConfig{6.0, 8.0, 0.1, 0.10, 0.20, 0.10},
-      PidChannelConfig{67.5, 62.5, 1.0, 0.10, 0.20, 0.10},
-      PidChannelConfig{7.875, 0.4, 0.1, 1.00, 2.00, 0.50}};
+  std::array<PidChannelConfig, 3> channels{PidChannelConfig{6.0, 8.0, 0.1, 0.10, 0.20, 0.10},
+                                           PidChannelConfig{67.5, 62.5, 1.0, 0.10, 0.20, 0.10},
+                                           PidChannelConfig{7.875, 0.4, 0.1, 1.00, 2.00, 0.50}};
   double step = 0.01;            ///< control period Ts [s]
   double derivative_tau = 0.05;  ///< derivative filter time constant τ [s]
 };

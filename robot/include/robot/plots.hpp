@@ -24,10 +24,10 @@ struct PlotRun {
 };
 
 struct PlotCase {
-  std::string name;        ///< case name, used in titles and file names
-  std::string scenario;    ///< scenario name, used in titles
-  bool disturbed = false;  ///< draw the disturbance figure
-  double steady_from = 30.0;  ///< start of the lap-2 window [s] (zoom panels)
+  std::string name;                                         ///< case name, used in titles and file names
+  std::string scenario;                                     ///< scenario name, used in titles
+  bool disturbed = false;                                   ///< draw the disturbance figure
+  double steady_from = 30.0;                                ///< start of the lap-2 window [s] (zoom panels)
   double v_max = std::numeric_limits<double>::quiet_NaN();  ///< drawn as saturation lines
   double w_max = std::numeric_limits<double>::quiet_NaN();
   /// Bias and bound ε of the disturbance, drawn on its figure (NaN = not drawn).
@@ -44,7 +44,7 @@ std::vector<double> transient_box(const std::vector<const SimulationLog*>& logs,
 struct PlotOptions {
   std::string png_terminal = "pngcairo";  ///< "pngcairo" or "png"; "" = no PNG
   bool svg = true;
-  std::filesystem::path out_dir = ".";    ///< where the images go
+  std::filesystem::path out_dir = ".";  ///< where the images go
 };
 
 struct PlotScript {

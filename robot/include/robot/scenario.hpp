@@ -29,8 +29,7 @@
 namespace robot {
 
 /// The controller names a scenario may list.
-inline constexpr std::array<std::string_view, 5> controller_names{"kanayama", "samson", "pid", "fpid",
-                                                                  "flc"};
+inline constexpr std::array<std::string_view, 5> controller_names{"kanayama", "samson", "pid", "fpid", "flc"};
 
 /// One case: a disturbance under which every controller runs.
 struct CaseConfig {

@@ -20,13 +20,13 @@
 namespace robot {
 
 struct StepRecord {
-  double t = 0.0;            ///< t_k [s]
-  Pose q = Pose::Zero();     ///< robot pose ζ_k
-  ReferenceState ref{};      ///< ζ_r, v_r, w_r at t_k
-  TrackingError e{};         ///< e_k
-  double v = 0.0, w = 0.0;   ///< applied (saturated) command [m/s, rad/s]
-  double v_ff = 0.0, w_ff = 0.0;  ///< feedforward parts [m/s, rad/s]
-  Velocity d = Velocity::Zero();  ///< disturbance over [t_k, t_k+1)
+  double t = 0.0;                        ///< t_k [s]
+  Pose q = Pose::Zero();                 ///< robot pose ζ_k
+  ReferenceState ref{};                  ///< ζ_r, v_r, w_r at t_k
+  TrackingError e{};                     ///< e_k
+  double v = 0.0, w = 0.0;               ///< applied (saturated) command [m/s, rad/s]
+  double v_ff = 0.0, w_ff = 0.0;         ///< feedforward parts [m/s, rad/s]
+  Velocity d = Velocity::Zero();         ///< disturbance over [t_k, t_k+1)
   std::array<GainFactors, 3> factors{};  ///< F-PID gain factors per channel (NaN otherwise)
 };
 

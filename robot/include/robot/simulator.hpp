@@ -17,11 +17,11 @@
 namespace robot {
 
 struct SimulationConfig {
-  double step = 0.01;                        ///< Ts [s] (control period = integration step)
-  double horizon = 60.0;                     ///< T_end [s]
-  Pose initial{1.1, 0.8, 0.0};               ///< q0 [m, m, rad]
-  double v_max = 1.0;                        ///< |v| ≤ v_max [m/s]
-  double w_max = 5.0;                        ///< |w| ≤ w_max [rad/s]
+  double step = 0.01;           ///< Ts [s] (control period = integration step)
+  double horizon = 60.0;        ///< T_end [s]
+  Pose initial{1.1, 0.8, 0.0};  ///< q0 [m, m, rad]
+  double v_max = 1.0;           ///< |v| ≤ v_max [m/s]
+  double w_max = 5.0;           ///< |w| ≤ w_max [rad/s]
 };
 
 /// N = round(horizon/step).

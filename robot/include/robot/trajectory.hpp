@@ -6,12 +6,11 @@
 ///     robot::Trajectory ref = robot::Lemniscate{};          // the spec's figure eight
 ///     robot::ReferenceState r = ref.at(0.0);
 ///     // r.x == 1.1, r.y == 0.9, r.phi == atan2(2, 1), r.v == 0.3278 [m/s], r.w == 0 [rad/s]
+#include <Eigen/Core>
 #include <filesystem>
 #include <string_view>
 #include <variant>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "robot/unicycle.hpp"
 
@@ -101,10 +100,10 @@ class Trajectory {
  public:
   using Shape = std::variant<Lemniscate, Circle, StraightLine, WaypointSpline>;
 
-  Trajectory(Shape shape) : shape_(std::move(shape)) {}  // NOLINT: implicit on purpose
-  Trajectory(Lemniscate s) : shape_(s) {}                // NOLINT
-  Trajectory(Circle s) : shape_(s) {}                    // NOLINT
-  Trajectory(StraightLine s) : shape_(s) {}              // NOLINT
+  Trajectory(Shape shape) : shape_(std::move(shape)) {}   // NOLINT: implicit on purpose
+  Trajectory(Lemniscate s) : shape_(s) {}                 // NOLINT
+  Trajectory(Circle s) : shape_(s) {}                     // NOLINT
+  Trajectory(StraightLine s) : shape_(s) {}               // NOLINT
   Trajectory(WaypointSpline s) : shape_(std::move(s)) {}  // NOLINT
 
   PathPoint path(double t) const noexcept;
