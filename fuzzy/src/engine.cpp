@@ -605,6 +605,8 @@ Workspace Engine::make_workspace() const {
     }
     points = std::max(points, all);
   }
+  const bool nonlinear = std::any_of(m.slots.begin(), m.slots.end(), [](const Impl::Slot& s) { return !s.linear; });
+  if (nonlinear) points += 4096;  // kinks found by the adaptive integration
   ws.points_.assign(points, 0.0);
   ws.line_l_.assign(act, 0.0);
   ws.cursor_.assign(act, 0);
@@ -768,8 +770,16 @@ std::size_t sort_unique(double* p, std::size_t n) noexcept {
 }
 
 // Accumulates area and first moment of linear and polynomial pieces, exactly.
+template <class F>
+double kronrod_area(double a, double b, F&& f) noexcept;
+
 struct CentroidVisitor {
   double area = 0.0, moment = 0.0;
+  template <class F>
+  void smooth(double, double, double piece_area, double piece_moment, F&&) noexcept {
+    area += piece_area;
+    moment += piece_moment;
+  }
   void linear(double a, double b, double fa, double fb) noexcept {
     const double w = b - a;
     area += 0.5 * w * (fa + fb);
@@ -792,6 +802,22 @@ struct CentroidVisitor {
 struct AreaVisitor {  // bisector, second pass: find where the cumulative area reaches `target`
   double target = 0.0, cum = 0.0, result = nan;
   bool done = false;
+  template <class F>
+  void smooth(double a, double b, double piece, double, F&& f) noexcept {
+    if (done) return;
+    if (cum + piece >= target && piece > 0.0) {
+      double lo = a, hi = b;
+      for (int it = 0; it < 200; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        if (!(mid > lo && mid < hi)) break;
+        if (cum + kronrod_area(a, mid, f) < target) lo = mid; else hi = mid;
+      }
+      result = 0.5 * (lo + hi);
+      done = true;
+      return;
+    }
+    cum += piece;
+  }
   void linear(double a, double b, double fa, double fb) noexcept {
     if (done) return;
     const double w = b - a;
@@ -847,6 +873,14 @@ struct MaxVisitor {  // smallest and largest maximiser; values compared with a r
   void linear(double a, double b, double fa, double fb) noexcept {
     point(a, fa);
     point(b, fb);
+  }
+  template <class F>
+  void smooth(double a, double b, double, double, F&& f) noexcept {
+    // Accepted intervals are small near the kinks, where plateaus begin and end (the kinks
+    // themselves are interval ends): sample the ends and the middle.
+    point(a, f(a));
+    point(0.5 * (a + b), f(0.5 * (a + b)));
+    point(b, f(b));
   }
   template <class F>
   void poly(double a, double b, int, F&& f) noexcept {
@@ -991,45 +1025,128 @@ namespace {
 struct GK {
   double area, moment, err_area, err_moment;
 };
+
+// QUADPACK's error estimate for a 15-point Kronrod result: the Gauss-Kronrod difference, scaled
+// by the integrand's variation (resasc) so that smooth integrands are not refined needlessly.
+inline double qk_error(double diff, double resasc) noexcept {
+  double err = std::fabs(diff);
+  if (resasc != 0.0 && err != 0.0) err = resasc * std::min(1.0, std::pow(200.0 * err / resasc, 1.5));
+  return err;
+}
+
 template <class F>
 GK gauss_kronrod(double a, double b, F&& f) noexcept {
   const double c = 0.5 * (a + b), h = 0.5 * (b - a);
-  const double fc = f(c);
-  double ka = fc * kWgk[7], km = fc * c * kWgk[7];
-  double ga = fc * kWg[3], gm = fc * c * kWg[3];
+  double fv[15], xv[15];
+  xv[7] = c;
+  fv[7] = f(c);
   for (int j = 0; j < 7; ++j) {
     const double dx = h * kXgk[j];
-    const double x1 = c - dx, x2 = c + dx;
-    const double f1 = f(x1), f2 = f(x2);
-    ka += kWgk[j] * (f1 + f2);
-    km += kWgk[j] * (f1 * x1 + f2 * x2);
-    if (j % 2 == 1) {
-      ga += kWg[j / 2] * (f1 + f2);
-      gm += kWg[j / 2] * (f1 * x1 + f2 * x2);
+    xv[j] = c - dx;
+    xv[14 - j] = c + dx;
+    fv[j] = f(xv[j]);
+    fv[14 - j] = f(xv[14 - j]);
+  }
+  auto weight = [](int i) { return kWgk[i < 7 ? i : (i == 7 ? 7 : 14 - i)]; };
+  double ka = 0.0, km = 0.0, ga = 0.0, gm = 0.0;
+  for (int i = 0; i < 15; ++i) {
+    ka += weight(i) * fv[i];
+    km += weight(i) * fv[i] * xv[i];
+  }
+  for (int j = 1; j < 7; j += 2) {  // the Gauss points are the odd Kronrod points
+    ga += kWg[j / 2] * (fv[j] + fv[14 - j]);
+    gm += kWg[j / 2] * (fv[j] * xv[j] + fv[14 - j] * xv[14 - j]);
+  }
+  ga += kWg[3] * fv[7];
+  gm += kWg[3] * fv[7] * xv[7];
+  const double mean_a = 0.5 * ka, mean_m = 0.5 * km;
+  double asc_a = 0.0, asc_m = 0.0;
+  for (int i = 0; i < 15; ++i) {
+    asc_a += weight(i) * std::fabs(fv[i] - mean_a);
+    asc_m += weight(i) * std::fabs(fv[i] * xv[i] - mean_m);
+  }
+  return {ka * h, km * h, qk_error((ka - ga) * h, asc_a * h), qk_error((km - gm) * h, asc_m * h)};
+}
+
+template <class F>
+double kronrod_area(double a, double b, F&& f) noexcept {
+  return gauss_kronrod(a, b, f).area;
+}
+
+// Bisects a sign change of g on [a, b] (g(a)·g(b) < 0) to the last bit.
+template <class G>
+double bisect(double a, double b, double ga, G&& g) noexcept {
+  for (int it = 0; it < 200; ++it) {
+    const double m = 0.5 * (a + b);
+    if (!(m > a && m < b)) break;
+    const double gm = g(m);
+    if (gm == 0.0) return m;
+    if ((gm < 0.0) == (ga < 0.0)) {
+      a = m;
+      ga = gm;
+    } else {
+      b = m;
     }
   }
-  return {ka * h, km * h, std::fabs((ka - ga) * h), std::fabs((km - gm) * h)};
+  return 0.5 * (a + b);
 }
 }  // namespace
 
-// Adaptive Gauss-Kronrod over the output range, split first at every known vertex and parameter
-// of the activated terms. Accepted intervals are reported to the visitor in ascending order as
-// polynomial pieces of the aggregated function (a visitor integrates them with its own rule).
+// Adaptive Gauss-Kronrod (7-15) over the output range. The range is split first at every vertex
+// and parameter of the activated terms and at the kinks of the aggregated set that sampling
+// brackets: where a set is clipped (μ_k = d_k, min implication) and where two sets cross (max
+// aggregation); each kink is bisected to the last bit. Between kinks the integrand is smooth and
+// the Kronrod results are accepted to 1e-14 of the totals; accepted intervals reach the visitor
+// in ascending order.
 template <class Visitor>
 void Engine::Impl::walk_adaptive(std::size_t o, Workspace& ws, std::size_t n, Visitor& v) const noexcept {
   const OutputVariable& ov = spec.outputs[o];
   const double lo = ov.min, hi = ov.max;
   double* P = ws.points_.data();
+  const std::size_t cap_points = ws.points_.size();
   std::size_t np = 0;
   P[np++] = lo;
   P[np++] = hi;
   for (std::size_t k = 0; k < n; ++k) {
     for (double s : slots[ws.act_slot_[k]].split) {
-      if (np < ws.points_.size()) P[np++] = s;
+      if (np < cap_points) P[np++] = s;
     }
   }
   np = sort_unique(P, np);
   auto f = [&](double z) { return aggregated(ws, n, z); };
+  auto set = [&](std::size_t k, double z) {
+    return apply(spec.implication, slot_membership(slots[ws.act_slot_[k]], z), ws.act_degree_[k]);
+  };
+  // Kinks: bracket sign changes on 16 samples per initial interval, then bisect.
+  const bool clip = spec.implication == TNorm::minimum;
+  const bool pairs = spec.aggregation == SNorm::maximum && n >= 2 && n <= 8;
+  const std::size_t initial = np;
+  constexpr int samples = 16;
+  auto find_kinks = [&](auto&& g) {
+    for (std::size_t j = 0; j + 1 < initial; ++j) {
+      const double a = P[j], w = P[j + 1] - P[j];
+      double za = a, ga = g(a);
+      for (int s = 1; s <= samples; ++s) {
+        const double zb = s == samples ? P[j + 1] : a + w * s / samples;
+        const double gb = g(zb);
+        if (((ga < 0.0 && gb > 0.0) || (ga > 0.0 && gb < 0.0)) && np < cap_points) {
+          P[np++] = bisect(za, zb, ga, g);
+        }
+        za = zb;
+        ga = gb;
+      }
+    }
+  };
+  for (std::size_t k = 0; k < n; ++k) {
+    if (clip) {
+      const double d = ws.act_degree_[k];
+      find_kinks([&](double z) { return slot_membership(slots[ws.act_slot_[k]], z) - d; });
+    }
+    if (pairs) {
+      for (std::size_t l = k + 1; l < n; ++l) find_kinks([&](double z) { return set(k, z) - set(l, z); });
+    }
+  }
+  np = sort_unique(P, np);
   // First estimate of the totals sets the tolerance.
   double area0 = 0.0, moment0 = 0.0;
   for (std::size_t j = 0; j + 1 < np; ++j) {
@@ -1051,13 +1168,14 @@ void Engine::Impl::walk_adaptive(std::size_t o, Workspace& ws, std::size_t n, Vi
     while (sp > 0) {
       --sp;
       const double a = S[2 * sp], b = S[2 * sp + 1];
+      if (!(b > a)) continue;
       const GK g = gauss_kronrod(a, b, f);
       const double share = (b - a) / width;
       const double mid = 0.5 * (a + b);
       const bool tiny = !(mid > a && mid < b) || (b - a) < 1e-15 * std::max(1.0, scale);
       if (tiny || sp + 2 >= cap ||
           (g.err_area <= tol_area * share && g.err_moment <= tol_moment * share)) {
-        v.poly(a, b, 13, f);  // degree 13 -> 8-point Gauss; accepted pieces are smooth enough
+        v.smooth(a, b, g.area, g.moment, f);
         continue;
       }
       // push right then left so the left half is processed first (ascending order)

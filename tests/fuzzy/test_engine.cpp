@@ -3,7 +3,10 @@
 #include <atomic>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <string>
 #include <new>
 #include <random>
 #include <thread>
@@ -353,4 +356,28 @@ TEST_CASE("batch evaluation equals single calls, whatever the thread count", "[f
     CHECK(kp.evaluate_batch(in, out, threads) == 1);
     CHECK(same(out));
   }
+}
+
+TEST_CASE("adaptive centroid of clipped gaussians against a closed-form erf computation", "[fuzzy][engine][adaptive]") {
+  // tests/data/kp_gauss_exact.csv: generate/gaussian_reference.py integrates the clipped
+  // gaussians piece by piece with erf, independently of this engine.
+  const Engine e = load_engine(std::string(FUZZYTRACK_DATA_DIR) + "/engines/kp_gauss.ini");
+  Workspace ws = e.make_workspace();
+  std::ifstream f(std::string(FUZZYTRACK_DATA_DIR) + "/kp_gauss_exact.csv");
+  REQUIRE(f);
+  std::string line;
+  std::getline(f, line);
+  double worst = 0.0;
+  int rows = 0;
+  while (std::getline(f, line)) {
+    double a = 0, b = 0, expect = 0;
+    REQUIRE(std::sscanf(line.c_str(), "%lf,%lf,%lf", &a, &b, &expect) == 3);
+    double in[2] = {a, b}, out[1];
+    REQUIRE(e.evaluate(in, out, ws) == Status::ok);
+    worst = std::max(worst, std::fabs(out[0] - expect));
+    ++rows;
+  }
+  CHECK(rows == 321);
+  INFO("max |adaptive - closed form| = " << worst);
+  CHECK(worst <= 1e-12);
 }
