@@ -7,14 +7,11 @@
 #include <vector>
 
 #include "fuzzy/error.hpp"
+#include "text.hpp"
 
 namespace fuzzy {
 namespace {
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (auto& ch : out) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  return out;
-}
+using detail::lowercase;
 }  // namespace
 
 Defuzzifier parse_defuzzifier(std::string_view n) {
@@ -34,7 +31,7 @@ Defuzzifier parse_defuzzifier(std::string_view n) {
       {"wtsum", Defuzzifier::weighted_sum},
       {"weightedsum", Defuzzifier::weighted_sum},
   }};
-  const std::string low = lower(n);
+  const std::string low = lowercase(n);
   for (const auto& [k, v] : table) {
     if (k == low) return v;
   }
@@ -57,7 +54,7 @@ std::string_view name(Defuzzifier d) noexcept {
 }
 
 Integration parse_integration(std::string_view n) {
-  const std::string low = lower(n);
+  const std::string low = lowercase(n);
   if (low == "exact") return Integration::exact;
   if (low == "fuzzylite") return Integration::fuzzylite;
   if (low == "octave") return Integration::octave;

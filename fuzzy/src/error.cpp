@@ -7,19 +7,14 @@
 #include <string>
 #include <utility>
 #include <vector>
+#include "text.hpp"
 
 namespace fuzzy {
 
 namespace {
 
-char lower(char c) noexcept { return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c; }
-
-bool iequal(std::string_view a, std::string_view b) noexcept {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (lower(a[i]) != lower(b[i])) return false;
-  return true;
-}
+using detail::iequal;
+using detail::lower;
 
 /// Case-insensitive optimal string alignment distance (Damerau-Levenshtein restricted to
 /// adjacent transpositions that are not edited again).

@@ -3,12 +3,12 @@
 #include <cctype>
 #include <cmath>
 #include <string>
+#include "text.hpp"
 
 namespace fuzzy {
 
 bool parse_hedge(std::string_view word, Hedge& out) noexcept {
-  std::string w;
-  for (char ch : word) w.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(ch))));
+  const std::string w = detail::lowercase(word);
   if (w == "not") out = Hedge::not_;
   else if (w == "very") out = Hedge::very;
   else if (w == "somewhat") out = Hedge::somewhat;

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "fuzzy/error.hpp"
+#include "text.hpp"
 
 namespace fuzzy {
 namespace {
@@ -169,11 +170,6 @@ void need_finite(std::string_view type, std::span<const double> p, std::size_t f
   }
 }
 
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (auto& ch : out) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  return out;
-}
 
 std::string num(double v) {
   char buf[32];
@@ -189,7 +185,7 @@ double membership(const Membership& mf, double x, double eps) noexcept {
 }
 
 Membership make_membership(std::string_view type_in, std::span<const double> p) {
-  const std::string type = lower(type_in);
+  const std::string type = detail::lowercase(type_in);
   need_finite(type, p);
   auto ordered = [&](std::initializer_list<double> v, const char* what) {
     const double* prev = nullptr;

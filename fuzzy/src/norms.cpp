@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "fuzzy/error.hpp"
+#include "text.hpp"
 
 namespace fuzzy {
 namespace {
@@ -17,8 +18,7 @@ namespace {
 template <class E, std::size_t N>
 E parse_name(std::string_view what, std::string_view name,
              const std::array<std::pair<std::string_view, E>, N>& table) {
-  std::string low(name);
-  for (auto& ch : low) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  const std::string low = detail::lowercase(name);
   for (const auto& [n, e] : table) {
     if (n == low) return e;
   }

@@ -15,6 +15,7 @@
 #include <system_error>
 #include <utility>
 #include <vector>
+#include "text.hpp"
 
 namespace fuzzy {
 
@@ -23,14 +24,8 @@ namespace {
 // ---------------------------------------------------------------------------------------------
 // Small helpers
 
-char lower(char c) noexcept { return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c; }
-
-bool iequal(std::string_view a, std::string_view b) noexcept {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (lower(a[i]) != lower(b[i])) return false;
-  return true;
-}
+using detail::iequal;
+using detail::lower;
 
 bool is_letter(char c) noexcept { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_'; }
 bool is_digit(char c) noexcept { return c >= '0' && c <= '9'; }

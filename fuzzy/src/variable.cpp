@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cmath>
 #include <string>
+#include "text.hpp"
 
 namespace fuzzy {
 namespace {
@@ -21,8 +22,7 @@ Error located(std::string message, const SourceLocation& where) {
 }
 
 bool is_keyword(std::string_view s) noexcept {
-  std::string low(s);
-  for (auto& ch : low) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  const std::string low = detail::lowercase(s);
   for (const char* k : {"if", "then", "and", "or", "is", "with", "table", "end", "not", "very",
                         "somewhat", "extremely", "seldom", "any"}) {
     if (low == k) return true;

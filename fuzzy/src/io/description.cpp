@@ -43,6 +43,7 @@
 #include "fuzzy/membership.hpp"
 #include "fuzzy/rule_parser.hpp"
 #include "fuzzy/variable.hpp"
+#include "../text.hpp"
 
 namespace fuzzy {
 namespace {
@@ -56,22 +57,9 @@ bool is_space(char c) noexcept {
   return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
 }
 
-char lower(char c) noexcept {
-  return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c;
-}
-
-std::string lowercase(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = lower(c);
-  return out;
-}
-
-bool iequal(std::string_view a, std::string_view b) noexcept {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (lower(a[i]) != lower(b[i])) return false;
-  return true;
-}
+using detail::iequal;
+using detail::lower;
+using detail::lowercase;
 
 /// A word of a value and where it starts in that value (0-based).
 struct Word {
