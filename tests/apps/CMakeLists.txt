@@ -87,3 +87,20 @@ fuzzy_cli_test(surface_without_gnuplot "-DARGS=surface|${rules}/paper/kp.ini|--g
 # a NaN input: the row is still written (NaN output), the error names file, line and column, exit 1
 fuzzy_cli_test(eval_nan_row "-DARGS=eval|${rules}/paper/kp.ini|${data}/nan_row.csv" -DRC=1
                "-DOUT1=\n0\\.3,nan,nan" "-DERR1=nan_row\\.csv:3:5: error: input 'de' is nan")
+
+# The tracking demo `track` (docs/tracking.md): the README's main command prints both cases'
+# tables for all five controllers; errors exit non-zero with the path; output is deterministic.
+if(TARGET track)
+  function(track_test name)
+    add_test(NAME apps:track_${name}
+             COMMAND ${CMAKE_COMMAND} -DFUZZY=$<TARGET_FILE:track> ${ARGN}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzy.cmake)
+  endfunction()
+  track_test(default "-DARGS=" "-DOUT1=case nominal[^\n]*\nmetric +unit +kanayama +samson +pid +fpid +flc"
+             "-DOUT2=case dist[^\n]*\nmetric +unit +kanayama +samson +pid +fpid +flc" "-DOUT3=\nRMS_p_lap2 ")
+  track_test(help "-DARGS=--help" "-DOUT1=--scenario" "-DOUT2=--out")
+  track_test(missing_scenario "-DARGS=--scenario|${work}/no_such.ini" -DRC=1 "-DERR1=no_such\\.ini")
+  add_test(NAME apps:track_deterministic
+           COMMAND ${CMAKE_COMMAND} -DTRACK=$<TARGET_FILE:track> -DWORK=${work}/track_det
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/track_deterministic.cmake)
+endif()
