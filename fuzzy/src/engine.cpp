@@ -9,6 +9,7 @@
 #include <numbers>
 #include <string>
 #include <thread>
+#include <type_traits>
 #include <utility>
 
 #include "fuzzy/error.hpp"
@@ -123,6 +124,10 @@ bool is_singleton(const Membership& mf) { return std::holds_alternative<Singleto
 
 }  // namespace
 
+namespace {
+struct CentroidVisitor;
+}  // namespace
+
 // ---------------------------------------------------------------------------------------------
 struct Engine::Impl {
   EngineSpec spec;
@@ -159,6 +164,17 @@ struct Engine::Impl {
     std::vector<double> gp, gq;          // its values at the interval's ends (one-sided)
     std::size_t sets = 0;                // number of slots of the output
     std::vector<std::size_t> slots;      // their indices
+    // The same intervals and lines, packed for the evaluation loop.
+    struct Interval {
+      double p, q, w;                    // w = q - p
+      std::uint32_t begin, end;          // its lines
+    };
+    struct Line {
+      double gp, gq;
+      std::uint32_t slot;
+    };
+    std::vector<Interval> intervals;
+    std::vector<Line> lines;
   };
   struct OutputInfo {
     std::vector<std::size_t> conclusions;  // global conclusion indices
@@ -173,6 +189,16 @@ struct Engine::Impl {
     std::vector<std::size_t> stride;     // per input
     std::vector<std::uint32_t> begin;    // CSR over keys
     std::vector<std::uint32_t> rules;
+    // The same, flattened to the conclusions of the key's rules, for the direct mode.
+    struct Entry {
+      double weight;
+      std::uint32_t concl, slot;
+    };
+    std::vector<std::uint32_t> entry_begin;  // CSR over keys
+    std::vector<Entry> entries;
+    bool single = false;        // no key has more than one entry:
+    std::vector<Entry> by_key;  // its entry, or concl == none
+    static constexpr std::uint32_t none = 0xffffffffu;
   };
 
   std::vector<std::size_t> input_offset;
@@ -182,6 +208,12 @@ struct Engine::Impl {
     double a = 0, b = 0, c = 0;
   };
   std::vector<FlatTriangle> flat;  // per input term
+  // Per input: its terms are finite triangles forming a partition (peaks strictly increasing, each
+  // peak at its neighbours' feet: a_{k+1} = b_k, c_k = b_{k+1}), so at most the two terms around x
+  // are nonzero, found by a search over the peaks.
+  std::vector<unsigned char> partition;
+  std::vector<double> peak;  // per input term: b of its triangle (partition inputs)
+  std::vector<double> peak0, peak_inv;  // per partition input: first peak, (n - 1) / peak span
   std::vector<Instr> program;
   std::vector<Hedge> hedges;
   std::vector<CompiledRule> rules;
@@ -233,6 +265,8 @@ struct Engine::Impl {
 
   double exact_or_adaptive(std::size_t o, Workspace& ws, std::size_t n) const noexcept;
   double fast_centroid(std::size_t o, Workspace& ws, std::size_t n) const noexcept;
+  template <bool clip>
+  CentroidVisitor fast_centroid_sum(const FastOutput& f, const double* deg) const noexcept;
   void fire_rule(const CompiledRule& r, double degree, Workspace& ws) const noexcept {
     degree *= r.weight;
     if (!(degree > fire)) degree = 0.0;
@@ -248,6 +282,44 @@ struct Engine::Impl {
       }
     }
   }
+  // The conjunction as a functor, so that the rule loops can be specialised on it.
+  struct ConjMin {
+    double operator()(double a, double b) const noexcept { return std::min(a, b); }
+  };
+  struct ConjProd {
+    double operator()(double a, double b) const noexcept { return a * b; }
+  };
+  struct ConjAny {
+    TNorm t;
+    double operator()(double a, double b) const noexcept { return apply(t, a, b); }
+  };
+  template <class Conj>
+  double simple_degree_t(const CompiledRule& r, const double* deg, Conj conj) const noexcept {
+    double degree = deg[simple_index[r.simple_begin]];
+    for (std::size_t k = r.simple_begin + 1; k < r.simple_end && degree > 0.0; ++k) {
+      degree = conj(degree, deg[simple_index[k]]);
+    }
+    return degree;
+  }
+  template <bool Direct>
+  void fire_rule_t(const CompiledRule& r, double degree, Workspace& ws) const noexcept {
+    degree *= r.weight;
+    if (!(degree > fire)) degree = 0.0;
+    double* act = ws.activation_.data();
+    for (std::size_t c = r.concl_begin; c < r.concl_end; ++c) {
+      act[c] = degree;
+      if (degree > 0.0) {
+        if constexpr (Direct) {
+          double& sd = ws.slot_degree_[concl_slot[c]];
+          sd = std::max(sd, degree);
+        } else {
+          ws.fired_[ws.fired_count_++] = c;
+        }
+      }
+    }
+  }
+  template <bool Direct, class Conj>
+  void walk_table(Workspace& ws, Conj conj) const noexcept;
   double simple_degree(const CompiledRule& r, const Workspace& ws) const noexcept {
     // Zero is absorbing for every t-norm: stop at the first proposition that does not hold.
     double degree = ws.degrees_[simple_index[r.simple_begin]];
@@ -352,7 +424,23 @@ Engine::Engine(EngineSpec spec) {
         f = {true, tri->a, tri->b, tri->c};
       }
       m.flat.push_back(f);
+      m.peak.push_back(f.b);
     }
+    const std::size_t off = m.input_offset[i], nt = spec.inputs[i].terms.size();
+    bool part = nt >= 2;
+    for (std::size_t t = 0; part && t < nt; ++t) {
+      const Impl::FlatTriangle& f = m.flat[off + t];
+      if (!f.is) part = false;
+      else if (t + 1 < nt) {
+        const Impl::FlatTriangle& g = m.flat[off + t + 1];
+        if (!(g.is && f.b < g.b && g.a == f.b && f.c == g.b)) part = false;
+      }
+    }
+    m.partition.push_back(part ? 1 : 0);
+    m.peak0.push_back(part ? m.flat[off].b : 0.0);
+    double inv = part ? static_cast<double>(nt - 1) / (m.flat[off + nt - 1].b - m.flat[off].b) : 0.0;
+    if (!std::isfinite(inv)) inv = 0.0;  // only a guess: the search corrects it
+    m.peak_inv.push_back(inv);
   }
   m.outputs.resize(spec.outputs.size());
 
@@ -506,6 +594,25 @@ Engine::Engine(EngineSpec spec) {
       m.table.rules.assign(m.rules.size(), 0);
       std::vector<std::uint32_t> fill(m.table.begin.begin(), m.table.begin.end() - 1);
       for (std::size_t r = 0; r < m.rules.size(); ++r) m.table.rules[fill[key_of[r]]++] = static_cast<std::uint32_t>(r);
+      m.table.entry_begin.assign(keys + 1, 0);
+      for (std::size_t k = 0; k < keys; ++k) {
+        for (std::uint32_t e = m.table.begin[k]; e < m.table.begin[k + 1]; ++e) {
+          const Impl::CompiledRule& cr = m.rules[m.table.rules[e]];
+          for (std::size_t c = cr.concl_begin; c < cr.concl_end; ++c) {
+            m.table.entries.push_back({cr.weight, static_cast<std::uint32_t>(c),
+                                       static_cast<std::uint32_t>(m.concl_slot[c])});
+          }
+        }
+        m.table.entry_begin[k + 1] = static_cast<std::uint32_t>(m.table.entries.size());
+      }
+      m.table.single = m.concl_slot.size() < Impl::RuleTable::none;
+      m.table.by_key.assign(keys, {0.0, Impl::RuleTable::none, 0});
+      for (std::size_t k = 0; k < keys; ++k) {
+        const std::uint32_t n = m.table.entry_begin[k + 1] - m.table.entry_begin[k];
+        if (n > 1) m.table.single = false;
+        if (n == 1) m.table.by_key[k] = m.table.entries[m.table.entry_begin[k]];
+      }
+      if (!m.table.single) m.table.by_key.clear();
     }
   }
   // Fast closed-form centroid outputs.
@@ -551,6 +658,10 @@ Engine::Engine(EngineSpec spec) {
       f.q.push_back(q);
       f.begin.push_back(static_cast<std::uint32_t>(f.local.size()));
     }
+    for (std::size_t j = 0; j < f.p.size(); ++j) {
+      f.intervals.push_back({f.p[j], f.q[j], f.q[j] - f.p[j], f.begin[j], f.begin[j + 1]});
+    }
+    for (std::size_t l = 0; l < f.local.size(); ++l) f.lines.push_back({f.gp[l], f.gq[l], f.local[l]});
     f.sets = local_slots.size();
     f.enabled = ok;
     f.slots = local_slots;
@@ -612,6 +723,7 @@ Workspace Engine::make_workspace() const {
   ws.cursor_.assign(act, 0);
   ws.fired_.assign(act, 0);
   ws.nonzero_.assign(std::max<std::size_t>(m.term_count, 1), 0);
+  ws.window_.assign(std::max<std::size_t>(m.spec.inputs.size(), 1), 0);  // degrees_ is all zero
   ws.odometer_.assign(2 * m.spec.inputs.size() + 1, 0);
   ws.slot_degree_.assign(std::max<std::size_t>(m.slots.size(), 1), 0.0);
   ws.line_r_.assign(act, 0.0);
@@ -631,8 +743,106 @@ Engine Engine::with_integration(Integration mode, int resolution) const {
 // ---------------------------------------------------------------------------------------------
 // Evaluation
 
+namespace {
+// Same arithmetic as membership(Triangle) for a finite triangle: the quotients, not the reciprocals.
+inline double flat_triangle(double x, double a, double b, double c) noexcept {
+  return x < a || x > c ? 0.0 : x == b ? 1.0 : x < b ? (x - a) / (b - a) : (c - x) / (c - b);
+}
+}  // namespace
+
+template <bool Direct, class Conj>
+void Engine::Impl::walk_table(Workspace& ws, Conj conj) const noexcept {
+  const std::size_t ni = spec.inputs.size();
+  const std::size_t* nz = ws.nonzero_.data();
+  std::size_t* odo = ws.odometer_.data();
+  const std::size_t* count = odo + ni;
+  const double* deg = ws.degrees_.data();
+  const std::uint32_t* tb = table.begin.data();
+  const std::uint32_t* tr = table.rules.data();
+  auto fire_key = [&](std::size_t key) {
+    for (std::uint32_t k = tb[key]; k < tb[key + 1]; ++k) {
+      const CompiledRule& r = rules[tr[k]];
+      fire_rule_t<Direct>(r, simple_degree_t(r, deg, conj), ws);
+    }
+  };
+  // Direct mode, and a conjunction whose result does not depend on the order of its operands (min
+  // always; product of two): every rule of a key is the conjunction of the degrees of the key's
+  // terms, all > 0 and not NaN, so the degree is computed once per key (simple_degree never stops
+  // early on them), and fire_rule is applied to the flattened conclusions of the key.
+  constexpr bool is_min = std::is_same_v<Conj, ConjMin>;
+  constexpr bool is_prod = std::is_same_v<Conj, ConjProd>;
+  double* act = ws.activation_.data();
+  double* sd = ws.slot_degree_.data();
+  const std::uint32_t* eb = table.entry_begin.data();
+  const RuleTable::Entry* en = table.entries.data();
+  const double threshold = fire;
+  const RuleTable::Entry* one = table.by_key.data();
+  const bool single = table.single;
+  auto fire_entries = [&](std::size_t key, double dg) {
+    if (single) {
+      const RuleTable::Entry e = one[key];
+      if (e.concl == RuleTable::none) return;
+      double degree = dg * e.weight;
+      if (!(degree > threshold)) degree = 0.0;
+      act[e.concl] = degree;
+      if (degree > 0.0) sd[e.slot] = std::max(sd[e.slot], degree);
+      return;
+    }
+    for (std::uint32_t k = eb[key]; k < eb[key + 1]; ++k) {
+      double degree = dg * en[k].weight;
+      if (!(degree > threshold)) degree = 0.0;
+      act[en[k].concl] = degree;
+      if (degree > 0.0) sd[en[k].slot] = std::max(sd[en[k].slot], degree);
+    }
+  };
+  if (ni == 2) {  // the odometer below, unrolled: the last input varies fastest
+    const std::size_t* nz0 = nz + input_offset[0];
+    const std::size_t* nz1 = nz + input_offset[1];
+    const double* d0 = deg + input_offset[0];
+    const double* d1 = deg + input_offset[1];
+    const std::size_t s0 = table.stride[0], s1 = table.stride[1];
+    const std::size_t c0 = count[0], c1 = count[1];
+    for (std::size_t i = 0; i < c0; ++i) {
+      const std::size_t k0 = nz0[i] * s0;
+      const double x0 = d0[nz0[i]];
+      for (std::size_t j = 0; j < c1; ++j) {
+        const std::size_t key = k0 + nz1[j] * s1;
+        if constexpr (Direct && (is_min || is_prod)) {
+          fire_entries(key, conj(x0, d1[nz1[j]]));
+        } else {
+          fire_key(key);
+        }
+      }
+    }
+    return;
+  }
+  for (std::size_t i = 0; i < ni; ++i) odo[i] = 0;
+  while (true) {
+    std::size_t key = 0;
+    for (std::size_t i = 0; i < ni; ++i) key += nz[input_offset[i] + odo[i]] * table.stride[i];
+    if constexpr (Direct && is_min) {
+      double dg = deg[input_offset[0] + nz[input_offset[0] + odo[0]]];
+      for (std::size_t i = 1; i < ni; ++i) dg = std::min(dg, deg[input_offset[i] + nz[input_offset[i] + odo[i]]]);
+      fire_entries(key, dg);
+    } else {
+      fire_key(key);
+    }
+    std::size_t i = ni;
+    while (i > 0) {
+      --i;
+      if (++odo[i] < count[i]) break;
+      odo[i] = 0;
+      if (i == 0) return;
+    }
+  }
+}
+
 Status Engine::Impl::fuzzify_and_fire(std::span<const double> in, Workspace& ws) const noexcept {
-  for (std::size_t i = 0; i < spec.inputs.size(); ++i) {
+  const std::size_t ni = spec.inputs.size();
+  std::size_t* nz = ws.nonzero_.data();
+  std::size_t* count = ws.odometer_.data() + ni;
+  bool none = false;  // some input has no nonzero term: no table rule fires
+  for (std::size_t i = 0; i < ni; ++i) {
     double x = in[i];
     const InputVariable& v = spec.inputs[i];
     if (std::isnan(x)) return Status::nan_input;
@@ -640,19 +850,60 @@ Status Engine::Impl::fuzzify_and_fire(std::span<const double> in, Workspace& ws)
       if (spec.out_of_range == OutOfRange::error) return Status::out_of_range;
       if (spec.out_of_range == OutOfRange::clamp) x = std::clamp(x, v.min, v.max);
     }
-    double* d = ws.degrees_.data() + input_offset[i];
-    const FlatTriangle* ft = flat.data() + input_offset[i];
-    for (std::size_t t = 0; t < v.terms.size(); ++t) {
+    const std::size_t off = input_offset[i];
+    const std::size_t nt = v.terms.size();
+    double* d = ws.degrees_.data() + off;
+    const FlatTriangle* ft = flat.data() + off;
+    if (partition[i]) {
+      // Terms below the last peak <= x end at or before x, terms above the next peak start after
+      // it: only those two can be nonzero (the others are 0, as membership() gives).
+      const double* pk = peak.data() + off;
+      // hi = the number of peaks <= x: a guess from the mean spacing (exact for equal spacing),
+      // then corrected against the peaks themselves, so it is exact whatever the spacing.
+      const double guess = (x - peak0[i]) * peak_inv[i] + 1.0;  // NaN (inf * 0) goes to 0
+      std::size_t hi = guess > 0.0 ? (guess < static_cast<double>(nt) ? static_cast<std::size_t>(guess) : nt) : 0;
+      while (hi > 0 && x < pk[hi - 1]) --hi;
+      while (hi < nt && !(x < pk[hi])) ++hi;
+      // The other terms are 0 already: only the two written last time can be nonzero.
+      const std::size_t was = ws.window_[i];
+      if (was > 0) d[was - 1] = 0.0;
+      if (was < nt) d[was] = 0.0;
+      ws.window_[i] = hi;
+      std::size_t c = 0;
+      // Where flat_triangle's tests are known from b_{hi-1} <= x < b_hi, its value is written
+      // directly (the same quotient).
+      if (hi > 0) {
+        const FlatTriangle& tri = ft[hi - 1];
+        d[hi - 1] = hi < nt ? (x == tri.b ? 1.0 : (tri.c - x) / (tri.c - tri.b))  // b <= x < c
+                            : flat_triangle(x, tri.a, tri.b, tri.c);
+        if (d[hi - 1] > 0.0) nz[off + c++] = hi - 1;
+      }
+      if (hi < nt) {
+        const FlatTriangle& tri = ft[hi];
+        d[hi] = hi > 0 ? (x - tri.a) / (tri.b - tri.a)  // a <= x < b
+                       : flat_triangle(x, tri.a, tri.b, tri.c);
+        if (d[hi] > 0.0) nz[off + c++] = hi;
+      }
+      count[i] = c;
+      if (c == 0) none = true;
+      continue;
+    }
+    for (std::size_t t = 0; t < nt; ++t) {
       const FlatTriangle& tri = ft[t];
-      if (tri.is) {  // same arithmetic as membership(Triangle): the quotients, not the reciprocals
-        d[t] = x < tri.a || x > tri.c ? 0.0
-               : x == tri.b           ? 1.0
-               : x < tri.b            ? (x - tri.a) / (tri.b - tri.a)
-                                      : (tri.c - x) / (tri.c - tri.b);
+      if (tri.is) {
+        d[t] = flat_triangle(x, tri.a, tri.b, tri.c);
         continue;
       }
       const double mu = membership(v.terms[t].mf, x, eps);
       d[t] = std::isnan(mu) ? 0.0 : mu;
+    }
+    if (table.enabled) {
+      std::size_t c = 0;
+      for (std::size_t t = 0; t < nt; ++t) {
+        if (d[t] > 0.0) nz[off + c++] = t;
+      }
+      count[i] = c;
+      if (c == 0) none = true;
     }
   }
   ws.fired_count_ = 0;
@@ -660,35 +911,17 @@ Status Engine::Impl::fuzzify_and_fire(std::span<const double> in, Workspace& ws)
   if (table.enabled) {
     // Only fired conclusions are written: gather() reads the fired list, and trace() starts from
     // a fresh workspace, so the others need no clearing.
-    const std::size_t ni = spec.inputs.size();
-    std::size_t* nz = ws.nonzero_.data();
-    std::size_t* odo = ws.odometer_.data();
-    std::size_t* count = odo + ni;
-    for (std::size_t i = 0; i < ni; ++i) {
-      std::size_t c = 0;
-      const std::size_t off = input_offset[i];
-      for (std::size_t t = 0; t < spec.inputs[i].terms.size(); ++t) {
-        if (ws.degrees_[off + t] > 0.0) nz[off + c++] = t;
-      }
-      if (c == 0) return Status::ok;  // no term of this input holds: no rule fires
-      odo[i] = 0;
-      count[i] = c;
+    if (none) return Status::ok;
+    auto run = [&](auto conj) {
+      if (direct) walk_table<true>(ws, conj);
+      else walk_table<false>(ws, conj);
+    };
+    switch (spec.conjunction) {
+      case TNorm::minimum: run(ConjMin{}); break;
+      case TNorm::product: run(ConjProd{}); break;
+      default: run(ConjAny{spec.conjunction}); break;
     }
-    while (true) {
-      std::size_t key = 0;
-      for (std::size_t i = 0; i < ni; ++i) key += nz[input_offset[i] + odo[i]] * table.stride[i];
-      for (std::uint32_t k = table.begin[key]; k < table.begin[key + 1]; ++k) {
-        const CompiledRule& r = rules[table.rules[k]];
-        fire_rule(r, simple_degree(r, ws), ws);
-      }
-      std::size_t i = ni;
-      while (i > 0) {
-        --i;
-        if (++odo[i] < count[i]) break;
-        odo[i] = 0;
-        if (i == 0) return Status::ok;
-      }
-    }
+    return Status::ok;
   }
   double* stack = ws.stack_.data();
   for (const CompiledRule& r : rules) {
@@ -1235,27 +1468,91 @@ double Engine::Impl::fast_centroid(std::size_t o, Workspace& ws, std::size_t n) 
     for (std::size_t s : f.slots) deg[s] = 0.0;
     for (std::size_t k = 0; k < n; ++k) deg[ws.act_slot_[k]] = ws.act_degree_[k];
   }
-  const bool clip = spec.implication == TNorm::minimum;
+  const double* degc = deg;
+  const CentroidVisitor acc = spec.implication == TNorm::minimum ? fast_centroid_sum<true>(f, degc)
+                                                                 : fast_centroid_sum<false>(f, degc);
+  if (!(acc.area > 0.0)) return ov.fallback();
+  return std::clamp(acc.moment / acc.area, ov.min, ov.max);
+}
+
+template <bool clip>
+CentroidVisitor Engine::Impl::fast_centroid_sum(const FastOutput& f, const double* deg) const noexcept {
   CentroidVisitor acc;
-  for (std::size_t j = 0; j < f.p.size(); ++j) {
+  const FastOutput::Line* lines = f.lines.data();
+  for (const FastOutput::Interval& iv : f.intervals) {
     double a0[8], a1[8], dd[8];
     std::size_t m = 0;
-    for (std::uint32_t l = f.begin[j]; l < f.begin[j + 1]; ++l) {
-      const double d = deg[f.local[l]];
+    for (std::uint32_t l = iv.begin; l < iv.end; ++l) {
+      const FastOutput::Line& ln = lines[l];
+      const double d = deg[ln.slot];
       if (d > 0.0) {
-        a0[m] = f.gp[l];
-        a1[m] = f.gq[l];
+        a0[m] = ln.gp;
+        a1[m] = ln.gq;
         dd[m] = d;
         ++m;
       }
     }
     if (m == 0) continue;
-    const double p = f.p[j], q = f.q[j], w = q - p;
+    const double p = iv.p, q = iv.q, w = iv.w;
     auto z = [&](double t) { return t == 0.0 ? p : t == 1.0 ? q : p + w * t; };
     auto val = [&](std::size_t k, double t) {
       const double g = a0[k] + (a1[k] - a0[k]) * t;
       return clip ? std::min(dd[k], g) : dd[k] * g;
     };
+    if (m == 1) {
+      // The general code below for one set: at most one kink, no crossings.
+      const double d0 = dd[0], g0 = a0[0], g1 = a1[0];
+      if (clip && (g0 - d0) * (g1 - d0) < 0.0) {
+        const double t = (d0 - g0) / (g1 - g0);
+        const double zt = z(t), vt = val(0, t);
+        acc.linear(p, zt, val(0, 0.0), vt);
+        acc.linear(zt, q, vt, val(0, 1.0));
+      } else {
+        acc.linear(p, q, val(0, 0.0), val(0, 1.0));
+      }
+      continue;
+    }
+    if (m == 2) {
+      // The general code below for two sets, unrolled: the same pieces, the same arithmetic.
+      double T[4];
+      std::size_t nt = 0;
+      T[nt++] = 0.0;
+      if (clip) {
+        if ((a0[0] - dd[0]) * (a1[0] - dd[0]) < 0.0) T[nt++] = (dd[0] - a0[0]) / (a1[0] - a0[0]);
+        if ((a0[1] - dd[1]) * (a1[1] - dd[1]) < 0.0) T[nt++] = (dd[1] - a0[1]) / (a1[1] - a0[1]);
+        if (nt == 3 && T[1] > T[2]) std::swap(T[1], T[2]);
+      }
+      T[nt++] = 1.0;
+      double ta = T[0], za = p;
+      double va0 = val(0, ta), va1 = val(1, ta);
+      for (std::size_t s = 1; s < nt; ++s) {
+        const double tb = T[s], zb = z(tb);
+        const double vb0 = val(0, tb), vb1 = val(1, tb);
+        const double fa = std::max(std::max(0.0, va0), va1);
+        const double fb = std::max(std::max(0.0, vb0), vb1);
+        const double da = va0 - va1, db = vb0 - vb1;
+        bool cross = false;
+        double u = 0.0;
+        if ((da < 0.0 && db > 0.0) || (da > 0.0 && db < 0.0)) {
+          u = da / (da - db);
+          cross = u > 0.0 && u < 1.0;
+        }
+        if (cross) {
+          const double f1 = std::max(std::max(0.0, va0 + (vb0 - va0) * u), va1 + (vb1 - va1) * u);
+          const double t1 = ta + (tb - ta) * u;
+          const double z1 = z(t1);
+          acc.linear(za, z1, fa, f1);
+          acc.linear(z1, zb, f1, fb);
+        } else {
+          acc.linear(za, zb, fa, fb);
+        }
+        ta = tb;
+        za = zb;
+        va0 = vb0;
+        va1 = vb1;
+      }
+      continue;
+    }
     // Kinks where a set is clipped: between them every set is linear on the interval.
     double T[10];
     std::size_t nt = 0;
@@ -1318,8 +1615,7 @@ double Engine::Impl::fast_centroid(std::size_t o, Workspace& ws, std::size_t n) 
       }
     }
   }
-  if (!(acc.area > 0.0)) return ov.fallback();
-  return std::clamp(acc.moment / acc.area, ov.min, ov.max);
+  return acc;
 }
 
 // fuzzylite 6.0's integral defuzzifiers, sample for sample (midpoint rule, its 1e-6 comparisons).

@@ -85,6 +85,7 @@ class Workspace {
   std::vector<double> slot_degree_;  // per consequent set of one output: its activation
   std::vector<double> cross_;        // crossings inside one elementary interval
   std::vector<double> stack2_;       // adaptive integration work stack
+  std::vector<std::size_t> window_;  // per partition input: the terms last written nonzero
 };
 
 /// Per-output detail of one evaluation, for explain and tests (allocates).
