@@ -168,6 +168,11 @@ struct Engine::Impl {
     struct Interval {
       double p, q, w;                    // w = q - p
       std::uint32_t begin, end;          // its lines
+      // A partition cell: exactly two sets, one falling 1 -> 0 and one rising 0 -> 1 across the
+      // interval (adjacent triangles of a uniform output partition). Its clipped envelope has a
+      // closed-form area and moment in the two degrees.
+      bool pair = false;
+      std::uint32_t falling = 0, rising = 0;  // their slots
     };
     struct Line {
       double gp, gq;
@@ -659,7 +664,18 @@ Engine::Engine(EngineSpec spec) {
       f.begin.push_back(static_cast<std::uint32_t>(f.local.size()));
     }
     for (std::size_t j = 0; j < f.p.size(); ++j) {
-      f.intervals.push_back({f.p[j], f.q[j], f.q[j] - f.p[j], f.begin[j], f.begin[j + 1]});
+      Impl::FastOutput::Interval iv{f.p[j], f.q[j], f.q[j] - f.p[j], f.begin[j], f.begin[j + 1]};
+      if (iv.end - iv.begin == 2) {
+        const std::uint32_t a = iv.begin, b = iv.begin + 1;
+        auto falls = [&](std::uint32_t l) { return f.gp[l] == 1.0 && f.gq[l] == 0.0; };
+        auto rises = [&](std::uint32_t l) { return f.gp[l] == 0.0 && f.gq[l] == 1.0; };
+        if ((falls(a) && rises(b)) || (falls(b) && rises(a))) {
+          iv.pair = true;
+          iv.falling = falls(a) ? f.local[a] : f.local[b];
+          iv.rising = falls(a) ? f.local[b] : f.local[a];
+        }
+      }
+      f.intervals.push_back(iv);
     }
     for (std::size_t l = 0; l < f.local.size(); ++l) f.lines.push_back({f.gp[l], f.gq[l], f.local[l]});
     f.sets = local_slots.size();
@@ -1480,6 +1496,24 @@ CentroidVisitor Engine::Impl::fast_centroid_sum(const FastOutput& f, const doubl
   CentroidVisitor acc;
   const FastOutput::Line* lines = f.lines.data();
   for (const FastOutput::Interval& iv : f.intervals) {
+    if (clip && iv.pair) {
+      // On s in [0, 1] (z = p + w s): max(min(A, 1 - s), min(B, s)) = f + g - min(f, g), and
+      // min(min(A, 1 - s), min(B, s)) = min(m, s, 1 - s) with m = min(A, B).
+      const double A = deg[iv.falling], B = deg[iv.rising];
+      if (!(A > 0.0) && !(B > 0.0)) continue;
+      const double c = 1.0 - A;
+      const double area_a = A - 0.5 * A * A;
+      const double moment_a = 0.5 * A * c * c + (1.0 / 6.0 - 0.5 * c * c + c * c * c * (1.0 / 3.0));
+      const double area_b = B - 0.5 * B * B;
+      const double moment_b = B * B * B * (1.0 / 3.0) + 0.5 * B * (1.0 - B * B);
+      const double mm = std::min(A, B);
+      const double area_m = mm >= 0.5 ? 0.25 : mm - mm * mm;  // symmetric about s = 1/2
+      const double area_s = area_a + area_b - area_m;
+      const double moment_s = moment_a + moment_b - 0.5 * area_m;
+      acc.area += iv.w * area_s;
+      acc.moment += iv.w * (iv.p * area_s + iv.w * moment_s);
+      continue;
+    }
     double a0[8], a1[8], dd[8];
     std::size_t m = 0;
     for (std::uint32_t l = iv.begin; l < iv.end; ++l) {
