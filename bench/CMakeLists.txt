@@ -40,3 +40,8 @@ if(TARGET robot)
     target_compile_definitions(fuzzy_bench PRIVATE FUZZY_BENCH_HAVE_ROBOT=1)
   endif()
 endif()
+
+# Thread scaling of Engine::evaluate_batch on large batches (docs/performance.md).
+add_executable(batch_scaling batch_scaling.cpp)
+target_link_libraries(batch_scaling PRIVATE fuzzy::fuzzy fuzzytrack_warnings)
+target_compile_definitions(batch_scaling PRIVATE FUZZYTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
