@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <system_error>
 
@@ -47,5 +48,17 @@ class TempDir {
  private:
   std::filesystem::path path_;
 };
+
+/// Copies the shipped K_P engine into `dir` with its (Z, Z) cell edited from PM to PL: the factor
+/// at zero error becomes the centroid of PL truncated to [2/3, 1], i.e. 8/9.
+inline void write_edited_kp(const std::filesystem::path& dir) {
+  write_text(dir / "kp.ini", read_text(source_path("rules/paper/kp.ini")));
+  std::string table = read_text(source_path("rules/paper/kp.rules"));
+  const std::string row = "  Z     PM  PS  PM  PM  PM";
+  const auto at = table.find(row);
+  if (at == std::string::npos) throw std::runtime_error("rules/paper/kp.rules: the (Z, *) row changed");
+  table.replace(at, row.size(), "  Z     PM  PS  PL  PM  PM");
+  write_text(dir / "kp.rules", table);
+}
 
 }  // namespace robot_test

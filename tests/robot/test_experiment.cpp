@@ -56,12 +56,7 @@ TEST_CASE("closed loop with the shipped rule files and an edited table changes t
 
   // The same scenario with K_P's (Z, Z) cell edited to PL in a temporary rule file.
   robot_test::TempDir dir;
-  robot_test::write_text(dir / "kp.ini", robot_test::read_text(source_path("rules/paper/kp.ini")));
-  std::string table = robot_test::read_text(source_path("rules/paper/kp.rules"));
-  const std::string row = "  Z     PM  PS  PM  PM  PM";
-  REQUIRE(table.find(row) != std::string::npos);
-  table.replace(table.find(row), row.size(), "  Z     PM  PS  PL  PM  PM");
-  robot_test::write_text(dir / "kp.rules", table);
+  robot_test::write_edited_kp(dir.path());
   std::string text = robot_test::read_text(source_path("rules/scenarios/paper.ini"));
   const std::string from = "../paper/", to = source_path("rules/paper/").string();
   for (std::size_t p = 0; (p = text.find(from, p)) != std::string::npos; p += to.size())

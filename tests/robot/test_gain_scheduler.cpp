@@ -32,12 +32,7 @@ TEST_CASE("editing the rule table changes the gain factor without recompiling", 
   // Copy K_P's description, write a table whose (Z, Z) cell says PL instead of PM: the factor at zero
   // error becomes the centroid of PL truncated to [2/3, 1], i.e. 8/9.
   robot_test::TempDir dir;
-  robot_test::write_text(dir / "kp.ini", robot_test::read_text(source_path("rules/paper/kp.ini")));
-  std::string table = robot_test::read_text(source_path("rules/paper/kp.rules"));
-  const std::string row = "  Z     PM  PS  PM  PM  PM";
-  REQUIRE(table.find(row) != std::string::npos);
-  table.replace(table.find(row), row.size(), "  Z     PM  PS  PL  PM  PM");
-  robot_test::write_text(dir / "kp.rules", table);
+  robot_test::write_edited_kp(dir.path());
 
   auto edited = robot::FuzzyGainScheduler::from_files(dir / "kp.ini", source_path("rules/paper/ki.ini"),
                                                       source_path("rules/paper/kd.ini"));
