@@ -1503,7 +1503,9 @@ CentroidVisitor Engine::Impl::fast_centroid_sum(const FastOutput& f, const doubl
       if (!(A > 0.0) && !(B > 0.0)) continue;
       const double c = 1.0 - A;
       const double area_a = A - 0.5 * A * A;
-      const double moment_a = 0.5 * A * c * c + (1.0 / 6.0 - 0.5 * c * c + c * c * c * (1.0 / 3.0));
+      // ∫ s min(A, 1 - s) ds = A (1 - A)² / 2 + A² (3 - 2A) / 6, written so that A = 0 and A = 1
+      // give 0 and 1/6 exactly.
+      const double moment_a = 0.5 * A * c * c + A * A * (3.0 - 2.0 * A) * (1.0 / 6.0);
       const double area_b = B - 0.5 * B * B;
       const double moment_b = B * B * B * (1.0 / 3.0) + 0.5 * B * (1.0 - B * B);
       const double mm = std::min(A, B);
