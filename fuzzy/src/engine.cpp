@@ -74,6 +74,15 @@ constexpr std::array<double, 4> kWg = {0.129484966168869693270611432679082, 0.27
 struct Shape {
   std::vector<double> x, yl, yr;
   std::size_t first = 0, last = 0;  // nodes bounding the support: μ = 0 outside [x[first], x[last]]
+
+  /// The set's values at p and q (one-sided, towards the inside) for [p, q] inside segment i
+  /// [x[i], x[i+1]]: the node values themselves at the segment's ends, the line in between.
+  void ends(std::size_t i, double p, double q, double& gp, double& gq) const noexcept {
+    const double x0 = x[i], x1 = x[i + 1], y0 = yr[i], y1 = yl[i + 1];
+    const double slope = x1 > x0 ? (y1 - y0) / (x1 - x0) : 0.0;
+    gp = p == x0 ? y0 : y0 + slope * (p - x0);
+    gq = q == x1 ? y1 : y0 + slope * (q - x0);
+  }
 };
 
 Shape make_shape(const Membership& mf, const std::vector<Hedge>& hedges, double lo, double hi) {
@@ -151,20 +160,15 @@ struct Engine::Impl {
     bool linear = false;  // representable as a Shape
     Shape shape;
     std::vector<double> split;  // points where the adaptive integration should split
-    std::size_t local = 0;      // index among the slots of its output
   };
   // The closed-form centroid for max aggregation of clipped (min) or scaled (product)
   // piecewise-linear sets, with the elementary intervals of the output range and the line of
   // every consequent set on each of them computed once, at build time.
   struct FastOutput {
     bool enabled = false;
-    std::vector<double> p, q;            // elementary intervals
-    std::vector<std::uint32_t> begin;    // lines of interval j: [begin[j], begin[j+1])
-    std::vector<std::uint32_t> local;    // the set (slot index) of each line
-    std::vector<double> gp, gq;          // its values at the interval's ends (one-sided)
-    std::size_t sets = 0;                // number of slots of the output
-    std::vector<std::size_t> slots;      // their indices
-    // The same intervals and lines, packed for the evaluation loop.
+    std::vector<std::size_t> slots;      // the output's consequent sets
+    // Elementary intervals of the output range (between consecutive nodes of all its sets) and,
+    // for each, the lines of the sets that are nonzero there.
     struct Interval {
       double p, q, w;                    // w = q - p
       std::uint32_t begin, end;          // its lines
@@ -175,7 +179,7 @@ struct Engine::Impl {
       std::uint32_t falling = 0, rising = 0;  // their slots
     };
     struct Line {
-      double gp, gq;
+      double gp, gq;        // the set's values at the interval's ends (one-sided)
       std::uint32_t slot;
     };
     std::vector<Interval> intervals;
@@ -625,10 +629,7 @@ Engine::Engine(EngineSpec spec) {
     auto& oi = m.outputs[o];
     std::vector<std::size_t> local_slots;
     for (std::size_t s = 0; s < m.slots.size(); ++s) {
-      if (m.slots[s].output == o) {
-        m.slots[s].local = local_slots.size();
-        local_slots.push_back(s);
-      }
+      if (m.slots[s].output == o) local_slots.push_back(s);
     }
     if (!(oi.exact && oi.merge && spec.aggregation == SNorm::maximum &&
           spec.outputs[o].defuzzifier == Defuzzifier::centroid && spec.integration == Integration::exact)) {
@@ -640,47 +641,36 @@ Engine::Engine(EngineSpec spec) {
     std::sort(nodes.begin(), nodes.end());
     nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
     bool ok = true;
-    f.begin.push_back(0);
+    using Line = Impl::FastOutput::Line;
     for (std::size_t j = 0; j + 1 < nodes.size(); ++j) {
       const double p = nodes[j], q = nodes[j + 1], mid = 0.5 * (p + q);
-      std::size_t lines = 0;
+      Impl::FastOutput::Interval iv{p, q, q - p, static_cast<std::uint32_t>(f.lines.size()), 0};
       for (std::size_t s : local_slots) {
         const Shape& sh = m.slots[s].shape;
         std::size_t i = 0;
         while (i + 2 < sh.x.size() && sh.x[i + 1] <= mid) ++i;
-        const double x0 = sh.x[i], x1 = sh.x[i + 1], y0 = sh.yr[i], y1 = sh.yl[i + 1];
-        const double slope = (y1 - y0) / (x1 - x0);
-        const double gp = p == x0 ? y0 : y0 + slope * (p - x0);
-        const double gq = q == x1 ? y1 : y0 + slope * (q - x0);
+        double gp, gq;
+        sh.ends(i, p, q, gp, gq);
         if (gp == 0.0 && gq == 0.0) continue;
-        f.local.push_back(static_cast<std::uint32_t>(s));
-        f.gp.push_back(gp);
-        f.gq.push_back(gq);
-        ++lines;
+        f.lines.push_back({gp, gq, static_cast<std::uint32_t>(s)});
       }
-      if (lines > 8) ok = false;  // the local buffers of fast_centroid hold 8
-      f.p.push_back(p);
-      f.q.push_back(q);
-      f.begin.push_back(static_cast<std::uint32_t>(f.local.size()));
-    }
-    for (std::size_t j = 0; j < f.p.size(); ++j) {
-      Impl::FastOutput::Interval iv{f.p[j], f.q[j], f.q[j] - f.p[j], f.begin[j], f.begin[j + 1]};
+      iv.end = static_cast<std::uint32_t>(f.lines.size());
+      if (iv.end - iv.begin > 8) ok = false;  // the local buffers of fast_centroid hold 8
       if (iv.end - iv.begin == 2) {
-        const std::uint32_t a = iv.begin, b = iv.begin + 1;
-        auto falls = [&](std::uint32_t l) { return f.gp[l] == 1.0 && f.gq[l] == 0.0; };
-        auto rises = [&](std::uint32_t l) { return f.gp[l] == 0.0 && f.gq[l] == 1.0; };
+        const Line& a = f.lines[iv.begin];
+        const Line& b = f.lines[iv.begin + 1];
+        auto falls = [](const Line& l) { return l.gp == 1.0 && l.gq == 0.0; };
+        auto rises = [](const Line& l) { return l.gp == 0.0 && l.gq == 1.0; };
         if ((falls(a) && rises(b)) || (falls(b) && rises(a))) {
           iv.pair = true;
-          iv.falling = falls(a) ? f.local[a] : f.local[b];
-          iv.rising = falls(a) ? f.local[b] : f.local[a];
+          iv.falling = falls(a) ? a.slot : b.slot;
+          iv.rising = falls(a) ? b.slot : a.slot;
         }
       }
       f.intervals.push_back(iv);
     }
-    for (std::size_t l = 0; l < f.local.size(); ++l) f.lines.push_back({f.gp[l], f.gq[l], f.local[l]});
-    f.sets = local_slots.size();
     f.enabled = ok;
-    f.slots = local_slots;
+    f.slots = std::move(local_slots);
   }
   m.direct = m.table.enabled && std::all_of(m.outputs.begin(), m.outputs.end(),
                                             [](const Impl::OutputInfo& oi) { return oi.fast.enabled; });
@@ -1188,12 +1178,8 @@ void Engine::Impl::walk_exact(std::size_t o, Workspace& ws, std::size_t n, Visit
       std::size_t i = cursor[k];
       while (i + 2 < s.x.size() && s.x[i + 1] <= mid) ++i;
       cursor[k] = i;
-      const std::size_t i1 = i + 1;
-      const double x0 = s.x[i], x1 = s.x[i1];
-      const double y0 = s.yr[i], y1 = s.yl[i1];
-      const double slope = x1 > x0 ? (y1 - y0) / (x1 - x0) : 0.0;
-      const double gp = p == x0 ? y0 : y0 + slope * (p - x0);
-      const double gq = q == x1 ? y1 : y0 + slope * (q - x0);
+      double gp, gq;
+      s.ends(i, p, q, gp, gq);
       const double d = ws.act_degree_[k];
       L[k] = clip ? std::min(d, gp) : d * gp;
       R[k] = clip ? std::min(d, gq) : d * gq;
