@@ -151,6 +151,9 @@ struct Evaluator {
     return lo.second + (hi.second - lo.second) * (x - lo.first) / (hi.first - lo.first);
   }
   double operator()(const Singleton& m) const noexcept { return c.eq(x, m.value) ? 1.0 : 0.0; }
+  // Engine-evaluated terms: their value depends on the engine's variables.
+  double operator()(const Linear&) const noexcept { return std::numeric_limits<double>::quiet_NaN(); }
+  double operator()(const Function&) const noexcept { return std::numeric_limits<double>::quiet_NaN(); }
 };
 
 [[noreturn]] void fail(std::string_view type, const std::string& what) {
@@ -319,7 +322,13 @@ Membership make_membership(std::string_view type_in, std::span<const double> p) 
     }
     return pl;
   }
-  if (type == "singleton") {
+  if (type == "linear") {
+    if (p.empty()) fail(type, "expected coefficients c1 ... cn c0");
+    for (double v : p)
+      if (!std::isfinite(v)) fail(type, "coefficients must be finite, got " + num(v));
+    return Linear{std::vector<double>(p.begin(), p.end())};
+  }
+  if (type == "singleton" || type == "constant") {
     need_count(type, p, 1, "value");
     if (!std::isfinite(p[0])) fail(type, "value must be finite");
     return Singleton{p[0]};
@@ -330,12 +339,12 @@ Membership make_membership(std::string_view type_in, std::span<const double> p) 
 }
 
 std::span<const std::string> membership_type_names() {
-  static const std::array<std::string, 31> names = {
+  static const std::array<std::string, 33> names = {
       "triangle", "trapezoid", "rectangle", "gaussian", "gaussian2", "bell",     "sigmoid",
       "dsigmoid", "psigmoid",  "sshape",    "zshape",   "pishape",   "ramp",     "cosine",
       "concave",  "spike",     "binary",    "points",   "singleton", "trimf",    "trapmf",
       "gaussmf",  "gauss2mf",  "gbellmf",   "sigmf",    "dsigmf",    "psigmf",   "smf",
-      "zmf",      "pimf",      "discrete"};
+      "zmf",      "pimf",      "discrete",  "constant",  "linear"};
   return names;
 }
 
@@ -343,7 +352,7 @@ std::string_view type_name(const Membership& mf) noexcept {
   static constexpr std::array<std::string_view, std::variant_size_v<Membership>> names = {
       "triangle", "trapezoid", "rectangle", "gaussian", "gaussian2", "bell",   "sigmoid",
       "dsigmoid", "psigmoid",  "sshape",    "zshape",   "pishape",   "ramp",   "cosine",
-      "concave",  "spike",     "binary",    "points",   "singleton"};
+      "concave",  "spike",     "binary",    "points",   "singleton", "linear", "function"};
   return names[mf.index()];
 }
 
@@ -375,6 +384,8 @@ std::vector<double> parameters(const Membership& mf) {
       return out;
     }
     std::vector<double> operator()(const Singleton& m) const { return {m.value}; }
+    std::vector<double> operator()(const Linear& m) const { return m.coefficients; }
+    std::vector<double> operator()(const Function&) const { return {}; }
   };
   return std::visit(V{}, mf);
 }

@@ -14,6 +14,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -26,14 +27,34 @@
 
 namespace fuzzy {
 
-/// What to do with an input outside its variable's range.
-enum class OutOfRange {
-  clamp,        ///< use the nearest end of the range (default)
-  extrapolate,  ///< evaluate the membership functions where the input is (fuzzylite's behaviour)
-  error,        ///< evaluate() reports Status::out_of_range and writes NaN outputs
+/// A group of rules evaluated together with its own operators (fuzzylite's and FCL's RuleBlock).
+/// Blocks run in order; a rule names its block by index (Rule::block).
+struct RuleBlock {
+  std::string name{};
+  std::optional<TNorm> conjunction{};  ///< unset: the engine's
+  std::optional<SNorm> disjunction{};
+  std::optional<TNorm> implication{};
+  SourceLocation where{};
 };
-OutOfRange parse_out_of_range(std::string_view name);  ///< "clamp", "extrapolate", "error"
-std::string_view name(OutOfRange o) noexcept;
+
+/// Takagi-Sugeno outputs (weighted_average / weighted_sum): which rule outputs are averaged.
+enum class SugenoSemantics {
+  rules,      ///< every fired rule's (degree, value) pair (fuzzylite, MATLAB's documentation)
+  locations,  ///< pairs at the same value merged first with the aggregation (Octave's toolkit)
+};
+SugenoSemantics parse_sugeno_semantics(std::string_view name);  ///< "rules", "locations"
+std::string_view name(SugenoSemantics s) noexcept;
+
+/// How hedges on a conclusion ("then z is very HIGH") act.
+enum class ConclusionHedges {
+  /// On the output term (Zadeh; MATLAB and Octave): a Mamdani set becomes h(μ(z)); a Sugeno
+  /// conclusion's degree w becomes h⁻¹(w) (the toolkit's w^(1/e) for its power hedges).
+  reshape,
+  /// On the rule's degree, carried into the rule's later conclusions (fuzzylite 6.0).
+  degree,
+};
+ConclusionHedges parse_conclusion_hedges(std::string_view name);  ///< "reshape", "degree"
+std::string_view name(ConclusionHedges c) noexcept;
 
 /// Everything that defines an engine. Plain data: build it in code or load it from a file.
 struct EngineSpec {
@@ -41,6 +62,8 @@ struct EngineSpec {
   std::vector<InputVariable> inputs;
   std::vector<OutputVariable> outputs;
   std::vector<Rule> rules;
+  /// Rule blocks (Rule::block indexes them). Empty: one block with the engine's operators.
+  std::vector<RuleBlock> blocks{};
   TNorm conjunction = TNorm::minimum;
   SNorm disjunction = SNorm::maximum;
   TNorm implication = TNorm::minimum;
@@ -48,6 +71,8 @@ struct EngineSpec {
   OutOfRange out_of_range = OutOfRange::clamp;
   Integration integration = Integration::exact;
   int resolution = 0;  ///< samples for the sampled modes; 0 = that mode's default (100 / 101)
+  SugenoSemantics sugeno = SugenoSemantics::rules;
+  ConclusionHedges conclusion_hedges = ConclusionHedges::reshape;
   std::vector<std::string> sources{};  ///< files it was read from (for messages)
 };
 

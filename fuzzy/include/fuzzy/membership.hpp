@@ -61,10 +61,20 @@ struct PiecewiseLinear { std::vector<std::pair<double, double>> points; };
 /// Singleton at value: membership 1 at exactly value, 0 elsewhere. In a Mamdani output it acts as a
 /// weighted-average location; in a weighted-average/sum output it is the Sugeno constant.
 struct Singleton { double value; };
+/// First-order Takagi-Sugeno output term: c_1·x_1 + … + c_n·x_n + c_0 over the engine's n inputs
+/// (coefficients in input order, then the constant: MATLAB's `linear` [c1 … cn c0], fuzzylite's
+/// Linear). Only in weighted-average / weighted-sum outputs; membership() gives NaN (it needs the
+/// inputs, which only the engine has).
+struct Linear { std::vector<double> coefficients; };
+/// A formula over the engine's input and output variables (fuzzylite's Function term), e.g.
+/// "fabs(outputFx - trueFx)"; see fuzzy/expression.hpp for the grammar. Only in weighted-average /
+/// weighted-sum outputs, where it gives the rule's value; membership() gives NaN.
+struct Function { std::string formula; };
 
 using Membership = std::variant<Triangle, Trapezoid, Rectangle, Gaussian, Gaussian2, Bell, Sigmoid,
                                 SigmoidDifference, SigmoidProduct, SShape, ZShape, PiShape, Ramp,
-                                Cosine, Concave, Spike, Binary, PiecewiseLinear, Singleton>;
+                                Cosine, Concave, Spike, Binary, PiecewiseLinear, Singleton, Linear,
+                                Function>;
 
 /// μ(x) ∈ [0, 1]. NaN gives NaN. `eps` is the absolute tolerance used in comparisons of x against
 /// vertices: 0 for exact semantics, 1e-6 to reproduce fuzzylite 6.0 (a triangle returns exactly 1
@@ -77,13 +87,16 @@ double membership(const Membership& mf, double x, double eps = 0.0) noexcept;
 /// points, singleton) and the MATLAB/Octave aliases (trimf, trapmf, gaussmf, gauss2mf, gbellmf,
 /// sigmf, dsigmf, psigmf, smf, zmf, pimf), case-insensitively. MATLAB aliases take MATLAB's
 /// parameter order (gaussmf: sigma mean; gauss2mf: sigma1 mean1 sigma2 mean2; gbellmf: a b c;
-/// sigmf: a c; dsigmf/psigmf: a1 c1 a2 c2).
+/// sigmf: a c; dsigmf/psigmf: a1 c1 a2 c2). "constant" is an alias of singleton; "linear" takes
+/// c_1 … c_n c_0 (its arity is checked by the engine against the input count). A Function is
+/// built directly: `fuzzy::Function{"sin(x) / x"}`.
 /// @throws fuzzy::Error naming the type and the bad parameter (no position: callers attach it).
 Membership make_membership(std::string_view type, std::span<const double> params);
 
 /// Canonical (long) type name of a membership function, e.g. "triangle".
 std::string_view type_name(const Membership& mf) noexcept;
-/// The parameters in the canonical order of the long name (points are flattened x0 y0 x1 y1 ...).
+/// The parameters in the canonical order of the long name (points are flattened x0 y0 x1 y1 ...;
+/// a Function has none: its formula is the text).
 std::vector<double> parameters(const Membership& mf);
 /// All long names and aliases accepted by make_membership (for diagnostics and --help).
 std::span<const std::string> membership_type_names();
@@ -96,5 +109,12 @@ bool is_piecewise_linear(const Membership& mf) noexcept;
 std::vector<double> vertices(const Membership& mf);
 /// The closed interval outside which μ is 0 ([-inf, inf] when it never vanishes).
 std::pair<double, double> support(const Membership& mf) noexcept;
+
+/// True for the terms Tsukamoto inference can invert (monotonic: ramp, sigmoid, sshape, zshape,
+/// concave), as fuzzylite's.
+bool is_monotonic(const Membership& mf) noexcept;
+/// Tsukamoto: the z where a monotonic term reaches degree w (fuzzylite's Term::tsukamoto, including
+/// its handling of the flat ends), given the output range [lo, hi] for the unbounded cases.
+double tsukamoto(const Membership& mf, double w, double lo, double hi) noexcept;
 
 }  // namespace fuzzy

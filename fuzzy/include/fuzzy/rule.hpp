@@ -22,10 +22,16 @@ namespace fuzzy {
 inline constexpr std::size_t no_term = std::numeric_limits<std::size_t>::max();
 
 /// "variable is [hedge...] term". `term` is no_term when the last hedge is `any`.
+///
+/// A proposition may name an output variable (chained systems, as fuzzylite's): its degree is the
+/// activation that the output's term has received from the rules evaluated before it (all earlier
+/// blocks, and earlier rules of the same block), aggregated with the output's aggregation (summed
+/// when the output has none).
 struct Proposition {
-  std::size_t variable = 0;     ///< index into the engine's inputs
+  std::size_t variable = 0;     ///< index into the engine's inputs (or outputs, when `output`)
   std::size_t term = 0;         ///< index into that variable's terms, or no_term for "any"
   std::vector<Hedge> hedges{};  ///< as written, left to right; applied right to left
+  bool output = false;          ///< `variable` indexes the outputs
 };
 
 enum class Connective { and_, or_ };
@@ -52,6 +58,7 @@ struct Rule {
   std::vector<Step> antecedent;  ///< postfix; non-empty and well formed (validated by Engine)
   std::vector<Conclusion> consequent;
   double weight = 1.0;           ///< in [0, 1]; multiplies the antecedent's degree
+  std::size_t block = 0;         ///< index of its rule block (EngineSpec::blocks; 0 if there are none)
   SourceLocation where{};        ///< the rule's position in its file (for diagnostics)
   std::string text{};            ///< the rule as written (for explain and check)
 };

@@ -14,8 +14,18 @@
 #include "fuzzy/defuzzifier.hpp"
 #include "fuzzy/error.hpp"
 #include "fuzzy/membership.hpp"
+#include "fuzzy/norms.hpp"
 
 namespace fuzzy {
+
+/// What to do with an input outside its variable's range.
+enum class OutOfRange {
+  clamp,        ///< use the nearest end of the range (default; fuzzylite's `lock-range: true`)
+  extrapolate,  ///< evaluate the membership functions where the input is (fuzzylite's default)
+  error,        ///< evaluate() reports Status::out_of_range and writes NaN outputs (Octave's)
+};
+OutOfRange parse_out_of_range(std::string_view name);  ///< "clamp", "extrapolate", "error"
+std::string_view name(OutOfRange o) noexcept;
 
 /// A named membership function.
 struct Term {
@@ -30,6 +40,8 @@ struct InputVariable {
   double max = 1.0;  ///< upper end of the range (min < max)
   std::vector<Term> terms;
   SourceLocation where{};
+  /// Overrides the engine's out_of_range for this input (unset: the engine's).
+  std::optional<OutOfRange> out_of_range{};
 
   /// Index of the term called `term`, or nullopt.
   std::optional<std::size_t> find_term(std::string_view term) const noexcept;
@@ -44,6 +56,16 @@ struct OutputVariable {
   /// Returned when no rule fires. Unset means the midpoint of the range; NaN only if set to NaN.
   std::optional<double> default_value{};
   SourceLocation where{};
+  /// Overrides the engine's aggregation for this output (unset: the engine's). fuzzylite and
+  /// FCL set it per output.
+  std::optional<SNorm> aggregation{};
+  /// Samples for the sampled integration modes (fuzzylite's `Centroid 200`); 0: the engine's.
+  int resolution = 0;
+  /// When no rule fires, return the last value this workspace computed for it instead of the
+  /// default (fuzzylite's `lock-previous`; makes the workspace carry state between calls).
+  bool lock_previous = false;
+  /// Clamp the defuzzified value to [min, max] (fuzzylite's `lock-range`).
+  bool lock_range = false;
 
   std::optional<std::size_t> find_term(std::string_view term) const noexcept;
   /// The value returned when no rule fires.
