@@ -51,7 +51,8 @@ Rule parse_one(const std::string& text) {
 std::string hedges_text(const std::vector<Hedge>& hedges) {
   std::string out;
   for (Hedge h : hedges) {
-    switch (h) {
+    switch (h.kind()) {
+      case Hedge::pow_: out += "power(" + std::to_string(h.exponent()) + ")."; break;
       case Hedge::not_: out += "not."; break;
       case Hedge::very: out += "very."; break;
       case Hedge::somewhat: out += "somewhat."; break;
