@@ -144,8 +144,9 @@ struct Engine::Impl {
   struct Instr {
     Step::Kind kind;
     Connective connective;
-    std::size_t degree = 0;  // index into Workspace::degrees_, or no_term for "any"
+    std::size_t degree = 0;  // index into Workspace::degrees_ (or out_degree_), or no_term for "any"
     std::size_t hedge_begin = 0, hedge_end = 0;
+    bool output = false;     // a condition on an output: `degree` indexes Workspace::out_degree_
   };
   struct CompiledRule {
     std::size_t begin, end;           // program range
@@ -153,6 +154,9 @@ struct Engine::Impl {
     std::size_t concl_begin, concl_end;
     bool simple = false;              // a plain conjunction of hedge-free propositions:
     std::size_t simple_begin = 0, simple_end = 0;  // their degree indices in `simple_index`
+    TNorm conjunction = TNorm::minimum;  // its block's operators
+    SNorm disjunction = SNorm::maximum;
+    std::size_t spec_index = 0;       // its index in spec.rules (rules are compiled block by block)
   };
   struct Slot {  // a distinct (output, term, hedges) consequent set
     std::size_t output, term;
@@ -190,7 +194,22 @@ struct Engine::Impl {
     bool exact = false;                    // closed-form path applies
     bool merge = false;                    // max aggregation: merge activations per slot
     FastOutput fast;
+    TNorm implication = TNorm::minimum;    // of the blocks concluding on it
+    SNorm aggregation = SNorm::maximum;    // its own, or the engine's
+    int resolution = 0;                    // samples in the sampled modes
+    bool weighted = false;                 // weighted average / sum (Sugeno, Tsukamoto)
   };
+  // Per conclusion: hedges that act on the rule's degree (ConclusionHedges::degree, and Sugeno
+  // conclusions under reshape, which take the inverse), as a range of `hedges`.
+  std::vector<std::size_t> concl_hedge_begin, concl_hedge_end;
+  std::vector<unsigned char> concl_inverse;   // 1: apply the inverse hedges (Sugeno, reshape)
+  bool degree_hedges = false;                 // some conclusion has degree hedges
+  bool cumulative = false;                    // ConclusionHedges::degree: they carry over
+  std::vector<std::size_t> output_offset;     // per output: its first index in out_degree_
+  std::size_t output_term_count = 0;
+  bool chained = false;                       // some condition names an output
+  bool stateful = false;                      // lock_previous: the workspace carries values
+  std::vector<OutOfRange> input_oor;          // per input: its out-of-range rule
   // Rules that are plain conjunctions naming every input once form a table indexed by the
   // tuple of their terms: only the rules of the nonzero terms are visited.
   struct RuleTable {
@@ -253,15 +272,24 @@ struct Engine::Impl {
     return mu;
   }
 
-  /// μ_agg(z) from the activated list in the workspace.
-  double aggregated(const Workspace& ws, std::size_t n, double z) const noexcept {
+  /// μ_agg(z) of output o from the activated list in the workspace.
+  double aggregated(std::size_t o, const Workspace& ws, std::size_t n, double z) const noexcept {
+    const OutputInfo& oi = outputs[o];
     double acc = 0.0;
     for (std::size_t k = 0; k < n; ++k) {
       const double mu = slot_membership(slots[ws.act_slot_[k]], z);
-      acc = apply(spec.aggregation, acc, apply(spec.implication, mu, ws.act_degree_[k]));
+      acc = apply(oi.aggregation, acc, apply(oi.implication, mu, ws.act_degree_[k]));
     }
     return acc;
   }
+
+  /// The value of output o when nothing fired: the last value (lock_previous) or the default.
+  double fallback(std::size_t o, const Workspace& ws) const noexcept {
+    const OutputVariable& ov = spec.outputs[o];
+    if (ov.lock_previous && !std::isnan(ws.previous_[o])) return ws.previous_[o];
+    return ov.fallback();
+  }
+  double weighted(std::size_t o, Workspace& ws, std::size_t n) const noexcept;
 
   Status fuzzify_and_fire(std::span<const double> in, Workspace& ws) const noexcept;
   double defuzzify(std::size_t o, Workspace& ws) const noexcept;
@@ -279,6 +307,10 @@ struct Engine::Impl {
   void fire_rule(const CompiledRule& r, double degree, Workspace& ws) const noexcept {
     degree *= r.weight;
     if (!(degree > fire)) degree = 0.0;
+    if (degree_hedges || chained) {
+      fire_general(r, degree, ws);
+      return;
+    }
     for (std::size_t c = r.concl_begin; c < r.concl_end; ++c) {
       ws.activation_[c] = degree;
       if (degree > 0.0) {
@@ -287,6 +319,29 @@ struct Engine::Impl {
           sd = std::max(sd, degree);
         } else {
           ws.fired_[ws.fired_count_++] = c;
+        }
+      }
+    }
+  }
+  // Firing with conclusion hedges on the degree, and the activations that conditions on outputs read.
+  void fire_general(const CompiledRule& r, double degree, Workspace& ws) const noexcept {
+    double carried = degree;
+    for (std::size_t c = r.concl_begin; c < r.concl_end; ++c) {
+      double d = cumulative ? carried : degree;
+      if (degree > 0.0) {
+        for (std::size_t h = concl_hedge_end[c]; h > concl_hedge_begin[c]; --h) {
+          d = concl_inverse[c] ? apply_inverse(hedges[h - 1], d) : apply(hedges[h - 1], d);
+        }
+        if (!(d > fire)) d = 0.0;
+      }
+      carried = d;
+      ws.activation_[c] = d;
+      if (d > 0.0) {
+        ws.fired_[ws.fired_count_++] = c;
+        if (chained) {
+          const std::size_t o = concl_output[c];
+          double& od = ws.out_degree_[output_offset[o] + slots[concl_slot[c]].term];
+          od = apply(outputs[o].aggregation, od, d);
         }
       }
     }
@@ -333,7 +388,7 @@ struct Engine::Impl {
     // Zero is absorbing for every t-norm: stop at the first proposition that does not hold.
     double degree = ws.degrees_[simple_index[r.simple_begin]];
     for (std::size_t k = r.simple_begin + 1; k < r.simple_end && degree > 0.0; ++k) {
-      degree = apply(spec.conjunction, degree, ws.degrees_[simple_index[k]]);
+      degree = apply(r.conjunction, degree, ws.degrees_[simple_index[k]]);
     }
     return degree;
   }
@@ -404,23 +459,79 @@ Engine::Engine(EngineSpec spec) {
     m.fire = fuzzylite_eps;
   }
 
-  for (const auto& o : spec.outputs) {
-    const bool weighted = o.defuzzifier == Defuzzifier::weighted_average ||
-                          o.defuzzifier == Defuzzifier::weighted_sum;
-    for (const auto& t : o.terms) {
-      if (weighted && !is_singleton(t.mf)) {
-        Error e("output '" + o.name + "' uses " + std::string(name(o.defuzzifier)) +
-                ", which needs singleton terms; term '" + t.name + "' is a " +
-                std::string(type_name(t.mf)));
-        throw (t.where.line > 0 ? e.at(t.where) : e);
-      }
-      if (!weighted && is_singleton(t.mf)) {
-        Error e("singleton term '" + t.name + "' of output '" + o.name +
-                "' has no area: use defuzzifier = weighted_average or weighted_sum");
-        throw (t.where.line > 0 ? e.at(t.where) : e);
+  auto term_error = [](const Term& t, const std::string& msg) {
+    Error e(msg);
+    return t.where.line > 0 ? e.at(t.where) : e;
+  };
+  for (const auto& v : spec.inputs) {
+    for (const auto& t : v.terms) {
+      if (std::holds_alternative<Linear>(t.mf) || std::holds_alternative<Function>(t.mf)) {
+        throw term_error(t, "term '" + t.name + "' of input '" + v.name + "' is a " +
+                                std::string(type_name(t.mf)) + ", which only output terms of a "
+                                "weighted_average or weighted_sum output can be");
       }
     }
   }
+  for (const auto& o : spec.outputs) {
+    const bool weighted = o.defuzzifier == Defuzzifier::weighted_average ||
+                          o.defuzzifier == Defuzzifier::weighted_sum;
+    if (o.resolution < 0 || o.resolution == 1 || o.resolution > 100000000) {
+      Error e("resolution of output '" + o.name + "' must be 0 or between 2 and 1e8, got " +
+              std::to_string(o.resolution));
+      throw (o.where.line > 0 ? e.at(o.where) : e);
+    }
+    for (const auto& t : o.terms) {
+      const bool sugeno = is_singleton(t.mf) || std::holds_alternative<Linear>(t.mf) ||
+                          std::holds_alternative<Function>(t.mf);
+      if (weighted && !sugeno && !is_monotonic(t.mf)) {
+        throw term_error(t, "output '" + o.name + "' uses " + std::string(name(o.defuzzifier)) +
+                                ", which needs constant, linear or function terms (Takagi-Sugeno) or "
+                                "monotonic ones (Tsukamoto: ramp, sigmoid, sshape, zshape, concave); "
+                                "term '" + t.name + "' is a " + std::string(type_name(t.mf)));
+      }
+      if (!weighted && sugeno) {
+        throw term_error(t, std::string(type_name(t.mf)) + " term '" + t.name + "' of output '" +
+                                o.name + "' has no area: use defuzzifier = weighted_average or weighted_sum");
+      }
+      if (const auto* lin = std::get_if<Linear>(&t.mf)) {
+        const std::size_t n = lin->coefficients.size(), ni = spec.inputs.size();
+        if (n != ni && n != ni + 1) {
+          throw term_error(t, "linear term '" + t.name + "' of output '" + o.name + "' has " +
+                                  std::to_string(n) + " coefficients; the engine has " +
+                                  std::to_string(ni) + " inputs, so it needs " + std::to_string(ni) +
+                                  " (no constant) or " + std::to_string(ni + 1));
+        }
+      }
+      if (std::holds_alternative<Function>(t.mf)) {
+        throw term_error(t, "function term '" + t.name + "' of output '" + o.name +
+                                "' is not supported by this build");
+      }
+    }
+  }
+  for (const auto& v : spec.inputs) m.input_oor.push_back(v.out_of_range.value_or(spec.out_of_range));
+  for (const auto& o : spec.outputs) {
+    m.output_offset.push_back(m.output_term_count);
+    m.output_term_count += o.terms.size();
+    if (o.lock_previous) m.stateful = true;
+  }
+  const std::size_t block_count = std::max<std::size_t>(spec.blocks.size(), 1);
+  auto block_of = [&](const Rule& r) -> const RuleBlock* {
+    return spec.blocks.empty() ? nullptr : &spec.blocks[r.block];
+  };
+  std::vector<std::size_t> order(spec.rules.size());
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const Rule& r = spec.rules[i];
+    if (r.block >= block_count) {
+      throw rule_error(r, "rule names block " + std::to_string(r.block) + " but the engine has " +
+                              std::to_string(block_count) + " block(s)");
+    }
+    order[i] = i;
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return spec.rules[a].block < spec.rules[b].block; });
+  m.cumulative = spec.conclusion_hedges == ConclusionHedges::degree;
+  // Per output: the implication of the blocks that conclude on it (one, or a clear error).
+  std::vector<std::optional<TNorm>> output_implication(spec.outputs.size());
 
   m.input_offset.resize(spec.inputs.size());
   for (std::size_t i = 0; i < spec.inputs.size(); ++i) {
@@ -453,21 +564,42 @@ Engine::Engine(EngineSpec spec) {
   }
   m.outputs.resize(spec.outputs.size());
 
-  for (const Rule& r : spec.rules) {
+  for (const std::size_t rule_index : order) {
+    const Rule& r = spec.rules[rule_index];
+    const RuleBlock* block = block_of(r);
     if (!(r.weight >= 0.0 && r.weight <= 1.0)) {
       throw rule_error(r, "rule weight must be in [0, 1], got " + std::to_string(r.weight));
     }
     if (r.antecedent.empty()) throw rule_error(r, "rule has no antecedent");
     if (r.consequent.empty()) throw rule_error(r, "rule has no conclusion");
     Impl::CompiledRule cr{m.program.size(), 0, r.weight, m.concl_slot.size(), 0};
+    cr.spec_index = rule_index;
+    cr.conjunction = block && block->conjunction ? *block->conjunction : spec.conjunction;
+    cr.disjunction = block && block->disjunction ? *block->disjunction : spec.disjunction;
+    const TNorm implication = block && block->implication ? *block->implication : spec.implication;
     std::size_t depth = 0;
     for (const Step& s : r.antecedent) {
       Impl::Instr ins{s.kind, s.connective};
       if (s.kind == Step::Kind::proposition) {
         const Proposition& p = s.proposition;
-        if (p.variable >= spec.inputs.size()) throw rule_error(r, "proposition on an unknown input index");
+        for (const Hedge& h : p.hedges) {
+          if (h.kind() == Hedge::pow_ && !(std::isfinite(h.exponent()) && h.exponent() > 0.0))
+            throw rule_error(r, "power hedge exponent must be finite and > 0");
+        }
         const bool any = !p.hedges.empty() && p.hedges.back() == Hedge::any;
-        if (p.term == no_term) {
+        if (p.output) {
+          if (p.variable >= spec.outputs.size()) throw rule_error(r, "proposition on an unknown output index");
+          if (p.term == no_term && !any) throw rule_error(r, "proposition without a term");
+          if (p.term != no_term && p.term >= spec.outputs[p.variable].terms.size()) {
+            throw rule_error(r, "proposition on an unknown term index of output '" +
+                                    spec.outputs[p.variable].name + "'");
+          }
+          ins.output = true;
+          ins.degree = any ? no_term : m.output_offset[p.variable] + p.term;
+          m.chained = true;
+        } else if (p.variable >= spec.inputs.size()) {
+          throw rule_error(r, "proposition on an unknown input index");
+        } else if (p.term == no_term) {
           if (!any) throw rule_error(r, "proposition without a term");
           ins.degree = no_term;
         } else {
@@ -495,7 +627,7 @@ Engine::Engine(EngineSpec spec) {
     for (std::size_t k = cr.begin; k < cr.end; ++k) {
       const Impl::Instr& ins = m.program[k];
       if (ins.kind == Step::Kind::proposition) {
-        if (ins.hedge_begin != ins.hedge_end || ins.degree == no_term) cr.simple = false;
+        if (ins.hedge_begin != ins.hedge_end || ins.degree == no_term || ins.output) cr.simple = false;
         else m.simple_index.push_back(ins.degree);
       } else if (ins.connective != Connective::and_) {
         cr.simple = false;
@@ -512,19 +644,43 @@ Engine::Engine(EngineSpec spec) {
       if (std::find(c.hedges.begin(), c.hedges.end(), Hedge::any) != c.hedges.end()) {
         throw rule_error(r, "'any' cannot be used in a conclusion");
       }
+      for (const Hedge& h : c.hedges) {
+        if (h.kind() == Hedge::pow_ && !(std::isfinite(h.exponent()) && h.exponent() > 0.0))
+          throw rule_error(r, "power hedge exponent must be finite and > 0");
+      }
+      const OutputVariable& cov = spec.outputs[c.variable];
+      const bool weighted_output = cov.defuzzifier == Defuzzifier::weighted_average ||
+                                   cov.defuzzifier == Defuzzifier::weighted_sum;
+      // Hedges act on the rule's degree (fuzzylite; and Sugeno conclusions under reshape, by the
+      // inverse), or reshape the output term (the consequent set's hedges).
+      const bool on_degree = m.cumulative || weighted_output;
+      const std::vector<Hedge> set_hedges = on_degree ? std::vector<Hedge>{} : c.hedges;
+      m.concl_hedge_begin.push_back(m.hedges.size());
+      if (on_degree) m.hedges.insert(m.hedges.end(), c.hedges.begin(), c.hedges.end());
+      m.concl_hedge_end.push_back(m.hedges.size());
+      m.concl_inverse.push_back(on_degree && !m.cumulative ? 1 : 0);
+      if (on_degree && !c.hedges.empty()) m.degree_hedges = true;
+      if (!weighted_output) {
+        if (output_implication[c.variable] && *output_implication[c.variable] != implication) {
+          throw rule_error(r, "output '" + cov.name + "' is concluded on by rule blocks with different "
+                              "implications (" + std::string(name(*output_implication[c.variable])) +
+                              " and " + std::string(name(implication)) + "); one output takes one implication");
+        }
+        output_implication[c.variable] = implication;
+      }
       std::size_t slot = m.slots.size();
       for (std::size_t s = 0; s < m.slots.size(); ++s) {
-        if (m.slots[s].output == c.variable && m.slots[s].term == c.term && m.slots[s].hedges == c.hedges) {
+        if (m.slots[s].output == c.variable && m.slots[s].term == c.term && m.slots[s].hedges == set_hedges) {
           slot = s;
           break;
         }
       }
       if (slot == m.slots.size()) {
-        Impl::Slot s{c.variable, c.term, c.hedges, false, {}, {}};
+        Impl::Slot s{c.variable, c.term, set_hedges, false, {}, {}};
         const OutputVariable& ov = spec.outputs[c.variable];
         const Membership& mf = ov.terms[c.term].mf;
-        s.linear = is_piecewise_linear(mf) && shape_hedges_ok(c.hedges);
-        if (s.linear) s.shape = make_shape(mf, c.hedges, ov.min, ov.max);
+        s.linear = is_piecewise_linear(mf) && shape_hedges_ok(set_hedges);
+        if (s.linear) s.shape = make_shape(mf, set_hedges, ov.min, ov.max);
         std::vector<double> pts = is_piecewise_linear(mf) ? vertices(mf) : parameters(mf);
         for (double p : pts) {
           if (p > ov.min && p < ov.max) s.split.push_back(p);
@@ -539,15 +695,20 @@ Engine::Engine(EngineSpec spec) {
     m.rules.push_back(cr);
   }
 
-  const bool exact_ops =
-      (spec.implication == TNorm::minimum || spec.implication == TNorm::product) &&
-      (spec.aggregation == SNorm::maximum || spec.aggregation == SNorm::probabilistic_sum ||
-       spec.aggregation == SNorm::bounded_sum || spec.aggregation == SNorm::unbounded_sum);
   for (std::size_t o = 0; o < spec.outputs.size(); ++o) {
     auto& oi = m.outputs[o];
-    const Defuzzifier d = spec.outputs[o].defuzzifier;
+    const OutputVariable& ov = spec.outputs[o];
+    const Defuzzifier d = ov.defuzzifier;
     const bool weighted = d == Defuzzifier::weighted_average || d == Defuzzifier::weighted_sum;
-    oi.merge = spec.aggregation == SNorm::maximum && !weighted;
+    oi.weighted = weighted;
+    oi.implication = output_implication[o].value_or(spec.implication);
+    oi.aggregation = ov.aggregation.value_or(spec.aggregation);
+    oi.resolution = spec.integration == Integration::exact ? 0 : ov.resolution > 0 ? ov.resolution : spec.resolution;
+    const bool exact_ops =
+        (oi.implication == TNorm::minimum || oi.implication == TNorm::product) &&
+        (oi.aggregation == SNorm::maximum || oi.aggregation == SNorm::probabilistic_sum ||
+         oi.aggregation == SNorm::bounded_sum || oi.aggregation == SNorm::unbounded_sum);
+    oi.merge = oi.aggregation == SNorm::maximum && !weighted;
     oi.exact = exact_ops;
     std::size_t points = 2, active = 0;
     std::vector<std::size_t> seen;
@@ -563,13 +724,18 @@ Engine::Engine(EngineSpec spec) {
     m.max_points = std::max(m.max_points, points);
     m.max_active = std::max(m.max_active, std::max<std::size_t>(active, 1));
   }
-  if (m.max_active > kMaxGauss * 2 - 3 && spec.aggregation == SNorm::probabilistic_sum) {
-    for (auto& oi : m.outputs) oi.exact = false;  // polynomial degree too high for the table
+  if (m.max_active > kMaxGauss * 2 - 3) {
+    for (auto& oi : m.outputs) {  // polynomial degree too high for the table
+      if (oi.aggregation == SNorm::probabilistic_sum) oi.exact = false;
+    }
   }
   // Rule table: every rule a plain conjunction naming each input exactly once.
   {
     std::size_t keys = 1;
-    bool ok = !m.rules.empty();
+    bool ok = !m.rules.empty() && !m.chained && !m.degree_hedges &&
+              std::all_of(m.rules.begin(), m.rules.end(), [&](const Impl::CompiledRule& cr) {
+                return cr.conjunction == spec.conjunction;
+              });
     m.table.stride.assign(spec.inputs.size(), 0);
     for (std::size_t i = spec.inputs.size(); i-- > 0;) {
       m.table.stride[i] = keys;
@@ -631,7 +797,7 @@ Engine::Engine(EngineSpec spec) {
     for (std::size_t s = 0; s < m.slots.size(); ++s) {
       if (m.slots[s].output == o) local_slots.push_back(s);
     }
-    if (!(oi.exact && oi.merge && spec.aggregation == SNorm::maximum &&
+    if (!(oi.exact && oi.merge && oi.aggregation == SNorm::maximum &&
           spec.outputs[o].defuzzifier == Defuzzifier::centroid && spec.integration == Integration::exact)) {
       continue;
     }
@@ -736,6 +902,12 @@ Workspace Engine::make_workspace() const {
   const std::size_t slots = std::max<std::size_t>(m.slots.size(), 1);
   ws.cross_.assign(slots * (slots + 1) / 2 + 2, 0.0);
   ws.stack2_.assign(2 * (points + 200), 0.0);
+  ws.out_degree_.assign(std::max<std::size_t>(m.output_term_count, 1), 0.0);
+  ws.x_.assign(m.spec.inputs.size(), 0.0);
+  ws.values_.assign(m.spec.outputs.size(), nan);
+  ws.previous_.assign(m.spec.outputs.size(), nan);
+  ws.act_value_.assign(act, 0.0);
+  ws.vars_.assign(m.spec.inputs.size() + m.spec.outputs.size(), 0.0);
   return ws;
 }
 
@@ -743,6 +915,9 @@ Engine Engine::with_integration(Integration mode, int resolution) const {
   EngineSpec s = impl_->spec;
   s.integration = mode;
   s.resolution = resolution;
+  if (resolution != 0) {  // an explicit resolution applies to every output
+    for (auto& o : s.outputs) o.resolution = 0;
+  }
   return Engine(std::move(s));
 }
 
@@ -853,9 +1028,10 @@ Status Engine::Impl::fuzzify_and_fire(std::span<const double> in, Workspace& ws)
     const InputVariable& v = spec.inputs[i];
     if (std::isnan(x)) return Status::nan_input;
     if (x < v.min || x > v.max) {
-      if (spec.out_of_range == OutOfRange::error) return Status::out_of_range;
-      if (spec.out_of_range == OutOfRange::clamp) x = std::clamp(x, v.min, v.max);
+      if (input_oor[i] == OutOfRange::error) return Status::out_of_range;
+      if (input_oor[i] == OutOfRange::clamp) x = std::clamp(x, v.min, v.max);
     }
+    ws.x_[i] = x;
     const std::size_t off = input_offset[i];
     const std::size_t nt = v.terms.size();
     double* d = ws.degrees_.data() + off;
@@ -914,6 +1090,7 @@ Status Engine::Impl::fuzzify_and_fire(std::span<const double> in, Workspace& ws)
   }
   ws.fired_count_ = 0;
   if (direct) std::fill(ws.slot_degree_.begin(), ws.slot_degree_.end(), 0.0);
+  if (chained) std::fill(ws.out_degree_.begin(), ws.out_degree_.end(), 0.0);
   if (table.enabled) {
     // Only fired conclusions are written: gather() reads the fired list, and trace() starts from
     // a fresh workspace, so the others need no clearing.
@@ -939,14 +1116,14 @@ Status Engine::Impl::fuzzify_and_fire(std::span<const double> in, Workspace& ws)
     for (std::size_t k = r.begin; k < r.end; ++k) {
       const Instr& ins = program[k];
       if (ins.kind == Step::Kind::proposition) {
-        double mu = ins.degree == no_term ? 1.0 : ws.degrees_[ins.degree];
+        double mu = ins.degree == no_term ? 1.0 : ins.output ? ws.out_degree_[ins.degree] : ws.degrees_[ins.degree];
         for (std::size_t h = ins.hedge_end; h > ins.hedge_begin; --h) mu = apply(hedges[h - 1], mu);
         stack[sp++] = mu;
       } else {
         const double b = stack[--sp];
         const double a = stack[sp - 1];
-        stack[sp - 1] = ins.connective == Connective::and_ ? apply(spec.conjunction, a, b)
-                                                          : apply(spec.disjunction, a, b);
+        stack[sp - 1] = ins.connective == Connective::and_ ? apply(r.conjunction, a, b)
+                                                          : apply(r.disjunction, a, b);
       }
     }
     fire_rule(r, stack[0], ws);
@@ -1140,7 +1317,7 @@ void Engine::Impl::walk_exact(std::size_t o, Workspace& ws, std::size_t n, Visit
   std::size_t np = 0;
   P[np++] = lo;
   P[np++] = hi;
-  const bool clip = spec.implication == TNorm::minimum;
+  const bool clip = outputs[o].implication == TNorm::minimum;
   for (std::size_t k = 0; k < n; ++k) {
     const Shape& s = slots[ws.act_slot_[k]].shape;
     const double d = ws.act_degree_[k];
@@ -1185,7 +1362,7 @@ void Engine::Impl::walk_exact(std::size_t o, Workspace& ws, std::size_t n, Visit
       R[k] = clip ? std::min(d, gq) : d * gq;
       if (L[k] > 0.0 || R[k] > 0.0) ++degree;
     }
-    switch (spec.aggregation) {
+    switch (outputs[o].aggregation) {
       case SNorm::maximum: {
         std::size_t nc = 0;
         for (std::size_t a = 0; a < n; ++a) {
@@ -1230,11 +1407,11 @@ void Engine::Impl::walk_exact(std::size_t o, Workspace& ws, std::size_t n, Visit
           s0 += L[k];
           s1 += R[k];
         }
-        if (spec.aggregation == SNorm::bounded_sum && (s0 - 1.0) * (s1 - 1.0) < 0.0) {
+        if (outputs[o].aggregation == SNorm::bounded_sum && (s0 - 1.0) * (s1 - 1.0) < 0.0) {
           const double z = p + (q - p) * (1.0 - s0) / (s1 - s0);
           v.linear(p, z, std::min(1.0, s0), 1.0);
           v.linear(z, q, 1.0, std::min(1.0, s1));
-        } else if (spec.aggregation == SNorm::bounded_sum) {
+        } else if (outputs[o].aggregation == SNorm::bounded_sum) {
           v.linear(p, q, std::min(1.0, s0), std::min(1.0, s1));
         } else {
           v.linear(p, q, s0, s1);
@@ -1348,13 +1525,13 @@ void Engine::Impl::walk_adaptive(std::size_t o, Workspace& ws, std::size_t n, Vi
     }
   }
   np = sort_unique(P, np);
-  auto f = [&](double z) { return aggregated(ws, n, z); };
+  auto f = [&](double z) { return aggregated(o, ws, n, z); };
   auto set = [&](std::size_t k, double z) {
-    return apply(spec.implication, slot_membership(slots[ws.act_slot_[k]], z), ws.act_degree_[k]);
+    return apply(outputs[o].implication, slot_membership(slots[ws.act_slot_[k]], z), ws.act_degree_[k]);
   };
   // Kinks: bracket sign changes on 16 samples per initial interval, then bisect.
-  const bool clip = spec.implication == TNorm::minimum;
-  const bool pairs = spec.aggregation == SNorm::maximum && n >= 2 && n <= 8;
+  const bool clip = outputs[o].implication == TNorm::minimum;
+  const bool pairs = outputs[o].aggregation == SNorm::maximum && n >= 2 && n <= 8;
   const std::size_t initial = np;
   constexpr int samples = 16;
   auto find_kinks = [&](auto&& g) {
@@ -1436,13 +1613,13 @@ double Engine::Impl::exact_or_adaptive(std::size_t o, Workspace& ws, std::size_t
       if (outputs[o].fast.enabled) return fast_centroid(o, ws, n);
       CentroidVisitor c;
       walk(c);
-      if (!(c.area > 0.0)) return ov.fallback();
+      if (!(c.area > 0.0)) return fallback(o, ws);
       return std::clamp(c.moment / c.area, ov.min, ov.max);
     }
     case Defuzzifier::bisector: {
       CentroidVisitor c;
       walk(c);
-      if (!(c.area > 0.0)) return ov.fallback();
+      if (!(c.area > 0.0)) return fallback(o, ws);
       AreaVisitor a;
       a.target = 0.5 * c.area;
       walk(a);
@@ -1453,12 +1630,12 @@ double Engine::Impl::exact_or_adaptive(std::size_t o, Workspace& ws, std::size_t
     case Defuzzifier::largest_of_maximum: {
       MaxVisitor m;
       walk(m);
-      if (!(m.height > 0.0)) return ov.fallback();
+      if (!(m.height > 0.0)) return fallback(o, ws);
       if (ov.defuzzifier == Defuzzifier::smallest_of_maximum) return m.smallest;
       if (ov.defuzzifier == Defuzzifier::largest_of_maximum) return m.largest;
       return 0.5 * (m.smallest + m.largest);
     }
-    default: return ov.fallback();
+    default: return fallback(o, ws);
   }
 }
 
@@ -1471,9 +1648,9 @@ double Engine::Impl::fast_centroid(std::size_t o, Workspace& ws, std::size_t n) 
     for (std::size_t k = 0; k < n; ++k) deg[ws.act_slot_[k]] = ws.act_degree_[k];
   }
   const double* degc = deg;
-  const CentroidVisitor acc = spec.implication == TNorm::minimum ? fast_centroid_sum<true>(f, degc)
+  const CentroidVisitor acc = outputs[o].implication == TNorm::minimum ? fast_centroid_sum<true>(f, degc)
                                                                  : fast_centroid_sum<false>(f, degc);
-  if (!(acc.area > 0.0)) return ov.fallback();
+  if (!(acc.area > 0.0)) return fallback(o, ws);
   return std::clamp(acc.moment / acc.area, ov.min, ov.max);
 }
 
@@ -1644,9 +1821,9 @@ CentroidVisitor Engine::Impl::fast_centroid_sum(const FastOutput& f, const doubl
 double Engine::Impl::sampled_fuzzylite(std::size_t o, const Workspace& ws, std::size_t n) const noexcept {
   const OutputVariable& ov = spec.outputs[o];
   const double lo = ov.min, hi = ov.max;
-  const int N = resolution;
+  const int N = outputs[o].resolution;
   const double dx = (hi - lo) / N;
-  auto f = [&](double z) { return aggregated(ws, n, z); };
+  auto f = [&](double z) { return aggregated(o, ws, n, z); };
   const double e = fuzzylite_eps;
   auto eq = [e](double a, double b) { return a == b || std::fabs(a - b) < e; };
   switch (ov.defuzzifier) {
@@ -1718,7 +1895,7 @@ double Engine::Impl::sampled_fuzzylite(std::size_t o, const Workspace& ws, std::
       }
       return xl;
     }
-    default: return ov.fallback();
+    default: return fallback(o, ws);
   }
 }
 
@@ -1726,10 +1903,10 @@ double Engine::Impl::sampled_fuzzylite(std::size_t o, const Workspace& ws, std::
 double Engine::Impl::sampled_octave(std::size_t o, const Workspace& ws, std::size_t n) const noexcept {
   const OutputVariable& ov = spec.outputs[o];
   const double lo = ov.min, hi = ov.max;
-  const int N = resolution;
+  const int N = outputs[o].resolution;
   const double delta = (hi - lo) / (N - 1);
   auto xs = [&](int i) { return i == N - 1 ? hi : lo + i * delta; };
-  auto f = [&](double z) { return aggregated(ws, n, z); };
+  auto f = [&](double z) { return aggregated(o, ws, n, z); };
   switch (ov.defuzzifier) {
     case Defuzzifier::centroid: {
       double num = 0.0, den = 0.0;
@@ -1784,32 +1961,71 @@ double Engine::Impl::sampled_octave(std::size_t o, const Workspace& ws, std::siz
       if (ov.defuzzifier == Defuzzifier::largest_of_maximum) return largest;
       return sum / count;
     }
-    default: return ov.fallback();
+    default: return fallback(o, ws);
   }
 }
 
 double Engine::Impl::defuzzify(std::size_t o, Workspace& ws) const noexcept {
-  const OutputVariable& ov = spec.outputs[o];
   if (direct) return fast_centroid(o, ws, 0);  // no fired set: zero area, the default
   const std::size_t n = gather(o, ws);
-  if (n == 0) return ov.fallback();
-  if (ov.defuzzifier == Defuzzifier::weighted_average || ov.defuzzifier == Defuzzifier::weighted_sum) {
-    double num = 0.0, den = 0.0;
-    for (std::size_t k = 0; k < n; ++k) {
-      const Slot& s = slots[ws.act_slot_[k]];
-      const double z = std::get<Singleton>(ov.terms[s.term].mf).value;
-      num += ws.act_degree_[k] * z;
-      den += ws.act_degree_[k];
-    }
-    if (ov.defuzzifier == Defuzzifier::weighted_sum) return num;
-    return den > 0.0 ? num / den : ov.fallback();
-  }
+  if (n == 0) return fallback(o, ws);
+  if (outputs[o].weighted) return weighted(o, ws, n);
   switch (spec.integration) {
     case Integration::fuzzylite: return sampled_fuzzylite(o, ws, n);
     case Integration::octave: return sampled_octave(o, ws, n);
     case Integration::exact: break;
   }
   return exact_or_adaptive(o, ws, n);
+}
+
+double Engine::Impl::weighted(std::size_t o, Workspace& ws, std::size_t n) const noexcept {
+  const OutputVariable& ov = spec.outputs[o];
+  const bool compat = spec.integration == Integration::fuzzylite;
+  // Each fired conclusion gives a pair (w, z): z the Sugeno term's value at the inputs, or the
+  // point where the (monotonic) Tsukamoto term reaches w.
+  double* z = ws.act_value_.data();
+  double* w = ws.act_degree_.data();
+  for (std::size_t k = 0; k < n; ++k) {
+    const Membership& mf = ov.terms[slots[ws.act_slot_[k]].term].mf;
+    if (const auto* c = std::get_if<Singleton>(&mf)) {
+      z[k] = c->value;
+    } else if (const auto* lin = std::get_if<Linear>(&mf)) {
+      const std::size_t ni = spec.inputs.size();
+      double acc = lin->coefficients.size() > ni ? lin->coefficients[ni] : 0.0;
+      for (std::size_t i = 0; i < ni; ++i) acc += lin->coefficients[i] * ws.x_[i];
+      z[k] = acc;
+    } else {
+      z[k] = compat ? tsukamoto_fuzzylite(mf, w[k], ov.min, ov.max) : tsukamoto(mf, w[k], ov.min, ov.max);
+    }
+  }
+  if (spec.sugeno == SugenoSemantics::locations && n > 1) {
+    // Octave's toolkit: sort the pairs by z, merge equal z with the aggregation, drop zeros.
+    for (std::size_t i = 1; i < n; ++i) {  // stable insertion sort by z
+      const double zi = z[i], wi = w[i];
+      std::size_t j = i;
+      while (j > 0 && z[j - 1] > zi) {
+        z[j] = z[j - 1];
+        w[j] = w[j - 1];
+        --j;
+      }
+      z[j] = zi;
+      w[j] = wi;
+    }
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+      if (z[i] == z[i + 1]) {
+        w[i + 1] = apply(outputs[o].aggregation, w[i], w[i + 1]);
+        w[i] = 0.0;
+      }
+    }
+  }
+  double num = 0.0, den = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (w[k] == 0.0) continue;
+    num += w[k] * z[k];
+    den += w[k];
+  }
+  if (ov.defuzzifier == Defuzzifier::weighted_sum) return num;
+  return num / den;  // den > 0: n > 0 pairs fired with w > 0
 }
 
 Status Engine::evaluate(std::span<const double> inputs, std::span<double> outputs,
@@ -1822,7 +2038,14 @@ Status Engine::evaluate(std::span<const double> inputs, std::span<double> output
     for (std::size_t o = 0; o < m.spec.outputs.size(); ++o) outputs[o] = nan;
     return st;
   }
-  for (std::size_t o = 0; o < m.spec.outputs.size(); ++o) outputs[o] = m.defuzzify(o, ws);
+  for (std::size_t o = 0; o < m.spec.outputs.size(); ++o) {
+    const OutputVariable& ov = m.spec.outputs[o];
+    double v = m.defuzzify(o, ws);
+    if (ov.lock_range && !std::isnan(v)) v = std::clamp(v, ov.min, ov.max);
+    if (std::isfinite(v)) ws.previous_[o] = v;
+    ws.values_[o] = v;
+    outputs[o] = v;
+  }
   return Status::ok;
 }
 
@@ -1842,6 +2065,7 @@ std::size_t Engine::evaluate_batch(std::span<const double> inputs, std::span<dou
   const std::size_t ni = input_count(), no = output_count();
   const std::size_t rows = std::min(inputs.size() / ni, outputs.size() / no);
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  if (impl_->stateful) threads = 1;  // each row may read the previous row's values
   constexpr std::size_t min_rows_per_thread = 2048;
   threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(1, rows / min_rows_per_thread)));
   if (threads <= 1) {
@@ -1907,14 +2131,15 @@ Trace Engine::trace(std::span<const double> inputs) const {
                                  ws.degrees_.begin() + static_cast<std::ptrdiff_t>(m.input_offset[i] +
                                                                                    m.spec.inputs[i].terms.size()));
   }
+  t.rule_degrees.assign(m.rules.size(), 0.0);
   for (const auto& r : m.rules) {
-    t.rule_degrees.push_back(r.concl_begin < r.concl_end ? ws.activation_[r.concl_begin] : 0.0);
+    t.rule_degrees[r.spec_index] = r.concl_begin < r.concl_end ? ws.activation_[r.concl_begin] : 0.0;
   }
   for (std::size_t o = 0; o < m.spec.outputs.size(); ++o) {
     std::vector<double> levels(m.spec.outputs[o].terms.size(), 0.0);
     for (std::size_t c : m.outputs[o].conclusions) {
       const auto& s = m.slots[m.concl_slot[c]];
-      levels[s.term] = apply(m.spec.aggregation, levels[s.term], ws.activation_[c]);
+      levels[s.term] = apply(m.outputs[o].aggregation, levels[s.term], ws.activation_[c]);
     }
     t.term_activation.push_back(std::move(levels));
   }
@@ -1927,7 +2152,7 @@ double Engine::aggregated_membership(std::span<const double> inputs, std::size_t
   Workspace ws = make_workspace();
   if (m.fuzzify_and_fire(inputs, ws) != Status::ok) return nan;
   const std::size_t n = m.gather(output, ws);
-  return m.aggregated(ws, n, z);
+  return m.aggregated(output, ws, n, z);
 }
 
 }  // namespace fuzzy

@@ -452,4 +452,55 @@ std::pair<double, double> support(const Membership& mf) noexcept {
   return std::visit(SupportVisitor{}, mf);
 }
 
+bool is_monotonic(const Membership& mf) noexcept {
+  return std::holds_alternative<Ramp>(mf) || std::holds_alternative<Sigmoid>(mf) ||
+         std::holds_alternative<SShape>(mf) || std::holds_alternative<ZShape>(mf) ||
+         std::holds_alternative<Concave>(mf);
+}
+
+namespace {
+double sigmoid_inverse(const Sigmoid& g, double w, double lo, double hi) noexcept {
+  if (w == 1.0) return g.slope >= 0.0 ? hi : lo;
+  if (w == 0.0) return g.slope >= 0.0 ? lo : hi;
+  return g.inflection + std::log(1.0 / w - 1.0) / -g.slope;
+}
+}  // namespace
+
+double tsukamoto(const Membership& mf, double w, double lo, double hi) noexcept {
+  if (const auto* r = std::get_if<Ramp>(&mf)) return (r->end - r->start) * w + r->start;
+  if (const auto* g = std::get_if<Sigmoid>(&mf)) return sigmoid_inverse(*g, w, lo, hi);
+  if (const auto* sh = std::get_if<SShape>(&mf)) {
+    const double d = sh->end - sh->start;
+    return w <= 0.5 ? sh->start + d * std::sqrt(0.5 * w) : sh->end - d * std::sqrt(0.5 * (1.0 - w));
+  }
+  if (const auto* zh = std::get_if<ZShape>(&mf)) {
+    const double d = zh->end - zh->start;
+    return w >= 0.5 ? zh->start + d * std::sqrt(0.5 * (1.0 - w)) : zh->end - d * std::sqrt(0.5 * w);
+  }
+  if (const auto* c = std::get_if<Concave>(&mf)) {
+    return 2.0 * c->end - c->inflection + (c->inflection - c->end) / w;
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+double tsukamoto_fuzzylite(const Membership& mf, double w, double lo, double hi) noexcept {
+  const double eps = 1e-6;  // fuzzylite's comparisons in membership()
+  if (const auto* sh = std::get_if<SShape>(&mf)) {
+    const double d = sh->end - sh->start;
+    const double a = sh->start + std::sqrt(0.5 * w * d * d);
+    const double b = sh->end + std::sqrt(-0.5 * (w - 1.0) * d * d);
+    return std::fabs(w - membership(mf, a, eps)) < std::fabs(w - membership(mf, b, eps)) ? a : b;
+  }
+  if (const auto* zh = std::get_if<ZShape>(&mf)) {
+    const double d = zh->end - zh->start;
+    const double a = zh->start + std::sqrt(-0.5 * (w - 1.0) * d * d);
+    const double b = zh->end + std::sqrt(0.5 * w * d * d);
+    return std::fabs(w - membership(mf, a, eps)) < std::fabs(w - membership(mf, b, eps)) ? a : b;
+  }
+  if (const auto* c = std::get_if<Concave>(&mf)) {
+    return (c->inflection - c->end) / membership(mf, w, eps) + 2.0 * c->end - c->inflection;
+  }
+  return tsukamoto(mf, w, lo, hi);
+}
+
 }  // namespace fuzzy

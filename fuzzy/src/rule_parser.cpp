@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <cstddef>
 #include <filesystem>
 #include <fstream>
@@ -47,11 +48,7 @@ std::optional<Hedge> hedge_keyword(std::string_view word) noexcept {
   return std::nullopt;
 }
 
-std::string_view hedge_text(Hedge h) noexcept {
-  for (const HedgeName& hn : hedge_names)
-    if (hn.hedge == h) return hn.name;
-  return "?";
-}
+std::string hedge_text(Hedge h) { return to_string(h); }
 
 /// Reserved words (case-insensitive): they cannot be variable or term names.
 bool is_keyword(std::string_view word) noexcept {
@@ -423,7 +420,13 @@ class Parser {
     std::string_view previous = "is";
     for (;;) {
       const Token& t = peek(true);
-      const std::optional<Hedge> h = t.kind == Kind::identifier ? hedge_keyword(t.text) : std::nullopt;
+      std::optional<Hedge> h = t.kind == Kind::identifier ? hedge_keyword(t.text) : std::nullopt;
+      if (!h && t.kind == Kind::identifier && iequal(t.text, "power") && peek_kind(1) == Kind::lparen) {
+        h = parse_power();
+        hedges.push_back(*h);
+        previous = "power(...)";
+        continue;
+      }
       if (!h) break;
       if (*h == Hedge::any && !allow_any)
         fail(t, "'any' cannot be used in a conclusion (it has no term to reshape)");
@@ -517,10 +520,16 @@ class Parser {
     if (!is_name(t)) fail(t, "expected a condition 'variable is term', found " + describe(t));
     const Token& variable = take(true);
     Proposition p;
-    p.variable = resolve_input(variable, "in a condition");
+    // A condition on an output reads the activation its term has received so far (chaining).
+    const std::optional<std::size_t> output =
+        find_variable(inputs_, variable.text) ? std::nullopt : find_variable(outputs_, variable.text);
+    p.output = output.has_value();
+    p.variable = output ? *output : resolve_input(variable, "in a condition");
     expect_is(variable, true);
     const Token* term = hedges_and_term(p.hedges, true);
-    p.term = term ? resolve_term(*term, inputs_[p.variable], "input") : no_term;
+    if (!term) p.term = no_term;
+    else if (output) p.term = resolve_term(*term, outputs_[p.variable], "output");
+    else p.term = resolve_term(*term, inputs_[p.variable], "input");
     out.push_back(Step::prop(std::move(p)));
   }
 
@@ -537,6 +546,37 @@ class Parser {
   }
 
   /// The number after "with" (which may be on the next line).
+  /// Kind of the token `ahead` tokens after the current one (newlines skipped), for lookahead.
+  Kind peek_kind(std::size_t ahead) const {
+    std::size_t i = pos_;
+    for (std::size_t n = 0;; ++i) {
+      if (i >= tokens_.size()) return Kind::end_of_file;
+      if (tokens_[i].kind == Kind::newline) continue;
+      if (n++ == ahead) return tokens_[i].kind;
+    }
+  }
+
+  /// "power" "(" number ")": the hedge μ^e (MATLAB/Octave .fis hedges), e finite and > 0.
+  Hedge parse_power() {
+    take(true);  // power
+    const Token& open = take(true);
+    const Token& t = peek(true);
+    if (t.kind != Kind::number) fail(t, "expected the exponent of 'power(...)', found " + describe(t));
+    std::string_view s = t.text;
+    if (s.front() == '+') s.remove_prefix(1);
+    double e = 0.0;
+    const auto r = std::from_chars(s.data(), s.data() + s.size(), e);
+    if (r.ec != std::errc() || r.ptr != s.data() + s.size() || !std::isfinite(e) || !(e > 0.0))
+      fail(t, "the exponent of 'power(...)' must be a finite number > 0, found '" + std::string(t.text) + "'");
+    take(true);
+    const Token& close = peek(true);
+    if (close.kind != Kind::rparen)
+      fail(close, "missing ')' to close the 'power(' at line " + std::to_string(open.line) +
+                      ", column " + std::to_string(open.column) + ", found " + describe(close));
+    take(true);
+    return Hedge::power(e);
+  }
+
   double parse_weight() {
     const Token& t = peek(true);
     if (t.kind != Kind::number) fail(t, "weight must be a number in [0, 1], found " + describe(t));
@@ -747,14 +787,20 @@ std::string to_string(const Rule& rule, std::span<const InputVariable> inputs,
   for (const Step& step : rule.antecedent) {
     if (step.kind == Step::Kind::proposition) {
       const Proposition& p = step.proposition;
-      if (p.variable >= inputs.size())
-        throw Error("rule refers to input " + std::to_string(p.variable) + " but there are " +
-                    std::to_string(inputs.size()) + " inputs", rule.where);
-      const InputVariable& v = inputs[p.variable];
-      if (p.term != no_term && p.term >= v.terms.size())
-        throw Error("rule refers to term " + std::to_string(p.term) + " of input '" + v.name +
-                    "', which has " + std::to_string(v.terms.size()) + " terms", rule.where);
-      stack.push_back({proposition_text(v.name, p.hedges, p.term == no_term ? nullptr : &v.terms[p.term].name), 3});
+      const std::size_t count = p.output ? outputs.size() : inputs.size();
+      const char* kind = p.output ? "output" : "input";
+      if (p.variable >= count)
+        throw Error("rule refers to " + std::string(kind) + " " + std::to_string(p.variable) +
+                    " but there are " + std::to_string(count) + " " + kind + "s", rule.where);
+      const std::string& vname = p.output ? outputs[p.variable].name : inputs[p.variable].name;
+      const std::size_t terms = p.output ? outputs[p.variable].terms.size() : inputs[p.variable].terms.size();
+      if (p.term != no_term && p.term >= terms)
+        throw Error("rule refers to term " + std::to_string(p.term) + " of " + kind + " '" + vname +
+                    "', which has " + std::to_string(terms) + " terms", rule.where);
+      const std::string* tname = p.term == no_term ? nullptr
+                                 : p.output ? &outputs[p.variable].terms[p.term].name
+                                            : &inputs[p.variable].terms[p.term].name;
+      stack.push_back({proposition_text(vname, p.hedges, tname), 3});
       continue;
     }
     if (stack.size() < 2) throw Error("malformed rule antecedent (a connective lacks an operand)", rule.where);

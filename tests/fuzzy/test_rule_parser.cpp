@@ -426,7 +426,7 @@ TEST_CASE("one malformed file per diagnostic, with its line and column", "[fuzzy
   };
   const Case cases[] = {
       {"unknown_input.rules", 3, 16, "unknown input variable 'dE' (did you mean 'de'?)"},
-      {"output_in_antecedent.rules", 1, 4, "output variable 'kp' used in a condition"},
+      {"output_in_antecedent.rules", 1, 10, "unknown term 'PX' of output 'kp'"},
       {"unknown_output.rules", 1, 17, "unknown output variable 'k' (did you mean 'kp'?)"},
       {"input_in_conclusion.rules", 1, 17, "input variable 'de' used in a conclusion"},
       {"unknown_term.rules", 2, 9, "unknown term 'PX' of input 'e' (did you mean 'PS'?)"},

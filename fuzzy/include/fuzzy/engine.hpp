@@ -86,7 +86,9 @@ enum class Status {
 class Engine;
 
 /// Scratch memory for one evaluation at a time. Made by Engine::make_workspace (allocates once);
-/// reused across calls without allocating. One per thread.
+/// reused across calls without allocating. One per thread. For engines with `lock_previous`
+/// outputs (or Function terms reading outputs) it also carries the outputs' last values from one
+/// call to the next, as fuzzylite's engine does.
 class Workspace {
  public:
   Workspace() = default;
@@ -111,6 +113,12 @@ class Workspace {
   std::vector<double> cross_;        // crossings inside one elementary interval
   std::vector<double> stack2_;       // adaptive integration work stack
   std::vector<std::size_t> window_;  // per partition input: the terms last written nonzero
+  std::vector<double> out_degree_;   // per output term: activation so far (chained conditions)
+  std::vector<double> x_;            // the inputs as evaluated (clamped), for linear terms
+  std::vector<double> values_;       // per output: its value in this evaluation so far
+  std::vector<double> previous_;     // per output: the last finite value (lock_previous)
+  std::vector<double> act_value_;    // per activated Sugeno term: its value z
+  std::vector<double> vars_;         // inputs then outputs, for Function terms
 };
 
 /// Per-output detail of one evaluation, for explain and tests (allocates).

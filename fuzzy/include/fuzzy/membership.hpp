@@ -113,8 +113,12 @@ std::pair<double, double> support(const Membership& mf) noexcept;
 /// True for the terms Tsukamoto inference can invert (monotonic: ramp, sigmoid, sshape, zshape,
 /// concave), as fuzzylite's.
 bool is_monotonic(const Membership& mf) noexcept;
-/// Tsukamoto: the z where a monotonic term reaches degree w (fuzzylite's Term::tsukamoto, including
-/// its handling of the flat ends), given the output range [lo, hi] for the unbounded cases.
+/// Tsukamoto: the z where a monotonic term reaches degree w ∈ (0, 1] (the exact inverse), given
+/// the output range [lo, hi] for a sigmoid's unbounded ends. NaN for other types.
 double tsukamoto(const Membership& mf, double w, double lo, double hi) noexcept;
+/// The same as fuzzylite 6.0 computes it, for its compatibility mode: its SShape, ZShape and
+/// Concave inverses are not inverses (SShape/ZShape above one half add where they should
+/// subtract, Concave divides by μ(w) instead of w); docs/defuzzification.md shows by how much.
+double tsukamoto_fuzzylite(const Membership& mf, double w, double lo, double hi) noexcept;
 
 }  // namespace fuzzy

@@ -15,7 +15,8 @@
 ///                 | identifier "is" { hedge } "any" ;
 ///     consequent  = conclusion { "and" conclusion } ;
 ///     conclusion  = identifier "is" { hedge } identifier ;
-///     hedge       = "not" | "very" | "somewhat" | "extremely" | "seldom" ;
+///     hedge       = "not" | "very" | "somewhat" | "extremely" | "seldom"
+///                 | "power" "(" number ")" ;               (* μ^e, e > 0: MATLAB's .fis hedges *)
 ///     table       = "table" identifier "\" identifier "->" identifier [ "with" number ] newline
 ///                   header-row newline { table-row newline } "end" ;
 ///     header-row  = identifier { identifier } ;            (* terms of the column variable *)
@@ -51,7 +52,8 @@
 namespace fuzzy {
 
 /// Parses rule text. `file` names the source in diagnostics. Names are resolved against `inputs`
-/// and `outputs` (antecedents use inputs, consequents outputs). Rules come out in file order; a
+/// and `outputs`: consequents use outputs; a condition names an input, or an output (chained
+/// systems: Proposition::output, see rule.hpp) when no input has that name. Rules come out in file order; a
 /// table's rules row by row, each with `where` at its cell and `text` the equivalent rule.
 /// @throws fuzzy::Error at the first error, with its position.
 std::vector<Rule> parse_rules(std::string_view text, std::string_view file,
