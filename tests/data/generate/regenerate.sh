@@ -20,8 +20,10 @@ $py generate/membership_cases.py
 "$tmp/fl_reference" membership generate/membership_cases_fuzzylite.csv > membership_fuzzylite.csv
 octave generate/octave_membership.m generate/membership_cases_octave.csv membership_octave.csv
 
-# 2. norms and hedges
+# 2. norms and hedges; fuzzylite's Tsukamoto inverses
 "$tmp/fl_reference" operators > norms_hedges_fuzzylite.csv
+g++ -std=c++17 -O2 -o "$tmp/fl_tsukamoto" generate/fl_tsukamoto.cpp -lfuzzylite
+"$tmp/fl_tsukamoto" > tsukamoto_fuzzylite.csv
 
 # 3. the paper's engines
 $py generate/paper_reference.py  # paper_points.csv, paper_exact.csv, engines/*.fll, engines/*.fis
