@@ -921,6 +921,21 @@ Engine Engine::with_integration(Integration mode, int resolution) const {
   return Engine(std::move(s));
 }
 
+Engine Engine::emulating(Integration peer, int resolution) const {
+  if (peer == Integration::exact) return with_integration(peer, resolution);
+  EngineSpec s = impl_->spec;
+  if (peer == Integration::fuzzylite) {
+    s.sugeno = SugenoSemantics::rules;
+    s.conclusion_hedges = ConclusionHedges::degree;
+    s.out_of_range = OutOfRange::extrapolate;
+  } else {
+    s.sugeno = SugenoSemantics::locations;
+    s.conclusion_hedges = ConclusionHedges::reshape;
+    s.out_of_range = OutOfRange::error;
+  }
+  return Engine(std::move(s)).with_integration(peer, resolution);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Evaluation
 

@@ -182,6 +182,13 @@ class Engine {
   /// A copy that integrates with another mode (resolution 0 = the mode's default).
   Engine with_integration(Integration mode, int resolution = 0) const;
 
+  /// A copy that computes as the peer would if it read this engine (`fuzzy eval --compat`):
+  /// fuzzylite: its sampling and 1e-6 tolerances, every fired rule averaged, conclusion hedges on
+  /// the degree, inputs not clamped (but inputs with their own out_of_range keep it: fuzzylite's
+  /// lock-range); octave: its sampling, equal Sugeno locations merged, conclusion hedges
+  /// reshaping, inputs out of range an error. Integration::exact gives with_integration(exact).
+  Engine emulating(Integration peer, int resolution = 0) const;
+
  private:
   struct Impl;
   std::shared_ptr<const Impl> impl_;
