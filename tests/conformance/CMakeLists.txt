@@ -23,3 +23,55 @@ foreach(engine kp ki kd flc)
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_compare.cmake)
   endforeach()
 endforeach()
+
+# Issue 4: the peers' own example files, read from their installed packages at test time.
+add_executable(peer_compare peer_compare.cpp)
+target_link_libraries(peer_compare PRIVATE fuzzy::fuzzy fuzzytrack_warnings)
+set(fl_examples /usr/share/doc/fuzzylite/examples)
+# The 18 fuzzylite examples with a .fld table (folder/name), and the outputs whose exact value is
+# comparable with fuzzylite at resolution 1e6 (all, except where fuzzylite's Tsukamoto inverse of
+# SShape, ZShape and Concave is not the inverse; docs/defuzzification.md).
+set(fl_cases hybrid/ObstacleAvoidance hybrid/tipper mamdani/AllTerms mamdani/Laundry
+    mamdani/ObstacleAvoidance mamdani/SimpleDimmer mamdani/SimpleDimmerChained
+    mamdani/SimpleDimmerInverse mamdani/octave/investment_portfolio
+    mamdani/octave/mamdani_tip_calculator takagi-sugeno/ObstacleAvoidance takagi-sugeno/SimpleDimmer
+    takagi-sugeno/approximation takagi-sugeno/octave/cubic_approximator
+    takagi-sugeno/octave/heart_disease_risk takagi-sugeno/octave/linear_tip_calculator
+    takagi-sugeno/octave/sugeno_tip_calculator tsukamoto/tsukamoto)
+set(exact_outputs_tsukamoto_tsukamoto Ramps Sigmoids)
+function(peer_test name)
+  cmake_parse_arguments(P "" "ENGINE;REF;REF_ENGINE;COMPAT;RESOLUTION;TOL" "OUTPUTS" ${ARGN})
+  add_test(NAME conformance:${name}
+           COMMAND ${CMAKE_COMMAND} -DFUZZY=$<TARGET_FILE:fuzzy_cli> -DTOOL=$<TARGET_FILE:peer_compare>
+                   -DENGINE=${P_ENGINE} -DREF=${P_REF} -DREF_ENGINE=${P_REF_ENGINE} -DCOMPAT=${P_COMPAT}
+                   -DRESOLUTION=${P_RESOLUTION} -DTOL=${P_TOL} "-DOUTPUTS=${P_OUTPUTS}" -DNAME=${name}
+                   -DOUTDIR=${CMAKE_CURRENT_BINARY_DIR}/peers -P ${CMAKE_CURRENT_SOURCE_DIR}/run_peer.cmake)
+  set_tests_properties(conformance:${name} PROPERTIES SKIP_REGULAR_EXPRESSION "skipped: ")
+endfunction()
+foreach(case ${fl_cases})
+  string(REPLACE "/" "_" id ${case})
+  set(base ${fl_examples}/${case})
+  # fuzzylite's own answers (its .fld), in its compatibility mode: 1e-6.
+  peer_test(fuzzylite_fld_${id} ENGINE ${base}.fll REF ${base}.fld COMPAT fuzzylite TOL 1e-6)
+  # The exact mode against fuzzylite at resolution 1e6 (tests/data/fuzzylite_examples).
+  peer_test(fuzzylite_exact_${id} ENGINE ${base}.fll REF ${data}/fuzzylite_examples/${id}.csv TOL 1e-5
+            OUTPUTS ${exact_outputs_${id}})
+  # The .fis and .fcl twins that fuzzylite exported agree with the .fll (same sampling for all).
+  foreach(twin fis fcl)
+    peer_test(fuzzylite_twin_${twin}_${id} ENGINE ${base}.${twin} REF ${base}.fld REF_ENGINE ${base}.fll
+              COMPAT fuzzylite RESOLUTION 1000 TOL 1e-9)
+  endforeach()
+endforeach()
+
+# Octave's toolkit demos, in its compatibility mode, against Octave's evalfis on the same points
+# (tests/data/octave_demos/*.csv, made by tests/data/generate/octave_demos.m): 1e-9 Mamdani,
+# 1e-12 Sugeno.
+set(octave_demos /usr/share/octave/packages/fuzzy-logic-toolkit-0.4.6)
+foreach(demo investment_portfolio:1e-9 mamdani_tip_calculator:1e-9 cubic_approximator:1e-12
+        heart_disease_risk:1e-12 linear_tip_calculator:1e-12 sugeno_tip_calculator:1e-12)
+  string(REPLACE ":" ";" parts ${demo})
+  list(GET parts 0 name)
+  list(GET parts 1 tol)
+  peer_test(octave_${name} ENGINE ${octave_demos}/${name}.fis REF ${data}/octave_demos/${name}.csv
+            COMPAT octave TOL ${tol})
+endforeach()

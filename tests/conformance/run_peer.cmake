@@ -1,0 +1,43 @@
+# One conformance check against a peer's own numbers (issue 4):
+#   fuzzy eval ENGINE <inputs of REF> [--compat COMPAT] [--resolution RESOLUTION]
+# compared with REF (a fuzzylite .fld, or a CSV made by the peer) to TOL, or, with REF_ENGINE,
+# with `fuzzy eval REF_ENGINE` under the same flags (twins of one engine in two formats).
+# A missing ENGINE or REF (the peer's package is not installed) prints "skipped: ..." (ctest
+# reports the test as skipped, not passed).
+foreach(f ${ENGINE} ${REF} ${REF_ENGINE})
+  if(NOT EXISTS ${f})
+    message("skipped: ${f} is not installed (apt-get install fuzzylite octave-fuzzy-logic-toolkit)")
+    return()
+  endif()
+endforeach()
+file(MAKE_DIRECTORY ${OUTDIR})
+set(in ${OUTDIR}/${NAME}.in.csv)
+execute_process(COMMAND ${TOOL} inputs ${ENGINE} ${REF} ${in} RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(rc)
+  message(FATAL_ERROR "peer_compare inputs failed: ${err}")
+endif()
+set(flags)
+if(COMPAT)
+  list(APPEND flags --compat ${COMPAT})
+endif()
+if(RESOLUTION)
+  list(APPEND flags --resolution ${RESOLUTION})
+endif()
+set(out ${OUTDIR}/${NAME}.out.csv)
+execute_process(COMMAND ${FUZZY} eval ${ENGINE} ${in} ${flags} OUTPUT_FILE ${out} ERROR_VARIABLE err RESULT_VARIABLE rc)
+if(rc)
+  message(FATAL_ERROR "fuzzy eval ${ENGINE} failed (${rc}): ${err}")
+endif()
+set(reference ${REF})
+if(REF_ENGINE)
+  set(reference ${OUTDIR}/${NAME}.ref.csv)
+  execute_process(COMMAND ${FUZZY} eval ${REF_ENGINE} ${in} ${flags} OUTPUT_FILE ${reference}
+                  ERROR_VARIABLE err RESULT_VARIABLE rc)
+  if(rc)
+    message(FATAL_ERROR "fuzzy eval ${REF_ENGINE} failed (${rc}): ${err}")
+  endif()
+endif()
+execute_process(COMMAND ${TOOL} compare ${reference} ${out} ${TOL} ${OUTPUTS} RESULT_VARIABLE rc)
+if(rc)
+  message(FATAL_ERROR "${ENGINE} differs from ${reference} beyond ${TOL}")
+endif()
