@@ -30,6 +30,9 @@ engines="engines/kp.fll=centroid,bisector,mom,som,lom engines/ki.fll=centroid en
 "$tmp/fl_reference" engines paper_points.csv 1000000 $engines > paper_fuzzylite1e6.csv
 octave generate/octave_paper.m  # paper_octave101.csv
 
+# 4. the toolkit's six demo systems (reference of the .fis conformance test)
+octave generate/octave_demos.m  # octave_demos/*.csv
+
 # cross-checks (exit non-zero on a disagreement)
 $py generate/check_membership.py membership_fuzzylite.csv membership_octave.csv
 $py generate/check_operators.py norms_hedges_fuzzylite.csv
