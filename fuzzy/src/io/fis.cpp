@@ -495,7 +495,7 @@ class Reader {
     if (std::find(other.begin(), other.end(), name) != other.end()) {
       throw error(*e, e->key + " '" + name + "' is " + other_kind + ", but " + e->key + " needs " + kind);
     }
-    throw error(*e, "unknown " + std::string(kind) + " '" + name + "' for " + e->key +
+    throw error(*e, e->key + " '" + name + "' is not a known " + std::string(std::string_view(kind).substr(std::string_view(kind).find(' ') + 1)) +
                         " (custom MATLAB functions cannot be read)" + suggest(name, names_of(table)));
   }
 
@@ -575,12 +575,12 @@ class Reader {
 
   void read_variables() {
     const int n_in = count_of(num_inputs_, Section::Kind::input, "NumInputs", "Input");
-    const int n_out = count_of(num_outputs_, Section::Kind::output, "NumOutputs", "Output");
     for (int i = 1; i <= n_in; ++i) {
       InputVariable v;
       read_variable(*find_section(Section::Kind::input, i), v, false);
       spec_.inputs.push_back(std::move(v));
     }
+    const int n_out = count_of(num_outputs_, Section::Kind::output, "NumOutputs", "Output");
     for (int i = 1; i <= n_out; ++i) {
       OutputVariable v;
       read_variable(*find_section(Section::Kind::output, i), v, true);
@@ -1321,6 +1321,14 @@ std::string write_fis(const EngineSpec& spec) {
     const std::string who = "rule " + std::to_string(r + 1) + (rule.text.empty() ? "" : " '" + rule.text + "'");
     std::vector<std::string> in(spec.inputs.size(), "0");
     std::vector<std::string> out(spec.outputs.size(), "0");
+    // The postfix program must be p1 p2 op p3 op ... (flat, one connective): check its shape.
+    if (rule.antecedent.size() % 2 == 0) refuse("a malformed antecedent", who);
+    for (std::size_t s = 0; s < rule.antecedent.size(); ++s) {
+      const bool expect_prop = s == 0 || s % 2 == 1;
+      if ((rule.antecedent[s].kind == Step::Kind::proposition) != expect_prop) {
+        refuse("nested conditions (a .fis joins all conditions of a rule with one connective)", who);
+      }
+    }
     std::optional<Connective> connective;
     std::size_t props = 0;
     bool any_used = false;
@@ -1345,14 +1353,6 @@ std::string write_fis(const EngineSpec& spec) {
       any_used = any_used || any;
       in[p.variable] = fis_code(any ? 0 : p.term, p.hedges, who);
       ++props;
-    }
-    // The postfix program must be p1 p2 op p3 op ... (flat, one connective): check its shape.
-    if (rule.antecedent.size() % 2 == 0) refuse("a malformed antecedent", who);
-    for (std::size_t s = 0; s < rule.antecedent.size(); ++s) {
-      const bool expect_prop = s == 0 || s % 2 == 1;
-      if ((rule.antecedent[s].kind == Step::Kind::proposition) != expect_prop) {
-        refuse("nested conditions (a .fis joins all conditions of a rule with one connective)", who);
-      }
     }
     if (props == 0) refuse("a rule without conditions", who);
     if (any_used && connective == Connective::or_) {
