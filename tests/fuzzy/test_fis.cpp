@@ -859,3 +859,85 @@ TEST_CASE("fis: the writer refuses what a .fis cannot express", "[fis]") {
     refused(s, "a quote");
   }
 }
+
+TEST_CASE("fis: the rules read from the Sugeno demos give Octave's outputs by the toolkit's algorithm",
+          "[fis][peers]") {
+  // Independent of the engine: the toolkit's Sugeno steps (eval_firing_strength.m,
+  // eval_rules_sugeno.m, aggregate_output_sugeno.m, defuzz.m wtaver) written out here over the
+  // spec's rules and terms, against Octave's own evalfis in tests/data/octave_demos/. Checks the
+  // decoding of indices, NOT, hedges on conditions and conclusions, weights and connectives.
+  if (!fs::is_directory(toolkit_dir)) {
+    WARN("skipped: " << toolkit_dir << " not found");
+    return;
+  }
+  for (const std::string name : {"heart_disease_risk", "sugeno_tip_calculator"}) {
+    INFO(name);
+    const fuzzy::EngineSpec spec = fuzzy::read_fis_file(toolkit_dir + "/" + name + ".fis");
+    std::ifstream in(data_dir + "/octave_demos/" + name + ".csv");
+    std::string line;
+    std::getline(in, line);
+    std::size_t rows = 0;
+    while (std::getline(in, line)) {
+      std::vector<double> v;
+      std::stringstream ss(line);
+      std::string cell;
+      while (std::getline(ss, cell, ',')) v.push_back(std::strtod(cell.c_str(), nullptr));
+      REQUIRE(v.size() == spec.inputs.size() + spec.outputs.size());
+      for (std::size_t o = 0; o < spec.outputs.size(); ++o) {
+        std::vector<std::pair<double, double>> located;  // (location, height) per fired conclusion
+        for (const fuzzy::Rule& r : spec.rules) {
+          std::vector<double> stack;
+          for (const fuzzy::Step& s : r.antecedent) {
+            if (s.kind == fuzzy::Step::Kind::proposition) {
+              const auto& p = s.proposition;
+              double mu = fuzzy::membership(spec.inputs[p.variable].terms[p.term].mf, v[p.variable]);
+              for (auto h = p.hedges.rbegin(); h != p.hedges.rend(); ++h) mu = fuzzy::apply(*h, mu);
+              stack.push_back(mu);
+            } else {
+              const double b = stack.back();
+              stack.pop_back();
+              const double a = stack.back();
+              stack.back() = s.connective == fuzzy::Connective::and_ ? fuzzy::apply(spec.conjunction, a, b)
+                                                                      : fuzzy::apply(spec.disjunction, a, b);
+            }
+          }
+          const double w = r.weight * stack.back();
+          if (w == 0.0) continue;
+          for (const fuzzy::Conclusion& c : r.consequent) {
+            if (c.variable != o) continue;
+            // The toolkit: height = w^(1/e), then 1 - height for NOT.
+            double height = w;
+            bool negated = false;
+            for (const fuzzy::Hedge& h : c.hedges) {
+              if (h.kind() == fuzzy::Hedge::not_) {
+                negated = true;
+              } else {
+                const double e = h.kind() == fuzzy::Hedge::very ? 2.0 : h.kind() == fuzzy::Hedge::somewhat ? 0.5 : h.exponent();
+                height = std::pow(height, 1.0 / e);
+              }
+            }
+            if (negated) height = 1.0 - height;
+            located.emplace_back(std::get<fuzzy::Singleton>(spec.outputs[o].terms[c.term].mf).value, height);
+          }
+        }
+        std::stable_sort(located.begin(), located.end(),
+                         [](const auto& a, const auto& b) { return a.first < b.first; });
+        for (std::size_t i = 0; i + 1 < located.size(); ++i) {
+          if (located[i].first == located[i + 1].first) {
+            located[i + 1].second = fuzzy::apply(spec.aggregation, located[i].second, located[i + 1].second);
+            located[i].second = 0.0;
+          }
+        }
+        double num = 0.0, den = 0.0;
+        for (const auto& [z, h] : located) {
+          num += h * z;
+          den += h;
+        }
+        INFO("row " << rows + 2 << ": " << line);
+        CHECK(std::fabs(num / den - v[spec.inputs.size() + o]) <= 1e-12 * std::max(1.0, std::fabs(num / den)));
+      }
+      ++rows;
+    }
+    CHECK(rows == 221);
+  }
+}
