@@ -739,6 +739,8 @@ TEST_CASE("fis: malformed files give the line and column", "[fis]") {
     }
   }
   CHECK_THROWS_WITH(fuzzy::read_fis_file("/nonexistent/x.fis"), Catch::Contains("no such file"));
+  // Without a Name, the engine is named after the file.
+  CHECK(fuzzy::read_fis(with(good, "Name='t'\n", ""), "dir/tipper.fis").name == "tipper");
 }
 
 TEST_CASE("fis: the writer refuses what a .fis cannot express", "[fis]") {
@@ -857,6 +859,11 @@ TEST_CASE("fis: the writer refuses what a .fis cannot express", "[fis]") {
     auto s = base();
     s.name = "it's";
     refused(s, "a quote");
+  }
+  {
+    auto s = base();
+    s.outputs[1].terms[0].mf = fuzzy::Linear{{1.0, 2.0}};
+    refused(s, "a linear term with 2 coefficients for 2 inputs");
   }
 }
 

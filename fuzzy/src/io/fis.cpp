@@ -236,7 +236,8 @@ class Reader {
   EngineSpec run() {
     check_bytes();
     split_sections();
-    spec_.name = "engine";
+    spec_.name = std::filesystem::path(file_).stem().string();  // unless [System] has a Name
+    if (spec_.name.empty()) spec_.name = "engine";
     spec_.sources.push_back(file_);
     spec_.sugeno = SugenoSemantics::locations;
     spec_.conclusion_hedges = ConclusionHedges::reshape;
@@ -1104,9 +1105,10 @@ std::string numbers(const std::vector<double>& v) {
 }
 
 /// 'type',[parameters] in the .fis order of the type.
-std::string fis_term(const Term& t, const std::string& owner) {
+std::string fis_term(const Term& t, const std::string& owner, std::size_t inputs) {
   struct V {
     const std::string& who;
+    std::size_t inputs;
     std::string operator()(const Triangle& m) const { return "'trimf'," + numbers({m.a, m.b, m.c}); }
     std::string operator()(const Trapezoid& m) const { return "'trapmf'," + numbers({m.a, m.b, m.c, m.d}); }
     std::string operator()(const Rectangle& m) const { return "'rectmf'," + numbers({m.start, m.end}); }
@@ -1141,12 +1143,19 @@ std::string fis_term(const Term& t, const std::string& owner) {
       return "'discretemf'," + numbers(flat);
     }
     std::string operator()(const Singleton& m) const { return "'constant'," + numbers({m.value}); }
-    std::string operator()(const Linear& m) const { return "'linear'," + numbers(m.coefficients); }
+    std::string operator()(const Linear& m) const {
+      if (m.coefficients.size() != inputs + 1) {
+        refuse("a linear term with " + std::to_string(m.coefficients.size()) + " coefficients for " +
+                   std::to_string(inputs) + " inputs (c1 ... cn c0 needed)",
+               who);
+      }
+      return "'linear'," + numbers(m.coefficients);
+    }
     std::string operator()(const Function&) const {
       refuse("Function terms have no MATLAB/Octave equivalent", who);
     }
   };
-  return std::visit(V{owner}, t.mf);
+  return std::visit(V{owner, inputs}, t.mf);
 }
 
 /// The index code of "variable is [hedges] term": term + hedge / 10, negative for NOT.
@@ -1412,7 +1421,7 @@ std::string write_fis(const EngineSpec& spec) {
     os << "NumMFs=" << v.terms.size() << "\n";
     for (std::size_t t = 0; t < v.terms.size(); ++t) {
       os << "MF" << t + 1 << "=" << fis_string(identifier_to_fis_name(v.terms[t].name), who) << ":"
-         << fis_term(v.terms[t], "term '" + v.terms[t].name + "' of " + who) << "\n";
+         << fis_term(v.terms[t], "term '" + v.terms[t].name + "' of " + who, spec.inputs.size()) << "\n";
     }
   }
   for (std::size_t j = 0; j < spec.outputs.size(); ++j) {
@@ -1428,7 +1437,7 @@ std::string write_fis(const EngineSpec& spec) {
     os << "NumMFs=" << v.terms.size() << "\n";
     for (std::size_t t = 0; t < v.terms.size(); ++t) {
       os << "MF" << t + 1 << "=" << fis_string(identifier_to_fis_name(v.terms[t].name), who) << ":"
-         << fis_term(v.terms[t], "term '" + v.terms[t].name + "' of " + who) << "\n";
+         << fis_term(v.terms[t], "term '" + v.terms[t].name + "' of " + who, spec.inputs.size()) << "\n";
     }
   }
   os << "\n[Rules]\n";
