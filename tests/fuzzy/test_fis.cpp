@@ -2,7 +2,9 @@
 // files (read from the installed packages; skipped when absent), checked against the numbers written
 // in each file; read -> write -> read round trips compared field by field (doubles bit for bit);
 // Octave's evalfis on a rewritten demo against the original; the paper's engines as .fis against
-// their description files; malformed inputs with their line and column; what the writer refuses.
+// their description files; fuzzylite importing rewritten examples; the Sugeno demos by the toolkit's
+// algorithm against tests/data/octave_demos; malformed inputs with their line and column; what the
+// writer refuses.
 #include <catch2/catch.hpp>
 #include <algorithm>
 #include <bit>
@@ -947,4 +949,45 @@ TEST_CASE("fis: the rules read from the Sugeno demos give Octave's outputs by th
     }
     CHECK(rows == 221);
   }
+}
+
+TEST_CASE("fis: fuzzylite reads each rewritten example as the same engine as the original", "[fis][peers]") {
+  if (!fs::is_directory(fuzzylite_dir) || std::system("command -v fuzzylite > /dev/null 2>&1") != 0) {
+    WARN("skipped: fuzzylite (its command line and examples) is not installed");
+    return;
+  }
+  TempDir tmp;
+  auto imported = [&](const std::string& fis, const std::string& out) {
+    const std::string cmd = "fuzzylite -i '" + fis + "' -if fis -of fll -decimals 17 -o '" + out + "' > /dev/null 2>&1";
+    REQUIRE(std::system(cmd.c_str()) == 0);
+    return slurp(out);
+  };
+  std::size_t compared = 0;
+  for (const std::string& path : fuzzylite_fis_files()) {
+    INFO(path);
+    fuzzy::EngineSpec spec;
+    std::string text;
+    try {
+      spec = fuzzy::read_fis_file(path);
+      text = fuzzy::write_fis(spec);
+    } catch (const fuzzy::Error&) {
+      continue;  // the four unreadable files and the two with Function terms (tests above)
+    }
+    const std::string rewritten = (tmp.path / "rewritten.fis").string();
+    std::ofstream(rewritten) << text;
+    std::string a = imported(path, (tmp.path / "a.fll").string());
+    const std::string b = imported(rewritten, (tmp.path / "b.fll").string());
+    // AndMethod='' / OrMethod='' (fuzzylite's "none", unused: these engines have one input) are
+    // read as the defaults and written as 'min' / 'max' (docs/formats-fis.md).
+    auto replace = [&](const std::string& from, const std::string& to) {
+      if (const auto p = a.find(from); p != std::string::npos) a.replace(p, from.size(), to);
+    };
+    const std::string original = slurp(path);
+    if (original.find("AndMethod=''") != std::string::npos) replace("conjunction: none", "conjunction: Minimum");
+    if (original.find("OrMethod=''") != std::string::npos) replace("disjunction: none", "disjunction: Maximum");
+    CHECK(!a.empty());
+    CHECK(a == b);
+    ++compared;
+  }
+  CHECK(compared == 23);
 }
