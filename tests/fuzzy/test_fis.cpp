@@ -2,7 +2,9 @@
 // files (read from the installed packages; skipped when absent), checked against the numbers written
 // in each file; read -> write -> read round trips compared field by field (doubles bit for bit);
 // Octave's evalfis on a rewritten demo against the original; the paper's engines as .fis against
-// their description files; malformed inputs with their line and column; what the writer refuses.
+// their description files; fuzzylite importing rewritten examples; the Sugeno demos by the toolkit's
+// algorithm against tests/data/octave_demos; malformed inputs with their line and column; what the
+// writer refuses.
 #include <catch2/catch.hpp>
 #include <algorithm>
 #include <bit>
@@ -739,6 +741,8 @@ TEST_CASE("fis: malformed files give the line and column", "[fis]") {
     }
   }
   CHECK_THROWS_WITH(fuzzy::read_fis_file("/nonexistent/x.fis"), Catch::Contains("no such file"));
+  // Without a Name, the engine is named after the file.
+  CHECK(fuzzy::read_fis(with(good, "Name='t'\n", ""), "dir/tipper.fis").name == "tipper");
 }
 
 TEST_CASE("fis: the writer refuses what a .fis cannot express", "[fis]") {
@@ -858,4 +862,132 @@ TEST_CASE("fis: the writer refuses what a .fis cannot express", "[fis]") {
     s.name = "it's";
     refused(s, "a quote");
   }
+  {
+    auto s = base();
+    s.outputs[1].terms[0].mf = fuzzy::Linear{{1.0, 2.0}};
+    refused(s, "a linear term with 2 coefficients for 2 inputs");
+  }
+}
+
+TEST_CASE("fis: the rules read from the Sugeno demos give Octave's outputs by the toolkit's algorithm",
+          "[fis][peers]") {
+  // Independent of the engine: the toolkit's Sugeno steps (eval_firing_strength.m,
+  // eval_rules_sugeno.m, aggregate_output_sugeno.m, defuzz.m wtaver) written out here over the
+  // spec's rules and terms, against Octave's own evalfis in tests/data/octave_demos/. Checks the
+  // decoding of indices, NOT, hedges on conditions and conclusions, weights and connectives.
+  if (!fs::is_directory(toolkit_dir)) {
+    WARN("skipped: " << toolkit_dir << " not found");
+    return;
+  }
+  for (const std::string name : {"heart_disease_risk", "sugeno_tip_calculator"}) {
+    INFO(name);
+    const fuzzy::EngineSpec spec = fuzzy::read_fis_file(toolkit_dir + "/" + name + ".fis");
+    std::ifstream in(data_dir + "/octave_demos/" + name + ".csv");
+    std::string line;
+    std::getline(in, line);
+    std::size_t rows = 0;
+    while (std::getline(in, line)) {
+      std::vector<double> v;
+      std::stringstream ss(line);
+      std::string cell;
+      while (std::getline(ss, cell, ',')) v.push_back(std::strtod(cell.c_str(), nullptr));
+      REQUIRE(v.size() == spec.inputs.size() + spec.outputs.size());
+      for (std::size_t o = 0; o < spec.outputs.size(); ++o) {
+        std::vector<std::pair<double, double>> located;  // (location, height) per fired conclusion
+        for (const fuzzy::Rule& r : spec.rules) {
+          std::vector<double> stack;
+          for (const fuzzy::Step& s : r.antecedent) {
+            if (s.kind == fuzzy::Step::Kind::proposition) {
+              const auto& p = s.proposition;
+              double mu = fuzzy::membership(spec.inputs[p.variable].terms[p.term].mf, v[p.variable]);
+              for (auto h = p.hedges.rbegin(); h != p.hedges.rend(); ++h) mu = fuzzy::apply(*h, mu);
+              stack.push_back(mu);
+            } else {
+              const double b = stack.back();
+              stack.pop_back();
+              const double a = stack.back();
+              stack.back() = s.connective == fuzzy::Connective::and_ ? fuzzy::apply(spec.conjunction, a, b)
+                                                                      : fuzzy::apply(spec.disjunction, a, b);
+            }
+          }
+          const double w = r.weight * stack.back();
+          if (w == 0.0) continue;
+          for (const fuzzy::Conclusion& c : r.consequent) {
+            if (c.variable != o) continue;
+            // The toolkit: height = w^(1/e), then 1 - height for NOT.
+            double height = w;
+            bool negated = false;
+            for (const fuzzy::Hedge& h : c.hedges) {
+              if (h.kind() == fuzzy::Hedge::not_) {
+                negated = true;
+              } else {
+                const double e = h.kind() == fuzzy::Hedge::very ? 2.0 : h.kind() == fuzzy::Hedge::somewhat ? 0.5 : h.exponent();
+                height = std::pow(height, 1.0 / e);
+              }
+            }
+            if (negated) height = 1.0 - height;
+            located.emplace_back(std::get<fuzzy::Singleton>(spec.outputs[o].terms[c.term].mf).value, height);
+          }
+        }
+        std::stable_sort(located.begin(), located.end(),
+                         [](const auto& a, const auto& b) { return a.first < b.first; });
+        for (std::size_t i = 0; i + 1 < located.size(); ++i) {
+          if (located[i].first == located[i + 1].first) {
+            located[i + 1].second = fuzzy::apply(spec.aggregation, located[i].second, located[i + 1].second);
+            located[i].second = 0.0;
+          }
+        }
+        double num = 0.0, den = 0.0;
+        for (const auto& [z, h] : located) {
+          num += h * z;
+          den += h;
+        }
+        INFO("row " << rows + 2 << ": " << line);
+        CHECK(std::fabs(num / den - v[spec.inputs.size() + o]) <= 1e-12 * std::max(1.0, std::fabs(num / den)));
+      }
+      ++rows;
+    }
+    CHECK(rows == 221);
+  }
+}
+
+TEST_CASE("fis: fuzzylite reads each rewritten example as the same engine as the original", "[fis][peers]") {
+  if (!fs::is_directory(fuzzylite_dir) || std::system("command -v fuzzylite > /dev/null 2>&1") != 0) {
+    WARN("skipped: fuzzylite (its command line and examples) is not installed");
+    return;
+  }
+  TempDir tmp;
+  auto imported = [&](const std::string& fis, const std::string& out) {
+    const std::string cmd = "fuzzylite -i '" + fis + "' -if fis -of fll -decimals 17 -o '" + out + "' > /dev/null 2>&1";
+    REQUIRE(std::system(cmd.c_str()) == 0);
+    return slurp(out);
+  };
+  std::size_t compared = 0;
+  for (const std::string& path : fuzzylite_fis_files()) {
+    INFO(path);
+    fuzzy::EngineSpec spec;
+    std::string text;
+    try {
+      spec = fuzzy::read_fis_file(path);
+      text = fuzzy::write_fis(spec);
+    } catch (const fuzzy::Error&) {
+      continue;  // the four unreadable files and the two with Function terms (tests above)
+    }
+    const std::string rewritten = (tmp.path / "rewritten.fis").string();
+    std::ofstream(rewritten) << text;
+    std::string a = imported(path, (tmp.path / "a.fll").string());
+    const std::string b = imported(rewritten, (tmp.path / "b.fll").string());
+    // AndMethod='' / OrMethod='' (fuzzylite's "none", unused: these engines have one input) are
+    // read as the defaults and written as 'min' / 'max' (docs/formats-fis.md).
+    auto replace = [&](const std::string& from, const std::string& to) {
+      if (const auto p = a.find(from); p != std::string::npos) a.replace(p, from.size(), to);
+    };
+    const std::string original = slurp(path);
+    if (original.find("AndMethod=''") != std::string::npos) replace("conjunction: none", "conjunction: Minimum");
+    if (original.find("OrMethod=''") != std::string::npos) replace("disjunction: none", "disjunction: Maximum");
+    CHECK(!a.empty());
+    CHECK(a == b);
+    ++compared;
+  }
+  CHECK(compared == 23);
 }
