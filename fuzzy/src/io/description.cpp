@@ -2,9 +2,12 @@
 /// Engine description files (docs/engine-files.md). All three formats end up in one tree layout:
 ///
 ///     engine            name, conjunction, disjunction, implication, aggregation, out_of_range,
-///                       integration, resolution, rules, rule (repeatable)
-///     input NAME        range, term NAME (repeatable)
-///     output NAME       range, term NAME (repeatable), defuzzifier, default
+///                       integration, resolution, sugeno, conclusion_hedges, rules, rule (repeatable)
+///     input NAME        range, out_of_range, term NAME (repeatable)
+///     output NAME       range, term NAME (repeatable), defuzzifier, default, aggregation,
+///                       resolution, lock_previous, lock_range
+///     block [NAME]      conjunction, disjunction, implication, rules, rule (repeatable);
+///                       any number of blocks, in order (EngineSpec::blocks)
 ///
 /// INI is read by a small reader of our own (Boost's keeps no line numbers) that records where each
 /// section, key and value starts, so that every diagnostic points at file:line:column. JSON and XML
@@ -25,6 +28,7 @@
 #include <boost/property_tree/xml_parser.hpp>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstddef>
 #include <filesystem>
 #include <fstream>
@@ -37,8 +41,10 @@
 #include <system_error>
 #include <unordered_map>
 #include <utility>
+#include <variant>
 #include <vector>
 
+#include "fuzzy/analysis.hpp"
 #include "fuzzy/error.hpp"
 #include "fuzzy/membership.hpp"
 #include "fuzzy/rule_parser.hpp"
@@ -355,6 +361,16 @@ ptree normalize_xml(const ptree& raw, const std::string& file) {
   return out;
 }
 
+/// "cannot read 'x.txt': unsupported extension '.txt' (known: .ini, .json, .xml)".
+std::string unsupported_extension(const std::string& path, const std::string& verb) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  std::string known;
+  for (const std::string& e : engine_file_extensions()) known += (known.empty() ? "" : ", ") + e;
+  return "cannot " + verb + " engine '" + path + "': " +
+         (ext.empty() ? std::string("no extension") : "unsupported extension '" + ext + "'") +
+         " (known: " + known + ")";
+}
+
 std::string read_file(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec))
@@ -369,10 +385,16 @@ std::string read_file(const std::string& path) {
   return content.str();
 }
 
-Document parse_document(const std::string& path) {
-  const std::string text = read_file(path);
+enum class Format { ini, json, xml };
+
+/// The format of a description by its extension: .json, .xml, anything else INI.
+Format format_of(const std::string& path) {
   const std::string ext = lowercase(std::filesystem::path(path).extension().string());
-  if (ext != ".json" && ext != ".xml") return parse_ini(path, text);
+  return ext == ".json" ? Format::json : ext == ".xml" ? Format::xml : Format::ini;
+}
+
+Document parse_document(const std::string& path, const std::string& text, Format format) {
+  if (format == Format::ini) return parse_ini(path, text);
 
   Document doc;
   doc.file = path;
@@ -380,7 +402,7 @@ Document parse_document(const std::string& path) {
   std::istringstream in(text);
   ptree raw;
   try {
-    if (ext == ".json") {
+    if (format == Format::json) {
       boost::property_tree::read_json(in, raw);
       doc.tree = normalize_json(raw, path);
     } else {
@@ -406,27 +428,64 @@ struct Node {
   std::string path;
 };
 
-/// A rule file named by `rules`, and where it was named.
+/// A rule file named by `rules`, where it was named, and the block its rules go to.
 struct RuleFileRef {
   std::string name;
   Node node;
   std::size_t offset = 0;
+  std::size_t block = 0;
 };
 
 struct InlineRule {
   Node node;
-  std::size_t index = 0;  ///< 1-based among the inline rules (JSON/XML messages)
+  std::size_t index = 0;  ///< 1-based among the inline rules of its section (JSON/XML messages)
+  std::size_t block = 0;
 };
 
-const std::vector<std::string> section_kinds{"engine", "input", "output"};
+const std::vector<std::string> section_kinds{"engine", "input", "output", "block"};
 const std::vector<std::string> engine_keys{"name",        "conjunction",  "disjunction", "implication",
                                            "aggregation", "out_of_range", "integration", "resolution",
-                                           "rules",       "rule"};
-const std::vector<std::string> input_keys{"range", "term"};
-const std::vector<std::string> output_keys{"range", "term", "defuzzifier", "default"};
+                                           "sugeno",      "conclusion_hedges", "rules",  "rule"};
+const std::vector<std::string> input_keys{"range", "term", "out_of_range"};
+const std::vector<std::string> output_keys{"range",      "term",          "defuzzifier", "default",
+                                           "aggregation", "resolution",   "lock_previous",
+                                           "lock_range"};
+const std::vector<std::string> block_keys{"conjunction", "disjunction", "implication", "rules", "rule"};
 
 bool contains(const std::vector<std::string>& v, std::string_view s) {
   return std::find(v.begin(), v.end(), s) != v.end();
+}
+
+/// "(only [output] sections have it)" for a key that belongs to other sections than `section`.
+std::string where_it_belongs(std::string_view key, std::string_view section) {
+  std::vector<std::string> owners;
+  if (section != "engine" && contains(engine_keys, key)) owners.emplace_back("[engine]");
+  if (section != "input" && contains(input_keys, key)) owners.emplace_back("[input]");
+  if (section != "output" && contains(output_keys, key)) owners.emplace_back("[output]");
+  if (section != "block" && contains(block_keys, key)) owners.emplace_back("[block]");
+  if (owners.empty()) return {};
+  std::string s = " (only ";
+  for (std::size_t i = 0; i < owners.size(); ++i)
+    s += (i == 0 ? "" : i + 1 == owners.size() ? " and " : ", ") + owners[i];
+  return s + (owners.size() == 1 ? " sections have it)" : " have it)");
+}
+
+// The names of SugenoSemantics and ConclusionHedges (as engine.hpp's parse_/name functions).
+const std::vector<std::string> sugeno_names{"rules", "locations"};
+const std::vector<std::string> conclusion_hedges_names{"reshape", "degree"};
+
+SugenoSemantics to_sugeno(std::string_view s) {
+  if (s == "rules") return SugenoSemantics::rules;
+  if (s == "locations") return SugenoSemantics::locations;
+  throw Error("unknown Sugeno semantics '" + std::string(s) + "' (rules or locations)" +
+              suggest(s, sugeno_names));
+}
+
+ConclusionHedges to_conclusion_hedges(std::string_view s) {
+  if (s == "reshape") return ConclusionHedges::reshape;
+  if (s == "degree") return ConclusionHedges::degree;
+  throw Error("unknown conclusion-hedge semantics '" + std::string(s) + "' (reshape or degree)" +
+              suggest(s, conclusion_hedges_names));
 }
 
 class Interpreter {
@@ -438,8 +497,20 @@ class Interpreter {
     if (spec_.name.empty()) spec_.name = "engine";
     spec_.sources.push_back(doc_.file);
     for (const auto& [key, body] : doc_.tree) read_section(Node{&body, key, key});
-    read_rule_files();
-    read_inline_rules();
+    if (!spec_.blocks.empty() && !engine_rule_keys_.empty()) {
+      const Node& n = engine_rule_keys_.front();
+      throw error(n, Part::key, 0,
+                  "'" + n.key + "' in [engine] of an engine with [block] sections: put the rules in "
+                  "their [block]" + (line_of(*first_block_) > 0 ? " (the first [block] is on line " +
+                                     std::to_string(line_of(*first_block_)) + ")" : std::string()));
+    }
+    check_linear_terms();
+    // Rules block by block: each block's files in the order listed, then its inline rules.
+    const std::size_t blocks = std::max<std::size_t>(spec_.blocks.size(), 1);
+    for (std::size_t b = 0; b < blocks; ++b) {
+      read_rule_files(b);
+      read_inline_rules(b);
+    }
     return std::move(spec_);
   }
 
@@ -514,6 +585,11 @@ class Interpreter {
       read_engine(sec);
       return;
     }
+    if (kind == "block") {
+      std::vector<Word> name(words.begin() + 1, words.end());
+      read_block(sec, join_words(name));
+      return;
+    }
     if (words.size() != 2) {
       throw error(sec, words.size() < 2 ? Part::key : Part::name, 0,
                   "section [" + kind + "] needs one variable name, as in [" + kind + " NAME]");
@@ -547,10 +623,9 @@ class Interpreter {
     const std::string k(words[0].text);
     if (!contains(known, k)) {
       std::string msg = "unknown key '" + k + "' in [" + section + "]";
-      if (k == "defuzzifier" || k == "default")
-        msg += " (only [output] sections have it)";
-      else
-        msg += suggest(k, known);
+      const std::string kind(split_words(section).front().text);
+      const std::string elsewhere = where_it_belongs(k, kind);
+      msg += elsewhere.empty() ? suggest(k, known) : elsewhere;
       throw error(n, Part::key, 0, msg);
     }
     if (k == "term") {
@@ -567,6 +642,7 @@ class Interpreter {
 
   void read_engine(const Node& sec) {
     std::map<std::string, Node> seen;
+    std::size_t inline_count = 0;
     for (const auto& [key, value] : *sec.tree) {
       const Node n{&value, key, sec.path + "." + key};
       const std::string k = key_name(n, engine_keys, "engine", nullptr);
@@ -592,27 +668,86 @@ class Interpreter {
           spec_.out_of_range = parse_out_of_range(s);
         else if (k == "integration")
           spec_.integration = parse_integration(s);
+        else if (k == "sugeno")
+          spec_.sugeno = to_sugeno(s);
+        else if (k == "conclusion_hedges")
+          spec_.conclusion_hedges = to_conclusion_hedges(s);
       } catch (const Error& e) {
         throw relocate(e, n, Part::value, offset);
       }
       if (k == "resolution") {
-        int r = 0;
-        const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), r);
-        if (ec != std::errc() || ptr != s.data() + s.size() || r < 0) {
-          throw error(
-              n, Part::value, offset,
-              "resolution must be a non-negative integer (0 = the mode's default), found '" + s + "'");
-        }
-        spec_.resolution = r;
-      } else if (k == "rules") {
-        read_rules_list(n, text, offset);
-      } else if (k == "rule") {
-        inline_rules_.push_back({n, inline_rules_.size() + 1});
+        spec_.resolution = non_negative(n, text, offset, "resolution", "0 = the mode's default");
+      } else if (k == "rules" || k == "rule") {
+        engine_rule_keys_.push_back(n);
+        read_rule_key(n, k, text, offset, 0, inline_count);
       }
     }
   }
 
-  void read_rules_list(const Node& n, std::string_view text, std::size_t offset) {
+  /// [block NAME]: a rule block with its own operators (unset: the engine's) and rules.
+  void read_block(const Node& sec, const std::string& name) {
+    if (!first_block_) first_block_ = sec;
+    RuleBlock block;
+    block.name = name;
+    block.where = where(sec, name.empty() ? Part::key : Part::name);
+    const std::size_t index = spec_.blocks.size();
+    std::map<std::string, Node> seen;
+    std::size_t inline_count = 0;
+    for (const auto& [key, value] : *sec.tree) {
+      const Node n{&value, key, sec.path + "." + key};
+      const std::string k = key_name(n, block_keys, sec.key, nullptr);
+      if (k != "rule") {
+        if (const auto it = seen.find(k); it != seen.end())
+          throw error(n, Part::key, 0, "duplicate key '" + k + "' in [" + sec.key + "]" + first_on(it->second));
+        seen.emplace(k, n);
+      }
+      const auto [text, offset] = value_of(n);
+      const std::string s(text);
+      try {
+        if (k == "conjunction")
+          block.conjunction = parse_tnorm(s);
+        else if (k == "disjunction")
+          block.disjunction = parse_snorm(s);
+        else if (k == "implication")
+          block.implication = parse_tnorm(s);
+      } catch (const Error& e) {
+        throw relocate(e, n, Part::value, offset);
+      }
+      if (k == "rules" || k == "rule") read_rule_key(n, k, text, offset, index, inline_count);
+    }
+    spec_.blocks.push_back(std::move(block));
+  }
+
+  /// A `rules` or `rule` key of [engine] or [block]: remembered, read once the variables are known.
+  void read_rule_key(const Node& n, const std::string& k, std::string_view text, std::size_t offset,
+                     std::size_t block, std::size_t& inline_count) {
+    if (k == "rules")
+      read_rules_list(n, text, offset, block);
+    else
+      inline_rules_.push_back({n, ++inline_count, block});
+  }
+
+  /// A non-negative integer (resolutions); `zero` says what 0 means.
+  int non_negative(const Node& n, std::string_view text, std::size_t offset, const std::string& key,
+                   const std::string& zero) const {
+    int r = 0;
+    const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), r);
+    if (ec != std::errc() || ptr != text.data() + text.size() || r < 0) {
+      throw error(n, Part::value, offset,
+                  key + " must be a non-negative integer (" + zero + "), found '" + std::string(text) + "'");
+    }
+    return r;
+  }
+
+  bool boolean(const Node& n, std::string_view text, std::size_t offset, const std::string& key) const {
+    if (iequal(text, "true")) return true;
+    if (iequal(text, "false")) return false;
+    const std::vector<std::string> known{"true", "false"};
+    throw error(n, Part::value, offset,
+                key + " must be true or false, found '" + std::string(text) + "'" + suggest(text, known));
+  }
+
+  void read_rules_list(const Node& n, std::string_view text, std::size_t offset, std::size_t block) {
     std::size_t start = 0;
     while (start <= text.size()) {
       std::size_t comma = text.find(',', start);
@@ -623,7 +758,7 @@ class Interpreter {
         throw error(n, Part::value, offset + start,
                     "empty file name in 'rules' (a comma-separated list of rule files)");
       }
-      rule_files_.push_back({std::string(item.substr(b, e - b)), n, offset + start + b});
+      rule_files_.push_back({std::string(item.substr(b, e - b)), n, offset + start + b, block});
       if (comma == text.size()) break;
       start = comma + 1;
     }
@@ -663,16 +798,30 @@ class Interpreter {
         read_range(n, text, offset, v.min, v.max);
         have_range = true;
       } else if constexpr (std::is_same_v<Var, OutputVariable>) {
-        if (k == "defuzzifier") {
-          try {
+        try {
+          if (k == "defuzzifier")
             v.defuzzifier = parse_defuzzifier(text);
+          else if (k == "aggregation")
+            v.aggregation = parse_snorm(text);
+        } catch (const Error& e) {
+          throw relocate(e, n, Part::value, offset);
+        }
+        if (k == "default") {
+          v.default_value = number(n, text, offset);
+        } else if (k == "resolution") {
+          v.resolution = non_negative(n, text, offset, "resolution", "0 = the engine's");
+        } else if (k == "lock_previous") {
+          v.lock_previous = boolean(n, text, offset, k);
+        } else if (k == "lock_range") {
+          v.lock_range = boolean(n, text, offset, k);
+        }
+      } else {
+        if (k == "out_of_range") {
+          try {
+            v.out_of_range = parse_out_of_range(text);
           } catch (const Error& e) {
             throw relocate(e, n, Part::value, offset);
           }
-        } else if (k == "default") {
-          v.default_value = number(n, text, offset);
-          if (std::isinf(*v.default_value))
-            throw error(n, Part::value, offset, "default must be a finite number or nan");
         }
       }
     }
@@ -716,14 +865,27 @@ class Interpreter {
     }
   }
 
-  Term read_term(const Node& n, const std::string& name, const std::string& owner) const {
+  Term read_term(const Node& n, const std::string& name, const std::string& owner) {
     const auto [text, offset] = value_of(n);
     const std::vector<Word> words = split_words(text);
     const std::string type(words[0].text);
-    const auto known = membership_type_names();
+    std::vector<std::string> known(membership_type_names().begin(), membership_type_names().end());
+    known.emplace_back("function");
     if (std::none_of(known.begin(), known.end(), [&](const std::string& k) { return iequal(k, type); })) {
       throw error(n, Part::value, offset,
                   "unknown membership function type '" + type + "'" + suggest(type, known));
+    }
+    if (iequal(type, "function")) {
+      // The formula is the rest of the value, as written (fuzzylite's Function term).
+      if (words.size() < 2) {
+        throw error(n, Part::value, offset + type.size(),
+                    "term '" + name + "' of " + owner + ": expected a formula after 'function'");
+      }
+      Term t;
+      t.name = name;
+      t.where = where(n, Part::name);
+      t.mf = Function{std::string(text.substr(words[1].offset))};
+      return t;
     }
     std::vector<double> params;
     for (std::size_t i = 1; i < words.size(); ++i)
@@ -736,14 +898,29 @@ class Interpreter {
     } catch (const Error& e) {
       throw relocate(e, n, Part::value, offset, "term '" + name + "' of " + owner + ": ");
     }
+    if (std::holds_alternative<Linear>(t.mf)) linear_terms_.push_back({n, name, owner, params.size()});
     return t;
+  }
+
+  /// A linear term has one coefficient per input and a constant: checked once all inputs are read.
+  void check_linear_terms() const {
+    const std::size_t want = spec_.inputs.size() + 1;
+    for (const LinearTerm& lt : linear_terms_) {
+      if (lt.count == want) continue;
+      const auto [text, offset] = value_of(lt.node);
+      throw error(lt.node, Part::value, offset,
+                  "term '" + lt.name + "' of " + lt.owner + ": linear takes " + std::to_string(want) +
+                      " coefficients (c1 ... c" + std::to_string(want - 1) + " c0, one per input and a "
+                      "constant), got " + std::to_string(lt.count));
+    }
   }
 
   // ---------------------------------------------------------------------------- rules
 
-  void read_rule_files() {
+  void read_rule_files(std::size_t block) {
     const std::filesystem::path base = std::filesystem::path(doc_.file).parent_path();
     for (const RuleFileRef& ref : rule_files_) {
+      if (ref.block != block) continue;
       std::filesystem::path p(ref.name);
       if (p.is_relative() && !base.empty()) p = (base / p).lexically_normal();
       const std::string path = p.string();
@@ -761,13 +938,17 @@ class Interpreter {
         throw relocate(e, ref.node, Part::value, ref.offset);
       }
       spec_.sources.push_back(path);
-      for (Rule& r : rules) spec_.rules.push_back(std::move(r));
+      for (Rule& r : rules) {
+        r.block = block;
+        spec_.rules.push_back(std::move(r));
+      }
     }
   }
 
   /// Inline rules are parsed at their own line and column, so positions point into the file.
-  void read_inline_rules() {
+  void read_inline_rules(std::size_t block) {
     for (const InlineRule& ir : inline_rules_) {
+      if (ir.block != block) continue;
       const auto [text, offset] = value_of(ir.node);
       const SourceLocation at = where(ir.node, Part::value, offset);
       std::string padded;
@@ -781,7 +962,8 @@ class Interpreter {
         rules = parse_rules(padded, doc_.file, spec_.inputs, spec_.outputs);
       } catch (const Error& e) {
         if (!doc_.positions) {
-          std::string msg = "engine.rule #" + std::to_string(ir.index) + ": " + e.message();
+          const std::string section = ir.node.path.substr(0, ir.node.path.rfind('.'));
+          std::string msg = section + ".rule #" + std::to_string(ir.index) + ": " + e.message();
           if (e.location() && e.location()->column > 0)
             msg += " (column " + std::to_string(e.location()->column) + " of the rule)";
           throw Error(msg, SourceLocation{doc_.file, 0, 0, {}});
@@ -797,24 +979,383 @@ class Interpreter {
         } else {
           r.where = SourceLocation{doc_.file, 0, 0, {}};
         }
+        r.block = block;
         spec_.rules.push_back(std::move(r));
       }
     }
   }
 
+  struct LinearTerm {
+    Node node;
+    std::string name;
+    std::string owner;
+    std::size_t count = 0;  ///< coefficients written
+  };
+
   const Document& doc_;
   EngineSpec spec_;
   std::optional<Node> engine_;
+  std::optional<Node> first_block_;
+  std::vector<Node> engine_rule_keys_;  ///< `rules` and `rule` keys of [engine]
   std::map<std::string, Node> variables_;
   std::vector<RuleFileRef> rule_files_;
   std::vector<InlineRule> inline_rules_;
+  std::vector<LinearTerm> linear_terms_;
 };
+
+
+// ------------------------------------------------------------------------------------------------
+// Writing: the spec as sections of (key, name, value) entries, then rendered as INI, JSON or XML.
+
+/// "term NB = triangle ..." is {key "term", name "NB", value "triangle ..."}.
+struct Entry {
+  std::string key;
+  std::string name;
+  std::string value;
+};
+
+/// [input e] is {kind "input", name "e"}; an unnamed block has an empty name.
+struct Section {
+  std::string kind;
+  std::string name;
+  std::vector<Entry> entries;
+};
+
+bool has_control(std::string_view s) noexcept {
+  return std::any_of(s.begin(), s.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; });
+}
+
+/// Throws unless `s` reads back as itself from a value of `format` (values are trimmed; INI drops a
+/// comment started by ';' or '#' after white space; XML collapses runs of white space).
+void check_value(std::string_view s, const std::string& what, Format format) {
+  auto refuse = [&](const std::string& why) {
+    const std::string fmt = format == Format::ini ? "INI" : format == Format::json ? "JSON" : "XML";
+    throw Error("cannot write " + what + " '" + std::string(s) + "' as " + fmt + ": " + why);
+  };
+  if (s.empty()) refuse("it is empty");
+  if (has_control(s)) refuse("it contains a line break or another control character");
+  if (is_space(s.front()) || is_space(s.back())) refuse("it starts or ends with white space");
+  if (format == Format::ini && comment_start(s, 0) != s.size())
+    refuse("it contains ';' or '#' at its start or after white space, which starts a comment");
+  if (format == Format::xml && s.find("  ") != std::string_view::npos)
+    refuse("it contains a run of spaces, which XML collapses");
+}
+
+/// Block names are section names: words joined by single spaces, and no ']' in INI.
+void check_block_name(const RuleBlock& b, std::size_t index, Format format) {
+  const std::string what = "the name of block " + std::to_string(index + 1);
+  if (b.name.empty()) return;
+  check_value(b.name, what, format == Format::ini ? Format::json : format);
+  if (join_words(split_words(b.name)) != b.name)
+    throw Error("cannot write " + what + " '" + b.name + "': it contains a run of spaces");
+  if (format == Format::ini && b.name.find(']') != std::string::npos)
+    throw Error("cannot write " + what + " '" + b.name + "' as INI: it contains ']'");
+}
+
+std::string numbers(std::initializer_list<double> values) {
+  std::string s;
+  for (double v : values) s += (s.empty() ? "" : " ") + format_number(v);
+  return s;
+}
+
+std::string term_value(const Term& t, const std::string& owner, Format format) {
+  if (const auto* f = std::get_if<Function>(&t.mf)) {
+    check_value(f->formula, "the formula of term '" + t.name + "' of " + owner, format);
+    return "function " + f->formula;
+  }
+  std::string s(type_name(t.mf));
+  for (double p : parameters(t.mf)) s += " " + format_number(p);
+  return s;
+}
+
+template <class Var>
+void add_terms(Section& sec, const Var& v, const std::string& owner, Format format) {
+  for (const Term& t : v.terms) sec.entries.push_back({"term", t.name, term_value(t, owner, format)});
+}
+
+/// The rules of block `block` in spec order, as text.
+std::vector<std::string> rule_texts(const EngineSpec& spec, std::size_t block) {
+  std::vector<std::string> out;
+  const std::size_t blocks = std::max<std::size_t>(spec.blocks.size(), 1);
+  for (std::size_t i = 0; i < spec.rules.size(); ++i) {
+    const Rule& r = spec.rules[i];
+    if (r.block >= blocks) {
+      throw Error("cannot write rule " + std::to_string(i + 1) + " of engine '" + spec.name +
+                  "': it names block " + std::to_string(r.block + 1) + " but the engine has " +
+                  (spec.blocks.empty() ? std::string("no blocks") : std::to_string(blocks) + " blocks"));
+    }
+    if (r.block != block) continue;
+    try {
+      out.push_back(to_string(r, spec.inputs, spec.outputs));
+    } catch (const Error& e) {
+      const std::string msg = "cannot write rule " + std::to_string(i + 1) + " of engine '" + spec.name +
+                              "': " + e.message();
+      if (e.location()) throw Error(msg, *e.location());
+      throw Error(msg);
+    }
+  }
+  return out;
+}
+
+/// The rules of a block as entries: inline (`files` null) or `rules = FILE`.
+void add_rules(Section& sec, const EngineSpec& spec, std::size_t block, const std::vector<std::string>* files,
+               Format format) {
+  if (files != nullptr) {
+    const std::string& f = (*files)[block];
+    check_value(f, "the rule file name", format);
+    if (f.find(',') != std::string::npos)
+      throw Error("cannot write the rule file name '" + f + "': 'rules' is a comma-separated list");
+    sec.entries.push_back({"rules", "", f});
+    return;
+  }
+  for (std::string& r : rule_texts(spec, block)) sec.entries.push_back({"rule", "", std::move(r)});
+}
+
+std::vector<Section> sections_of(const EngineSpec& spec, const std::vector<std::string>* files, Format format) {
+  check_value(spec.name, "the engine name", format);
+  std::vector<Section> out;
+  Section engine{"engine", "", {}};
+  engine.entries = {{"name", "", spec.name},
+                    {"conjunction", "", std::string(name(spec.conjunction))},
+                    {"disjunction", "", std::string(name(spec.disjunction))},
+                    {"implication", "", std::string(name(spec.implication))},
+                    {"aggregation", "", std::string(name(spec.aggregation))},
+                    {"out_of_range", "", std::string(name(spec.out_of_range))},
+                    {"integration", "", std::string(name(spec.integration))},
+                    {"resolution", "", std::to_string(spec.resolution)},
+                    {"sugeno", "", sugeno_names[static_cast<std::size_t>(spec.sugeno)]},
+                    {"conclusion_hedges", "",
+                     conclusion_hedges_names[static_cast<std::size_t>(spec.conclusion_hedges)]}};
+  if (spec.blocks.empty()) add_rules(engine, spec, 0, files, format);
+  out.push_back(std::move(engine));
+
+  for (const InputVariable& v : spec.inputs) {
+    Section sec{"input", v.name, {}};
+    sec.entries.push_back({"range", "", numbers({v.min, v.max})});
+    if (v.out_of_range) sec.entries.push_back({"out_of_range", "", std::string(name(*v.out_of_range))});
+    add_terms(sec, v, "input '" + v.name + "'", format);
+    out.push_back(std::move(sec));
+  }
+  for (const OutputVariable& v : spec.outputs) {
+    Section sec{"output", v.name, {}};
+    sec.entries.push_back({"range", "", numbers({v.min, v.max})});
+    sec.entries.push_back({"defuzzifier", "", std::string(name(v.defuzzifier))});
+    if (v.default_value) sec.entries.push_back({"default", "", format_number(*v.default_value)});
+    if (v.aggregation) sec.entries.push_back({"aggregation", "", std::string(name(*v.aggregation))});
+    if (v.resolution != 0) sec.entries.push_back({"resolution", "", std::to_string(v.resolution)});
+    if (v.lock_previous) sec.entries.push_back({"lock_previous", "", "true"});
+    if (v.lock_range) sec.entries.push_back({"lock_range", "", "true"});
+    add_terms(sec, v, "output '" + v.name + "'", format);
+    out.push_back(std::move(sec));
+  }
+  for (std::size_t b = 0; b < spec.blocks.size(); ++b) {
+    const RuleBlock& block = spec.blocks[b];
+    check_block_name(block, b, format);
+    Section sec{"block", block.name, {}};
+    if (block.conjunction) sec.entries.push_back({"conjunction", "", std::string(name(*block.conjunction))});
+    if (block.disjunction) sec.entries.push_back({"disjunction", "", std::string(name(*block.disjunction))});
+    if (block.implication) sec.entries.push_back({"implication", "", std::string(name(*block.implication))});
+    add_rules(sec, spec, b, files, format);
+    out.push_back(std::move(sec));
+  }
+  if (spec.blocks.empty()) rule_texts(spec, 0);  // checks every rule's block even when written to files
+  return out;
+}
+
+std::string render_ini(const std::vector<Section>& sections) {
+  std::string s = "; engine description (docs/engine-files.md)\n";
+  for (const Section& sec : sections) {
+    s += "\n[" + sec.kind + (sec.name.empty() ? "" : " " + sec.name) + "]\n";
+    for (const Entry& e : sec.entries) s += e.key + (e.name.empty() ? "" : " " + e.name) + " = " + e.value + "\n";
+  }
+  return s;
+}
+
+std::string json_string(std::string_view s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(c)));
+      out += buf;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+std::string render_json(const std::vector<Section>& sections) {
+  std::string s = "{\n";
+  for (std::size_t i = 0; i < sections.size(); ++i) {
+    const Section& sec = sections[i];
+    s += "  " + json_string(sec.kind + (sec.name.empty() ? "" : " " + sec.name)) + ": {";
+    bool first = true;
+    std::vector<const Entry*> rules;
+    for (const Entry& e : sec.entries) {
+      if (e.key == "rule") {
+        rules.push_back(&e);
+        continue;
+      }
+      s += std::string(first ? "" : ",") + "\n    " + json_string(e.key + (e.name.empty() ? "" : " " + e.name)) +
+           ": " + json_string(e.value);
+      first = false;
+    }
+    if (!rules.empty()) {
+      s += std::string(first ? "" : ",") + "\n    \"rule\": [";
+      for (std::size_t r = 0; r < rules.size(); ++r)
+        s += std::string(r == 0 ? "" : ",") + "\n      " + json_string(rules[r]->value);
+      s += "\n    ]";
+      first = false;
+    }
+    s += std::string(first ? "" : "\n  ") + "}" + (i + 1 < sections.size() ? ",\n" : "\n");
+  }
+  return s + "}\n";
+}
+
+std::string xml_escape(std::string_view s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string xml_open(const std::string& tag, const std::string& name) {
+  return "<" + tag + (name.empty() ? "" : " name=\"" + xml_escape(name) + "\"") + ">";
+}
+
+std::string render_xml(const std::vector<Section>& sections) {
+  std::string s = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!-- engine description (docs/engine-files.md) -->\n<fuzzy>\n";
+  for (const Section& sec : sections) {
+    s += "  " + xml_open(sec.kind, sec.name) + "\n";
+    for (const Entry& e : sec.entries)
+      s += "    " + xml_open(e.key, e.name) + xml_escape(e.value) + "</" + e.key + ">\n";
+    s += "  </" + sec.kind + ">\n";
+  }
+  return s + "</fuzzy>\n";
+}
+
+void write_text_file(const std::string& path, const std::string& text) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw Error("cannot write '" + path + "': it is a directory");
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) throw Error("cannot write '" + path + "'");
+  out << text;
+  out.close();
+  if (!out) throw Error("cannot write '" + path + "'");
+}
 
 }  // namespace
 
 EngineSpec read_engine_spec(const std::string& path) {
-  const Document doc = parse_document(path);
+  const Document doc = parse_document(path, read_file(path), format_of(path));
   return Interpreter(doc).run();
+}
+
+EngineSpec read_ini(std::string_view text, const std::string& file) {
+  const Document doc = parse_document(file, std::string(text), Format::ini);
+  return Interpreter(doc).run();
+}
+
+EngineSpec read_json(std::string_view text, const std::string& file) {
+  const Document doc = parse_document(file, std::string(text), Format::json);
+  return Interpreter(doc).run();
+}
+
+EngineSpec read_xml(std::string_view text, const std::string& file) {
+  const Document doc = parse_document(file, std::string(text), Format::xml);
+  return Interpreter(doc).run();
+}
+
+std::string write_ini(const EngineSpec& spec) { return render_ini(sections_of(spec, nullptr, Format::ini)); }
+std::string write_json(const EngineSpec& spec) { return render_json(sections_of(spec, nullptr, Format::json)); }
+std::string write_xml(const EngineSpec& spec) { return render_xml(sections_of(spec, nullptr, Format::xml)); }
+
+std::vector<std::string> rule_file_names(const EngineSpec& spec, std::string_view rules_file_name) {
+  if (spec.blocks.empty()) return {std::string(rules_file_name)};
+  const std::filesystem::path p{std::string(rules_file_name)};
+  std::vector<std::string> out;
+  for (std::size_t b = 0; b < spec.blocks.size(); ++b) {
+    const std::string& name = spec.blocks[b].name;
+    const bool unique = std::count_if(spec.blocks.begin(), spec.blocks.end(),
+                                      [&](const RuleBlock& o) { return o.name == name; }) == 1;
+    const std::string tag = is_identifier(name) && unique ? name : std::to_string(b + 1);
+    out.push_back((p.parent_path() / (p.stem().string() + "_" + tag + p.extension().string())).string());
+  }
+  return out;
+}
+
+std::string write_engine_description(const EngineSpec& spec, std::string_view rules_file_name) {
+  const std::vector<std::string> files = rule_file_names(spec, rules_file_name);
+  return render_ini(sections_of(spec, &files, Format::ini));
+}
+
+std::string write_rules(const EngineSpec& spec, std::size_t block) {
+  const std::size_t blocks = std::max<std::size_t>(spec.blocks.size(), 1);
+  if (block >= blocks) {
+    throw Error("cannot write the rules of block " + std::to_string(block + 1) + ": the engine has " +
+                (spec.blocks.empty() ? std::string("no blocks") : std::to_string(blocks) + " blocks"));
+  }
+  std::string s = "# rules, one per line (docs/rule-language.md)";
+  if (!spec.blocks.empty()) s += ": block " + std::to_string(block + 1) + " of " + std::to_string(blocks);
+  s += "\n";
+  for (const std::string& r : rule_texts(spec, block)) s += r + "\n";
+  return s;
+}
+
+std::vector<std::string> write_native(const EngineSpec& spec, const std::string& ini_path) {
+  const std::filesystem::path ini(ini_path);
+  const std::string rules_file_name = ini.stem().string() + ".rules";
+  const std::vector<std::string> names = rule_file_names(spec, rules_file_name);
+  // Everything is rendered before anything is written: an error leaves no half-written engine.
+  std::vector<std::pair<std::string, std::string>> files{{ini_path, write_engine_description(spec, rules_file_name)}};
+  for (std::size_t b = 0; b < names.size(); ++b)
+    files.emplace_back((ini.parent_path() / names[b]).string(), write_rules(spec, b));
+  std::vector<std::string> written;
+  for (const auto& [path, text] : files) {
+    write_text_file(path, text);
+    written.push_back(path);
+  }
+  return written;
+}
+
+std::vector<std::string> engine_file_extensions() {
+  // TODO(merge): add ".fis", ".fll", ".fcl" here once fuzzy/io/fis.hpp, fll.hpp and fcl.hpp are in.
+  return {".ini", ".json", ".xml"};
+}
+
+EngineSpec read_any_engine(const std::string& path) {
+  const std::string ext = lowercase(std::filesystem::path(path).extension().string());
+  if (ext == ".ini" || ext == ".json" || ext == ".xml") return read_engine_spec(path);
+  // TODO(merge): wire the peers' formats (written in parallel in fuzzy/io/fis.hpp, fll.hpp, fcl.hpp):
+  //   if (ext == ".fis") return read_fis_file(path);
+  //   if (ext == ".fll") return read_fll_file(path);
+  //   if (ext == ".fcl") return read_fcl_file(path);
+  throw Error(unsupported_extension(path, "read"));
+}
+
+std::vector<std::string> write_any_engine(const EngineSpec& spec, const std::string& path) {
+  const std::string ext = lowercase(std::filesystem::path(path).extension().string());
+  if (ext == ".ini") return write_native(spec, path);
+  if (ext != ".json" && ext != ".xml") {
+    // TODO(merge): the peers' writers (fuzzy/io/fis.hpp, fll.hpp, fcl.hpp):
+    //   .fis: write_fis(spec), .fll: write_fll(spec), .fcl: write_fcl(spec), through write_text_file.
+    throw Error(unsupported_extension(path, "write"));
+  }
+  const std::string text = ext == ".json" ? write_json(spec) : write_xml(spec);
+  write_text_file(path, text);
+  return {path};
 }
 
 Engine load_engine(const std::string& path) {
