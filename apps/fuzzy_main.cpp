@@ -6,6 +6,7 @@
 ///     fuzzy check rules/paper/kp.ini                # summary and warnings
 ///     fuzzy explain rules/paper/kp.ini e=0.3 de=-0.7
 ///     fuzzy surface rules/paper/kp.ini --out plots/
+///     fuzzy convert rules/paper/kp.ini kp.json         # between formats, by extension
 ///
 /// Exit codes: 0 success, 1 error (engine, data, I/O; or warnings with check --werror), 2 usage.
 #include <unistd.h>
@@ -60,6 +61,16 @@ std::vector<std::string> input_names(const fuzzy::Engine& engine) {
   return names;
 }
 
+/// Reads an engine file of any known format (by extension) and builds it.
+fuzzy::Engine load_any(const std::string& path) {
+  fuzzy::EngineSpec spec = fuzzy::read_any_engine(path);
+  try {
+    return fuzzy::Engine(std::move(spec));
+  } catch (const fuzzy::Error& e) {
+    throw e.at(fuzzy::SourceLocation{path, 0, 0, {}});  // errors without a position name the file
+  }
+}
+
 /// --compat and --resolution applied to a loaded engine.
 fuzzy::Engine with_mode(fuzzy::Engine engine, const std::string& compat, int resolution) {
   if (!compat.empty()) return engine.with_integration(fuzzy::parse_integration(compat), resolution);
@@ -111,7 +122,7 @@ fuzzy::SourceLocation csv_at(const std::string& file, int line, int column, cons
 
 int run_eval(const std::string& engine_path, const std::string& csv_path, const std::string& compat,
              int resolution) {
-  const fuzzy::Engine engine = with_mode(fuzzy::load_engine(engine_path), compat, resolution);
+  const fuzzy::Engine engine = with_mode(load_any(engine_path), compat, resolution);
   const std::string file = csv_path.empty() || csv_path == "-" ? "<stdin>" : csv_path;
   std::ifstream in_file;
   if (file != "<stdin>") {
@@ -217,7 +228,7 @@ int run_eval(const std::string& engine_path, const std::string& csv_path, const 
 // check
 
 int run_check(const std::string& engine_path, bool werror) {
-  const fuzzy::Engine engine = fuzzy::load_engine(engine_path);  // validates everything
+  const fuzzy::Engine engine = load_any(engine_path);  // validates everything
   std::cout << fuzzy::summary(engine.spec()) << std::flush;
   const std::vector<fuzzy::Diagnostic> warnings = fuzzy::check_engine(engine.spec());
   for (const fuzzy::Diagnostic& d : warnings) std::cerr << fuzzy::format(d) << "\n";
@@ -236,7 +247,7 @@ int run_check(const std::string& engine_path, bool werror) {
 
 int run_explain(const std::string& engine_path, const std::vector<std::string>& assignments,
                 const std::string& compat, int resolution, int width, int height) {
-  const fuzzy::Engine engine = with_mode(fuzzy::load_engine(engine_path), compat, resolution);
+  const fuzzy::Engine engine = with_mode(load_any(engine_path), compat, resolution);
   const std::vector<std::string> known = input_names(engine);
   std::vector<std::optional<double>> values(known.size());
   for (const std::string& a : assignments) {
@@ -331,7 +342,7 @@ bool run_gnuplot(const fs::path& gnuplot, const fs::path& dir, const std::string
 }
 
 int run_surface(const std::string& engine_path, int grid, const std::string& out_dir) {
-  const fuzzy::Engine engine = fuzzy::load_engine(engine_path);
+  const fuzzy::Engine engine = load_any(engine_path);
   const fuzzy::Surface s = fuzzy::sample_surface(engine, grid);
   std::string csv = join(s.columns, ",") + "\n";
   for (const auto& row : s.rows) {
@@ -387,12 +398,30 @@ int run_surface(const std::string& engine_path, int grid, const std::string& out
   return failures > 0 ? 1 : 0;
 }
 
+// ------------------------------------------------------------------------------------------------
+// convert
+
+int run_convert(const std::string& in, const std::string& out) {
+  const fuzzy::EngineSpec spec = fuzzy::read_any_engine(in);
+  try {
+    const fuzzy::Engine engine(spec);  // the engine must be valid before it is written anywhere
+  } catch (const fuzzy::Error& e) {
+    throw e.at(fuzzy::SourceLocation{in, 0, 0, {}});
+  }
+  const fs::path dir = fs::path(out).parent_path();
+  std::error_code ec;
+  if (!dir.empty()) fs::create_directories(dir, ec);
+  if (ec) throw fuzzy::Error("cannot create directory '" + dir.string() + "': " + ec.message());
+  for (const std::string& file : fuzzy::write_any_engine(spec, out)) std::cout << "wrote " << file << "\n";
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const std::string version = "fuzzy " FUZZYTRACK_VERSION;
   CLI::App app{
-      "Evaluate, check, explain and plot fuzzy engines described in .ini/.json/.xml files "
+      "Evaluate, check, explain, plot and convert fuzzy engines described in .ini/.json/.xml files "
       "(docs/cli.md, docs/engine-files.md).",
       "fuzzy"};
   app.set_version_flag("--version", version);
@@ -444,10 +473,19 @@ int main(int argc, char** argv) {
                       "directory for surface.csv, gnuplot scripts and plots "
                       "(default: CSV to standard output)");
 
-  for (CLI::App* sub : {eval, check, explain, surface}) sub->set_version_flag("--version", version);
+  CLI::App* convert = app.add_subcommand(
+      "convert",
+      "convert an engine file to another format, chosen by OUT's extension: .ini (with its .rules "
+      "files next to it), .json or .xml (self-contained, rules inline)");
+  std::string convert_out;
+  convert->add_option("IN", engine_path, "engine description to read (.ini, .json, .xml)")->required();
+  convert->add_option("OUT", convert_out, "file to write (.ini, .json, .xml); existing files are replaced")
+      ->required();
+
+  for (CLI::App* sub : {eval, check, explain, surface, convert}) sub->set_version_flag("--version", version);
 
   if (argc > 1 && argv[1][0] != '-') {
-    const std::vector<std::string> commands{"eval", "check", "explain", "surface"};
+    const std::vector<std::string> commands{"eval", "check", "explain", "surface", "convert"};
     if (std::find(commands.begin(), commands.end(), argv[1]) == commands.end()) {
       std::cerr << "fuzzy: error: unknown command '" << argv[1] << "'" << fuzzy::suggest(argv[1], commands)
                 << "\nRun with --help for more information.\n";
@@ -466,6 +504,7 @@ int main(int argc, char** argv) {
     if (check->parsed()) return run_check(engine_path, werror);
     if (explain->parsed()) return run_explain(engine_path, assignments, compat, resolution, width, height);
     if (surface->parsed()) return run_surface(engine_path, grid, out_dir);
+    if (convert->parsed()) return run_convert(engine_path, convert_out);
   } catch (const UsageError& e) {
     std::cerr << "fuzzy: error: " << e.what() << "\nRun with --help for more information.\n";
     return 2;

@@ -808,6 +808,8 @@ class Interpreter {
         }
         if (k == "default") {
           v.default_value = number(n, text, offset);
+          if (std::isinf(*v.default_value))
+            throw error(n, Part::value, offset, "default must be a finite number or nan");
         } else if (k == "resolution") {
           v.resolution = non_negative(n, text, offset, "resolution", "0 = the engine's");
         } else if (k == "lock_previous") {
