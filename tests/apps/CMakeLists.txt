@@ -84,6 +84,30 @@ fuzzy_cli_test(surface_without_gnuplot "-DARGS=surface|${rules}/paper/kp.ini|--g
                "-DCLEAN=${work}/surface_nognuplot" -DNO_PATH=1 "-DERR1=gnuplot not found"
                "-DFILES=${work}/surface_nognuplot/surface.csv" "-DNO_FILES=${work}/surface_nognuplot/surface.png")
 
+# convert: between formats by extension; the converted engines evaluate to the same bits
+fuzzy_cli_test(help_lists_convert "-DARGS=--help" "-DOUT1=convert")
+fuzzy_cli_test(help_convert "-DARGS=convert|--help" "-DOUT1=IN" "-DOUT2=OUT" "-DOUT3=\\.json")
+fuzzy_cli_test(convert_json "-DARGS=convert|${rules}/paper/kp.ini|${work}/convert/kp.json" "-DCLEAN=${work}/convert"
+               "-DOUT1=^wrote [^\n]*convert/kp\\.json\r?\n$" "-DFILES=${work}/convert/kp.json")
+fuzzy_cli_test(convert_ini "-DARGS=convert|${descriptions}/description/kp.xml|${work}/convert_ini/kp.ini"
+               "-DCLEAN=${work}/convert_ini" "-DOUT1=wrote [^\n]*kp\\.ini\r?\nwrote [^\n]*kp\\.rules"
+               "-DFILES=${work}/convert_ini/kp.ini|${work}/convert_ini/kp.rules")
+fuzzy_cli_test(convert_unsupported "-DARGS=convert|${rules}/paper/kp.ini|${work}/convert_bad/kp.fll" -DRC=1
+               "-DCLEAN=${work}/convert_bad" "-DERR1=unsupported extension '\\.fll'"
+               "-DERR2=known: \\.ini, \\.json, \\.xml" "-DNO_FILES=${work}/convert_bad/kp.fll")
+fuzzy_cli_test(convert_bad_input "-DARGS=convert|${descriptions}/bad_description/block_rule_error.ini|${work}/convert_bad/x.json"
+               -DRC=1 "-DCLEAN=${work}/convert_bad" "-DERR1=block_rule_error\\.ini:17:25: error: unknown output variable 'z'"
+               "-DNO_FILES=${work}/convert_bad/x.json")
+fuzzy_cli_test(convert_missing_output "-DARGS=convert|${rules}/paper/kp.ini" -DRC=2)
+fuzzy_cli_test(check_unsupported_extension "-DARGS=check|${data}/kp_points.csv" -DRC=1
+               "-DERR1=kp_points\\.csv': unsupported extension '\\.csv'")
+foreach(engine paper/kp paper/ki paper/flc examples/tipper)
+  string(REPLACE "/" "_" stem "${engine}")
+  add_test(NAME apps:convert_roundtrip_${stem}
+           COMMAND ${CMAKE_COMMAND} -DFUZZY=$<TARGET_FILE:fuzzy_cli> -DENGINE=${rules}/${engine}.ini
+                   -DWORK=${work}/convert_roundtrip_${stem} -P ${CMAKE_CURRENT_SOURCE_DIR}/convert_roundtrip.cmake)
+endforeach()
+
 # a NaN input: the row is still written (NaN output), the error names file, line and column, exit 1
 fuzzy_cli_test(eval_nan_row "-DARGS=eval|${rules}/paper/kp.ini|${data}/nan_row.csv" -DRC=1
                "-DOUT1=\n0\\.3,nan,nan" "-DERR1=nan_row\\.csv:3:5: error: input 'de' is nan")

@@ -587,3 +587,216 @@ rule = if y is big then z is one
   CHECK_SAME_SPEC(s, r.json);
   CHECK_SAME_SPEC(s, r.xml);
 }
+
+TEST_CASE("the writers refuse only what a description cannot hold, naming it", "[fuzzy][description][writer]") {
+  const fuzzy::EngineSpec kp = fuzzy::read_engine_spec(source_dir + "/rules/paper/kp.ini");
+  auto message = [](auto&& write) -> std::string {
+    try {
+      write();
+    } catch (const fuzzy::Error& e) {
+      return e.message();
+    }
+    return "no error";
+  };
+  SECTION("an empty engine name") {
+    fuzzy::EngineSpec s = kp;
+    s.name.clear();
+    CHECK_THAT(message([&] { fuzzy::write_ini(s); }), Catch::Contains("engine name") && Catch::Contains("empty"));
+    CHECK_THAT(message([&] { fuzzy::write_json(s); }), Catch::Contains("empty"));
+  }
+  SECTION("a name that INI reads as a comment; JSON and XML hold it") {
+    fuzzy::EngineSpec s = kp;
+    s.name = "kp ; v2 \"quoted\" & <tagged> \\";
+    CHECK_THAT(message([&] { fuzzy::write_ini(s); }), Catch::Contains("engine name") && Catch::Contains("comment"));
+    CHECK(fuzzy::read_json(fuzzy::write_json(s), "n.json").name == s.name);
+    CHECK(fuzzy::read_xml(fuzzy::write_xml(s), "n.xml").name == s.name);
+  }
+  SECTION("a line break") {
+    fuzzy::EngineSpec s = kp;
+    s.name = "two\nlines";
+    for (auto write : {fuzzy::write_ini, fuzzy::write_json, fuzzy::write_xml})
+      CHECK_THAT(message([&] { write(s); }), Catch::Contains("line break"));
+  }
+  SECTION("a formula with a run of spaces in XML; INI and JSON hold it, and < & \" in JSON and XML") {
+    fuzzy::EngineSpec s = fuzzy::read_engine_spec(data_dir + "/description/all_keys.ini");
+    std::get<fuzzy::Function>(s.outputs[1].terms[3].mf).formula = "x  +  w";
+    CHECK_THAT(message([&] { fuzzy::write_xml(s); }),
+               Catch::Contains("formula of term 'f' of output 'z'") && Catch::Contains("run of spaces"));
+    CHECK_SAME_SPEC(s, fuzzy::read_ini(fuzzy::write_ini(s), "f.ini"));
+    CHECK_SAME_SPEC(s, fuzzy::read_json(fuzzy::write_json(s), "f.json"));
+    std::get<fuzzy::Function>(s.outputs[1].terms[3].mf).formula = "x < 2 & w > \"1\"";
+    CHECK_SAME_SPEC(s, fuzzy::read_json(fuzzy::write_json(s), "f.json"));
+    CHECK_SAME_SPEC(s, fuzzy::read_xml(fuzzy::write_xml(s), "f.xml"));
+  }
+  SECTION("a block name with ']' in INI; JSON and XML hold it") {
+    fuzzy::EngineSpec s = fuzzy::read_engine_spec(data_dir + "/description/all_keys.ini");
+    s.blocks[0].name = "a]b";
+    CHECK_THAT(message([&] { fuzzy::write_ini(s); }), Catch::Contains("block 1") && Catch::Contains("']'"));
+    CHECK_SAME_SPEC(s, fuzzy::read_json(fuzzy::write_json(s), "b.json"));
+    CHECK_SAME_SPEC(s, fuzzy::read_xml(fuzzy::write_xml(s), "b.xml"));
+  }
+  SECTION("a rule of a block the engine does not have") {
+    fuzzy::EngineSpec s = kp;
+    s.rules[3].block = 1;
+    CHECK_THAT(message([&] { fuzzy::write_ini(s); }), Catch::Contains("rule 4") && Catch::Contains("no blocks"));
+    CHECK_THAT(message([&] { fuzzy::write_engine_description(s, "kp.rules"); }), Catch::Contains("rule 4"));
+    CHECK_THAT(message([&] { fuzzy::write_rules(s, 1); }), Catch::Contains("block 2"));
+  }
+  SECTION("a rule naming a term that does not exist") {
+    fuzzy::EngineSpec s = kp;
+    s.rules[0].consequent[0].term = 9;
+    CHECK_THAT(message([&] { fuzzy::write_rules(s, 0); }), Catch::Contains("rule 1") && Catch::Contains("term 9"));
+  }
+  SECTION("nothing is written when the engine cannot be") {
+    TempDir dir;
+    fuzzy::EngineSpec s = kp;
+    s.name.clear();
+    CHECK_THROWS_AS(fuzzy::write_native(s, (dir.path / "e.ini").string()), fuzzy::Error);
+    CHECK(fs::is_empty(dir.path));
+  }
+}
+
+TEST_CASE("read_any_engine and write_any_engine go by the extension", "[fuzzy][description][writer]") {
+  const fuzzy::EngineSpec kp = fuzzy::read_engine_spec(source_dir + "/rules/paper/kp.ini");
+  TempDir dir;
+  CHECK(fuzzy::engine_file_extensions() == std::vector<std::string>{".ini", ".json", ".xml"});
+
+  SECTION(".ini: the description and its rule file; upper case too") {
+    const std::string path = (dir.path / "KP.INI").string();
+    const std::vector<std::string> files = fuzzy::write_any_engine(kp, path);
+    REQUIRE(files.size() == 2);
+    CHECK(files[0] == path);
+    CHECK(files[1] == (dir.path / "KP.rules").string());
+    CHECK_THAT(slurp(path), Catch::Contains("\nrules = KP.rules\n"));
+    CHECK_SAME_SPEC(kp, fuzzy::read_any_engine(path));
+  }
+  SECTION(".json and .xml: one file") {
+    for (const char* name : {"kp.json", "kp.xml"}) {
+      const std::string path = (dir.path / name).string();
+      CHECK(fuzzy::write_any_engine(kp, path) == std::vector<std::string>{path});
+      CHECK(slurp(path) == (ends_with(path, ".json") ? fuzzy::write_json(kp) : fuzzy::write_xml(kp)));
+      CHECK_SAME_SPEC(kp, fuzzy::read_any_engine(path));
+    }
+  }
+  SECTION("another extension names the path and the known ones") {
+    for (const std::string name : {"kp.txt", "kp", "kp.fll"}) {
+      const std::string path = (dir.path / name).string();
+      for (int write = 0; write < 2; ++write) {
+        try {
+          if (write) fuzzy::write_any_engine(kp, path);
+          else fuzzy::read_any_engine(path);
+          FAIL("no error for " << name);
+        } catch (const fuzzy::Error& e) {
+          CHECK_THAT(e.message(), Catch::Contains(path));
+          CHECK_THAT(e.message(), Catch::Contains(name == std::string("kp") ? "no extension" : "unsupported extension"));
+          CHECK_THAT(e.message(), Catch::Contains("(known: .ini, .json, .xml)"));
+        }
+      }
+    }
+    CHECK(fs::is_empty(dir.path));
+  }
+  SECTION("a directory that does not exist") {
+    const std::string path = (dir.path / "missing" / "kp.json").string();
+    try {
+      fuzzy::write_any_engine(kp, path);
+      FAIL("no error");
+    } catch (const fuzzy::Error& e) {
+      CHECK_THAT(e.message(), Catch::Contains("cannot write '" + path + "'"));
+    }
+  }
+}
+
+namespace {
+
+struct Expected {
+  const char* file;      // in tests/data/bad_description/
+  const char* reported;  // the file the error points into
+  int line;
+  int column;
+  std::vector<const char*> message;  // substrings of the message
+};
+
+}  // namespace
+
+TEST_CASE("one malformed description per diagnostic of the new keys, with its position",
+          "[fuzzy][description][writer][errors]") {
+  const std::vector<Expected> cases{
+      {"unknown_sugeno.ini", "unknown_sugeno.ini", 4, 10, {"'location'", "did you mean 'locations'?"}},
+      {"unknown_conclusion_hedges.ini", "unknown_conclusion_hedges.ini", 4, 21,
+       {"'reshaped'", "did you mean 'reshape'?"}},
+      {"unknown_input_out_of_range.ini", "unknown_input_out_of_range.ini", 8, 16, {"'clip'"}},
+      {"lock_range_in_input.ini", "lock_range_in_input.ini", 8, 1,
+       {"unknown key 'lock_range' in [input x]", "(only [output] sections have it)"}},
+      {"bad_lock_previous.ini", "bad_lock_previous.ini", 13, 17, {"lock_previous must be true or false, found 'yes'"}},
+      {"bad_output_resolution.ini", "bad_output_resolution.ini", 13, 14,
+       {"resolution must be a non-negative integer", "'-5'"}},
+      {"unknown_output_aggregation.ini", "unknown_output_aggregation.ini", 13, 15,
+       {"'maximun'", "did you mean 'maximum'?"}},
+      {"out_of_range_in_output.ini", "out_of_range_in_output.ini", 13, 1,
+       {"unknown key 'out_of_range' in [output y]", "[engine] and [input]"}},
+      {"linear_count.ini", "linear_count.ini", 13, 12,
+       {"term 'lin' of output 'y'", "linear takes 2 coefficients", "got 3"}},
+      {"function_without_formula.ini", "function_without_formula.ini", 13, 18,
+       {"term 'f'", "expected a formula after 'function'"}},
+      {"unknown_function_type.ini", "unknown_function_type.ini", 13, 10, {"'functon'", "did you mean 'function'?"}},
+      {"bad_constant.ini", "bad_constant.ini", 13, 10, {"term 'c'", "constant", "got 2"}},
+      {"nan_parameter.ini", "nan_parameter.ini", 8, 12, {"term 'mid'", "NaN"}},
+      {"nan_range.ini", "nan_range.ini", 7, 9, {"the range must be finite"}},
+      {"truncated.ini", "truncated.ini", 13, 14, {"term 'small'", "expected 3 parameters", "got 1"}},
+      {"binary_garbage.ini", "binary_garbage.ini", 1, 1, {"expected 'key = value'"}},
+      {"rules_in_engine_with_blocks.ini", "rules_in_engine_with_blocks.ini", 4, 1,
+       {"'rules' in [engine]", "[block]", "line 16"}},
+      {"unknown_block_key.ini", "unknown_block_key.ini", 17, 1,
+       {"unknown key 'conjuction' in [block first]", "did you mean 'conjunction'?"}},
+      {"aggregation_in_block.ini", "aggregation_in_block.ini", 17, 1,
+       {"unknown key 'aggregation'", "[engine] and [output]"}},
+      {"block_rule_error.ini", "block_rule_error.ini", 17, 25, {"unknown output variable 'z'"}},
+      {"block_unknown_norm.ini", "block_unknown_norm.ini", 17, 15, {"'prodct'", "did you mean 'product'?"}},
+      {"block_rules_missing.ini", "block_rules_missing.ini", 17, 19, {"cannot read rule file", "missing.rules"}},
+      {"duplicate_block_key.ini", "duplicate_block_key.ini", 18, 1,
+       {"duplicate key 'conjunction' in [block first]", "line 17"}},
+      {"unknown_block_section.ini", "unknown_block_section.ini", 16, 2,
+       {"unknown section [blok first]", "did you mean 'block'?"}},
+      // JSON and XML: the file and the key path
+      {"unknown_block_key.json", "unknown_block_key.json", 0, 0,
+       {"block first.conjuction", "did you mean 'conjunction'?"}},
+      {"block_inline_rule_error.json", "block_inline_rule_error.json", 0, 0,
+       {"block second.rule #1", "unknown term 'smal'"}},
+      {"bad_lock_range.xml", "bad_lock_range.xml", 0, 0, {"output y.lock_range", "must be true or false", "'on'"}},
+  };
+  for (const Expected& c : cases) {
+    DYNAMIC_SECTION(c.file) {
+      const std::string path = data_dir + "/bad_description/" + c.file;
+      REQUIRE(fs::exists(path));
+      try {
+        fuzzy::read_any_engine(path);
+        FAIL("no error for " << c.file);
+      } catch (const fuzzy::Error& e) {
+        INFO(e.what());
+        REQUIRE(e.location());
+        CHECK(ends_with(e.location()->file, std::string("bad_description/") + c.reported));
+        CHECK(e.location()->line == c.line);
+        CHECK(e.location()->column == c.column);
+        for (const char* m : c.message) CHECK_THAT(e.message(), Catch::Contains(m));
+        if (c.line > 0) {
+          CHECK_FALSE(e.location()->line_text.empty());
+          const std::string prefix = e.location()->file + ":" + std::to_string(c.line) + ":" +
+                                     std::to_string(c.column) + ": error: ";
+          CHECK_THAT(std::string(e.what()), Catch::StartsWith(prefix));
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("a description without an [output] section names the file", "[fuzzy][description][writer][errors]") {
+  const std::string path = data_dir + "/bad_description/missing_output.ini";
+  try {
+    fuzzy::load_engine(path);
+    FAIL("no error");
+  } catch (const fuzzy::Error& e) {
+    REQUIRE(e.location());
+    CHECK(e.location()->file == path);
+    CHECK_THAT(e.message(), Catch::Contains("no output variable"));
+  }
+}

@@ -912,8 +912,8 @@ class Interpreter {
       const auto [text, offset] = value_of(lt.node);
       throw error(lt.node, Part::value, offset,
                   "term '" + lt.name + "' of " + lt.owner + ": linear takes " + std::to_string(want) +
-                      " coefficients (c1 ... c" + std::to_string(want - 1) + " c0, one per input and a "
-                      "constant), got " + std::to_string(lt.count));
+                      " coefficients (one per input, in input order, then the constant c0), got " +
+                      std::to_string(lt.count));
     }
   }
 
