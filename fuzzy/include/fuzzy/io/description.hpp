@@ -25,6 +25,10 @@
 ///     default = 0.5                 ; when no rule fires (nan allowed)
 ///     term ZE = triangle 0 0 0.333333333333333333
 ///
+/// Also: sugeno, conclusion_hedges in [engine]; out_of_range per [input]; aggregation, resolution,
+/// lock_previous, lock_range per [output]; terms linear, constant, function; [block NAME] sections
+/// with their own operators and rules (docs/engine-files.md).
+///
 ///     fuzzy::Engine e = fuzzy::load_engine("rules/paper/kp.ini");
 ///     fuzzy::write_any_engine(e.spec(), "out/kp.json");   // or .ini (+ .rules), .xml
 #include <cstddef>
