@@ -73,7 +73,9 @@ fuzzy::Engine load_any(const std::string& path) {
 
 /// --compat and --resolution applied to a loaded engine.
 fuzzy::Engine with_mode(fuzzy::Engine engine, const std::string& compat, int resolution) {
-  if (!compat.empty()) return engine.with_integration(fuzzy::parse_integration(compat), resolution);
+  // --compat: compute as the peer would if it read this engine (its sampling, tolerances, Sugeno
+  // averaging, conclusion hedges, out-of-range rule).
+  if (!compat.empty()) return engine.emulating(fuzzy::parse_integration(compat), resolution);
   if (resolution > 0) {
     if (engine.spec().integration == fuzzy::Integration::exact) {
       std::cerr

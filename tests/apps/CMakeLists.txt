@@ -92,9 +92,9 @@ fuzzy_cli_test(convert_json "-DARGS=convert|${rules}/paper/kp.ini|${work}/conver
 fuzzy_cli_test(convert_ini "-DARGS=convert|${descriptions}/description/kp.xml|${work}/convert_ini/kp.ini"
                "-DCLEAN=${work}/convert_ini" "-DOUT1=wrote [^\n]*kp\\.ini\r?\nwrote [^\n]*kp\\.rules"
                "-DFILES=${work}/convert_ini/kp.ini|${work}/convert_ini/kp.rules")
-fuzzy_cli_test(convert_unsupported "-DARGS=convert|${rules}/paper/kp.ini|${work}/convert_bad/kp.fll" -DRC=1
-               "-DCLEAN=${work}/convert_bad" "-DERR1=unsupported extension '\\.fll'"
-               "-DERR2=known: \\.ini, \\.json, \\.xml" "-DNO_FILES=${work}/convert_bad/kp.fll")
+fuzzy_cli_test(convert_unsupported "-DARGS=convert|${rules}/paper/kp.ini|${work}/convert_bad/kp.abc" -DRC=1
+               "-DCLEAN=${work}/convert_bad" "-DERR1=unsupported extension '\\.abc'"
+               "-DERR2=known: \\.ini, \\.json, \\.xml" "-DNO_FILES=${work}/convert_bad/kp.abc")
 fuzzy_cli_test(convert_bad_input "-DARGS=convert|${descriptions}/bad_description/block_rule_error.ini|${work}/convert_bad/x.json"
                -DRC=1 "-DCLEAN=${work}/convert_bad" "-DERR1=block_rule_error\\.ini:17:25: error: unknown output variable 'z'"
                "-DNO_FILES=${work}/convert_bad/x.json")

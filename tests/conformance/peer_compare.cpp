@@ -25,12 +25,11 @@ namespace {
 struct Table {
   std::vector<std::string> names;
   std::vector<std::vector<double>> rows;
-  // Names match with '-' and '_' taken as the same ('Food-Quality' in a .fis is the identifier
-  // Food_Quality in the rule language).
+  // Names match with '-' and '_' left out ('Food-Quality' in a .fis is the identifier
+  // Food__Quality in the rule language).
   int column(const std::string& name) const {
     auto norm = [](std::string n) {
-      for (char& c : n)
-        if (c == '-') c = '_';
+      std::erase_if(n, [](char c) { return c == '-' || c == '_'; });
       return n;
     };
     for (std::size_t i = 0; i < names.size(); ++i)

@@ -17,6 +17,7 @@
 /// Order of checks: the whole file's syntax first, then the sections and keys in file order, then
 /// the variables, then the rule files (against the variables just read).
 #include "fuzzy/io/description.hpp"
+#include "fuzzy/io/fis.hpp"
 
 // Boost.PropertyTree's JSON parser includes the deprecated <boost/bind.hpp>; keep it quiet.
 #ifndef BOOST_BIND_GLOBAL_PLACEHOLDERS
@@ -1333,35 +1334,31 @@ std::vector<std::string> write_native(const EngineSpec& spec, const std::string&
 }
 
 std::vector<std::string> engine_file_extensions() {
-  // TODO(merge): add ".fis", ".fll", ".fcl" here once fuzzy/io/fis.hpp, fll.hpp and fcl.hpp are in.
-  return {".ini", ".json", ".xml"};
+  return {".ini", ".json", ".xml", ".fis"};
 }
 
 EngineSpec read_any_engine(const std::string& path) {
   const std::string ext = lowercase(std::filesystem::path(path).extension().string());
   if (ext == ".ini" || ext == ".json" || ext == ".xml") return read_engine_spec(path);
-  // TODO(merge): wire the peers' formats (written in parallel in fuzzy/io/fis.hpp, fll.hpp, fcl.hpp):
-  //   if (ext == ".fis") return read_fis_file(path);
-  //   if (ext == ".fll") return read_fll_file(path);
-  //   if (ext == ".fcl") return read_fcl_file(path);
+  if (ext == ".fis") return read_fis_file(path);
   throw Error(unsupported_extension(path, "read"));
 }
 
 std::vector<std::string> write_any_engine(const EngineSpec& spec, const std::string& path) {
   const std::string ext = lowercase(std::filesystem::path(path).extension().string());
   if (ext == ".ini") return write_native(spec, path);
-  if (ext != ".json" && ext != ".xml") {
-    // TODO(merge): the peers' writers (fuzzy/io/fis.hpp, fll.hpp, fcl.hpp):
-    //   .fis: write_fis(spec), .fll: write_fll(spec), .fcl: write_fcl(spec), through write_text_file.
-    throw Error(unsupported_extension(path, "write"));
+  if (ext == ".fis") {
+    write_text_file(path, write_fis(spec));
+    return {path};
   }
+  if (ext != ".json" && ext != ".xml") throw Error(unsupported_extension(path, "write"));
   const std::string text = ext == ".json" ? write_json(spec) : write_xml(spec);
   write_text_file(path, text);
   return {path};
 }
 
 Engine load_engine(const std::string& path) {
-  EngineSpec spec = read_engine_spec(path);
+  EngineSpec spec = read_any_engine(path);
   try {
     return Engine(std::move(spec));
   } catch (const Error& e) {
