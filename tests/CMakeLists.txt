@@ -8,6 +8,14 @@ target_link_libraries(fuzzy_tests PRIVATE fuzzy::fuzzy Catch2::Catch2 fuzzytrack
 target_compile_definitions(fuzzy_tests PRIVATE FUZZYTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            FUZZYTRACK_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 catch_discover_tests(fuzzy_tests TEST_PREFIX "fuzzy:" PROPERTIES SKIP_RETURN_CODE 4)
+# fuzzylite 6.0 (libfuzzylite-dev), when installed: test_expression.cpp compares with fl::Function.
+find_library(FUZZYLITE_LIBRARY fuzzylite)
+find_path(FUZZYLITE_INCLUDE_DIR fl/Headers.h)
+if(FUZZYLITE_LIBRARY AND FUZZYLITE_INCLUDE_DIR)
+  target_include_directories(fuzzy_tests SYSTEM PRIVATE ${FUZZYLITE_INCLUDE_DIR})
+  target_link_libraries(fuzzy_tests PRIVATE ${FUZZYLITE_LIBRARY})
+  target_compile_definitions(fuzzy_tests PRIVATE FUZZYTRACK_HAVE_FUZZYLITE=1)
+endif()
 
 file(GLOB robot_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/robot/*.cpp)
 if(FUZZYTRACK_BUILD_ROBOT AND robot_test_sources)

@@ -375,6 +375,7 @@ class Compiler {
                      (f->arity == 1 ? " argument" : " arguments") + ", found none");
     }
     for (;;) {
+      skip();
       const std::size_t arg_at = pos_;
       disjunction(0);
       ++count;
