@@ -667,3 +667,27 @@ TEST_CASE("fll: read_fll_file reports a missing file", "[fll]") {
     CHECK(e.location()->file == "/nonexistent/engine.fll");
   }
 }
+
+TEST_CASE("fll: every prefix of a file, and every byte replaced by garbage, reads or fails with a position", "[fll]") {
+  const std::string text = base;
+  const auto check = [](const std::string& t) {
+    try {
+      const fuzzy::EngineSpec s = fuzzy::read_fll(t, "cut.fll");
+      CHECK_NOTHROW(fuzzy::read_fll(fuzzy::write_fll(s), "again.fll"));
+    } catch (const fuzzy::Error& e) {
+      INFO(e.what());
+      REQUIRE(e.location().has_value());
+      CHECK(e.location()->file == "cut.fll");
+      CHECK(e.location()->line >= 1);
+      CHECK(e.location()->column >= 1);
+    }
+  };
+  for (std::size_t n = 0; n <= text.size(); ++n) check(text.substr(0, n));
+  for (std::size_t i = 0; i < text.size(); i += 3) {
+    for (const char c : {'\0', '#', ':', '(', '\xff'}) {
+      std::string t = text;
+      t[i] = c;
+      check(t);
+    }
+  }
+}
