@@ -298,9 +298,7 @@ class Reader {
       pos = end + 1;
     }
     close_section();
-    if (!seen_engine_) {
-      // fuzzylite accepts a file without "Engine:" (the name is then empty); so do we.
-    }
+    // A file without "Engine:" is accepted, as fuzzylite does (the name is then empty).
     if (spec_.inputs.empty() && spec_.outputs.empty()) {
       SourceLocation w{file_, line_no, 1, ""};
       throw Error("missing section: the file defines no InputVariable and no OutputVariable "
@@ -414,7 +412,6 @@ class Reader {
       v.where = at(l, l.value_col);
       v.out_of_range = OutOfRange::extrapolate;  // fuzzylite's default (lock-range: false)
       spec_.inputs.push_back(std::move(v));
-      input_lines_.push_back(l);
     } else {
       section_.kind = Section::Kind::output;
       section_.index = spec_.outputs.size();
@@ -424,7 +421,6 @@ class Reader {
       v.default_value = std::numeric_limits<double>::quiet_NaN();  // fuzzylite's default
       spec_.outputs.push_back(std::move(v));
       outputs_.push_back(OutputInfo{});
-      output_lines_.push_back(l);
     }
   }
 
@@ -875,23 +871,23 @@ class Reader {
         if (s.kind != Step::Kind::connective) continue;
         if (s.connective == Connective::and_ && !b.conjunction)
           fail(l, l.value_col, "this rule uses 'and' but its RuleBlock has 'conjunction: none'" +
-                                   where_set(blocks_[r.block].has_conjunction, blocks_[r.block].conjunction_line));
+                                   where_set("conjunction", blocks_[r.block].has_conjunction, blocks_[r.block].conjunction_line));
         if (s.connective == Connective::or_ && !b.disjunction)
           fail(l, l.value_col, "this rule uses 'or' but its RuleBlock has 'disjunction: none'" +
-                                   where_set(blocks_[r.block].has_disjunction, blocks_[r.block].disjunction_line));
+                                   where_set("disjunction", blocks_[r.block].has_disjunction, blocks_[r.block].disjunction_line));
       }
       for (const Conclusion& c : r.consequent) {
         if (!is_weighted(spec_.outputs[c.variable].defuzzifier) && !b.implication)
           fail(l, l.value_col, "this rule concludes on '" + spec_.outputs[c.variable].name + "' (" +
                                    std::string(fll_name(spec_.outputs[c.variable].defuzzifier)) +
                                    ") but its RuleBlock has 'implication: none'" +
-                                   where_set(blocks_[r.block].has_implication, blocks_[r.block].implication_line));
+                                   where_set("implication", blocks_[r.block].has_implication, blocks_[r.block].implication_line));
       }
     }
   }
 
-  static std::string where_set(bool set, const Line& l) {
-    if (!set) return " (no implication/conjunction/disjunction key)";
+  static std::string where_set(std::string_view key, bool set, const Line& l) {
+    if (!set) return " (the block has no '" + std::string(key) + ":' line, which means none)";
     return " (line " + std::to_string(l.number) + ")";
   }
 
@@ -903,7 +899,7 @@ class Reader {
   bool have_conjunction_ = false, have_disjunction_ = false, have_implication_ = false;
   std::vector<OutputInfo> outputs_;
   std::vector<BlockInfo> blocks_;
-  std::vector<Line> input_lines_, output_lines_, rule_lines_;
+  std::vector<Line> rule_lines_;  // per rule of spec_.rules
   std::vector<PendingRule> rules_;
   std::vector<Site> linears_, functions_;
 };
