@@ -691,3 +691,34 @@ TEST_CASE("fll: every prefix of a file, and every byte replaced by garbage, read
     }
   }
 }
+
+TEST_CASE("fll: a chained rule (an output in a condition) is written as fuzzylite reads it", "[fll]") {
+  // The engine of `chained`, with the chained rule built in code (independent of the rule parser).
+  const std::string output_z =
+      "OutputVariable: z\n  enabled: true\n  range: 0 1\n  lock-range: false\n  aggregation: Maximum\n"
+      "  defuzzifier: Centroid 100\n  default: nan\n  lock-previous: false\n"
+      "  term: low Ramp 1 0\n  term: high Ramp 0 1\nRuleBlock: rules";
+  const std::string plain = replace(base, "RuleBlock: rules", output_z);
+  const std::string chained = replace(plain, "  rule: if x is high then y is big\n",
+                                      "  rule: if x is high then y is big\n  rule: if y is big then z is high\n");
+  fuzzy::EngineSpec spec = fuzzy::read_fll(plain, "plain.fll");
+  fuzzy::Rule r;
+  r.antecedent = {fuzzy::Step::prop(fuzzy::Proposition{0, 1, {}, true})};  // y is big (output 0)
+  r.consequent = {{1, 1, {}}};                                              // z is high
+  r.block = 0;
+  spec.rules.push_back(r);
+  const std::string written = fuzzy::write_fll(spec);
+  INFO(written);
+  CHECK(written.find("  rule: if y is big then z is high\n") != std::string::npos);
+  if (!has_cli()) {
+    WARN("skipped the fuzzylite part: " << fuzzylite_cli << " not found");
+    return;
+  }
+  TempDir dir;
+  const std::string a = dir.write("hand.fll", chained), b = dir.write("ours.fll", written);
+  const std::string fa = (dir.path / "a.fld").string(), fb = (dir.path / "b.fld").string();
+  REQUIRE(run(std::string(fuzzylite_cli) + " -i " + a + " -of fld -o " + fa + " -values 9") == 0);
+  REQUIRE(run(std::string(fuzzylite_cli) + " -i " + b + " -of fld -o " + fb + " -values 9") == 0);
+  CHECK(!slurp(fa).empty());
+  CHECK(slurp(fa) == slurp(fb));
+}
