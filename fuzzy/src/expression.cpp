@@ -69,7 +69,9 @@ enum Op : std::uint8_t {
   op_le,
 };
 
-constexpr bool is_binary(std::uint8_t op) noexcept { return op >= op_add; }
+constexpr bool is_binary(std::uint8_t op) noexcept {
+  return op >= op_add;
+}
 
 struct FunctionEntry {
   std::string_view name;
@@ -109,17 +111,28 @@ const FunctionEntry* find_function(std::string_view name) noexcept {
 
 std::string_view op_text(std::uint8_t op) noexcept {
   switch (op) {
-    case op_negate: return "~";
-    case op_not: return "!";
-    case op_add: return "+";
-    case op_subtract: return "-";
-    case op_multiply: return "*";
-    case op_divide: return "/";
-    case op_modulo: return "%";
-    case op_power: return "^";
-    case op_and: return "and";
-    case op_or: return "or";
-    default: break;
+    case op_negate:
+      return "~";
+    case op_not:
+      return "!";
+    case op_add:
+      return "+";
+    case op_subtract:
+      return "-";
+    case op_multiply:
+      return "*";
+    case op_divide:
+      return "/";
+    case op_modulo:
+      return "%";
+    case op_power:
+      return "^";
+    case op_and:
+      return "and";
+    case op_or:
+      return "or";
+    default:
+      break;
   }
   for (std::size_t i = 0; i < function_count; ++i)
     if (functions[i].op == op) return functions[i].name;
@@ -133,13 +146,19 @@ bool approx(double a, double b) noexcept {
   return a == b || std::fabs(a - b) < macheps || (std::isnan(a) && std::isnan(b));
 }
 
-double fl_round(double x) noexcept { return x > 0.0 ? std::floor(x + 0.5) : std::ceil(x - 0.5); }
+double fl_round(double x) noexcept {
+  return x > 0.0 ? std::floor(x + 0.5) : std::ceil(x - 0.5);
+}
 
-bool is_digit(char c) noexcept { return c >= '0' && c <= '9'; }
+bool is_digit(char c) noexcept {
+  return c >= '0' && c <= '9';
+}
 bool is_ident_start(char c) noexcept {
   return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
 }
-bool is_ident(char c) noexcept { return is_ident_start(c) || is_digit(c); }
+bool is_ident(char c) noexcept {
+  return is_ident_start(c) || is_digit(c);
+}
 bool is_blank(char c) noexcept {
   return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f';
 }
@@ -194,8 +213,7 @@ class Compiler {
 
   void enter(std::size_t at) {
     if (++nesting_ > Expression::max_nesting)
-      fail(at, "the formula is nested deeper than " + std::to_string(Expression::max_nesting) +
-                   " levels");
+      fail(at, "the formula is nested deeper than " + std::to_string(Expression::max_nesting) + " levels");
   }
   void leave() noexcept { --nesting_; }
 
@@ -307,7 +325,8 @@ class Compiler {
 
   void primary() {
     skip();
-    if (pos_ >= text_.size()) fail(pos_, "expected a number, a variable, a function or '(', found the end of the formula");
+    if (pos_ >= text_.size())
+      fail(pos_, "expected a number, a variable, a function or '(', found the end of the formula");
     const char c = text_[pos_];
     const std::size_t at = pos_;
     if (c == '(') {
@@ -317,8 +336,8 @@ class Compiler {
       leave();
       skip();
       if (pos_ >= text_.size() || text_[pos_] != ')')
-        fail(pos_, "expected ')' to close the '(' at column " + std::to_string(at + 1) +
-                       ", found " + describe());
+        fail(pos_,
+             "expected ')' to close the '(' at column " + std::to_string(at + 1) + ", found " + describe());
       ++pos_;
       return;
     }
@@ -337,8 +356,7 @@ class Compiler {
         emit(op_constant, at, std::numeric_limits<double>::quiet_NaN());
         return;
       }
-      if (word == "and" || word == "or")
-        fail(at, "expected an operand before '" + std::string(word) + "'");
+      if (word == "and" || word == "or") fail(at, "expected an operand before '" + std::string(word) + "'");
       skip();
       if (pos_ < text_.size() && text_[pos_] == '(') {
         call(word, at);
@@ -351,8 +369,8 @@ class Compiler {
         }
       }
       if (find_function(word) != nullptr)
-        fail(at, "function '" + std::string(word) + "' needs its argument in parentheses: " +
-                     std::string(word) + "(...)");
+        fail(at, "function '" + std::string(word) +
+                     "' needs its argument in parentheses: " + std::string(word) + "(...)");
       fail(at, "unknown variable '" + std::string(word) + "'" + suggest(word, variables_));
     }
     if (c == ')') fail(at, "expected an operand before ')'");
@@ -391,8 +409,7 @@ class Compiler {
         ++pos_;
         break;
       }
-      fail(pos_, "expected ',' or ')' in the arguments of '" + std::string(name) + "', found " +
-                     describe());
+      fail(pos_, "expected ',' or ')' in the arguments of '" + std::string(name) + "', found " + describe());
     }
     if (count != f->arity)
       fail(pos_ - 1, "function '" + std::string(name) + "' takes " + std::to_string(f->arity) +
@@ -462,62 +479,145 @@ double Expression::evaluate(std::span<const double> values) const noexcept {
       continue;
     }
     if (in.op == op_variable) {
-      stack[sp++] = in.index < values.size() ? values[in.index]
-                                             : std::numeric_limits<double>::quiet_NaN();
+      stack[sp++] = in.index < values.size() ? values[in.index] : std::numeric_limits<double>::quiet_NaN();
       continue;
     }
     if (!is_binary(in.op)) {
       double& a = stack[sp - 1];
       switch (in.op) {
-        case op_negate: a = -a; break;
-        case op_not: a = approx(a, 1.0) ? 0.0 : 1.0; break;
-        case op_abs: a = std::fabs(a); break;
-        case op_acos: a = std::acos(a); break;
-        case op_acosh: a = std::acosh(a); break;
-        case op_asin: a = std::asin(a); break;
-        case op_asinh: a = std::asinh(a); break;
-        case op_atan: a = std::atan(a); break;
-        case op_atanh: a = std::atanh(a); break;
-        case op_ceil: a = std::ceil(a); break;
-        case op_cos: a = std::cos(a); break;
-        case op_cosh: a = std::cosh(a); break;
-        case op_exp: a = std::exp(a); break;
-        case op_expm1: a = std::expm1(a); break;
-        case op_floor: a = std::floor(a); break;
-        case op_log: a = std::log(a); break;
-        case op_log10: a = std::log10(a); break;
-        case op_log1p: a = std::log1p(a); break;
-        case op_round: a = fl_round(a); break;
-        case op_sin: a = std::sin(a); break;
-        case op_sinh: a = std::sinh(a); break;
-        case op_sqrt: a = std::sqrt(a); break;
-        case op_tan: a = std::tan(a); break;
-        case op_tanh: a = std::tanh(a); break;
-        default: break;
+        case op_negate:
+          a = -a;
+          break;
+        case op_not:
+          a = approx(a, 1.0) ? 0.0 : 1.0;
+          break;
+        case op_abs:
+          a = std::fabs(a);
+          break;
+        case op_acos:
+          a = std::acos(a);
+          break;
+        case op_acosh:
+          a = std::acosh(a);
+          break;
+        case op_asin:
+          a = std::asin(a);
+          break;
+        case op_asinh:
+          a = std::asinh(a);
+          break;
+        case op_atan:
+          a = std::atan(a);
+          break;
+        case op_atanh:
+          a = std::atanh(a);
+          break;
+        case op_ceil:
+          a = std::ceil(a);
+          break;
+        case op_cos:
+          a = std::cos(a);
+          break;
+        case op_cosh:
+          a = std::cosh(a);
+          break;
+        case op_exp:
+          a = std::exp(a);
+          break;
+        case op_expm1:
+          a = std::expm1(a);
+          break;
+        case op_floor:
+          a = std::floor(a);
+          break;
+        case op_log:
+          a = std::log(a);
+          break;
+        case op_log10:
+          a = std::log10(a);
+          break;
+        case op_log1p:
+          a = std::log1p(a);
+          break;
+        case op_round:
+          a = fl_round(a);
+          break;
+        case op_sin:
+          a = std::sin(a);
+          break;
+        case op_sinh:
+          a = std::sinh(a);
+          break;
+        case op_sqrt:
+          a = std::sqrt(a);
+          break;
+        case op_tan:
+          a = std::tan(a);
+          break;
+        case op_tanh:
+          a = std::tanh(a);
+          break;
+        default:
+          break;
       }
       continue;
     }
     const double b = stack[--sp];
     double& a = stack[sp - 1];
     switch (in.op) {
-      case op_add: a = a + b; break;
-      case op_subtract: a = a - b; break;
-      case op_multiply: a = a * b; break;
-      case op_divide: a = a / b; break;
-      case op_modulo: a = std::fmod(a, b); break;
-      case op_power: a = std::pow(a, b); break;
-      case op_and: a = (approx(a, 1.0) && approx(b, 1.0)) ? 1.0 : 0.0; break;
-      case op_or: a = (approx(a, 1.0) || approx(b, 1.0)) ? 1.0 : 0.0; break;
-      case op_atan2: a = std::atan2(a, b); break;
-      case op_min: a = std::fmin(a, b); break;
-      case op_max: a = std::fmax(a, b); break;
-      case op_eq: a = approx(a, b) ? 1.0 : 0.0; break;
-      case op_neq: a = approx(a, b) ? 0.0 : 1.0; break;
-      case op_gt: a = (!approx(a, b) && a > b) ? 1.0 : 0.0; break;
-      case op_ge: a = (approx(a, b) || a > b) ? 1.0 : 0.0; break;
-      case op_lt: a = (!approx(a, b) && a < b) ? 1.0 : 0.0; break;
-      case op_le: a = (approx(a, b) || a < b) ? 1.0 : 0.0; break;
-      default: break;
+      case op_add:
+        a = a + b;
+        break;
+      case op_subtract:
+        a = a - b;
+        break;
+      case op_multiply:
+        a = a * b;
+        break;
+      case op_divide:
+        a = a / b;
+        break;
+      case op_modulo:
+        a = std::fmod(a, b);
+        break;
+      case op_power:
+        a = std::pow(a, b);
+        break;
+      case op_and:
+        a = (approx(a, 1.0) && approx(b, 1.0)) ? 1.0 : 0.0;
+        break;
+      case op_or:
+        a = (approx(a, 1.0) || approx(b, 1.0)) ? 1.0 : 0.0;
+        break;
+      case op_atan2:
+        a = std::atan2(a, b);
+        break;
+      case op_min:
+        a = std::fmin(a, b);
+        break;
+      case op_max:
+        a = std::fmax(a, b);
+        break;
+      case op_eq:
+        a = approx(a, b) ? 1.0 : 0.0;
+        break;
+      case op_neq:
+        a = approx(a, b) ? 0.0 : 1.0;
+        break;
+      case op_gt:
+        a = (!approx(a, b) && a > b) ? 1.0 : 0.0;
+        break;
+      case op_ge:
+        a = (approx(a, b) || a > b) ? 1.0 : 0.0;
+        break;
+      case op_lt:
+        a = (!approx(a, b) && a < b) ? 1.0 : 0.0;
+        break;
+      case op_le:
+        a = (approx(a, b) || a < b) ? 1.0 : 0.0;
+        break;
+      default:
+        break;
     }
   }
   return stack[0];

@@ -52,7 +52,8 @@ TEST_CASE("expression: values against the same formula in C++", "[expression]") 
     CHECK(eval("abs(x-y)", x, 2.5) == std::fabs(x - 2.5));
     CHECK(eval("x*x*x - 2*x + 1", x) == x * x * x - 2 * x + 1);
     CHECK(eval("exp(-x^2/2)", x) == std::exp(-std::pow(x, 2.0) / 2));
-    CHECK(eval("sqrt(fabs(x)) + log(1 + fabs(x))", x) == std::sqrt(std::fabs(x)) + std::log(1 + std::fabs(x)));
+    CHECK(eval("sqrt(fabs(x)) + log(1 + fabs(x))", x) ==
+          std::sqrt(std::fabs(x)) + std::log(1 + std::fabs(x)));
     CHECK(eval("atan2(x, y)", x, 3.0) == std::atan2(x, 3.0));
     CHECK(eval("pow(fabs(x), 0.3)", x) == std::pow(std::fabs(x), 0.3));
     CHECK(eval("fmod(x, 0.7)", x) == std::fmod(x, 0.7));
@@ -70,15 +71,15 @@ TEST_CASE("expression: values against the same formula in C++", "[expression]") 
 }
 
 TEST_CASE("expression: precedence and associativity as fuzzylite", "[expression]") {
-  CHECK(eval("2^3^2") == 512.0);        // right-associative
+  CHECK(eval("2^3^2") == 512.0);  // right-associative
   CHECK(eval("(2^3)^2") == 64.0);
-  CHECK(eval("2*3^2") == 18.0);         // ^ above *
+  CHECK(eval("2*3^2") == 18.0);  // ^ above *
   CHECK(eval("7%3") == 1.0);
   CHECK(eval("2+3*4") == 14.0);
   CHECK(eval("(2+3)*4") == 20.0);
-  CHECK(eval("8/2/2") == 2.0);          // left-associative
+  CHECK(eval("8/2/2") == 2.0);  // left-associative
   CHECK(eval("1 - 1 - 1") == -1.0);
-  CHECK(eval("7 % 4 * 2") == 6.0);      // % with * and /, left to right
+  CHECK(eval("7 % 4 * 2") == 6.0);  // % with * and /, left to right
   // ~ is fuzzylite's negation and binds tighter than ^; unary - (ours) binds below ^.
   CHECK(eval("~2^2") == 4.0);
   CHECK(eval("2^~2") == 0.25);
@@ -94,9 +95,9 @@ TEST_CASE("expression: precedence and associativity as fuzzylite", "[expression]
   CHECK(eval("2 and 2") == 0.0);
   CHECK(eval("1 and 0.9999999") == 1.0);
   CHECK(eval("0 or 1") == 1.0);
-  CHECK(eval("1 or 1 and 0") == 1.0);   // and above or
+  CHECK(eval("1 or 1 and 0") == 1.0);  // and above or
   CHECK(eval("0 and 1 or 1") == 1.0);
-  CHECK(eval("1 + 2 and 3") == 0.0);    // arithmetic above logic
+  CHECK(eval("1 + 2 and 3") == 0.0);  // arithmetic above logic
   CHECK(eval("!0") == 1.0);
   CHECK(eval("!1") == 0.0);
   CHECK(eval("!2") == 1.0);
@@ -205,22 +206,57 @@ TEST_CASE("expression: the same values as fuzzylite's fl::Function", "[expressio
   WARN("skipped: libfuzzylite not found at configure time (apt-get install libfuzzylite-dev)");
 #else
   const std::vector<std::string> formulas = {
-      "sin(x)/x",         "fabs(x-y)",          "2^3^2",          "~2^2",
-      "2^~2^2",           "7%3",                "x%y",            "~x%y",
-      "x*y+z/2-1",        "(x+y)*(z-x)",        "x^y",            "x^0.5*y",
-      "exp(~x^2/2)",      "sqrt(fabs(x))",      "log(1+fabs(y))", "log10(2+z)",
-      "atan2(x,y)",       "pow(fabs(x),y)",     "fmod(x,y)",      "min(x,y)+max(y,z)",
-      "x and y",          "x or y",             "!x",             "x and y or z",
-      "gt(x,y)",          "ge(x,y)",            "eq(x,y)",        "neq(x,y)",
-      "le(x,y)",          "lt(x,y)",            "round(x*3)",     "ceil(x)+floor(y)",
-      "cos(x)*cosh(y/4)", "tan(x/3)+tanh(y)",   "sinh(z/3)",      "asin(x/8)+acos(y/8)",
-      "atan(z)",          "log1p(fabs(z))",     "asinh(x)+atanh(y/8)", "acosh(2+fabs(z))",
-      "abs(x)-abs(y)",    "1e3*x",              "x-y-z",          "x/y/z",
-      "x*y%z",            "1 + 2 and 3",        "x^y^z",          ".5*x+5.*y",
+      "sin(x)/x",
+      "fabs(x-y)",
+      "2^3^2",
+      "~2^2",
+      "2^~2^2",
+      "7%3",
+      "x%y",
+      "~x%y",
+      "x*y+z/2-1",
+      "(x+y)*(z-x)",
+      "x^y",
+      "x^0.5*y",
+      "exp(~x^2/2)",
+      "sqrt(fabs(x))",
+      "log(1+fabs(y))",
+      "log10(2+z)",
+      "atan2(x,y)",
+      "pow(fabs(x),y)",
+      "fmod(x,y)",
+      "min(x,y)+max(y,z)",
+      "x and y",
+      "x or y",
+      "!x",
+      "x and y or z",
+      "gt(x,y)",
+      "ge(x,y)",
+      "eq(x,y)",
+      "neq(x,y)",
+      "le(x,y)",
+      "lt(x,y)",
+      "round(x*3)",
+      "ceil(x)+floor(y)",
+      "cos(x)*cosh(y/4)",
+      "tan(x/3)+tanh(y)",
+      "sinh(z/3)",
+      "asin(x/8)+acos(y/8)",
+      "atan(z)",
+      "log1p(fabs(z))",
+      "asinh(x)+atanh(y/8)",
+      "acosh(2+fabs(z))",
+      "abs(x)-abs(y)",
+      "1e3*x",
+      "x-y-z",
+      "x/y/z",
+      "x*y%z",
+      "1 + 2 and 3",
+      "x^y^z",
+      ".5*x+5.*y",
   };
-  const double samples[][3] = {{0.5, 0.25, 2.0},  {1.0, 1.0, 0.0},  {3.0, 2.0, -1.5},
-                               {-2.5, 0.75, 4.0}, {7.25, -3.0, 1.0}, {1e-3, 2.5, -0.5},
-                               {1.0000001, 1.0, 1.0}};
+  const double samples[][3] = {{0.5, 0.25, 2.0},  {1.0, 1.0, 0.0},   {3.0, 2.0, -1.5},     {-2.5, 0.75, 4.0},
+                               {7.25, -3.0, 1.0}, {1e-3, 2.5, -0.5}, {1.0000001, 1.0, 1.0}};
   for (const auto& f : formulas) {
     INFO("formula " << f);
     const Expression ours = Expression::parse(f, xyz);

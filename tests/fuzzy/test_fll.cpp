@@ -4,8 +4,8 @@
 // the fuzzylite 6.0 CLI (its own export of our file reads back to the same spec, and it computes
 // the same outputs from our file as from the original), the writer's refusals, and malformed input
 // with the expected line:column.
-#include <catch2/catch.hpp>
 #include <bit>
+#include <catch2/catch.hpp>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <random>
 #include <sstream>
 #include <string>
 #include <variant>
@@ -51,7 +52,8 @@ struct TempDir {
   fs::path path;
   TempDir() {
     const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
-    path = fs::temp_directory_path() / ("fuzzytrack_fll_" + std::to_string(stamp));
+    path = fs::temp_directory_path() /
+           ("fuzzytrack_fll_" + std::to_string(stamp) + "_" + std::to_string(std::random_device{}()));
     fs::create_directories(path);
   }
   ~TempDir() {
@@ -67,7 +69,9 @@ struct TempDir {
   }
 };
 
-bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+bool same_bits(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
 
 bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
   if (a.size() != b.size()) return false;
@@ -209,7 +213,9 @@ bool has_cli() {
   return fs::exists(fuzzylite_cli, ec);
 }
 
-int run(const std::string& command) { return std::system((command + " > /dev/null 2>&1").c_str()); }
+int run(const std::string& command) {
+  return std::system((command + " > /dev/null 2>&1").c_str());
+}
 
 const char* base = R"(Engine: base
 InputVariable: x
@@ -264,9 +270,18 @@ TEST_CASE("fll: every example of the fuzzylite package reads, counted against it
     std::size_t inputs = 0, outputs = 0, blocks = 0, rules = 0, input_terms = 0, output_terms = 0;
     bool in_input = false;
     for (const auto& l : file_lines(text)) {
-      if (l.key == "InputVariable") { ++inputs; in_input = true; }
-      if (l.key == "OutputVariable") { ++outputs; in_input = false; }
-      if (l.key == "RuleBlock") { ++blocks; in_input = false; }
+      if (l.key == "InputVariable") {
+        ++inputs;
+        in_input = true;
+      }
+      if (l.key == "OutputVariable") {
+        ++outputs;
+        in_input = false;
+      }
+      if (l.key == "RuleBlock") {
+        ++blocks;
+        in_input = false;
+      }
       if (l.key == "rule") ++rules;
       if (l.key == "term") (in_input ? input_terms : output_terms)++;
     }
@@ -286,9 +301,22 @@ TEST_CASE("fll: every example of the fuzzylite package reads, counted against it
     std::size_t term_index = 0;
     for (const auto& l : file_lines(text)) {
       if (l.key == "Engine") CHECK(spec.name == (l.words.empty() ? "" : l.words[0]));
-      if (l.key == "InputVariable") { section = 1; ++iv; term_index = 0; CHECK(spec.inputs[iv - 1].name == l.words[0]); }
-      if (l.key == "OutputVariable") { section = 2; ++ov; term_index = 0; CHECK(spec.outputs[ov - 1].name == l.words[0]); }
-      if (l.key == "RuleBlock") { section = 3; ++bl; }
+      if (l.key == "InputVariable") {
+        section = 1;
+        ++iv;
+        term_index = 0;
+        CHECK(spec.inputs[iv - 1].name == l.words[0]);
+      }
+      if (l.key == "OutputVariable") {
+        section = 2;
+        ++ov;
+        term_index = 0;
+        CHECK(spec.outputs[ov - 1].name == l.words[0]);
+      }
+      if (l.key == "RuleBlock") {
+        section = 3;
+        ++bl;
+      }
       if (section == 1 && l.key == "range") {
         CHECK(spec.inputs[iv - 1].min == std::stod(l.words[0]));
         CHECK(spec.inputs[iv - 1].max == std::stod(l.words[1]));
@@ -304,8 +332,10 @@ TEST_CASE("fll: every example of the fuzzylite package reads, counted against it
         }
         if (l.key == "default") {
           REQUIRE(o.default_value.has_value());
-          if (l.words[0] == "nan") CHECK(std::isnan(*o.default_value));
-          else CHECK(*o.default_value == std::stod(l.words[0]));
+          if (l.words[0] == "nan")
+            CHECK(std::isnan(*o.default_value));
+          else
+            CHECK(*o.default_value == std::stod(l.words[0]));
         }
         if (l.key == "lock-previous") CHECK(o.lock_previous == (l.words[0] == "true"));
         if (l.key == "lock-range") CHECK(o.lock_range == (l.words[0] == "true"));
@@ -398,7 +428,8 @@ TEST_CASE("fll: read -> write -> read gives the same spec for every example", "[
   }
 }
 
-TEST_CASE("fll: the fuzzylite CLI reads the written files back to the same spec and outputs", "[fll][peers]") {
+TEST_CASE("fll: the fuzzylite CLI reads the written files back to the same spec and outputs",
+          "[fll][peers]") {
   const auto files = example_files();
   if (files.empty() || !has_cli()) {
     WARN("skipped: fuzzylite examples or " << fuzzylite_cli << " not found (apt-get install fuzzylite)");
@@ -431,12 +462,15 @@ TEST_CASE("fll: the fuzzylite CLI reads the written files back to the same spec 
   }
 }
 
-TEST_CASE("fll: rules with parentheses, hedges, weights and several conclusions round-trip, also through fuzzylite", "[fll]") {
+TEST_CASE(
+    "fll: rules with parentheses, hedges, weights and several conclusions round-trip, also through fuzzylite",
+    "[fll]") {
   const std::string text = replace(
-      replace(base, "  rule: if x is low then y is small\n",
-              "  rule: if (x is low or x is very high) and x is not somewhat low then y is small with 0.25\n"
-              "  rule: if x is low and (x is high and x is any) then y is very big\n"
-              "  rule: if x is extremely low or (x is seldom high or x is low) then y is small and z is one\n"),
+      replace(
+          base, "  rule: if x is low then y is small\n",
+          "  rule: if (x is low or x is very high) and x is not somewhat low then y is small with 0.25\n"
+          "  rule: if x is low and (x is high and x is any) then y is very big\n"
+          "  rule: if x is extremely low or (x is seldom high or x is low) then y is small and z is one\n"),
       "RuleBlock: rules",
       "OutputVariable: z\n  enabled: true\n  range: -1 1\n  lock-range: true\n  aggregation: none\n"
       "  defuzzifier: WeightedSum TakagiSugeno\n  default: 0.1\n  lock-previous: true\n"
@@ -604,13 +638,18 @@ TEST_CASE("fll: malformed files give file:line:column", "[fll]") {
   // truncated rule
   expect_error(replace(base, "if x is high then y is big", "if x is high then"), 25, 26, "");
   // unknown term type, with a suggestion
-  expect_error(replace(base, "term: high Triangle", "term: high Triangel"), 7, 14, "did you mean 'Triangle'?");
+  expect_error(replace(base, "term: high Triangle", "term: high Triangel"), 7, 14,
+               "did you mean 'Triangle'?");
   // wrong parameter count
-  expect_error(replace(base, "term: low Triangle 0 0 10", "term: low Triangle 0 10"), 6, 13, "Triangle takes 3 parameters");
-  expect_error(replace(base, "term: low Triangle 0 0 10", "term: low Triangle 0 0 10 1 7"), 6, 31, "Triangle takes 3 parameters");
+  expect_error(replace(base, "term: low Triangle 0 0 10", "term: low Triangle 0 10"), 6, 13,
+               "Triangle takes 3 parameters");
+  expect_error(replace(base, "term: low Triangle 0 0 10", "term: low Triangle 0 0 10 1 7"), 6, 31,
+               "Triangle takes 3 parameters");
   // height other than 1; height 1 is accepted
-  expect_error(replace(base, "term: low Triangle 0 0 10", "term: low Triangle 0 0 10 0.5"), 6, 29, "height 0.5");
-  CHECK_NOTHROW(fuzzy::read_fll(replace(base, "term: low Triangle 0 0 10", "term: low Triangle 0 0 10 1.0"), "ok.fll"));
+  expect_error(replace(base, "term: low Triangle 0 0 10", "term: low Triangle 0 0 10 0.5"), 6, 29,
+               "height 0.5");
+  CHECK_NOTHROW(
+      fuzzy::read_fll(replace(base, "term: low Triangle 0 0 10", "term: low Triangle 0 0 10 1.0"), "ok.fll"));
   // unknown variable in a rule, column mapped into the .fll line
   expect_error(replace(base, "if x is high then y is big", "if xx is high then y is big"), 25, 12, "unknown");
   // unknown term in a rule
@@ -619,43 +658,60 @@ TEST_CASE("fll: malformed files give file:line:column", "[fll]") {
   expect_error(replace(base, "range: 0.000 10.000", "range: 0.000 1o.000"), 4, 16, "expected a number");
   // NaN where not allowed (a range; "default: nan" is fine)
   expect_error(replace(base, "range: 0.000 10.000", "range: nan 10.000"), 4, 10, "must not be NaN");
-  expect_error(replace(base, "term: small Triangle 0 0 1", "term: small Triangle 0 nan 1"), 16, 26, "must not be NaN");
+  expect_error(replace(base, "term: small Triangle 0 0 1", "term: small Triangle 0 nan 1"), 16, 26,
+               "must not be NaN");
   // duplicate names
   expect_error(replace(base, "term: high Triangle", "term: low Triangle"), 7, 9, "duplicate term name 'low'");
   expect_error(replace(base, "OutputVariable: y", "OutputVariable: x"), 8, 17, "duplicate variable name 'x'");
   // empty range
   expect_error(replace(base, "range: 0 1", "range: 1 1"), 10, 10, "empty range");
   // missing section
-  expect_error("Engine: t\nInputVariable: x\n  range: 0 1\n  term: a Triangle 0 0 1\n", 5, 1, "no OutputVariable");
+  expect_error("Engine: t\nInputVariable: x\n  range: 0 1\n  term: a Triangle 0 0 1\n", 5, 1,
+               "no OutputVariable");
   expect_error("# just a comment\n", 2, 1, "no InputVariable and no OutputVariable");
   // binary garbage
-  expect_error(std::string("Engine: t\nInputVariable: x\n  range: 0 1\x01\x02\xff\n"), 3, 13, "control character");
-  expect_error(std::string("\x7f" "ELF\x02\x01\x01", 7), 1, 1, "not a text .fll file");
+  expect_error(std::string("Engine: t\nInputVariable: x\n  range: 0 1\x01\x02\xff\n"), 3, 13,
+               "control character");
+  expect_error(std::string("\x7f"
+                           "ELF\x02\x01\x01",
+                           7),
+               1, 1, "not a text .fll file");
   // a key outside any section, an unknown key, a line without a colon
   expect_error("Engine: t\nrange: 0 1\n", 2, 1, "outside a section");
-  expect_error(replace(base, "  lock-range: false\n  aggregation", "  lock-rnage: false\n  aggregation"), 11, 3, "did you mean 'lock-range'?");
-  expect_error(replace(base, "  enabled: true\n  range: 0 1", "  enabled true\n  range: 0 1"), 9, 3, "expected 'key: value'");
+  expect_error(replace(base, "  lock-range: false\n  aggregation", "  lock-rnage: false\n  aggregation"), 11,
+               3, "did you mean 'lock-range'?");
+  expect_error(replace(base, "  enabled: true\n  range: 0 1", "  enabled true\n  range: 0 1"), 9, 3,
+               "expected 'key: value'");
   // unsupported: disabled variable, activation other than General, custom defuzzifier
-  expect_error(replace(base, "  enabled: true\n  range: 0 1", "  enabled: false\n  range: 0 1"), 9, 12, "'enabled: false' is not supported");
-  expect_error(replace(base, "activation: General", "activation: Highest 2"), 23, 15, "activation 'Highest' is not supported");
-  expect_error(replace(base, "defuzzifier: Centroid 200", "defuzzifier: Centroid 2.5"), 13, 25, "positive whole number");
-  expect_error(replace(base, "aggregation: Maximum", "aggregation: Maximun"), 12, 16, "did you mean 'Maximum'?");
+  expect_error(replace(base, "  enabled: true\n  range: 0 1", "  enabled: false\n  range: 0 1"), 9, 12,
+               "'enabled: false' is not supported");
+  expect_error(replace(base, "activation: General", "activation: Highest 2"), 23, 15,
+               "activation 'Highest' is not supported");
+  expect_error(replace(base, "defuzzifier: Centroid 200", "defuzzifier: Centroid 2.5"), 13, 25,
+               "positive whole number");
+  expect_error(replace(base, "aggregation: Maximum", "aggregation: Maximun"), 12, 16,
+               "did you mean 'Maximum'?");
   expect_error(replace(base, "conjunction: Minimum", "conjunction: Min"), 20, 16, "unknown TNorm 'Min'");
   // an operator the rules need but the block leaves at none
-  expect_error(replace(replace(base, "conjunction: Minimum", "conjunction: none"), "if x is low then", "if x is low and x is high then"),
+  expect_error(replace(replace(base, "conjunction: Minimum", "conjunction: none"), "if x is low then",
+                       "if x is low and x is high then"),
                24, 9, "uses 'and'");
   expect_error(replace(base, "implication: Minimum", "implication: none"), 24, 9, "implication: none");
   // a Function formula with an unknown variable, column inside the formula
   expect_error(replace(base, "RuleBlock: rules",
-                       "OutputVariable: z\n  range: 0 1\n  defuzzifier: WeightedAverage\n  term: f Function 2 * xx + 1\nRuleBlock: rules"),
+                       "OutputVariable: z\n  range: 0 1\n  defuzzifier: WeightedAverage\n  term: f Function "
+                       "2 * xx + 1\nRuleBlock: rules"),
                21, 24, "unknown variable 'xx'");
   // too many Linear coefficients for one input
   expect_error(replace(base, "RuleBlock: rules",
-                       "OutputVariable: z\n  range: 0 1\n  defuzzifier: WeightedAverage\n  term: f Linear 1 2 3\nRuleBlock: rules"),
+                       "OutputVariable: z\n  range: 0 1\n  defuzzifier: WeightedAverage\n  term: f Linear 1 "
+                       "2 3\nRuleBlock: rules"),
                21, 11, "at most 2");
   // a Triangle in a weighted output, a Constant in a Centroid output
-  expect_error(replace(base, "defuzzifier: Centroid 200", "defuzzifier: WeightedAverage"), 16, 9, "term 'small' of output 'y'");
-  expect_error(replace(base, "term: small Triangle 0 0 1", "term: small Constant 0.5"), 16, 9, "needs a WeightedAverage");
+  expect_error(replace(base, "defuzzifier: Centroid 200", "defuzzifier: WeightedAverage"), 16, 9,
+               "term 'small' of output 'y'");
+  expect_error(replace(base, "term: small Triangle 0 0 1", "term: small Constant 0.5"), 16, 9,
+               "needs a WeightedAverage");
 }
 
 TEST_CASE("fll: read_fll_file reports a missing file", "[fll]") {
@@ -668,7 +724,8 @@ TEST_CASE("fll: read_fll_file reports a missing file", "[fll]") {
   }
 }
 
-TEST_CASE("fll: every prefix of a file, and every byte replaced by garbage, reads or fails with a position", "[fll]") {
+TEST_CASE("fll: every prefix of a file, and every byte replaced by garbage, reads or fails with a position",
+          "[fll]") {
   const std::string text = base;
   const auto check = [](const std::string& t) {
     try {
@@ -699,12 +756,13 @@ TEST_CASE("fll: a chained rule (an output in a condition) is written as fuzzylit
       "  defuzzifier: Centroid 100\n  default: nan\n  lock-previous: false\n"
       "  term: low Ramp 1 0\n  term: high Ramp 0 1\nRuleBlock: rules";
   const std::string plain = replace(base, "RuleBlock: rules", output_z);
-  const std::string chained = replace(plain, "  rule: if x is high then y is big\n",
-                                      "  rule: if x is high then y is big\n  rule: if y is big then z is high\n");
+  const std::string chained =
+      replace(plain, "  rule: if x is high then y is big\n",
+              "  rule: if x is high then y is big\n  rule: if y is big then z is high\n");
   fuzzy::EngineSpec spec = fuzzy::read_fll(plain, "plain.fll");
   fuzzy::Rule r;
   r.antecedent = {fuzzy::Step::prop(fuzzy::Proposition{0, 1, {}, true})};  // y is big (output 0)
-  r.consequent = {{1, 1, {}}};                                              // z is high
+  r.consequent = {{1, 1, {}}};                                             // z is high
   r.block = 0;
   spec.rules.push_back(r);
   const std::string written = fuzzy::write_fll(spec);

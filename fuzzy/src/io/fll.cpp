@@ -168,7 +168,9 @@ bool tsukamoto_term(const Membership& mf) noexcept {
 // ------------------------------------------------------------------------------------------------
 // Text helpers
 
-bool is_space(char c) noexcept { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+bool is_space(char c) noexcept {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
+}
 
 struct Word {
   std::string_view text;
@@ -217,7 +219,7 @@ std::optional<double> to_double(std::string_view s, bool& out_of_range) {
 /// One `key: value` line.
 struct Line {
   int number = 0;
-  std::string_view raw;     // the whole line as written (for the caret)
+  std::string_view raw;  // the whole line as written (for the caret)
   std::string_view key;
   std::string_view value;   // trimmed, comment removed
   std::size_t key_col = 0;  // 1-based
@@ -301,8 +303,10 @@ class Reader {
     // A file without "Engine:" is accepted, as fuzzylite does (the name is then empty).
     if (spec_.inputs.empty() && spec_.outputs.empty()) {
       SourceLocation w{file_, line_no, 1, ""};
-      throw Error("missing section: the file defines no InputVariable and no OutputVariable "
-                  "(is it a .fll file?)", w);
+      throw Error(
+          "missing section: the file defines no InputVariable and no OutputVariable "
+          "(is it a .fll file?)",
+          w);
     }
     if (spec_.outputs.empty()) {
       SourceLocation w{file_, line_no, 1, ""};
@@ -319,8 +323,8 @@ class Reader {
       const auto c = static_cast<unsigned char>(raw[i]);
       if ((c < 0x20 && c != '\t' && c != '\v' && c != '\f') || c == 0x7F) {
         Line l{number, raw, {}, {}, 0, 0};
-        fail(l, i + 1, "unexpected control character (byte " + std::to_string(c) +
-                           "): this is not a text .fll file");
+        fail(l, i + 1,
+             "unexpected control character (byte " + std::to_string(c) + "): this is not a text .fll file");
       }
     }
     std::string_view content = raw.substr(0, std::min(raw.find('#'), raw.size()));
@@ -362,9 +366,10 @@ class Reader {
     }
     if (section_.kind == Section::Kind::none) {
       if (l.key == "description") return;  // the engine's description (not kept: no field)
-      fail(l, l.key_col, "'" + std::string(l.key) +
-                             "' outside a section: expected 'Engine:', 'InputVariable:', "
-                             "'OutputVariable:' or 'RuleBlock:' first");
+      fail(l, l.key_col,
+           "'" + std::string(l.key) +
+               "' outside a section: expected 'Engine:', 'InputVariable:', "
+               "'OutputVariable:' or 'RuleBlock:' first");
     }
     if (l.key != "term" && l.key != "rule" && l.key != "description") {
       const std::string key(l.key);
@@ -373,10 +378,17 @@ class Reader {
       section_.keys.push_back(key);
     }
     switch (section_.kind) {
-      case Section::Kind::input: input_key(l); break;
-      case Section::Kind::output: output_key(l); break;
-      case Section::Kind::block: block_key(l); break;
-      case Section::Kind::none: break;
+      case Section::Kind::input:
+        input_key(l);
+        break;
+      case Section::Kind::output:
+        output_key(l);
+        break;
+      case Section::Kind::block:
+        block_key(l);
+        break;
+      case Section::Kind::none:
+        break;
     }
   }
 
@@ -396,10 +408,11 @@ class Reader {
       return;
     }
     const std::string name(l.value);
-    if (name.empty()) fail(l, l.value_col, "expected the variable's name after '" + std::string(l.key) + ":'");
+    if (name.empty())
+      fail(l, l.value_col, "expected the variable's name after '" + std::string(l.key) + ":'");
     if (!is_identifier(name))
-      fail(l, l.value_col, "invalid variable name '" + name +
-                               "': use letters, digits and '_', not starting with a digit");
+      fail(l, l.value_col,
+           "invalid variable name '" + name + "': use letters, digits and '_', not starting with a digit");
     for (const auto& v : spec_.inputs)
       if (v.name == name) fail(l, l.value_col, "duplicate variable name '" + name + "' (an input has it)");
     for (const auto& v : spec_.outputs)
@@ -456,28 +469,30 @@ class Reader {
                         "): remove the disabled element or enable it");
   }
 
-  double number(const Line& l, const Word& w, std::string_view what, bool allow_nan,
-                bool allow_inf) const {
+  double number(const Line& l, const Word& w, std::string_view what, bool allow_nan, bool allow_inf) const {
     bool overflow = false;
     const std::optional<double> v = to_double(w.text, overflow);
     const std::size_t col = l.value_col + w.offset;
-    if (overflow) fail(l, col, std::string(what) + ": '" + std::string(w.text) + "' is out of the range of a double");
-    if (!v) fail(l, col, "expected a number for " + std::string(what) + ", found '" + std::string(w.text) + "'");
+    if (overflow)
+      fail(l, col, std::string(what) + ": '" + std::string(w.text) + "' is out of the range of a double");
+    if (!v)
+      fail(l, col, "expected a number for " + std::string(what) + ", found '" + std::string(w.text) + "'");
     if (std::isnan(*v) && !allow_nan) fail(l, col, std::string(what) + " must not be NaN");
-    if (std::isinf(*v) && !allow_inf) fail(l, col, std::string(what) + " must be finite, found '" + std::string(w.text) + "'");
+    if (std::isinf(*v) && !allow_inf)
+      fail(l, col, std::string(what) + " must be finite, found '" + std::string(w.text) + "'");
     return *v;
   }
 
   void range(const Line& l, double& lo, double& hi) const {
     const auto words = split_words(l.value);
     if (words.size() != 2)
-      fail_value(l, "expected 'range: minimum maximum' (two numbers), found " +
-                        std::to_string(words.size()) + (words.size() == 1 ? " value" : " values"));
+      fail_value(l, "expected 'range: minimum maximum' (two numbers), found " + std::to_string(words.size()) +
+                        (words.size() == 1 ? " value" : " values"));
     lo = number(l, words[0], "the range's minimum", false, false);
     hi = number(l, words[1], "the range's maximum", false, false);
     if (!(lo < hi))
-      fail_value(l, "empty range: the minimum (" + format_number(lo) +
-                        ") must be below the maximum (" + format_number(hi) + ")");
+      fail_value(l, "empty range: the minimum (" + format_number(lo) + ") must be below the maximum (" +
+                        format_number(hi) + ")");
   }
 
   Term term(const Line& l) {
@@ -488,13 +503,15 @@ class Reader {
     t.name = std::string(words[0].text);
     t.where = at(l, l.value_col);
     if (!is_identifier(t.name))
-      fail_value(l, "invalid term name '" + t.name + "': use letters, digits and '_', not starting with a digit");
+      fail_value(
+          l, "invalid term name '" + t.name + "': use letters, digits and '_', not starting with a digit");
     const Word& cls = words[1];
     const std::size_t cls_col = l.value_col + cls.offset;
     const TermClass* tc = find_term_class(cls.text);
     if (tc == nullptr)
-      fail(l, cls_col, "unknown term class '" + std::string(cls.text) + "'" +
-                           suggest(cls.text, names_of_table(term_classes)));
+      fail(l, cls_col,
+           "unknown term class '" + std::string(cls.text) + "'" +
+               suggest(cls.text, names_of_table(term_classes)));
     if (tc->fll == "Function") {
       if (words.size() < 3) fail(l, cls_col, "a Function term needs its formula after 'Function'");
       t.mf = Function{std::string(l.value.substr(words[2].offset))};
@@ -511,10 +528,12 @@ class Reader {
     } else if (tc->params >= 0) {
       const auto n = static_cast<std::size_t>(tc->params);
       if (count < n || count > n + (tc->height ? 1 : 0)) {
-        const std::size_t col = count < n ? cls_col : l.value_col + words[2 + n + (tc->height ? 1 : 0)].offset;
-        fail(l, col, std::string(tc->fll) + " takes " + std::to_string(n) + " parameters (" +
-                         std::string(tc->meaning) + (tc->height ? ") and an optional height" : ")") +
-                         ", found " + std::to_string(count));
+        const std::size_t col =
+            count < n ? cls_col : l.value_col + words[2 + n + (tc->height ? 1 : 0)].offset;
+        fail(l, col,
+             std::string(tc->fll) + " takes " + std::to_string(n) + " parameters (" +
+                 std::string(tc->meaning) + (tc->height ? ") and an optional height" : ")") + ", found " +
+                 std::to_string(count));
       }
       count = n;
     }
@@ -593,10 +612,11 @@ class Reader {
       add_term(v.terms, term(l), l);
     } else if (l.key == "description") {
     } else {
-      static const std::vector<std::string> known = {"enabled",     "range",   "lock-range",
-                                                     "aggregation", "defuzzifier", "default",
-                                                     "lock-previous", "term", "description"};
-      fail(l, l.key_col, "unknown key '" + std::string(l.key) + "' in OutputVariable" + suggest(l.key, known));
+      static const std::vector<std::string> known = {"enabled",       "range",       "lock-range",
+                                                     "aggregation",   "defuzzifier", "default",
+                                                     "lock-previous", "term",        "description"};
+      fail(l, l.key_col,
+           "unknown key '" + std::string(l.key) + "' in OutputVariable" + suggest(l.key, known));
     }
   }
 
@@ -622,25 +642,28 @@ class Reader {
     const std::string_view cls = words[0].text;
     if (cls == "none") fail_value(l, "'defuzzifier: none' is not supported: an output needs a defuzzifier");
     if (cls == "WeightedAverageCustom" || cls == "WeightedSumCustom")
-      fail_value(l, "defuzzifier '" + std::string(cls) + "' is not supported (use WeightedAverage or WeightedSum)");
+      fail_value(
+          l, "defuzzifier '" + std::string(cls) + "' is not supported (use WeightedAverage or WeightedSum)");
     const DefuzzifierName* found = nullptr;
     for (const auto& n : defuzzifier_names)
       if (n.fll == cls) found = &n;
     if (found == nullptr)
-      fail_value(l, "unknown defuzzifier '" + std::string(cls) + "'" + suggest(cls, names_of_table(defuzzifier_names)));
+      fail_value(l, "unknown defuzzifier '" + std::string(cls) + "'" +
+                        suggest(cls, names_of_table(defuzzifier_names)));
     v.defuzzifier = found->d;
     info.has_defuzzifier = true;
     info.defuzzifier_line = l;
     if (words.size() > 2)
-      fail(l, l.value_col + words[2].offset, "unexpected '" + std::string(words[2].text) + "' after the defuzzifier's parameter");
+      fail(l, l.value_col + words[2].offset,
+           "unexpected '" + std::string(words[2].text) + "' after the defuzzifier's parameter");
     if (is_weighted(found->d)) {
       info.weighted_type = "Automatic";  // fuzzylite's default type
       if (words.size() == 2) {
         const std::string_view type = words[1].text;
         if (type != "Automatic" && type != "TakagiSugeno" && type != "Tsukamoto") {
           static const std::vector<std::string> known = {"Automatic", "TakagiSugeno", "Tsukamoto"};
-          fail(l, l.value_col + words[1].offset, "unknown type '" + std::string(type) + "' of " +
-                                                     std::string(cls) + suggest(type, known));
+          fail(l, l.value_col + words[1].offset,
+               "unknown type '" + std::string(type) + "' of " + std::string(cls) + suggest(type, known));
         }
         info.weighted_type = std::string(type);
       }
@@ -653,8 +676,9 @@ class Reader {
       int n = 0;
       const auto [ptr, ec] = std::from_chars(w.text.data(), w.text.data() + w.text.size(), n);
       if (ec != std::errc() || ptr != w.text.data() + w.text.size() || n <= 0)
-        fail(l, l.value_col + w.offset, "expected a positive whole number of samples (the resolution) after '" +
-                                            std::string(cls) + "', found '" + std::string(w.text) + "'");
+        fail(l, l.value_col + w.offset,
+             "expected a positive whole number of samples (the resolution) after '" + std::string(cls) +
+                 "', found '" + std::string(w.text) + "'");
       v.resolution = n;
     }
   }
@@ -680,7 +704,9 @@ class Reader {
       // fuzzylite 6.0 reads a TNorm here as the implication (the 5.x meaning), with a warning.
       for (const auto& n : tnorm_names) {
         if (n.fll == l.value) {
-          if (info.has_implication) fail(l, l.key_col, "both 'implication' and 'activation: TNorm' (its obsolete form) in this block");
+          if (info.has_implication)
+            fail(l, l.key_col,
+                 "both 'implication' and 'activation: TNorm' (its obsolete form) in this block");
           info.has_implication = true;
           info.implication_line = l;
           b.implication = n.norm;
@@ -688,9 +714,10 @@ class Reader {
         }
       }
       if (l.value == "General" || l.value == "none") return;  // none: fuzzylite then uses General
-      static const std::vector<std::string> activations = {"First", "Last", "Highest", "Lowest",
-                                                           "Proportional", "Threshold"};
-      const std::string first(split_words(l.value).empty() ? std::string_view{} : split_words(l.value)[0].text);
+      static const std::vector<std::string> activations = {"First",  "Last",         "Highest",
+                                                           "Lowest", "Proportional", "Threshold"};
+      const std::string first(split_words(l.value).empty() ? std::string_view{}
+                                                           : split_words(l.value)[0].text);
       if (std::find(activations.begin(), activations.end(), first) != activations.end())
         fail_value(l, "activation '" + first + "' is not supported: only General (every rule fires) is");
       std::vector<std::string> known = activations;
@@ -701,8 +728,8 @@ class Reader {
       rules_.push_back({l, section_.index});
     } else if (l.key == "description") {
     } else {
-      static const std::vector<std::string> known = {"enabled", "conjunction", "disjunction", "implication",
-                                                     "activation", "rule", "description"};
+      static const std::vector<std::string> known = {
+          "enabled", "conjunction", "disjunction", "implication", "activation", "rule", "description"};
       fail(l, l.key_col, "unknown key '" + std::string(l.key) + "' in RuleBlock" + suggest(l.key, known));
     }
   }
@@ -720,8 +747,8 @@ class Reader {
             const auto& site = find_site(linears_, t.where.line);
             fail(site.line, site.col,
                  "Linear '" + t.name + "' has " + std::to_string(lin->coefficients.size()) +
-                     " coefficients but the engine has " + std::to_string(n) +
-                     " inputs: expected at most " + std::to_string(n + 1) + " (c1 ... cn c0)");
+                     " coefficients but the engine has " + std::to_string(n) + " inputs: expected at most " +
+                     std::to_string(n + 1) + " (c1 ... cn c0)");
           }
           lin->coefficients.resize(n + 1, 0.0);
         }
@@ -760,7 +787,8 @@ class Reader {
       for (const auto& t : o.terms) {
         if (!is_weighted(o.defuzzifier)) {
           if (is_sugeno_term(t.mf))
-            throw Error("term '" + t.name + "' of output '" + o.name + "' is a " + std::string(class_of(t.mf)) +
+            throw Error("term '" + t.name + "' of output '" + o.name + "' is a " +
+                            std::string(class_of(t.mf)) +
                             ", which needs a WeightedAverage or WeightedSum defuzzifier (this output has " +
                             std::string(fll_name(o.defuzzifier)) + ")",
                         t.where);
@@ -833,8 +861,8 @@ class Reader {
         fail(l, col, e.message());
       }
       if (parsed.size() != 1)
-        fail(l, l.value_col, "expected one rule 'if ... then ...' on a 'rule:' line, found " +
-                                 std::to_string(parsed.size()));
+        fail(l, l.value_col,
+             "expected one rule 'if ... then ...' on a 'rule:' line, found " + std::to_string(parsed.size()));
       Rule r = std::move(parsed.front());
       r.block = pr.block;
       r.where = at(l, l.value_col);
@@ -853,9 +881,18 @@ class Reader {
     spec_.sugeno = SugenoSemantics::rules;
     spec_.resolution = 0;
     for (const auto& b : spec_.blocks) {
-      if (b.conjunction && !have_conjunction_) { spec_.conjunction = *b.conjunction; have_conjunction_ = true; }
-      if (b.disjunction && !have_disjunction_) { spec_.disjunction = *b.disjunction; have_disjunction_ = true; }
-      if (b.implication && !have_implication_) { spec_.implication = *b.implication; have_implication_ = true; }
+      if (b.conjunction && !have_conjunction_) {
+        spec_.conjunction = *b.conjunction;
+        have_conjunction_ = true;
+      }
+      if (b.disjunction && !have_disjunction_) {
+        spec_.disjunction = *b.disjunction;
+        have_disjunction_ = true;
+      }
+      if (b.implication && !have_implication_) {
+        spec_.implication = *b.implication;
+        have_implication_ = true;
+      }
     }
     for (const auto& o : spec_.outputs) {
       if (o.aggregation) {
@@ -870,18 +907,24 @@ class Reader {
       for (const Step& s : r.antecedent) {
         if (s.kind != Step::Kind::connective) continue;
         if (s.connective == Connective::and_ && !b.conjunction)
-          fail(l, l.value_col, "this rule uses 'and' but its RuleBlock has 'conjunction: none'" +
-                                   where_set("conjunction", blocks_[r.block].has_conjunction, blocks_[r.block].conjunction_line));
+          fail(l, l.value_col,
+               "this rule uses 'and' but its RuleBlock has 'conjunction: none'" +
+                   where_set("conjunction", blocks_[r.block].has_conjunction,
+                             blocks_[r.block].conjunction_line));
         if (s.connective == Connective::or_ && !b.disjunction)
-          fail(l, l.value_col, "this rule uses 'or' but its RuleBlock has 'disjunction: none'" +
-                                   where_set("disjunction", blocks_[r.block].has_disjunction, blocks_[r.block].disjunction_line));
+          fail(l, l.value_col,
+               "this rule uses 'or' but its RuleBlock has 'disjunction: none'" +
+                   where_set("disjunction", blocks_[r.block].has_disjunction,
+                             blocks_[r.block].disjunction_line));
       }
       for (const Conclusion& c : r.consequent) {
         if (!is_weighted(spec_.outputs[c.variable].defuzzifier) && !b.implication)
-          fail(l, l.value_col, "this rule concludes on '" + spec_.outputs[c.variable].name + "' (" +
-                                   std::string(fll_name(spec_.outputs[c.variable].defuzzifier)) +
-                                   ") but its RuleBlock has 'implication: none'" +
-                                   where_set("implication", blocks_[r.block].has_implication, blocks_[r.block].implication_line));
+          fail(l, l.value_col,
+               "this rule concludes on '" + spec_.outputs[c.variable].name + "' (" +
+                   std::string(fll_name(spec_.outputs[c.variable].defuzzifier)) +
+                   ") but its RuleBlock has 'implication: none'" +
+                   where_set("implication", blocks_[r.block].has_implication,
+                             blocks_[r.block].implication_line));
       }
     }
   }
@@ -940,10 +983,13 @@ std::string rule_text(const Rule& r, const EngineSpec& spec, std::size_t index) 
       const Proposition& p = s.proposition;
       std::string text;
       if (p.output) {
-        if (p.variable >= spec.outputs.size()) refuse("rule '" + label + "' names output " + std::to_string(p.variable) + ", which does not exist");
+        if (p.variable >= spec.outputs.size())
+          refuse("rule '" + label + "' names output " + std::to_string(p.variable) +
+                 ", which does not exist");
         text = spec.outputs[p.variable].name + " is";
       } else {
-        if (p.variable >= spec.inputs.size()) refuse("rule '" + label + "' names input " + std::to_string(p.variable) + ", which does not exist");
+        if (p.variable >= spec.inputs.size())
+          refuse("rule '" + label + "' names input " + std::to_string(p.variable) + ", which does not exist");
         text = spec.inputs[p.variable].name + " is";
       }
       for (const Hedge& h : p.hedges) text += " " + hedge_word(h, label);
@@ -963,8 +1009,8 @@ std::string rule_text(const Rule& r, const EngineSpec& spec, std::size_t index) 
     Part a = std::move(stack.back());
     stack.pop_back();
     const int level = s.connective == Connective::and_ ? 1 : 2;
-    if (a.level > level) a.text = "(" + a.text + ")";                    // (x or y) and z
-    if (b.level != 0 && b.level >= level) b.text = "(" + b.text + ")";   // x and (y and z)
+    if (a.level > level) a.text = "(" + a.text + ")";                   // (x or y) and z
+    if (b.level != 0 && b.level >= level) b.text = "(" + b.text + ")";  // x and (y and z)
     stack.push_back({a.text + (level == 1 ? " and " : " or ") + b.text, level});
   }
   if (stack.size() != 1) refuse("rule '" + label + "' has a malformed antecedent");
@@ -996,10 +1042,14 @@ std::string term_line(const Term& t, const std::string& owner, std::size_t input
     return out + "Function " + f->formula + "\n";
   }
   std::string_view cls;
-  if (std::holds_alternative<Singleton>(t.mf)) cls = "Constant";
-  else if (std::holds_alternative<Linear>(t.mf)) cls = "Linear";
-  else if (std::holds_alternative<PiecewiseLinear>(t.mf)) cls = "Discrete";
-  else if (std::holds_alternative<Gaussian2>(t.mf)) cls = "GaussianProduct";
+  if (std::holds_alternative<Singleton>(t.mf))
+    cls = "Constant";
+  else if (std::holds_alternative<Linear>(t.mf))
+    cls = "Linear";
+  else if (std::holds_alternative<PiecewiseLinear>(t.mf))
+    cls = "Discrete";
+  else if (std::holds_alternative<Gaussian2>(t.mf))
+    cls = "GaussianProduct";
   else {
     const std::string_view type = type_name(t.mf);
     for (const auto& c : term_classes)
@@ -1019,7 +1069,9 @@ std::string term_line(const Term& t, const std::string& owner, std::size_t input
 
 }  // namespace
 
-EngineSpec read_fll(std::string_view text, const std::string& file) { return Reader(text, file).run(); }
+EngineSpec read_fll(std::string_view text, const std::string& file) {
+  return Reader(text, file).run();
+}
 
 EngineSpec read_fll_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -1123,8 +1175,10 @@ std::string write_fll(const EngineSpec& spec) {
       if (block != bi) continue;
       for (const Step& s : r.antecedent) {
         if (s.kind != Step::Kind::connective) continue;
-        if (s.connective == Connective::and_) need_and = true;
-        else need_or = true;
+        if (s.connective == Connective::and_)
+          need_and = true;
+        else
+          need_or = true;
       }
       for (const Conclusion& c : r.consequent)
         if (c.variable < spec.outputs.size() && !is_weighted(spec.outputs[c.variable].defuzzifier))
@@ -1140,7 +1194,8 @@ std::string write_fll(const EngineSpec& spec) {
     out += "  conjunction: " + tn(b.conjunction, spec.conjunction, need_and) + "\n";
     out += "  disjunction: " +
            (b.disjunction ? std::string(fll_name(*b.disjunction))
-                          : need_or ? std::string(fll_name(spec.disjunction)) : std::string("none")) +
+            : need_or     ? std::string(fll_name(spec.disjunction))
+                          : std::string("none")) +
            "\n";
     out += "  implication: " + tn(b.implication, spec.implication, need_implication) + "\n";
     out += "  activation: General\n";
