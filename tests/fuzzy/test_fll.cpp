@@ -780,3 +780,39 @@ TEST_CASE("fll: a chained rule (an output in a condition) is written as fuzzylit
   CHECK(!slurp(fa).empty());
   CHECK(slurp(fa) == slurp(fb));
 }
+
+TEST_CASE("fll: engine-wide operators come from the first block or output that names one", "[fll]") {
+  const std::string text =
+      replace(replace(replace(base, "conjunction: Minimum", "conjunction: none"), "aggregation: Maximum",
+                      "aggregation: none"),
+              "  rule: if x is high then y is big\n",
+              "  rule: if x is high then y is big\nRuleBlock: second\n  conjunction: EinsteinProduct\n"
+              "  disjunction: DrasticSum\n  implication: HamacherProduct\n  rule: if x is low and x is "
+              "high then y is big\n");
+  const fuzzy::EngineSpec s = fuzzy::read_fll(text, "two.fll");
+  REQUIRE(s.blocks.size() == 2);
+  CHECK(s.blocks[0].name == "rules");
+  CHECK(s.blocks[1].name == "second");
+  CHECK(!s.blocks[0].conjunction);
+  CHECK(s.blocks[0].disjunction == fuzzy::SNorm::maximum);
+  CHECK(s.blocks[0].implication == fuzzy::TNorm::minimum);
+  CHECK(s.blocks[1].conjunction == fuzzy::TNorm::einstein);
+  CHECK(s.blocks[1].disjunction == fuzzy::SNorm::drastic);
+  CHECK(s.blocks[1].implication == fuzzy::TNorm::hamacher);
+  CHECK(s.conjunction == fuzzy::TNorm::einstein);  // block 0 has none
+  CHECK(s.disjunction == fuzzy::SNorm::maximum);
+  CHECK(s.implication == fuzzy::TNorm::minimum);
+  // "aggregation: none" on a Centroid output: fuzzylite sums the activated terms.
+  CHECK(s.outputs[0].aggregation == fuzzy::SNorm::unbounded_sum);
+  CHECK(s.aggregation == fuzzy::SNorm::unbounded_sum);
+  REQUIRE(s.rules.size() == 3);
+  CHECK(s.rules[0].block == 0);
+  CHECK(s.rules[2].block == 1);
+  CHECK(s.rules[2].where.line == 30);
+  CHECK(s.rules[2].where.column == 9);
+  // Written back: block 0's conjunction stays none (no rule of it needs one).
+  const std::string w = fuzzy::write_fll(s);
+  CHECK(w.find("RuleBlock: rules\n  enabled: true\n  conjunction: none\n") != std::string::npos);
+  CHECK(w.find("aggregation: UnboundedSum") != std::string::npos);
+  check_same_spec(s, fuzzy::read_fll(w, "w.fll"));
+}
