@@ -3,11 +3,10 @@
 // the standard's syntax (tests/data/fcl/standard.fcl) against the numbers written in it, read ->
 // write -> read identity to the bit, fuzzylite reading and evaluating what we write, the writer's
 // refusals, and malformed inputs with their line and column.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <catch2/catch.hpp>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -88,14 +87,17 @@ std::optional<std::string> run(const std::string& command) {
   return out;
 }
 
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
+std::string quoted(const std::string& s) {
+  return "'" + s + "'";
+}
 
 // ------------------------------------------------------------------------------------------------
 // Field-by-field comparison of two specs, doubles to the bit (positions and rule texts excluded:
 // they describe the file, not the engine).
 
 bool same_double(double a, double b) {
-  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b) || (std::isnan(a) && std::isnan(b));
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b) ||
+         (std::isnan(a) && std::isnan(b));
 }
 
 void check_same_doubles(const std::vector<double>& a, const std::vector<double>& b, const std::string& what) {
@@ -107,7 +109,8 @@ void check_same_doubles(const std::vector<double>& a, const std::vector<double>&
   }
 }
 
-void check_same_terms(const std::vector<fuzzy::Term>& a, const std::vector<fuzzy::Term>& b, const std::string& who) {
+void check_same_terms(const std::vector<fuzzy::Term>& a, const std::vector<fuzzy::Term>& b,
+                      const std::string& who) {
   REQUIRE(a.size() == b.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
     INFO(who << " term " << a[i].name);
@@ -278,7 +281,8 @@ Fll parse_fll(const std::string& text) {
         v.aggregation = value;
       } else if (key == "defuzzifier") {
         v.defuzzifier = w.at(0);
-        if (w.size() > 1 && std::isdigit(static_cast<unsigned char>(w[1][0]))) v.resolution = std::atoi(w[1].c_str());
+        if (w.size() > 1 && std::isdigit(static_cast<unsigned char>(w[1][0])))
+          v.resolution = std::atoi(w[1].c_str());
       } else if (key == "default") {
         v.default_value = value;
       } else if (key == "lock-previous") {
@@ -301,27 +305,47 @@ Fll parse_fll(const std::string& text) {
 
 /// fuzzylite's class name of each of our membership types.
 std::string fll_class(const fuzzy::Membership& mf) {
-  static const std::map<std::string, std::string> names = {
-      {"triangle", "Triangle"},   {"trapezoid", "Trapezoid"},   {"rectangle", "Rectangle"},
-      {"gaussian", "Gaussian"},   {"gaussian2", "GaussianProduct"}, {"bell", "Bell"},
-      {"sigmoid", "Sigmoid"},     {"dsigmoid", "SigmoidDifference"}, {"psigmoid", "SigmoidProduct"},
-      {"sshape", "SShape"},       {"zshape", "ZShape"},         {"pishape", "PiShape"},
-      {"ramp", "Ramp"},           {"cosine", "Cosine"},         {"concave", "Concave"},
-      {"spike", "Spike"},         {"binary", "Binary"},         {"points", "Discrete"},
-      {"singleton", "Constant"},  {"linear", "Linear"},         {"function", "Function"}};
+  static const std::map<std::string, std::string> names = {{"triangle", "Triangle"},
+                                                           {"trapezoid", "Trapezoid"},
+                                                           {"rectangle", "Rectangle"},
+                                                           {"gaussian", "Gaussian"},
+                                                           {"gaussian2", "GaussianProduct"},
+                                                           {"bell", "Bell"},
+                                                           {"sigmoid", "Sigmoid"},
+                                                           {"dsigmoid", "SigmoidDifference"},
+                                                           {"psigmoid", "SigmoidProduct"},
+                                                           {"sshape", "SShape"},
+                                                           {"zshape", "ZShape"},
+                                                           {"pishape", "PiShape"},
+                                                           {"ramp", "Ramp"},
+                                                           {"cosine", "Cosine"},
+                                                           {"concave", "Concave"},
+                                                           {"spike", "Spike"},
+                                                           {"binary", "Binary"},
+                                                           {"points", "Discrete"},
+                                                           {"singleton", "Constant"},
+                                                           {"linear", "Linear"},
+                                                           {"function", "Function"}};
   return names.at(std::string(fuzzy::type_name(mf)));
 }
 
 std::string fll_tnorm(const std::optional<fuzzy::TNorm>& t) {
   if (!t) return "none";
   switch (*t) {
-    case fuzzy::TNorm::minimum: return "Minimum";
-    case fuzzy::TNorm::product: return "AlgebraicProduct";
-    case fuzzy::TNorm::bounded_difference: return "BoundedDifference";
-    case fuzzy::TNorm::drastic: return "DrasticProduct";
-    case fuzzy::TNorm::einstein: return "EinsteinProduct";
-    case fuzzy::TNorm::hamacher: return "HamacherProduct";
-    case fuzzy::TNorm::nilpotent_minimum: return "NilpotentMinimum";
+    case fuzzy::TNorm::minimum:
+      return "Minimum";
+    case fuzzy::TNorm::product:
+      return "AlgebraicProduct";
+    case fuzzy::TNorm::bounded_difference:
+      return "BoundedDifference";
+    case fuzzy::TNorm::drastic:
+      return "DrasticProduct";
+    case fuzzy::TNorm::einstein:
+      return "EinsteinProduct";
+    case fuzzy::TNorm::hamacher:
+      return "HamacherProduct";
+    case fuzzy::TNorm::nilpotent_minimum:
+      return "NilpotentMinimum";
   }
   return "?";
 }
@@ -329,28 +353,44 @@ std::string fll_tnorm(const std::optional<fuzzy::TNorm>& t) {
 std::string fll_snorm(const std::optional<fuzzy::SNorm>& s) {
   if (!s) return "none";
   switch (*s) {
-    case fuzzy::SNorm::maximum: return "Maximum";
-    case fuzzy::SNorm::probabilistic_sum: return "AlgebraicSum";
-    case fuzzy::SNorm::bounded_sum: return "BoundedSum";
-    case fuzzy::SNorm::drastic: return "DrasticSum";
-    case fuzzy::SNorm::einstein: return "EinsteinSum";
-    case fuzzy::SNorm::hamacher: return "HamacherSum";
-    case fuzzy::SNorm::nilpotent_maximum: return "NilpotentMaximum";
-    case fuzzy::SNorm::normalized_sum: return "NormalizedSum";
-    case fuzzy::SNorm::unbounded_sum: return "UnboundedSum";
+    case fuzzy::SNorm::maximum:
+      return "Maximum";
+    case fuzzy::SNorm::probabilistic_sum:
+      return "AlgebraicSum";
+    case fuzzy::SNorm::bounded_sum:
+      return "BoundedSum";
+    case fuzzy::SNorm::drastic:
+      return "DrasticSum";
+    case fuzzy::SNorm::einstein:
+      return "EinsteinSum";
+    case fuzzy::SNorm::hamacher:
+      return "HamacherSum";
+    case fuzzy::SNorm::nilpotent_maximum:
+      return "NilpotentMaximum";
+    case fuzzy::SNorm::normalized_sum:
+      return "NormalizedSum";
+    case fuzzy::SNorm::unbounded_sum:
+      return "UnboundedSum";
   }
   return "?";
 }
 
 std::string fll_defuzzifier(fuzzy::Defuzzifier d) {
   switch (d) {
-    case fuzzy::Defuzzifier::centroid: return "Centroid";
-    case fuzzy::Defuzzifier::bisector: return "Bisector";
-    case fuzzy::Defuzzifier::mean_of_maximum: return "MeanOfMaximum";
-    case fuzzy::Defuzzifier::smallest_of_maximum: return "SmallestOfMaximum";
-    case fuzzy::Defuzzifier::largest_of_maximum: return "LargestOfMaximum";
-    case fuzzy::Defuzzifier::weighted_average: return "WeightedAverage";
-    case fuzzy::Defuzzifier::weighted_sum: return "WeightedSum";
+    case fuzzy::Defuzzifier::centroid:
+      return "Centroid";
+    case fuzzy::Defuzzifier::bisector:
+      return "Bisector";
+    case fuzzy::Defuzzifier::mean_of_maximum:
+      return "MeanOfMaximum";
+    case fuzzy::Defuzzifier::smallest_of_maximum:
+      return "SmallestOfMaximum";
+    case fuzzy::Defuzzifier::largest_of_maximum:
+      return "LargestOfMaximum";
+    case fuzzy::Defuzzifier::weighted_average:
+      return "WeightedAverage";
+    case fuzzy::Defuzzifier::weighted_sum:
+      return "WeightedSum";
   }
   return "?";
 }
@@ -443,7 +483,8 @@ void check_against_fuzzylite(const fuzzy::EngineSpec& spec, const Fll& fll) {
       REQUIRE(then != std::string::npos);
       const std::size_t with = text.find(" with ");
       const std::string antecedent = text.substr(0, then);
-      const std::string consequent = text.substr(then, with == std::string::npos ? std::string::npos : with - then);
+      const std::string consequent =
+          text.substr(then, with == std::string::npos ? std::string::npos : with - then);
       std::size_t props = 0;
       for (const fuzzy::Step& s : r.antecedent) props += s.kind == fuzzy::Step::Kind::proposition;
       CHECK(props == count_of(antecedent, " is "));
@@ -632,7 +673,8 @@ TEST_CASE("fcl: fuzzylite reads what we write and evaluates it as the original",
   TempDir tmp;
   for (const fs::path& p : files) {
     INFO(p);
-    const std::string written = tmp.write(p.stem().string() + ".fcl", fuzzy::write_fcl(fuzzy::read_fcl_file(p.string())));
+    const std::string written =
+        tmp.write(p.stem().string() + ".fcl", fuzzy::write_fcl(fuzzy::read_fcl_file(p.string())));
     const std::string cli = fuzzylite_cli.string();
     const auto ours = run(cli + " -i " + quoted(written) + " -of fll -decimals 25");
     const auto theirs = run(cli + " -i " + quoted(p.string()) + " -of fll -decimals 25");
@@ -771,9 +813,12 @@ TEST_CASE("fcl: a spec with every feature FCL can hold round-trips to the bit", 
   y.default_value = 0.7;
   y.lock_previous = true;
   y.lock_range = true;
-  fuzzy::OutputVariable z{"z", -1, 1, {{"k", fuzzy::Linear{{1.5, -2, third}}},
-                                       {"f", fuzzy::Function{"a * b + sin(a)"}},
-                                       {"c", fuzzy::Singleton{-third}}}};
+  fuzzy::OutputVariable z{"z",
+                          -1,
+                          1,
+                          {{"k", fuzzy::Linear{{1.5, -2, third}}},
+                           {"f", fuzzy::Function{"a * b + sin(a)"}},
+                           {"c", fuzzy::Singleton{-third}}}};
   z.defuzzifier = fuzzy::Defuzzifier::weighted_sum;
   z.default_value = std::numeric_limits<double>::quiet_NaN();
   z.lock_previous = true;  // DEFAULT := nan | NC
@@ -790,8 +835,8 @@ TEST_CASE("fcl: a spec with every feature FCL can hold round-trips to the bit", 
   using fuzzy::Hedge;
   using fuzzy::Step;
   fuzzy::Rule r1;  // if (a is tri or a is very somewhat pts) and b is not x then y is L and z is k with 1/3
-  r1.antecedent = {Step::prop({0, 0}), Step::prop({0, 17, {Hedge::very, Hedge::somewhat}}), Step::op(Connective::or_),
-                   Step::prop({1, 0, {Hedge::not_}}), Step::op(Connective::and_)};
+  r1.antecedent = {Step::prop({0, 0}), Step::prop({0, 17, {Hedge::very, Hedge::somewhat}}),
+                   Step::op(Connective::or_), Step::prop({1, 0, {Hedge::not_}}), Step::op(Connective::and_)};
   r1.consequent = {{0, 0}, {1, 0}};
   r1.weight = third;
   fuzzy::Rule r2;  // if a is extremely seldom bin or (b is x and a is any) then w is very m
@@ -943,44 +988,61 @@ TEST_CASE("fcl: malformed inputs name the line and column", "[fcl]") {
       {replaced(g, "Triangle 0 0 1;", "Triangle 0 1;"), 10, 15,
        "term 'low' of input 'x': Triangle takes 3 parameters (a b c) and an optional height, found 2"},
       {replaced(g, "IF x IS low", "IF xx IS low"), 24, 15, "unknown input variable 'xx' (did you mean 'x'?)"},
-      {replaced(g, "THEN y IS big", "THEN y IS bigg"), 25, 35, "unknown term 'bigg' of output 'y' (did you mean 'big'?)"},
-      {replaced(g, "Triangle 0 0 1;", "Triangle 0 0.5x 1;"), 10, 26, "expected a parameter of Triangle (a number), found '0.5x'"},
-      {replaced(g, "Triangle 0 0 1;", "Triangle 0 nan 1;"), 10, 26, "term 'low' of input 'x': NaN is not allowed as a parameter"},
+      {replaced(g, "THEN y IS big", "THEN y IS bigg"), 25, 35,
+       "unknown term 'bigg' of output 'y' (did you mean 'big'?)"},
+      {replaced(g, "Triangle 0 0 1;", "Triangle 0 0.5x 1;"), 10, 26,
+       "expected a parameter of Triangle (a number), found '0.5x'"},
+      {replaced(g, "Triangle 0 0 1;", "Triangle 0 nan 1;"), 10, 26,
+       "term 'low' of input 'x': NaN is not allowed as a parameter"},
       {replaced(g, "TERM high := (0, 0) (1, 1);", "TERM low := (0, 0) (1, 1);"), 11, 8,
        "duplicate term 'low' in input 'x' (first at line 10)"},
-      {replaced(g, "  y : REAL;\n", "  y : REAL;\n  x : REAL;\n"), 7, 3, "variable 'x' is declared twice (first at line 3)"},
-      {replaced(g, "RANGE := (0 .. 1);", "RANGE := (1 .. 1);"), 9, 12, "empty range of input 'x': both ends are 1"},
-      {replaced(g, "RANGE := (0 .. 10);", "RANGE := (10 .. 0);"), 14, 12, "inverted range of output 'y': 10 is above 0"},
+      {replaced(g, "  y : REAL;\n", "  y : REAL;\n  x : REAL;\n"), 7, 3,
+       "variable 'x' is declared twice (first at line 3)"},
+      {replaced(g, "RANGE := (0 .. 1);", "RANGE := (1 .. 1);"), 9, 12,
+       "empty range of input 'x': both ends are 1"},
+      {replaced(g, "RANGE := (0 .. 10);", "RANGE := (10 .. 0);"), 14, 12,
+       "inverted range of output 'y': 10 is above 0"},
       // missing section: a declared output without its DEFUZZIFY
       {replaced(g, "  y : REAL;\n", "  y : REAL;\n  z : REAL;\n"), 7, 3, "output 'z' has no DEFUZZIFY block"},
       {replaced(g, "FUZZIFY x\n", "FUZIFY x\n"), 8, 1, "(did you mean 'FUZZIFY'?)"},
       // binary garbage
       {std::string("FUNCTION_BLOCK junk\n\x01\xfe\xff\x00garbage", 29), 2, 1, "unexpected byte 0x01"},
-      {std::string("\x7f" "ELF\x02\x01\x01"), 1, 1, "unexpected byte 0x7F"},
+      {std::string("\x7f"
+                   "ELF\x02\x01\x01"),
+       1, 1, "unexpected byte 0x7F"},
       {"", 1, 1, "empty file: expected FUNCTION_BLOCK"},
       {replaced(g, "IF x IS low THEN", "IF NOT (x IS low OR x IS high) THEN"), 24, 29,
        "NOT ( ... ) is supported around one condition"},
       // errors inside translated rules map back to the .fcl column
       {replaced(g, "IF x IS low THEN y IS small;", "IF NOT (x IS lowe) THEN y IS small;"), 24, 25,
        "unknown term 'lowe' of input 'x' (did you mean 'low'?)"},
-      {replaced(g, "THEN y IS small;", "THEN y IS small, x IS low;"), 24, 41, "input variable 'x' used in a conclusion"},
+      {replaced(g, "THEN y IS small;", "THEN y IS small, x IS low;"), 24, 41,
+       "input variable 'x' used in a conclusion"},
       {replaced(g, "THEN y IS small;", "THEN y IS small WITH 2;"), 24, 45, "weight 2 is outside [0, 1]"},
-      {replaced(g, "IF x IS low THEN", "IF x IS low, x IS high THEN"), 24, 23, "unexpected ',' in a condition"},
+      {replaced(g, "IF x IS low THEN", "IF x IS low, x IS high THEN"), 24, 23,
+       "unexpected ',' in a condition"},
       {replaced(g, "IF x IS low THEN", "IF x low THEN"), 24, 17, "missing 'is' after 'x', found 'low'"},
-      {replaced(g, "Triangle 0 0 1;", "Triangle 0 0 1 0.5;"), 10, 30, "a height other than 1 (0.5) is not supported"},
+      {replaced(g, "Triangle 0 0 1;", "Triangle 0 0 1 0.5;"), 10, 30,
+       "a height other than 1 (0.5) is not supported"},
       {replaced(g, "TERM small := Triangle 0 0 10;", "TERM small := Linear 1 2 3;"), 15, 17,
-       "Linear takes one coefficient per input and a constant (2 numbers for the 1 inputs declared), found 3"},
+       "Linear takes one coefficient per input and a constant (2 numbers for the 1 inputs declared), found "
+       "3"},
       {replaced(g, "TERM high := (0, 0) (1, 1);", "TERM high := Function x * 2;"), 11, 16,
        "Function terms are Takagi-Sugeno conclusions and belong to outputs"},
-      {replaced(g, "METHOD : COG;", "METHOD : COGG;"), 17, 12, "unknown defuzzification method 'COGG' in METHOD (did you mean 'COG'?)"},
-      {replaced(g, "ACCU : MAX;", "ACCU : MAXX;"), 18, 10, "unknown accumulation method 'MAXX' in ACCU (did you mean 'MAX'?)"},
+      {replaced(g, "METHOD : COG;", "METHOD : COGG;"), 17, 12,
+       "unknown defuzzification method 'COGG' in METHOD (did you mean 'COG'?)"},
+      {replaced(g, "ACCU : MAX;", "ACCU : MAXX;"), 18, 10,
+       "unknown accumulation method 'MAXX' in ACCU (did you mean 'MAX'?)"},
       {replaced(g, "DEFAULT := 5;", "DEFAULT := inf;"), 19, 14, "the default value must be finite or nan"},
-      {replaced(g, "RANGE := (0 .. 1);", "RANGE := (0 .. nan);"), 9, 18, "NaN is not allowed as the upper end of the range"},
+      {replaced(g, "RANGE := (0 .. 1);", "RANGE := (0 .. nan);"), 9, 18,
+       "NaN is not allowed as the upper end of the range"},
       {replaced(g, "  RANGE := (0 .. 1);\n", "  RANGE := (0 .. 1); TERM a := 1; RANGE := (0 .. 2);\n"), 9, 35,
        "duplicate RANGE in input 'x' (first at line 9)"},
       {replaced(g, "ACCU : MAX;", "ACCU : MAX TERM"), 18, 14, "expected ';' after ACCU, found 'TERM'"},
-      {replaced(g, "  RULE 2 :", "  RULE 1 :"), 25, 8, "duplicate rule number 1 in RULEBLOCK 'rules' (first at line 24)"},
-      {replaced(g, "FUZZIFY x\n", "DEFUZZIFY x\n"), 8, 11, "x is declared in VAR_INPUT (line 3): use FUZZIFY"},
+      {replaced(g, "  RULE 2 :", "  RULE 1 :"), 25, 8,
+       "duplicate rule number 1 in RULEBLOCK 'rules' (first at line 24)"},
+      {replaced(g, "FUZZIFY x\n", "DEFUZZIFY x\n"), 8, 11,
+       "x is declared in VAR_INPUT (line 3): use FUZZIFY"},
       {replaced(g, "  x : REAL;", "  x : BOOL;"), 3, 7, "unsupported type 'BOOL' (fuzzy variables are REAL)"},
   };
   for (const Case& c : cases) {
@@ -996,12 +1058,15 @@ TEST_CASE("fcl: malformed inputs name the line and column", "[fcl]") {
 }
 
 TEST_CASE("fcl: comments, an unclosed comment and a missing file", "[fcl]") {
-  const std::string commented = std::string("// fuzzylite's header comment\n# another\n(* and the standard's,\n   on two lines *)\n") + good;
+  const std::string commented =
+      std::string("// fuzzylite's header comment\n# another\n(* and the standard's,\n   on two lines *)\n") +
+      good;
   REQUIRE_NOTHROW(fuzzy::read_fcl(commented, "c.fcl"));
   const fuzzy::Error e = read_error(replaced(good, "END_FUNCTION_BLOCK", "(* open\nEND_FUNCTION_BLOCK"));
   REQUIRE(e.location());
   CHECK(e.location()->line == 27);
   CHECK(e.location()->column == 1);
   CHECK(e.message() == "comment '(*' is never closed with '*)'");
-  CHECK_THROWS_WITH(fuzzy::read_fcl_file("/nonexistent/x.fcl"), Catch::Contains("cannot read FCL file '/nonexistent/x.fcl'"));
+  CHECK_THROWS_WITH(fuzzy::read_fcl_file("/nonexistent/x.fcl"),
+                    Catch::Contains("cannot read FCL file '/nonexistent/x.fcl'"));
 }

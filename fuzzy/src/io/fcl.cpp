@@ -31,12 +31,12 @@
 #include <variant>
 #include <vector>
 
+#include "../text.hpp"
 #include "fuzzy/analysis.hpp"
 #include "fuzzy/error.hpp"
 #include "fuzzy/membership.hpp"
 #include "fuzzy/rule_parser.hpp"
 #include "fuzzy/variable.hpp"
-#include "../text.hpp"
 
 namespace fuzzy {
 namespace {
@@ -183,14 +183,16 @@ struct Token {
   int line = 1;
   int column = 1;
 
-  bool is(std::string_view keyword) const noexcept {
-    return kind == Kind::word && iequal(text, keyword);
-  }
+  bool is(std::string_view keyword) const noexcept { return kind == Kind::word && iequal(text, keyword); }
   bool sym(std::string_view s) const noexcept { return kind == Kind::symbol && text == s; }
 };
 
-bool is_letter(char c) noexcept { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
-bool is_digit(char c) noexcept { return c >= '0' && c <= '9'; }
+bool is_letter(char c) noexcept {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
+}
+bool is_digit(char c) noexcept {
+  return c >= '0' && c <= '9';
+}
 
 std::string describe(const Token& t) {
   if (t.kind == Token::Kind::end) return "the end of the file";
@@ -227,9 +229,7 @@ class Lexer {
     return at(t.line, t.column + static_cast<int>(t.text.size()));
   }
 
-  [[noreturn]] void fail(const Token& t, const std::string& message) const {
-    throw Error(message, at(t));
-  }
+  [[noreturn]] void fail(const Token& t, const std::string& message) const { throw Error(message, at(t)); }
 
   Token next() {
     skip_blanks();
@@ -271,7 +271,8 @@ class Lexer {
       return take(n, Token::Kind::number);
     }
     if (text_.substr(pos_, 2) == ":=" || text_.substr(pos_, 2) == "..") return take(2, Token::Kind::symbol);
-    if (c == ':' || c == ';' || c == '(' || c == ')' || c == ',' || c == '|') return take(1, Token::Kind::symbol);
+    if (c == ':' || c == ';' || c == '(' || c == ')' || c == ',' || c == '|')
+      return take(1, Token::Kind::symbol);
     const auto u = static_cast<unsigned char>(c);
     if (u < 0x20 || u >= 0x7F) {
       char hex[8];
@@ -306,7 +307,8 @@ class Lexer {
       ++n;
     }
     std::string_view raw = text_.substr(pos_, n);
-    while (!raw.empty() && (raw.back() == ' ' || raw.back() == '\t' || raw.back() == '\r')) raw.remove_suffix(1);
+    while (!raw.empty() && (raw.back() == ' ' || raw.back() == '\t' || raw.back() == '\r'))
+      raw.remove_suffix(1);
     advance(raw.size());
     t.text = raw;
     return {raw, t};
@@ -402,8 +404,8 @@ bool parse_number(std::string_view s, double& out) noexcept {
 /// A rule as collected in its RULEBLOCK, parsed once every variable is known.
 struct PendingRule {
   std::size_t block = 0;
-  Token keyword;               ///< RULE
-  std::vector<Token> tokens;   ///< from IF to the last token before ';' / the end of the rule
+  Token keyword;              ///< RULE
+  std::vector<Token> tokens;  ///< from IF to the last token before ';' / the end of the rule
 };
 
 struct DeclaredVariable {
@@ -413,8 +415,8 @@ struct DeclaredVariable {
   std::optional<Token> block;  ///< its FUZZIFY / DEFUZZIFY
 };
 
-const char* const block_keywords[] = {"VAR_INPUT", "VAR_OUTPUT", "FUZZIFY", "DEFUZZIFY", "RULEBLOCK",
-                                      "END_FUNCTION_BLOCK"};
+const char* const block_keywords[] = {"VAR_INPUT", "VAR_OUTPUT", "FUZZIFY",
+                                      "DEFUZZIFY", "RULEBLOCK",  "END_FUNCTION_BLOCK"};
 
 bool is_block_keyword(const Token& t) noexcept {
   for (const char* k : block_keywords)
@@ -422,7 +424,9 @@ bool is_block_keyword(const Token& t) noexcept {
   return t.is("VAR") || t.is("OPTION") || t.is("FUNCTION_BLOCK");
 }
 
-std::string first_at(const Token& t) { return " (first at line " + std::to_string(t.line) + ")"; }
+std::string first_at(const Token& t) {
+  return " (first at line " + std::to_string(t.line) + ")";
+}
 
 class Reader {
  public:
@@ -432,8 +436,10 @@ class Reader {
     Token t = lex_.next();
     if (t.kind == Token::Kind::end) lex_.fail(t, "empty file: expected FUNCTION_BLOCK");
     if (!t.is("FUNCTION_BLOCK")) {
-      lex_.fail(t, "expected FUNCTION_BLOCK at the start of the file, found " + describe(t) +
-                       (t.kind == Token::Kind::word ? suggest(t.text, std::vector<std::string>{"FUNCTION_BLOCK"}) : ""));
+      lex_.fail(t,
+                "expected FUNCTION_BLOCK at the start of the file, found " + describe(t) +
+                    (t.kind == Token::Kind::word ? suggest(t.text, std::vector<std::string>{"FUNCTION_BLOCK"})
+                                                 : ""));
     }
     const Token start = t;
     {
@@ -458,14 +464,16 @@ class Reader {
       } else if (t.is("RULEBLOCK")) {
         read_ruleblock(t);
       } else if (t.is("VAR")) {
-        lex_.fail(t, "VAR blocks (internal variables) are not supported: declare VAR_INPUT and VAR_OUTPUT only");
+        lex_.fail(t,
+                  "VAR blocks (internal variables) are not supported: declare VAR_INPUT and VAR_OUTPUT only");
       } else if (t.is("OPTION")) {
         lex_.fail(t, "OPTION blocks (manufacturer-specific settings) are not supported");
       } else {
         std::vector<std::string> known(std::begin(block_keywords), std::end(block_keywords));
-        lex_.fail(t, "expected a block (VAR_INPUT, VAR_OUTPUT, FUZZIFY, DEFUZZIFY, RULEBLOCK) or "
-                     "END_FUNCTION_BLOCK, found " + describe(t) +
-                         (t.kind == Token::Kind::word ? suggest(t.text, known) : ""));
+        lex_.fail(t,
+                  "expected a block (VAR_INPUT, VAR_OUTPUT, FUZZIFY, DEFUZZIFY, RULEBLOCK) or "
+                  "END_FUNCTION_BLOCK, found " +
+                      describe(t) + (t.kind == Token::Kind::word ? suggest(t.text, known) : ""));
       }
     }
     optional_semicolon();
@@ -558,8 +566,8 @@ class Reader {
     for (;;) {
       Token t = lex_.next();
       if (t.kind == Token::Kind::end) {
-        lex_.fail(t, "missing END_VAR (the file ends inside the " + std::string(opener.text) +
-                         " of line " + std::to_string(opener.line) + ")");
+        lex_.fail(t, "missing END_VAR (the file ends inside the " + std::string(opener.text) + " of line " +
+                         std::to_string(opener.line) + ")");
       }
       if (t.is("END_VAR")) {
         optional_semicolon();
@@ -573,7 +581,8 @@ class Reader {
         names.push_back(t);
         const Token sep = lex_.next();
         if (sep.sym(":")) break;
-        if (!sep.sym(",")) lex_.fail(sep, "expected ':' and the type after " + describe(t) + ", found " + describe(sep));
+        if (!sep.sym(","))
+          lex_.fail(sep, "expected ':' and the type after " + describe(t) + ", found " + describe(sep));
         t = lex_.next();
       }
       const Token type = next_tracked();
@@ -639,10 +648,12 @@ class Reader {
     expect_symbol("..", "between the ends of the range");
     const double hi = expect_number("the upper end of the range");
     const Token close = expect_symbol(")", "after the range");
-    if (!std::isfinite(lo) || !std::isfinite(hi)) lex_.fail(lo_token, "the range of " + where + " must be finite");
+    if (!std::isfinite(lo) || !std::isfinite(hi))
+      lex_.fail(lo_token, "the range of " + where + " must be finite");
     if (lo == hi) lex_.fail(open, "empty range of " + where + ": both ends are " + format_number(lo));
     if (lo > hi) {
-      lex_.fail(open, "inverted range of " + where + ": " + format_number(lo) + " is above " + format_number(hi));
+      lex_.fail(open,
+                "inverted range of " + where + ": " + format_number(lo) + " is above " + format_number(hi));
     }
     v.min = lo;
     v.max = hi;
@@ -694,8 +705,10 @@ class Reader {
       return term;
     }
     if (first.kind != Token::Kind::word) {
-      lex_.fail(first, "expected a membership function (a number, points '(x, y) ...' or a type such as "
-                       "Triangle), found " + describe(first));
+      lex_.fail(first,
+                "expected a membership function (a number, points '(x, y) ...' or a type such as "
+                "Triangle), found " +
+                    describe(first));
     }
     lex_.next();
     const TermClass* cls = find_term_class(first.text);
@@ -737,8 +750,8 @@ class Reader {
                             (cls->ours == "points" && params.size() % 2 == 1 && params.size() > 1);
     if (has_height) {
       if (params.back() != 1.0) {
-        lex_.fail(at.back(), who + ": a height other than 1 (" + format_number(params.back()) +
-                                 ") is not supported");
+        lex_.fail(at.back(),
+                  who + ": a height other than 1 (" + format_number(params.back()) + ") is not supported");
       }
       params.pop_back();
     }
@@ -798,8 +811,8 @@ class Reader {
     for (;;) {
       const Token t = lex_.next();
       if (t.kind == Token::Kind::end || is_block_keyword(t)) {
-        lex_.fail(t, "missing END_FUZZIFY of '" + v.name + "' (FUZZIFY at line " + std::to_string(opener.line) +
-                         ") before " + describe(t));
+        lex_.fail(t, "missing END_FUZZIFY of '" + v.name + "' (FUZZIFY at line " +
+                         std::to_string(opener.line) + ") before " + describe(t));
       }
       if (t.is("END_FUZZIFY")) break;
       if (t.is("RANGE")) {
@@ -814,10 +827,11 @@ class Reader {
         once(seen, t, where);
         read_enabled();
       } else {
-        lex_.fail(t, "unexpected " + describe(t) + " in FUZZIFY (expected RANGE, TERM, LOCK or END_FUZZIFY)" +
-                         (t.kind == Token::Kind::word
-                              ? suggest(t.text, std::vector<std::string>{"RANGE", "TERM", "LOCK", "END_FUZZIFY"})
-                              : ""));
+        lex_.fail(t,
+                  "unexpected " + describe(t) + " in FUZZIFY (expected RANGE, TERM, LOCK or END_FUZZIFY)" +
+                      (t.kind == Token::Kind::word
+                           ? suggest(t.text, std::vector<std::string>{"RANGE", "TERM", "LOCK", "END_FUZZIFY"})
+                           : ""));
       }
     }
     optional_semicolon();
@@ -866,10 +880,12 @@ class Reader {
         once(seen, t, where);
         read_enabled();
       } else {
-        const std::vector<std::string> known{"RANGE", "TERM", "METHOD", "ACCU", "DEFAULT", "LOCK", "END_DEFUZZIFY"};
-        lex_.fail(t, "unexpected " + describe(t) +
-                         " in DEFUZZIFY (expected RANGE, TERM, METHOD, ACCU, DEFAULT, LOCK or END_DEFUZZIFY)" +
-                         (t.kind == Token::Kind::word ? suggest(t.text, known) : ""));
+        const std::vector<std::string> known{"RANGE",   "TERM", "METHOD",       "ACCU",
+                                             "DEFAULT", "LOCK", "END_DEFUZZIFY"};
+        lex_.fail(t,
+                  "unexpected " + describe(t) +
+                      " in DEFUZZIFY (expected RANGE, TERM, METHOD, ACCU, DEFAULT, LOCK or END_DEFUZZIFY)" +
+                      (t.kind == Token::Kind::word ? suggest(t.text, known) : ""));
       }
     }
     optional_semicolon();
@@ -917,8 +933,9 @@ class Reader {
         } else if (const auto* s = std::get_if<Singleton>(&t.mf)) {
           lo = std::min(lo, s->value), hi = std::max(hi, s->value);
         } else {
-          lex_.fail(opener, where + " has no RANGE (required when terms are not points or singletons: "
-                                    "RANGE := (min .. max);)");
+          lex_.fail(opener, where +
+                                " has no RANGE (required when terms are not points or singletons: "
+                                "RANGE := (min .. max);)");
         }
       }
       if (!(lo < hi)) lex_.fail(opener, where + " has no RANGE and its terms span no interval");
@@ -976,16 +993,19 @@ class Reader {
         const Token num = lex_.next();
         long long n = 0;
         const auto [ptr, ec] = std::from_chars(num.text.data(), num.text.data() + num.text.size(), n);
-        if (num.kind != Token::Kind::number || ec != std::errc() || ptr != num.text.data() + num.text.size() || n < 0)
+        if (num.kind != Token::Kind::number || ec != std::errc() ||
+            ptr != num.text.data() + num.text.size() || n < 0)
           lex_.fail(num, "expected the rule's number after RULE, found " + describe(num));
         if (const auto it = numbers.find(n); it != numbers.end())
-          lex_.fail(num, "duplicate rule number " + std::to_string(n) + " in " + where + first_at(it->second));
+          lex_.fail(num,
+                    "duplicate rule number " + std::to_string(n) + " in " + where + first_at(it->second));
         numbers.emplace(n, num);
         expect_symbol(":", "after the rule's number");
         read_rule(t, index);
       } else {
         const std::vector<std::string> known{"AND", "OR", "ACT", "ACCU", "RULE", "END_RULEBLOCK"};
-        lex_.fail(t, "unexpected " + describe(t) + " in RULEBLOCK (expected AND, OR, ACT, ACCU, RULE or END_RULEBLOCK)" +
+        lex_.fail(t, "unexpected " + describe(t) +
+                         " in RULEBLOCK (expected AND, OR, ACT, ACCU, RULE or END_RULEBLOCK)" +
                          (t.kind == Token::Kind::word ? suggest(t.text, known) : ""));
       }
     }
@@ -1017,10 +1037,11 @@ class Reader {
       }
       if (!r.tokens.empty() && t.line != r.tokens.back().line) {
         const Token& b = r.tokens.back();
-        const bool open = depth > 0 || b.sym("(") || b.sym(",") ||
-                          (b.kind == Token::Kind::word &&
-                           (b.is("IF") || b.is("THEN") || b.is("AND") || b.is("OR") || b.is("IS") || b.is("NOT") ||
-                            b.is("WITH") || b.is("VERY") || b.is("SOMEWHAT") || b.is("EXTREMELY") || b.is("SELDOM")));
+        const bool open =
+            depth > 0 || b.sym("(") || b.sym(",") ||
+            (b.kind == Token::Kind::word &&
+             (b.is("IF") || b.is("THEN") || b.is("AND") || b.is("OR") || b.is("IS") || b.is("NOT") ||
+              b.is("WITH") || b.is("VERY") || b.is("SOMEWHAT") || b.is("EXTREMELY") || b.is("SELDOM")));
         if (!open || t.is("RULE") || t.is("END_RULEBLOCK") || is_block_keyword(t)) break;
         if (t.kind == Token::Kind::word) {  // "AND : MIN" on the next line is a setting, not a continuation
           const Token n = peek_second();
@@ -1096,8 +1117,9 @@ class Reader {
           i = k - 1;
           continue;
         }
-        lex_.fail(tok, "NOT before a parenthesised condition is supported around one 'variable IS term' "
-                       "only (write 'variable IS NOT term')");
+        lex_.fail(tok,
+                  "NOT before a parenthesised condition is supported around one 'variable IS term' "
+                  "only (write 'variable IS NOT term')");
       }
       if (tok.sym(",")) {
         if (!consequent) lex_.fail(tok, "unexpected ',' in a condition (join conditions with AND or OR)");
@@ -1177,13 +1199,16 @@ class Reader {
         if (r.block != a.block) continue;
         for (const Conclusion& c : r.consequent) {
           OutputVariable& o = spec_.outputs[c.variable];
-          if (const auto it = output_accu_.find(c.variable); it != output_accu_.end() && o.aggregation != a.norm) {
+          if (const auto it = output_accu_.find(c.variable);
+              it != output_accu_.end() && o.aggregation != a.norm) {
             lex_.fail(a.where, "this ACCU contradicts the ACCU of output '" + o.name + "' at line " +
                                    std::to_string(it->second.line));
           }
-          if (const auto it = from_block.find(c.variable); it != from_block.end() && it->second.first != a.norm) {
-            lex_.fail(a.where, "this ACCU contradicts the ACCU at line " + std::to_string(it->second.second.line) +
-                                   " for output '" + o.name + "' (an output accumulates one way)");
+          if (const auto it = from_block.find(c.variable);
+              it != from_block.end() && it->second.first != a.norm) {
+            lex_.fail(a.where, "this ACCU contradicts the ACCU at line " +
+                                   std::to_string(it->second.second.line) + " for output '" + o.name +
+                                   "' (an output accumulates one way)");
           }
           from_block.emplace(c.variable, std::make_pair(a.norm, a.where));
           o.aggregation = a.norm;
@@ -1233,7 +1258,9 @@ class Reader {
   throw Error("cannot write FCL: " + message);
 }
 
-std::string num(double v) { return format_number(v); }
+std::string num(double v) {
+  return format_number(v);
+}
 
 std::string write_term(const Term& t, const std::string& owner, std::size_t inputs) {
   const std::string who = "term '" + t.name + "' of " + owner;
@@ -1277,7 +1304,8 @@ void write_hedges(std::string& out, const std::vector<Hedge>& hedges, const std:
 /// A rule in FCL (fuzzylite's lower-case spelling, which the standard's case-insensitive keywords
 /// allow): parentheses where the postfix form needs them, hedges by name.
 std::string write_rule(const Rule& r, const EngineSpec& spec, std::size_t index) {
-  const std::string who = "rule " + std::to_string(index + 1) + (r.where.line > 0 ? " (line " + std::to_string(r.where.line) + ")" : "");
+  const std::string who = "rule " + std::to_string(index + 1) +
+                          (r.where.line > 0 ? " (line " + std::to_string(r.where.line) + ")" : "");
   struct Part {
     std::string text;
     bool is_or = false;
@@ -1295,7 +1323,8 @@ std::string write_rule(const Rule& r, const EngineSpec& spec, std::size_t index)
       std::string text = var + " is ";
       write_hedges(text, p.hedges, who);
       if (p.term == no_term) {
-        if (p.hedges.empty() || p.hedges.back().kind() != Hedge::any) refuse(who + ": a condition has no term");
+        if (p.hedges.empty() || p.hedges.back().kind() != Hedge::any)
+          refuse(who + ": a condition has no term");
         text.pop_back();
       } else {
         if (p.term >= terms.size()) refuse(who + ": a condition names a term index outside '" + var + "'");
@@ -1324,8 +1353,9 @@ std::string write_rule(const Rule& r, const EngineSpec& spec, std::size_t index)
     if (c.variable >= spec.outputs.size() || c.term >= spec.outputs[c.variable].terms.size())
       refuse(who + ": a conclusion names an output or term outside the engine");
     if (!c.hedges.empty() && spec.conclusion_hedges != ConclusionHedges::degree) {
-      refuse(who + ": hedges on a conclusion with conclusion_hedges = reshape (FCL's reader, fuzzylite, "
-                   "applies them to the rule's degree)");
+      refuse(who +
+             ": hedges on a conclusion with conclusion_hedges = reshape (FCL's reader, fuzzylite, "
+             "applies them to the rule's degree)");
     }
     if (i) out += " and ";
     out += spec.outputs[c.variable].name + " is ";
@@ -1358,17 +1388,20 @@ EngineSpec read_fcl_file(const std::string& path) {
 }
 
 std::string write_fcl(const EngineSpec& spec) {
-  if (!plain_name(spec.name)) refuse("engine name '" + spec.name + "' cannot be written after FUNCTION_BLOCK");
+  if (!plain_name(spec.name))
+    refuse("engine name '" + spec.name + "' cannot be written after FUNCTION_BLOCK");
   if (spec.sugeno != SugenoSemantics::rules) {
     for (const OutputVariable& o : spec.outputs) {
       if (!is_integral(o.defuzzifier)) {
-        refuse("output '" + o.name + "': Sugeno semantics 'locations' (Octave's) has no FCL form; FCL readers "
+        refuse("output '" + o.name +
+               "': Sugeno semantics 'locations' (Octave's) has no FCL form; FCL readers "
                "average over rules");
       }
     }
   }
   std::ostringstream out;
-  out << "// IEC 61131-7 FCL written by fuzzytrack; named terms, hedges and extra operators in fuzzylite 6.0's dialect.\n\n";
+  out << "// IEC 61131-7 FCL written by fuzzytrack; named terms, hedges and extra operators in fuzzylite "
+         "6.0's dialect.\n\n";
   out << "FUNCTION_BLOCK " << spec.name << "\n\n";
   auto names = [&](const auto& vars, const char* kind) {
     out << kind << "\n";
@@ -1388,12 +1421,14 @@ std::string write_fcl(const EngineSpec& spec) {
     range(v.min, v.max);
     for (const Term& t : v.terms) {
       if (std::holds_alternative<Linear>(t.mf) || std::holds_alternative<Function>(t.mf))
-        refuse("term '" + t.name + "' of " + who + ": " + std::string(type_name(t.mf)) + " terms belong to outputs");
+        refuse("term '" + t.name + "' of " + who + ": " + std::string(type_name(t.mf)) +
+               " terms belong to outputs");
       out << write_term(t, who, spec.inputs.size());
     }
     const OutOfRange o = v.out_of_range.value_or(spec.out_of_range);
     if (o == OutOfRange::error)
-      refuse(who + ": out_of_range = error has no FCL form (FCL inputs extrapolate, or clamp with LOCK : RANGE)");
+      refuse(who +
+             ": out_of_range = error has no FCL form (FCL inputs extrapolate, or clamp with LOCK : RANGE)");
     if (o == OutOfRange::clamp) out << "  LOCK : RANGE;\n";
     out << "END_FUZZIFY\n\n";
   }
@@ -1433,8 +1468,10 @@ std::string write_fcl(const EngineSpec& spec) {
       refuse("rule block '" + block.name + "' is not an identifier");
     out << "RULEBLOCK " << block.name << "\n";
     auto tnorm = [&](const char* key, const std::optional<TNorm>& set, TNorm engine, TNorm def) {
-      if (set) out << "  " << key << " : " << code_of(tnorm_names, *set) << ";\n";
-      else if (explicit_all || engine != def) out << "  " << key << " : " << code_of(tnorm_names, engine) << ";\n";
+      if (set)
+        out << "  " << key << " : " << code_of(tnorm_names, *set) << ";\n";
+      else if (explicit_all || engine != def)
+        out << "  " << key << " : " << code_of(tnorm_names, engine) << ";\n";
     };
     tnorm("AND", block.conjunction, spec.conjunction, defaults.conjunction);
     if (block.disjunction) {
@@ -1446,7 +1483,8 @@ std::string write_fcl(const EngineSpec& spec) {
     std::size_t number = 0;
     for (std::size_t i = 0; i < spec.rules.size(); ++i) {
       const Rule& r = spec.rules[i];
-      if (r.block >= blocks.size()) refuse("rule " + std::to_string(i + 1) + " names a rule block outside the engine");
+      if (r.block >= blocks.size())
+        refuse("rule " + std::to_string(i + 1) + " names a rule block outside the engine");
       if (r.block != b) continue;
       out << "  RULE " << ++number << " : " << write_rule(r, spec, i) << ";\n";
     }
