@@ -1021,6 +1021,16 @@ TEST_CASE("fcl: malformed inputs name the line and column", "[fcl]") {
       {replaced(g, "THEN y IS small;", "THEN y IS small WITH 2;"), 24, 45, "weight 2 is outside [0, 1]"},
       {replaced(g, "IF x IS low THEN", "IF x IS low, x IS high THEN"), 24, 23,
        "unexpected ',' in a condition"},
+      {replaced(g, "THEN y IS small;", "THEN;"), 24, 28,
+       "expected a conclusion 'output is term', found the end of the rule"},
+      // a rule continued on the next line: the error is on its second line
+      {replaced(g, "IF x IS low THEN", "IF x IS low AND\n      x IS hihg THEN"), 25, 12,
+       "unknown term 'hihg' of input 'x' (did you mean 'high'?)"},
+      // the position quoted inside the message is moved to the .fcl too
+      {replaced(g, "IF x IS low THEN", "IF (x IS low THEN"), 24, 25,
+       "unbalanced parentheses: missing ')' before 'THEN' to close the '(' at line 24, column 15"},
+      {replaced(g, "THEN y IS small;", "THEN y IS small WITH 0.5 0.7;"), 24, 49,
+       "unexpected '0.7' after the weight"},
       {replaced(g, "IF x IS low THEN", "IF x low THEN"), 24, 17, "missing 'is' after 'x', found 'low'"},
       {replaced(g, "Triangle 0 0 1;", "Triangle 0 0 1 0.5;"), 10, 30,
        "a height other than 1 (0.5) is not supported"},

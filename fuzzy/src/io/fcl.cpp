@@ -1132,11 +1132,12 @@ class Reader {
   }
 
   /// Moves an error of the native parser (line 1, a column of `n.text`) to the .fcl token.
-  SourceLocation locate(const Native& n, const Error& e, const PendingRule& r) const {
-    if (!e.location() || e.location()->column <= 0) return lex_.at(r.tokens.front());
-    const std::size_t c = static_cast<std::size_t>(e.location()->column - 1);
+  /// The .fcl position of column `column` (1-based) of `n.text`.
+  SourceLocation locate(const Native& n, int column, const PendingRule& r) const {
+    if (column <= 0) return lex_.at(r.tokens.front());
+    const std::size_t c = static_cast<std::size_t>(column - 1);
     for (const Native::Piece& p : n.pieces) {
-      if (c < p.end || c < p.begin) {
+      if (c < p.end) {
         const std::size_t into = c >= p.begin ? c - p.begin : 0;
         const bool same = n.text.substr(p.begin, p.end - p.begin) == p.source.text;
         return lex_.at(p.source.line, p.source.column + static_cast<int>(same ? into : 0));
@@ -1144,6 +1145,29 @@ class Reader {
     }
     return lex_.after(r.tokens.back());
   }
+
+  /// The native parser's error, moved to the .fcl: its position, the positions it quotes ("the
+  /// '(' at line 1, column 4") and its notion of the end of the text (the rule's end here).
+  Error relocate(const Native& n, const Error& e, const PendingRule& r) const {
+    std::string message = e.message();
+    for (const std::string_view end : {"the end of the file", "the end of the line"}) {
+      for (std::size_t at = message.find(end); at != std::string::npos; at = message.find(end, at)) {
+        message.replace(at, end.size(), "the end of the rule");
+      }
+    }
+    const std::string quoted = "line 1, column ";
+    if (const std::size_t at = message.find(quoted); at != std::string::npos) {
+      std::size_t digits = at + quoted.size();
+      int column = 0;
+      while (digits < message.size() && message[digits] >= '0' && message[digits] <= '9')
+        column = column * 10 + (message[digits++] - '0');
+      const SourceLocation loc = locate(n, column, r);
+      message.replace(at, digits - at,
+                      "line " + std::to_string(loc.line) + ", column " + std::to_string(loc.column));
+    }
+    return Error(message, locate(n, e.location() ? e.location()->column : 0, r));
+  }
+
 
   std::string rule_text(const PendingRule& r) const {
     std::string out;
@@ -1174,7 +1198,7 @@ class Reader {
       try {
         parsed = parse_rules(n.text, file_, conditions, spec_.outputs);
       } catch (const Error& e) {
-        throw Error(e.message(), locate(n, e, r));
+        throw relocate(n, e, r);
       }
       if (parsed.size() != 1) lex_.fail(r.tokens.front(), "expected one rule 'IF ... THEN ...'");
       Rule rule = std::move(parsed.front());
