@@ -960,6 +960,11 @@ TEST_CASE("fcl: the writer refuses what FCL cannot express", "[fcl]") {
   }
   {
     fuzzy::EngineSpec s = base;
+    s.outputs[0].name = "e";
+    refused(s, "two variables are named 'e'");
+  }
+  {
+    fuzzy::EngineSpec s = base;
     s.name = "two\nlines";
     refused(s, "engine name");
   }

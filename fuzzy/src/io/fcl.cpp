@@ -1427,10 +1427,12 @@ std::string write_fcl(const EngineSpec& spec) {
   out << "// IEC 61131-7 FCL written by fuzzytrack; named terms, hedges and extra operators in fuzzylite "
          "6.0's dialect.\n\n";
   out << "FUNCTION_BLOCK " << spec.name << "\n\n";
+  std::map<std::string, int> declared;  // FCL declares inputs and outputs in one name space
   auto names = [&](const auto& vars, const char* kind) {
     out << kind << "\n";
     for (const auto& v : vars) {
       if (!is_identifier(v.name)) refuse(std::string("variable '") + v.name + "' is not an identifier");
+      if (++declared[v.name] > 1) refuse("two variables are named '" + v.name + "'");
       out << "  " << v.name << ": REAL;\n";
     }
     out << "END_VAR\n\n";
