@@ -1072,6 +1072,24 @@ TEST_CASE("fcl: malformed inputs name the line and column", "[fcl]") {
   }
 }
 
+TEST_CASE("fcl: every truncation and every one-byte deletion gives a spec or a located error", "[fcl]") {
+  const std::string g = good;
+  auto check = [](const std::string& text) {
+    try {
+      (void)fuzzy::read_fcl(text, "cut.fcl");
+    } catch (const fuzzy::Error& e) {
+      INFO(e.what());
+      REQUIRE(e.location().has_value());
+      CHECK(e.location()->line >= 1);
+      CHECK(e.location()->column >= 1);
+    }
+  };
+  for (std::size_t n = 0; n < g.size(); ++n) {
+    check(g.substr(0, n));
+    check(g.substr(0, n) + g.substr(n + 1));
+  }
+}
+
 TEST_CASE("fcl: comments, an unclosed comment and a missing file", "[fcl]") {
   const std::string commented =
       std::string("// fuzzylite's header comment\n# another\n(* and the standard's,\n   on two lines *)\n") +
