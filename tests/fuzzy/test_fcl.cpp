@@ -1,5 +1,6 @@
 // Tests of fuzzy/io/fcl.hpp: fuzzylite's 18 example .fcl files (read at test time from the Debian
-// package, never copied) against fuzzylite's own import of them (its CLI exporting .fll), a file in
+// package, never copied) against fuzzylite's own import of them (its CLI exporting .fll) and against
+// the .fll twins shipped next to them, a file in
 // the standard's syntax (tests/data/fcl/standard.fcl) against the numbers written in it, read ->
 // write -> read identity to the bit, fuzzylite reading and evaluating what we write, the writer's
 // refusals, and malformed inputs with their line and column.
@@ -431,7 +432,11 @@ void check_variable(const Var& ours, const FllVariable& theirs) {
   }
 }
 
-void check_against_fuzzylite(const fuzzy::EngineSpec& spec, const Fll& fll) {
+/// `twin`: `fll` is the .fll shipped next to the .fcl, written from the same engine by fuzzylite's
+/// .fll exporter. Its FCL exporter drops two things the .fll keeps (the resolution of integral
+/// defuzzifiers, e.g. `Centroid 500`, and an input's `lock-range: true`), so there the .fcl can only
+/// give what fuzzylite's own import of it gives: 100 and extrapolation.
+void check_against_fuzzylite(const fuzzy::EngineSpec& spec, const Fll& fll, bool twin = false) {
   CHECK(spec.name == fll.name);
   CHECK(spec.out_of_range == fuzzy::OutOfRange::extrapolate);
   CHECK(spec.conclusion_hedges == fuzzy::ConclusionHedges::degree);
@@ -443,7 +448,7 @@ void check_against_fuzzylite(const fuzzy::EngineSpec& spec, const Fll& fll) {
       const fuzzy::InputVariable& x = spec.inputs[in++];
       check_variable(x, v);
       CHECK(x.out_of_range.value_or(spec.out_of_range) ==
-            (v.lock_range ? fuzzy::OutOfRange::clamp : fuzzy::OutOfRange::extrapolate));
+            (v.lock_range && !twin ? fuzzy::OutOfRange::clamp : fuzzy::OutOfRange::extrapolate));
       continue;
     }
     REQUIRE(out < spec.outputs.size());
@@ -451,7 +456,7 @@ void check_against_fuzzylite(const fuzzy::EngineSpec& spec, const Fll& fll) {
     check_variable(y, v);
     INFO("output " << y.name);
     CHECK(fll_defuzzifier(y.defuzzifier) == v.defuzzifier);
-    CHECK(y.resolution == v.resolution);
+    CHECK(y.resolution == (twin && v.resolution ? 100 : v.resolution));
     CHECK(fll_snorm(y.aggregation) == v.aggregation);
     REQUIRE(y.default_value.has_value());
     if (v.default_value == "nan") {
@@ -579,6 +584,24 @@ TEST_CASE("fcl: each example reads as fuzzylite's own import of it (CLI -> .fll)
     REQUIRE(fll.has_value());
     check_against_fuzzylite(fuzzy::read_fcl_file(p.string()), parse_fll(*fll));
   }
+}
+
+TEST_CASE("fcl: each example reads as its shipped .fll twin says", "[fcl][peers]") {
+  const std::vector<fs::path> files = example_files();
+  if (files.empty()) {
+    WARN("skipped: " << examples_dir << " not found (install the Debian package 'fuzzylite')");
+    return;
+  }
+  std::size_t twins = 0;
+  for (const fs::path& p : files) {
+    fs::path twin = p;
+    twin.replace_extension(".fll");
+    if (!fs::exists(twin)) continue;
+    INFO(p << " against " << twin);
+    ++twins;
+    check_against_fuzzylite(fuzzy::read_fcl_file(p.string()), parse_fll(slurp(twin)), true);
+  }
+  CHECK(twins == files.size());
 }
 
 TEST_CASE("fcl: numbers and names written in two example files", "[fcl][peers]") {

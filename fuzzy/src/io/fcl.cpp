@@ -1168,7 +1168,6 @@ class Reader {
     return Error(message, locate(n, e.location() ? e.location()->column : 0, r));
   }
 
-
   std::string rule_text(const PendingRule& r) const {
     std::string out;
     for (const Token& t : r.tokens) {
