@@ -1,9 +1,8 @@
 // Tests of fuzzy/io/fcl.hpp: fuzzylite's 18 example .fcl files (read at test time from the Debian
 // package, never copied) against fuzzylite's own import of them (its CLI exporting .fll) and against
-// the .fll twins shipped next to them, a file in
-// the standard's syntax (tests/data/fcl/standard.fcl) against the numbers written in it, read ->
-// write -> read identity to the bit, fuzzylite reading and evaluating what we write, the writer's
-// refusals, and malformed inputs with their line and column.
+// the .fll twins shipped next to them; a file in the standard's syntax (tests/data/fcl/standard.fcl)
+// against the numbers written in it; read -> write -> read identity to the bit; fuzzylite reading and
+// evaluating what we write; the writer's refusals; malformed inputs with their line and column.
 #include <algorithm>
 #include <array>
 #include <bit>
