@@ -32,6 +32,7 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::string data_dir = FUZZYTRACK_DATA_DIR;
+const std::string source_dir = FUZZYTRACK_SOURCE_DIR;
 const fs::path examples_dir = "/usr/share/doc/fuzzylite/examples";
 const fs::path fuzzylite_cli = "/usr/bin/fuzzylite";
 
@@ -798,6 +799,28 @@ TEST_CASE("fcl: the standard's syntax, against the numbers written in the file",
 
   // And it survives our writer to the bit.
   check_same_spec(s, fuzzy::read_fcl(fuzzy::write_fcl(s), "again.fcl"));
+}
+
+TEST_CASE("fcl: the example of docs/formats-fcl.md reads as it says", "[fcl]") {
+  const std::string doc = slurp(source_dir + "/docs/formats-fcl.md");
+  std::size_t at = doc.find("## A file");
+  REQUIRE(at != std::string::npos);
+  at = doc.find("```\n", at);
+  REQUIRE(at != std::string::npos);
+  const std::size_t end = doc.find("```", at + 4);
+  const fuzzy::EngineSpec s = fuzzy::read_fcl(doc.substr(at + 4, end - at - 4), "formats-fcl.md");
+  CHECK(s.name == "tipper");
+  REQUIRE(s.inputs.size() == 2);
+  CHECK(s.inputs[0].out_of_range == fuzzy::OutOfRange::clamp);
+  CHECK(std::get<fuzzy::Triangle>(s.inputs[0].terms[1].mf).b == 5.0);
+  REQUIRE(s.outputs.size() == 1);
+  CHECK(std::get<fuzzy::PiecewiseLinear>(s.outputs[0].terms[1].mf).points[1] ==
+        std::pair<double, double>{25, 1});
+  CHECK(*s.outputs[0].default_value == 15.0);
+  REQUIRE(s.rules.size() == 2);
+  CHECK(s.rules[1].weight == 0.5);
+  CHECK(s.rules[1].antecedent[0].proposition.hedges == std::vector<fuzzy::Hedge>{fuzzy::Hedge::not_});
+  REQUIRE_NOTHROW(fuzzy::Engine(s));
 }
 
 TEST_CASE("fcl: a spec with every feature FCL can hold round-trips to the bit", "[fcl]") {
