@@ -823,6 +823,24 @@ TEST_CASE("fcl: the example of docs/formats-fcl.md reads as it says", "[fcl]") {
   REQUIRE_NOTHROW(fuzzy::Engine(s));
 }
 
+TEST_CASE("fcl: the standard's De Morgan pairs complete a block that uses the unnamed connective", "[fcl]") {
+  // AND : PROD and a rule with OR: the OR is ASUM, PROD's pair.
+  const std::string with_or = replaced(replaced(good, "AND : MIN;", "AND : PROD;"), "IF x IS low THEN",
+                                       "IF x IS low OR x IS high THEN");
+  fuzzy::EngineSpec s = fuzzy::read_fcl(with_or, "pairs.fcl");
+  CHECK(s.blocks[0].conjunction == fuzzy::TNorm::product);
+  CHECK(s.blocks[0].disjunction == fuzzy::SNorm::probabilistic_sum);
+  // OR : BSUM and a rule with AND: the AND is BDIF.
+  const std::string with_and = replaced(replaced(good, "AND : MIN;", "OR : BSUM;"), "IF x IS low THEN",
+                                        "IF x IS low AND x IS high THEN");
+  s = fuzzy::read_fcl(with_and, "pairs.fcl");
+  CHECK(s.blocks[0].conjunction == fuzzy::TNorm::bounded_difference);
+  CHECK(s.blocks[0].disjunction == fuzzy::SNorm::bounded_sum);
+  // No rule uses OR: left unset, as written (and as fuzzylite reads it).
+  s = fuzzy::read_fcl(replaced(good, "AND : MIN;", "AND : PROD;"), "pairs.fcl");
+  CHECK(!s.blocks[0].disjunction);
+}
+
 TEST_CASE("fcl: a spec with every feature FCL can hold round-trips to the bit", "[fcl]") {
   fuzzy::EngineSpec s;
   s.name = "everything";

@@ -1240,6 +1240,68 @@ class Reader {
     }
   }
 
+  /// The standard pairs AND and OR by De Morgan (MIN with MAX, PROD with ASUM, BDIF with BSUM): a
+  /// block that names one of them and whose rules use the other gets the dual. (fuzzylite leaves the
+  /// other unset and cannot evaluate such a block; blocks that do not need it are left as written.)
+  void complete_de_morgan() {
+    for (std::size_t b = 0; b < spec_.blocks.size(); ++b) {
+      RuleBlock& block = spec_.blocks[b];
+      bool uses_and = false, uses_or = false;
+      for (const Rule& r : spec_.rules) {
+        if (r.block != b) continue;
+        for (const Step& s : r.antecedent) {
+          if (s.kind != Step::Kind::connective) continue;
+          (s.connective == Connective::and_ ? uses_and : uses_or) = true;
+        }
+      }
+      if (uses_or && !block.disjunction && block.conjunction) block.disjunction = dual(*block.conjunction);
+      if (uses_and && !block.conjunction && block.disjunction) block.conjunction = dual(*block.disjunction);
+    }
+  }
+
+  static std::optional<SNorm> dual(TNorm t) noexcept {
+    switch (t) {
+      case TNorm::minimum:
+        return SNorm::maximum;
+      case TNorm::product:
+        return SNorm::probabilistic_sum;
+      case TNorm::bounded_difference:
+        return SNorm::bounded_sum;
+      case TNorm::drastic:
+        return SNorm::drastic;
+      case TNorm::einstein:
+        return SNorm::einstein;
+      case TNorm::hamacher:
+        return SNorm::hamacher;
+      case TNorm::nilpotent_minimum:
+        return SNorm::nilpotent_maximum;
+    }
+    return std::nullopt;
+  }
+
+  static std::optional<TNorm> dual(SNorm s) noexcept {
+    switch (s) {
+      case SNorm::maximum:
+        return TNorm::minimum;
+      case SNorm::probabilistic_sum:
+        return TNorm::product;
+      case SNorm::bounded_sum:
+        return TNorm::bounded_difference;
+      case SNorm::drastic:
+        return TNorm::drastic;
+      case SNorm::einstein:
+        return TNorm::einstein;
+      case SNorm::hamacher:
+        return TNorm::hamacher;
+      case SNorm::nilpotent_maximum:
+        return TNorm::nilpotent_minimum;
+      case SNorm::normalized_sum:
+      case SNorm::unbounded_sum:
+        return std::nullopt;  // no dual t-norm
+    }
+    return std::nullopt;
+  }
+
   void finish() {
     const DeclaredVariable* missing = nullptr;  // the first one declared
     for (const auto& [name, d] : declared_) {
@@ -1252,6 +1314,7 @@ class Reader {
     }
     parse_rules_now();
     apply_block_accumulation();
+    complete_de_morgan();
     // What fuzzylite's import implies (docs/formats-fcl.md, "Semantics").
     spec_.out_of_range = OutOfRange::extrapolate;
     spec_.conclusion_hedges = ConclusionHedges::degree;
