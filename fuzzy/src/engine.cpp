@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "fuzzy/error.hpp"
+#include "fuzzy/expression.hpp"
 #include "fuzzy/rule_parser.hpp"
 
 namespace fuzzy {
@@ -210,6 +211,8 @@ struct Engine::Impl {
   bool chained = false;                       // some condition names an output
   bool stateful = false;                      // lock_previous: the workspace carries values
   std::vector<OutOfRange> input_oor;          // per input: its out-of-range rule
+  std::vector<Expression> functions;          // compiled Function terms
+  std::vector<std::size_t> term_function;     // per output term (output_offset): its function
   // Rules that are plain conjunctions naming every input once form a table indexed by the
   // tuple of their terms: only the rules of the nonzero terms are visited.
   struct RuleTable {
@@ -416,6 +419,25 @@ OutOfRange parse_out_of_range(std::string_view n) {
   throw Error("unknown out-of-range policy '" + std::string(n) + "'" + suggest(n, known));
 }
 
+SugenoSemantics parse_sugeno_semantics(std::string_view n) {
+  if (n == "rules") return SugenoSemantics::rules;
+  if (n == "locations") return SugenoSemantics::locations;
+  static const std::vector<std::string> names{"rules", "locations"};
+  throw Error("unknown Sugeno semantics '" + std::string(n) + "' (rules or locations)" + suggest(n, names));
+}
+std::string_view name(SugenoSemantics s) noexcept { return s == SugenoSemantics::rules ? "rules" : "locations"; }
+
+ConclusionHedges parse_conclusion_hedges(std::string_view n) {
+  if (n == "reshape") return ConclusionHedges::reshape;
+  if (n == "degree") return ConclusionHedges::degree;
+  static const std::vector<std::string> names{"reshape", "degree"};
+  throw Error("unknown conclusion-hedge semantics '" + std::string(n) + "' (reshape or degree)" +
+              suggest(n, names));
+}
+std::string_view name(ConclusionHedges c) noexcept {
+  return c == ConclusionHedges::reshape ? "reshape" : "degree";
+}
+
 namespace {
 Error rule_error(const Rule& r, std::string msg) {
   if (r.where.line > 0 || !r.where.file.empty()) return Error(std::move(msg), r.where);
@@ -502,10 +524,30 @@ Engine::Engine(EngineSpec spec) {
                                   " (no constant) or " + std::to_string(ni + 1));
         }
       }
-      if (std::holds_alternative<Function>(t.mf)) {
-        throw term_error(t, "function term '" + t.name + "' of output '" + o.name +
-                                "' is not supported by this build");
+    }
+  }
+  // Function terms: formulas over the inputs, then the outputs (their latest values).
+  std::vector<std::string> variable_names;
+  for (const auto& v : spec.inputs) variable_names.push_back(v.name);
+  for (const auto& v : spec.outputs) variable_names.push_back(v.name);
+  for (const auto& o : spec.outputs) {
+    for (const auto& t : o.terms) {
+      const auto* f = std::get_if<Function>(&t.mf);
+      if (f == nullptr) {
+        m.term_function.push_back(no_term);
+        continue;
       }
+      try {
+        m.functions.push_back(Expression::parse(f->formula, variable_names));
+      } catch (const Error& e) {
+        const int column = e.location() ? e.location()->column : 0;
+        throw term_error(t, "in the formula of term '" + t.name + "' of output '" + o.name + "' (\"" +
+                                f->formula + "\", column " + std::to_string(column) + "): " + e.message());
+      }
+      for (std::size_t u : m.functions.back().uses()) {
+        if (u >= spec.inputs.size()) m.stateful = true;  // reads an output's latest value
+      }
+      m.term_function.push_back(m.functions.size() - 1);
     }
   }
   for (const auto& v : spec.inputs) m.input_oor.push_back(v.out_of_range.value_or(spec.out_of_range));
@@ -2009,6 +2051,11 @@ double Engine::Impl::weighted(std::size_t o, Workspace& ws, std::size_t n) const
       double acc = lin->coefficients.size() > ni ? lin->coefficients[ni] : 0.0;
       for (std::size_t i = 0; i < ni; ++i) acc += lin->coefficients[i] * ws.x_[i];
       z[k] = acc;
+    } else if (std::holds_alternative<Function>(mf)) {
+      const std::size_t ni = spec.inputs.size();
+      std::copy(ws.x_.begin(), ws.x_.end(), ws.vars_.begin());
+      std::copy(ws.values_.begin(), ws.values_.end(), ws.vars_.begin() + static_cast<std::ptrdiff_t>(ni));
+      z[k] = functions[term_function[output_offset[o] + slots[ws.act_slot_[k]].term]].evaluate(ws.vars_);
     } else {
       z[k] = compat ? tsukamoto_fuzzylite(mf, w[k], ov.min, ov.max) : tsukamoto(mf, w[k], ov.min, ov.max);
     }

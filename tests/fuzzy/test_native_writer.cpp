@@ -659,7 +659,7 @@ TEST_CASE("the writers refuse only what a description cannot hold, naming it", "
 TEST_CASE("read_any_engine and write_any_engine go by the extension", "[fuzzy][description][writer]") {
   const fuzzy::EngineSpec kp = fuzzy::read_engine_spec(source_dir + "/rules/paper/kp.ini");
   TempDir dir;
-  CHECK(fuzzy::engine_file_extensions() == std::vector<std::string>{".ini", ".json", ".xml", ".fis"});
+  CHECK(fuzzy::engine_file_extensions() == std::vector<std::string>{".ini", ".json", ".xml", ".fis", ".fll", ".fcl"});
 
   SECTION(".ini: the description and its rule file; upper case too") {
     const std::string path = (dir.path / "KP.INI").string();
@@ -689,7 +689,7 @@ TEST_CASE("read_any_engine and write_any_engine go by the extension", "[fuzzy][d
         } catch (const fuzzy::Error& e) {
           CHECK_THAT(e.message(), Catch::Contains(path));
           CHECK_THAT(e.message(), Catch::Contains(name == std::string("kp") ? "no extension" : "unsupported extension"));
-          CHECK_THAT(e.message(), Catch::Contains("(known: .ini, .json, .xml, .fis"));
+          CHECK_THAT(e.message(), Catch::Contains("(known: .ini, .json, .xml, .fis, .fll, .fcl)"));
         }
       }
     }

@@ -17,7 +17,9 @@
 /// Order of checks: the whole file's syntax first, then the sections and keys in file order, then
 /// the variables, then the rule files (against the variables just read).
 #include "fuzzy/io/description.hpp"
+#include "fuzzy/io/fcl.hpp"
 #include "fuzzy/io/fis.hpp"
+#include "fuzzy/io/fll.hpp"
 
 // Boost.PropertyTree's JSON parser includes the deprecated <boost/bind.hpp>; keep it quiet.
 #ifndef BOOST_BIND_GLOBAL_PLACEHOLDERS
@@ -471,24 +473,6 @@ std::string where_it_belongs(std::string_view key, std::string_view section) {
   return s + (owners.size() == 1 ? " sections have it)" : " have it)");
 }
 
-// The names of SugenoSemantics and ConclusionHedges (as engine.hpp's parse_/name functions).
-const std::vector<std::string> sugeno_names{"rules", "locations"};
-const std::vector<std::string> conclusion_hedges_names{"reshape", "degree"};
-
-SugenoSemantics to_sugeno(std::string_view s) {
-  if (s == "rules") return SugenoSemantics::rules;
-  if (s == "locations") return SugenoSemantics::locations;
-  throw Error("unknown Sugeno semantics '" + std::string(s) + "' (rules or locations)" +
-              suggest(s, sugeno_names));
-}
-
-ConclusionHedges to_conclusion_hedges(std::string_view s) {
-  if (s == "reshape") return ConclusionHedges::reshape;
-  if (s == "degree") return ConclusionHedges::degree;
-  throw Error("unknown conclusion-hedge semantics '" + std::string(s) + "' (reshape or degree)" +
-              suggest(s, conclusion_hedges_names));
-}
-
 class Interpreter {
  public:
   explicit Interpreter(const Document& doc) : doc_(doc) {}
@@ -670,9 +654,9 @@ class Interpreter {
         else if (k == "integration")
           spec_.integration = parse_integration(s);
         else if (k == "sugeno")
-          spec_.sugeno = to_sugeno(s);
+          spec_.sugeno = parse_sugeno_semantics(s);
         else if (k == "conclusion_hedges")
-          spec_.conclusion_hedges = to_conclusion_hedges(s);
+          spec_.conclusion_hedges = parse_conclusion_hedges(s);
       } catch (const Error& e) {
         throw relocate(e, n, Part::value, offset);
       }
@@ -1126,9 +1110,9 @@ std::vector<Section> sections_of(const EngineSpec& spec, const std::vector<std::
                     {"out_of_range", "", std::string(name(spec.out_of_range))},
                     {"integration", "", std::string(name(spec.integration))},
                     {"resolution", "", std::to_string(spec.resolution)},
-                    {"sugeno", "", sugeno_names[static_cast<std::size_t>(spec.sugeno)]},
+                    {"sugeno", "", std::string(name(spec.sugeno))},
                     {"conclusion_hedges", "",
-                     conclusion_hedges_names[static_cast<std::size_t>(spec.conclusion_hedges)]}};
+                     std::string(name(spec.conclusion_hedges))}};
   if (spec.blocks.empty()) add_rules(engine, spec, 0, files, format);
   out.push_back(std::move(engine));
 
@@ -1334,21 +1318,25 @@ std::vector<std::string> write_native(const EngineSpec& spec, const std::string&
 }
 
 std::vector<std::string> engine_file_extensions() {
-  return {".ini", ".json", ".xml", ".fis"};
+  return {".ini", ".json", ".xml", ".fis", ".fll", ".fcl"};
 }
 
 EngineSpec read_any_engine(const std::string& path) {
   const std::string ext = lowercase(std::filesystem::path(path).extension().string());
   if (ext == ".ini" || ext == ".json" || ext == ".xml") return read_engine_spec(path);
   if (ext == ".fis") return read_fis_file(path);
+  if (ext == ".fll") return read_fll_file(path);
+  if (ext == ".fcl") return read_fcl_file(path);
   throw Error(unsupported_extension(path, "read"));
 }
 
 std::vector<std::string> write_any_engine(const EngineSpec& spec, const std::string& path) {
   const std::string ext = lowercase(std::filesystem::path(path).extension().string());
   if (ext == ".ini") return write_native(spec, path);
-  if (ext == ".fis") {
-    write_text_file(path, write_fis(spec));
+  if (ext == ".fis" || ext == ".fll" || ext == ".fcl") {
+    // Rendered first: a feature the format cannot express throws before anything is written.
+    const std::string text = ext == ".fis" ? write_fis(spec) : ext == ".fll" ? write_fll(spec) : write_fcl(spec);
+    write_text_file(path, text);
     return {path};
   }
   if (ext != ".json" && ext != ".xml") throw Error(unsupported_extension(path, "write"));

@@ -158,12 +158,8 @@ bool is_sugeno_term(const Membership& mf) noexcept {
          std::holds_alternative<Function>(mf);
 }
 
-/// Terms Tsukamoto inference inverts (fuzzylite's monotonic terms; fuzzy::is_monotonic's list).
-bool tsukamoto_term(const Membership& mf) noexcept {
-  return std::holds_alternative<Ramp>(mf) || std::holds_alternative<Sigmoid>(mf) ||
-         std::holds_alternative<SShape>(mf) || std::holds_alternative<ZShape>(mf) ||
-         std::holds_alternative<Concave>(mf);
-}
+/// Terms Tsukamoto inference inverts (fuzzylite's monotonic terms).
+bool tsukamoto_term(const Membership& mf) noexcept { return is_monotonic(mf); }
 
 // ------------------------------------------------------------------------------------------------
 // Text helpers
