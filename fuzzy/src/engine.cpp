@@ -332,10 +332,10 @@ struct Engine::Impl {
     for (std::size_t c = r.concl_begin; c < r.concl_end; ++c) {
       double d = cumulative ? carried : degree;
       if (degree > 0.0) {
+        // No firing threshold after the hedges: fuzzylite adds the hedged degree as it is.
         for (std::size_t h = concl_hedge_end[c]; h > concl_hedge_begin[c]; --h) {
           d = concl_inverse[c] ? apply_inverse(hedges[h - 1], d) : apply(hedges[h - 1], d);
         }
-        if (!(d > fire)) d = 0.0;
       }
       carried = d;
       ws.activation_[c] = d;
@@ -1330,38 +1330,63 @@ struct AreaVisitor {  // bisector, second pass: find where the cumulative area r
   }
 };
 
-struct MaxVisitor {  // smallest and largest maximiser; values compared with a relative 1e-12
+struct MaxVisitor {  // the set where μ is maximal; values compared with a relative 1e-12
   double height = -1.0, smallest = nan, largest = nan;
-  void point(double z, double v) noexcept {
-    const double tol = 1e-12 * std::max(1.0, std::fabs(height));
-    if (v > height + tol) {
+  double length = 0.0, moment = 0.0;    // of the flat pieces at the height (its measure)
+  double points = 0.0, point_sum = 0.0; // of the isolated maximisers (when it has no length)
+  bool at(double v) const noexcept { return v >= height - 1e-12 * std::max(1.0, std::fabs(height)); }
+  void raise(double v) noexcept {
+    if (v > height + 1e-12 * std::max(1.0, std::fabs(height))) {
       height = v;
-      smallest = largest = z;
-    } else if (v >= height - tol) {
-      if (v > height) height = v;
-      largest = std::max(largest, z);
-      smallest = std::min(smallest, z);
+      smallest = largest = nan;
+      length = moment = points = point_sum = 0.0;
+      last = nan;
+    } else if (v > height) {
+      height = v;
     }
+  }
+  double last = nan;  // the last point counted (consecutive pieces share their ends)
+  void point(double z, double v) noexcept {
+    raise(v);
+    if (!at(v)) return;
+    largest = std::isnan(largest) ? z : std::max(largest, z);
+    smallest = std::isnan(smallest) ? z : std::min(smallest, z);
+    if (z == last) return;
+    last = z;
+    points += 1.0;
+    point_sum += z;
+  }
+  void flat(double a, double b) noexcept {  // [a, b] lies at the height
+    length += b - a;
+    moment += 0.5 * (a + b) * (b - a);
   }
   void linear(double a, double b, double fa, double fb) noexcept {
     point(a, fa);
     point(b, fb);
+    if (b > a && at(fa) && at(fb)) flat(a, b);
   }
   template <class F>
   void smooth(double a, double b, double, double, F&& f) noexcept {
     // Accepted intervals are small near the kinks, where plateaus begin and end (the kinks
     // themselves are interval ends): sample the ends and the middle.
-    point(a, f(a));
-    point(0.5 * (a + b), f(0.5 * (a + b)));
-    point(b, f(b));
+    const double fa = f(a), fm = f(0.5 * (a + b)), fb = f(b);
+    point(a, fa);
+    point(0.5 * (a + b), fm);
+    point(b, fb);
+    if (b > a && at(fa) && at(fm) && at(fb)) flat(a, b);
   }
   template <class F>
   void poly(double a, double b, int, F&& f) noexcept {
     // 1 − Π(1 − f_k) with f_k linear: Π of non-negative linear functions is log-concave, so the
-    // maximum of the aggregate on a piece is at one of its ends.
-    point(a, f(a));
-    point(b, f(b));
+    // maximum of the aggregate on a piece is at one of its ends; it is flat there when the middle
+    // is at the height too.
+    const double fa = f(a), fm = f(0.5 * (a + b)), fb = f(b);
+    point(a, fa);
+    point(b, fb);
+    if (b > a && at(fa) && at(fm) && at(fb)) flat(a, b);
   }
+  /// The mean of the maximising set: of its length where it has some, else of its points.
+  double mean() const noexcept { return length > 0.0 ? moment / length : point_sum / points; }
 };
 
 }  // namespace
@@ -1690,7 +1715,7 @@ double Engine::Impl::exact_or_adaptive(std::size_t o, Workspace& ws, std::size_t
       if (!(m.height > 0.0)) return fallback(o, ws);
       if (ov.defuzzifier == Defuzzifier::smallest_of_maximum) return m.smallest;
       if (ov.defuzzifier == Defuzzifier::largest_of_maximum) return m.largest;
-      return 0.5 * (m.smallest + m.largest);
+      return m.mean();
     }
     default: return fallback(o, ws);
   }

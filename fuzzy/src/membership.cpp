@@ -459,16 +459,19 @@ bool is_monotonic(const Membership& mf) noexcept {
 }
 
 namespace {
-double sigmoid_inverse(const Sigmoid& g, double w, double lo, double hi) noexcept {
-  if (w == 1.0) return g.slope >= 0.0 ? hi : lo;
-  if (w == 0.0) return g.slope >= 0.0 ? lo : hi;
+// fuzzylite's: w within eps of 1 (0) is the end of the range the sigmoid rises to (from); else the
+// inverse, wherever it falls.
+double sigmoid_inverse(const Sigmoid& g, double w, double lo, double hi, double eps) noexcept {
+  if (w == 1.0 || std::fabs(w - 1.0) < eps) return g.slope >= 0.0 ? hi : lo;
+  if (w == 0.0 || std::fabs(w) < eps) return g.slope >= 0.0 ? lo : hi;
   return g.inflection + std::log(1.0 / w - 1.0) / -g.slope;
 }
 }  // namespace
 
 double tsukamoto(const Membership& mf, double w, double lo, double hi) noexcept {
   if (const auto* r = std::get_if<Ramp>(&mf)) return (r->end - r->start) * w + r->start;
-  if (const auto* g = std::get_if<Sigmoid>(&mf)) return sigmoid_inverse(*g, w, lo, hi);
+  // A sigmoid never reaches 0 or 1: its inverse is kept inside the output range.
+  if (const auto* g = std::get_if<Sigmoid>(&mf)) return std::clamp(sigmoid_inverse(*g, w, lo, hi, 0.0), lo, hi);
   if (const auto* sh = std::get_if<SShape>(&mf)) {
     const double d = sh->end - sh->start;
     return w <= 0.5 ? sh->start + d * std::sqrt(0.5 * w) : sh->end - d * std::sqrt(0.5 * (1.0 - w));
@@ -500,6 +503,7 @@ double tsukamoto_fuzzylite(const Membership& mf, double w, double lo, double hi)
   if (const auto* c = std::get_if<Concave>(&mf)) {
     return (c->inflection - c->end) / membership(mf, w, eps) + 2.0 * c->end - c->inflection;
   }
+  if (const auto* g = std::get_if<Sigmoid>(&mf)) return sigmoid_inverse(*g, w, lo, hi, eps);
   return tsukamoto(mf, w, lo, hi);
 }
 

@@ -29,8 +29,9 @@ add_executable(peer_compare peer_compare.cpp)
 target_link_libraries(peer_compare PRIVATE fuzzy::fuzzy fuzzytrack_warnings)
 set(fl_examples /usr/share/doc/fuzzylite/examples)
 # The 18 fuzzylite examples with a .fld table (folder/name), and the outputs whose exact value is
-# comparable with fuzzylite at resolution 1e6 (all, except where fuzzylite's Tsukamoto inverse of
-# SShape, ZShape and Concave is not the inverse; docs/defuzzification.md).
+# comparable with fuzzylite at resolution 1e6: all, except where fuzzylite's definition differs
+# (docs/defuzzification.md): its Tsukamoto inverse of SShape, ZShape and Concave is not the
+# inverse and it leaves a sigmoid's unclamped; its mean of maximum is the first plateau's middle.
 set(fl_cases hybrid/ObstacleAvoidance hybrid/tipper mamdani/AllTerms mamdani/Laundry
     mamdani/ObstacleAvoidance mamdani/SimpleDimmer mamdani/SimpleDimmerChained
     mamdani/SimpleDimmerInverse mamdani/octave/investment_portfolio
@@ -38,7 +39,8 @@ set(fl_cases hybrid/ObstacleAvoidance hybrid/tipper mamdani/AllTerms mamdani/Lau
     takagi-sugeno/approximation takagi-sugeno/octave/cubic_approximator
     takagi-sugeno/octave/heart_disease_risk takagi-sugeno/octave/linear_tip_calculator
     takagi-sugeno/octave/sugeno_tip_calculator tsukamoto/tsukamoto)
-set(exact_outputs_tsukamoto_tsukamoto Ramps Sigmoids)
+set(exact_outputs_tsukamoto_tsukamoto Ramps)
+set(exact_outputs_mamdani_Laundry Cycle)
 function(peer_test name)
   cmake_parse_arguments(P "" "ENGINE;REF;REF_ENGINE;COMPAT;RESOLUTION;TOL" "OUTPUTS" ${ARGN})
   add_test(NAME conformance:${name}
@@ -56,8 +58,17 @@ foreach(case ${fl_cases})
   # The exact mode against fuzzylite at resolution 1e6 (tests/data/fuzzylite_examples).
   peer_test(fuzzylite_exact_${id} ENGINE ${base}.fll REF ${data}/fuzzylite_examples/${id}.csv TOL 1e-5
             OUTPUTS ${exact_outputs_${id}})
-  # The .fis and .fcl twins that fuzzylite exported agree with the .fll (same sampling for all).
+  # The .fis and .fcl twins that fuzzylite exported agree with the .fll (same sampling for all),
+  # except the .fis twins that do not hold the same engine (docs/interoperability.md):
+  # conditions on outputs (Laundry, SimpleDimmerChained, SimpleDimmerInverse: fuzzylite wrote
+  # rules without conditions, which the reader refuses with their line and column), lock-previous
+  # (approximation: dropped by fuzzylite's exporter) and hedges (investment_portfolio,
+  # sugeno_tip_calculator: the .fis code .3 is μ³ in MATLAB and Octave, which the reader follows,
+  # where fuzzylite reads its own "extremely").
   foreach(twin fis fcl)
+    if(twin STREQUAL "fis" AND id MATCHES "Laundry|SimpleDimmerChained|SimpleDimmerInverse|approximation|investment_portfolio|sugeno_tip")
+      continue()
+    endif()
     peer_test(fuzzylite_twin_${twin}_${id} ENGINE ${base}.${twin} REF ${base}.fld REF_ENGINE ${base}.fll
               COMPAT fuzzylite RESOLUTION 1000 TOL 1e-9)
   endforeach()
