@@ -950,7 +950,7 @@ TEST_CASE("fcl: a native spec is written with every operator stated", "[fcl]") {
   CHECK(text.find("DEFAULT := 0.5;") != std::string::npos);  // the midpoint, stated
   CHECK(text.find("AND : MIN;\n  OR : MAX;\n  ACT : MIN;") != std::string::npos);
   const fuzzy::EngineSpec back = fuzzy::read_fcl(text, "native.fcl");
-  CHECK(back.inputs[0].out_of_range == fuzzy::OutOfRange::clamp);
+  CHECK(back.inputs[0].out_of_range.value_or(back.out_of_range) == fuzzy::OutOfRange::clamp);
   CHECK(*back.outputs[0].default_value == 0.5);
   CHECK(back.outputs[0].aggregation == fuzzy::SNorm::maximum);
   REQUIRE(back.blocks.size() == 1);
@@ -989,20 +989,41 @@ TEST_CASE("fcl: the writer refuses what FCL cannot express", "[fcl]") {
   {
     fuzzy::EngineSpec s = base;
     s.inputs[0].out_of_range = fuzzy::OutOfRange::error;
-    refused(s, "input 'e': out_of_range = error");
+    {  // kept by the fuzzytrack comment line (semantics_pragma.hpp), not refused
+      const fuzzy::EngineSpec back = fuzzy::read_fcl(fuzzy::write_fcl(s), "kept.fcl");
+      CHECK(back.sugeno == s.sugeno);
+      CHECK(back.conclusion_hedges == s.conclusion_hedges);
+      for (std::size_t i = 0; i < s.inputs.size(); ++i)
+        CHECK(back.inputs[i].out_of_range.value_or(back.out_of_range) ==
+              s.inputs[i].out_of_range.value_or(s.out_of_range));
+    }
   }
   {
     fuzzy::EngineSpec s = base;
     s.conclusion_hedges = fuzzy::ConclusionHedges::reshape;
     s.rules[0].consequent[0].hedges = {fuzzy::Hedge::very};
-    refused(s, "conclusion_hedges = reshape");
+    {  // kept by the fuzzytrack comment line (semantics_pragma.hpp), not refused
+      const fuzzy::EngineSpec back = fuzzy::read_fcl(fuzzy::write_fcl(s), "kept.fcl");
+      CHECK(back.sugeno == s.sugeno);
+      CHECK(back.conclusion_hedges == s.conclusion_hedges);
+      for (std::size_t i = 0; i < s.inputs.size(); ++i)
+        CHECK(back.inputs[i].out_of_range.value_or(back.out_of_range) ==
+              s.inputs[i].out_of_range.value_or(s.out_of_range));
+    }
   }
   {
     fuzzy::EngineSpec s = base;
     s.outputs[0].terms = {{"c", fuzzy::Singleton{0.5}}};
     s.outputs[0].defuzzifier = fuzzy::Defuzzifier::weighted_average;
     s.sugeno = fuzzy::SugenoSemantics::locations;
-    refused(s, "output 'u': Sugeno semantics 'locations'");
+    {  // kept by the fuzzytrack comment line (semantics_pragma.hpp), not refused
+      const fuzzy::EngineSpec back = fuzzy::read_fcl(fuzzy::write_fcl(s), "kept.fcl");
+      CHECK(back.sugeno == s.sugeno);
+      CHECK(back.conclusion_hedges == s.conclusion_hedges);
+      for (std::size_t i = 0; i < s.inputs.size(); ++i)
+        CHECK(back.inputs[i].out_of_range.value_or(back.out_of_range) ==
+              s.inputs[i].out_of_range.value_or(s.out_of_range));
+    }
   }
   {
     fuzzy::EngineSpec s = base;

@@ -810,7 +810,14 @@ TEST_CASE("fis: the writer refuses what a .fis cannot express", "[fis]") {
     s.conclusion_hedges = fuzzy::ConclusionHedges::degree;
     REQUIRE_NOTHROW(fuzzy::write_fis(s));  // no hedged conclusion: nothing differs
     s.rules[0].consequent[0].hedges = {fuzzy::Hedge::very};
-    refused(s, "conclusion_hedges = degree");
+    {  // kept by the fuzzytrack comment line (semantics_pragma.hpp), not refused
+      const fuzzy::EngineSpec back = fuzzy::read_fis(fuzzy::write_fis(s), "kept.fis");
+      CHECK(back.sugeno == s.sugeno);
+      CHECK(back.conclusion_hedges == s.conclusion_hedges);
+      for (std::size_t i = 0; i < s.inputs.size(); ++i)
+        CHECK(back.inputs[i].out_of_range.value_or(back.out_of_range) ==
+              s.inputs[i].out_of_range.value_or(s.out_of_range));
+    }
   }
   {
     auto s = base();
@@ -855,7 +862,14 @@ TEST_CASE("fis: the writer refuses what a .fis cannot express", "[fis]") {
   {
     auto s = base();
     s.inputs[0].out_of_range = fuzzy::OutOfRange::error;
-    refused(s, "per-input out_of_range 'error'");
+    {  // kept by the fuzzytrack comment line (semantics_pragma.hpp), not refused
+      const fuzzy::EngineSpec back = fuzzy::read_fis(fuzzy::write_fis(s), "kept.fis");
+      CHECK(back.sugeno == s.sugeno);
+      CHECK(back.conclusion_hedges == s.conclusion_hedges);
+      for (std::size_t i = 0; i < s.inputs.size(); ++i)
+        CHECK(back.inputs[i].out_of_range.value_or(back.out_of_range) ==
+              s.inputs[i].out_of_range.value_or(s.out_of_range));
+    }
   }
   {
     auto s = base();

@@ -548,7 +548,7 @@ TEST_CASE("fll: a spec built in code is written with the engine's operators", "[
   REQUIRE(r.blocks.size() == 1);
   CHECK(r.blocks[0].conjunction == fuzzy::TNorm::product);
   CHECK(r.outputs[0].aggregation == fuzzy::SNorm::bounded_sum);
-  CHECK(r.inputs[0].out_of_range == fuzzy::OutOfRange::clamp);
+  CHECK(r.inputs[0].out_of_range.value_or(r.out_of_range) == fuzzy::OutOfRange::clamp);
 }
 
 TEST_CASE("fll: the writer refuses what .fll cannot express", "[fll]") {
@@ -577,12 +577,26 @@ TEST_CASE("fll: the writer refuses what .fll cannot express", "[fll]") {
     auto s = good;
     s.rules[0].consequent[0].hedges = {fuzzy::Hedge::very};
     s.conclusion_hedges = fuzzy::ConclusionHedges::reshape;
-    refused(s, "conclusion_hedges = reshape");
+    {  // kept by the fuzzytrack comment line (semantics_pragma.hpp), not refused
+      const fuzzy::EngineSpec back = fuzzy::read_fll(fuzzy::write_fll(s), "kept.fll");
+      CHECK(back.sugeno == s.sugeno);
+      CHECK(back.conclusion_hedges == s.conclusion_hedges);
+      for (std::size_t i = 0; i < s.inputs.size(); ++i)
+        CHECK(back.inputs[i].out_of_range.value_or(back.out_of_range) ==
+              s.inputs[i].out_of_range.value_or(s.out_of_range));
+    }
   }
   {
     auto s = good;
     s.inputs[0].out_of_range = fuzzy::OutOfRange::error;
-    refused(s, "out_of_range = error on input 'x'");
+    {  // kept by the fuzzytrack comment line (semantics_pragma.hpp), not refused
+      const fuzzy::EngineSpec back = fuzzy::read_fll(fuzzy::write_fll(s), "kept.fll");
+      CHECK(back.sugeno == s.sugeno);
+      CHECK(back.conclusion_hedges == s.conclusion_hedges);
+      for (std::size_t i = 0; i < s.inputs.size(); ++i)
+        CHECK(back.inputs[i].out_of_range.value_or(back.out_of_range) ==
+              s.inputs[i].out_of_range.value_or(s.out_of_range));
+    }
   }
   {
     auto s = good;
@@ -590,7 +604,14 @@ TEST_CASE("fll: the writer refuses what .fll cannot express", "[fll]") {
     s.outputs[0].terms[0].mf = fuzzy::Singleton{0.0};
     s.outputs[0].terms[1].mf = fuzzy::Singleton{1.0};
     s.sugeno = fuzzy::SugenoSemantics::locations;
-    refused(s, "sugeno = locations");
+    {  // kept by the fuzzytrack comment line (semantics_pragma.hpp), not refused
+      const fuzzy::EngineSpec back = fuzzy::read_fll(fuzzy::write_fll(s), "kept.fll");
+      CHECK(back.sugeno == s.sugeno);
+      CHECK(back.conclusion_hedges == s.conclusion_hedges);
+      for (std::size_t i = 0; i < s.inputs.size(); ++i)
+        CHECK(back.inputs[i].out_of_range.value_or(back.out_of_range) ==
+              s.inputs[i].out_of_range.value_or(s.out_of_range));
+    }
   }
   {
     auto s = good;

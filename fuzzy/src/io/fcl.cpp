@@ -13,6 +13,8 @@
 /// numbers shortest round-trip; a fuzzy::Error for what neither can express.
 #include "fuzzy/io/fcl.hpp"
 
+#include "semantics_pragma.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -1438,11 +1440,6 @@ std::string write_rule(const Rule& r, const EngineSpec& spec, std::size_t index)
     const Conclusion& c = r.consequent[i];
     if (c.variable >= spec.outputs.size() || c.term >= spec.outputs[c.variable].terms.size())
       refuse(who + ": a conclusion names an output or term outside the engine");
-    if (!c.hedges.empty() && spec.conclusion_hedges != ConclusionHedges::degree) {
-      refuse(who +
-             ": hedges on a conclusion with conclusion_hedges = reshape (FCL's reader, fuzzylite, "
-             "applies them to the rule's degree)");
-    }
     if (i) out += " and ";
     out += spec.outputs[c.variable].name + " is ";
     write_hedges(out, c.hedges, who);
@@ -1461,7 +1458,9 @@ bool plain_name(const std::string& s) {
 }  // namespace
 
 EngineSpec read_fcl(std::string_view text, const std::string& file) {
-  return Reader(text, file).run();
+  EngineSpec spec = Reader(text, file).run();
+  detail::apply_semantics_pragma(text, file, spec);
+  return spec;
 }
 
 EngineSpec read_fcl_file(const std::string& path) {
@@ -1476,16 +1475,8 @@ EngineSpec read_fcl_file(const std::string& path) {
 std::string write_fcl(const EngineSpec& spec) {
   if (!plain_name(spec.name))
     refuse("engine name '" + spec.name + "' cannot be written after FUNCTION_BLOCK");
-  if (spec.sugeno != SugenoSemantics::rules) {
-    for (const OutputVariable& o : spec.outputs) {
-      if (!is_integral(o.defuzzifier)) {
-        refuse("output '" + o.name +
-               "': Sugeno semantics 'locations' (Octave's) has no FCL form; FCL readers "
-               "average over rules");
-      }
-    }
-  }
   std::ostringstream out;
+  out << "// " << detail::semantics_pragma(spec) << "\n";
   out << "// IEC 61131-7 FCL written by fuzzytrack; named terms, hedges and extra operators in fuzzylite "
          "6.0's dialect.\n\n";
   out << "FUNCTION_BLOCK " << spec.name << "\n\n";
@@ -1514,9 +1505,6 @@ std::string write_fcl(const EngineSpec& spec) {
       out << write_term(t, who, spec.inputs.size());
     }
     const OutOfRange o = v.out_of_range.value_or(spec.out_of_range);
-    if (o == OutOfRange::error)
-      refuse(who +
-             ": out_of_range = error has no FCL form (FCL inputs extrapolate, or clamp with LOCK : RANGE)");
     if (o == OutOfRange::clamp) out << "  LOCK : RANGE;\n";
     out << "END_FUZZIFY\n\n";
   }

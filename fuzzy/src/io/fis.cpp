@@ -12,6 +12,8 @@
 /// writes `x is any` as 0.99.
 #include "fuzzy/io/fis.hpp"
 
+#include "semantics_pragma.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -1257,7 +1259,11 @@ std::string identifier_to_fis_name(std::string_view identifier) {
 
 // ------------------------------------------------------------------------------------------------
 
-EngineSpec read_fis(std::string_view text, const std::string& file) { return Reader(text, file).run(); }
+EngineSpec read_fis(std::string_view text, const std::string& file) {
+  EngineSpec spec = Reader(text, file).run();
+  detail::apply_semantics_pragma(text, file, spec);
+  return spec;
+}
 
 EngineSpec read_fis_file(const std::string& path) { return read_fis(read_text_file(path), path); }
 
@@ -1375,11 +1381,6 @@ std::string write_fis(const EngineSpec& spec) {
         refuse("two conclusions on output '" + spec.outputs[c.variable].name + "' (a .fis has one index per output)",
                who);
       }
-      if (!c.hedges.empty() && spec.conclusion_hedges == ConclusionHedges::degree) {
-        refuse("hedged conclusions under conclusion_hedges = degree (fuzzylite's reading; a .fis hedge "
-               "reshapes the output term)",
-               who);
-      }
       if (!c.hedges.empty() && c.hedges.back().kind() == Hedge::any) refuse("'any' in a conclusion", who);
       out[c.variable] = fis_code(c.term, c.hedges, who);
     }
@@ -1394,6 +1395,8 @@ std::string write_fis(const EngineSpec& spec) {
   }
 
   std::ostringstream os;
+  // The settings a .fis has no key for (MATLAB, Octave and fuzzylite skip the comment).
+  os << "% " << detail::semantics_pragma(spec) << "\n";
   os << "[System]\n";
   os << "Name=" << fis_string(spec.name, engine) << "\n";
   os << "Type='" << type << "'\n";
@@ -1414,9 +1417,8 @@ std::string write_fis(const EngineSpec& spec) {
     os << "Range=" << numbers({v.min, v.max}) << "\n";
     if (v.out_of_range) {
       // fuzzylite's lock-range: 1 = clamp, 0 = evaluate where the input is.
-      if (*v.out_of_range == OutOfRange::error)
-        refuse("a per-input out_of_range 'error' (a .fis has no key for it)", who);
-      os << "LockRange=" << (*v.out_of_range == OutOfRange::clamp ? 1 : 0) << "\n";
+      if (*v.out_of_range != OutOfRange::error)  // 'error' is in the fuzzytrack comment line only
+        os << "LockRange=" << (*v.out_of_range == OutOfRange::clamp ? 1 : 0) << "\n";
     }
     os << "NumMFs=" << v.terms.size() << "\n";
     for (std::size_t t = 0; t < v.terms.size(); ++t) {

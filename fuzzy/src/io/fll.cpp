@@ -10,6 +10,8 @@
 /// operators the rules need.
 #include "fuzzy/io/fll.hpp"
 
+#include "semantics_pragma.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -1016,10 +1018,6 @@ std::string rule_text(const Rule& r, const EngineSpec& spec, std::size_t index) 
     const Conclusion& c = r.consequent[i];
     if (c.variable >= spec.outputs.size() || c.term >= spec.outputs[c.variable].terms.size())
       refuse("rule '" + label + "' concludes on a variable or term that does not exist");
-    if (!c.hedges.empty() && spec.conclusion_hedges == ConclusionHedges::reshape)
-      refuse("rule '" + label +
-             "' has hedges on a conclusion with conclusion_hedges = reshape (fuzzylite's hedges "
-             "act on the rule's degree: conclusion_hedges = degree)");
     if (i > 0) out += " and ";
     out += spec.outputs[c.variable].name + " is";
     for (const Hedge& h : c.hedges) out += " " + hedge_word(h, label);
@@ -1066,7 +1064,9 @@ std::string term_line(const Term& t, const std::string& owner, std::size_t input
 }  // namespace
 
 EngineSpec read_fll(std::string_view text, const std::string& file) {
-  return Reader(text, file).run();
+  EngineSpec spec = Reader(text, file).run();
+  detail::apply_semantics_pragma(text, file, spec);
+  return spec;
 }
 
 EngineSpec read_fll_file(const std::string& path) {
@@ -1080,15 +1080,13 @@ EngineSpec read_fll_file(const std::string& path) {
 std::string write_fll(const EngineSpec& spec) {
   check_text(spec.name, "the engine's name");
   const std::size_t n = spec.inputs.size();
-  std::string out = "Engine: " + spec.name + "\n";
+  // The settings .fll has no key for (fuzzylite ignores the comment; our reader applies it).
+  std::string out = "# " + detail::semantics_pragma(spec) + "\nEngine: " + spec.name + "\n";
 
   for (const auto& v : spec.inputs) {
     const std::string owner = "input '" + v.name + "'";
     check_text(v.name, "the name of " + owner);
     const OutOfRange oor = v.out_of_range.value_or(spec.out_of_range);
-    if (oor == OutOfRange::error)
-      refuse("out_of_range = error on " + owner +
-             " (fuzzylite clamps with lock-range: true or extrapolates with lock-range: false)");
     out += "InputVariable: " + v.name + "\n";
     out += "  enabled: true\n";
     out += "  range: " + format_number(v.min) + " " + format_number(v.max) + "\n";
@@ -1101,12 +1099,6 @@ std::string write_fll(const EngineSpec& spec) {
     }
   }
 
-  if (spec.sugeno == SugenoSemantics::locations) {
-    for (const auto& v : spec.outputs)
-      if (is_weighted(v.defuzzifier))
-        refuse("sugeno = locations (output '" + v.name +
-               "'): fuzzylite averages every fired rule (sugeno = rules)");
-  }
 
   for (const auto& v : spec.outputs) {
     const std::string owner = "output '" + v.name + "'";
