@@ -22,3 +22,32 @@ if(FUZZYTRACK_BUILD_ROBOT AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/track_main.cpp)
     install(TARGETS track RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   endif()
 endif()
+
+# Robustness ensembles and tuning (docs/robustness.md). `ensemble_mpi` is the same program split
+# over MPI ranks (libopenmpi-dev); MPI stays in this app target, never in robot::robot.
+if(FUZZYTRACK_BUILD_ROBOT AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ensemble_main.cpp)
+  find_package(Threads REQUIRED)
+  add_executable(ensemble ensemble_main.cpp)
+  target_link_libraries(ensemble PRIVATE robot::robot fuzzy::fuzzy CLI11::CLI11 nlohmann_json::nlohmann_json
+                                         Threads::Threads fuzzytrack_warnings)
+  target_compile_definitions(ensemble PRIVATE FUZZYTRACK_VERSION="${PROJECT_VERSION}" FUZZYTRACK_IS_MPI=0)
+  find_package(MPI COMPONENTS CXX QUIET)
+  if(MPI_CXX_FOUND)
+    add_executable(ensemble_mpi ensemble_main.cpp)
+    target_link_libraries(ensemble_mpi PRIVATE robot::robot fuzzy::fuzzy CLI11::CLI11 nlohmann_json::nlohmann_json
+                                               Threads::Threads MPI::MPI_CXX fuzzytrack_warnings)
+    target_compile_definitions(ensemble_mpi PRIVATE FUZZYTRACK_VERSION="${PROJECT_VERSION}" FUZZYTRACK_MPI
+                               FUZZYTRACK_IS_MPI=1)
+  else()
+    message(STATUS "MPI not found (apt-get install libopenmpi-dev openmpi-bin): ensemble_mpi is not built")
+  endif()
+  if(TARGET robot::tuning)
+    add_executable(tune tune_main.cpp)
+    target_link_libraries(tune PRIVATE robot::tuning robot::robot fuzzy::fuzzy CLI11::CLI11
+                                       nlohmann_json::nlohmann_json Threads::Threads fuzzytrack_warnings)
+    target_compile_definitions(tune PRIVATE FUZZYTRACK_VERSION="${PROJECT_VERSION}")
+  endif()
+  if(FUZZYTRACK_INSTALL)
+    install(TARGETS ensemble RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  endif()
+endif()

@@ -20,3 +20,21 @@ else()
   target_link_libraries(robot INTERFACE fuzzy::fuzzy Eigen3::Eigen)
   set_target_properties(robot PROPERTIES EXPORT_NAME robot)
 endif()
+
+# robot::tuning: automatic tuning over ensembles with NLopt (libnlopt-cxx-dev), in its own library
+# so that robot::robot needs no optimiser. Not installed. Without NLopt, the tuner is not built.
+find_package(NLopt CONFIG QUIET)
+if(robot_sources AND NLopt_FOUND)
+  add_library(robot_tuning STATIC ${CMAKE_CURRENT_SOURCE_DIR}/tuning/src/tuning.cpp)
+  add_library(robot::tuning ALIAS robot_tuning)
+  target_include_directories(robot_tuning PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tuning/include)
+  if(TARGET NLopt::nlopt_cxx)
+    set(FUZZYTRACK_NLOPT_TARGET NLopt::nlopt_cxx)
+  else()
+    set(FUZZYTRACK_NLOPT_TARGET NLopt::nlopt)
+  endif()
+  target_link_libraries(robot_tuning PUBLIC robot::robot PRIVATE ${FUZZYTRACK_NLOPT_TARGET} Boost::headers
+                                                                 fuzzytrack_warnings)
+else()
+  message(STATUS "NLopt not found (apt-get install libnlopt-cxx-dev): the tuner `tune` is not built")
+endif()

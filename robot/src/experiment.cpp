@@ -21,7 +21,10 @@ bool wants(const Scenario& s, std::string_view name) {
 
 }  // namespace
 
-Experiment::Experiment(Scenario scenario) : scenario_(std::move(scenario)) {
+Experiment::Experiment(Scenario scenario) : Experiment(std::move(scenario), {}) {}
+
+Experiment::Experiment(Scenario scenario, std::map<std::filesystem::path, fuzzy::Engine> preloaded)
+    : scenario_(std::move(scenario)), engines_(std::move(preloaded)) {
   auto load = [this](const std::filesystem::path& p) {
     if (!p.empty() && !engines_.count(p)) engines_.emplace(p, fuzzy::load_engine(p.string()));
   };
@@ -46,7 +49,11 @@ Experiment::Experiment(Scenario scenario) : scenario_(std::move(scenario)) {
 }
 
 std::unique_ptr<TrackingController> Experiment::make_controller(std::string_view name) const {
-  const Scenario& s = scenario_;
+  return make_controller(name, scenario_);
+}
+
+std::unique_ptr<TrackingController> Experiment::make_controller(std::string_view name,
+                                                                const Scenario& s) const {
   if (name == "kanayama") return std::make_unique<KanayamaController>(s.kanayama);
   if (name == "samson") return std::make_unique<SamsonController>(s.samson);
   if (name == "pid") {

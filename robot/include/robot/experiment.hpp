@@ -34,9 +34,19 @@ class Experiment {
   /// Loads every engine the scenario's controllers need and checks the reference (v_r > 0 on the
   /// horizon, so φ_r exists). @throws fuzzy::Error naming the file at fault.
   explicit Experiment(Scenario scenario);
+  /// The same, taking the engines of `preloaded` (by resolved file) instead of reading those files;
+  /// the others are read. Used by the tuner to try edited output terms without writing files.
+  Experiment(Scenario scenario, std::map<std::filesystem::path, fuzzy::Engine> preloaded);
 
   /// A fresh controller `name` (one of controller_names). @throws std::invalid_argument otherwise.
   std::unique_ptr<TrackingController> make_controller(std::string_view name) const;
+  /// A fresh controller `name` with the numbers of `variant` (gains, step, ...) and the engines of
+  /// this experiment: `variant` must name the same rule files. @throws std::invalid_argument.
+  std::unique_ptr<TrackingController> make_controller(std::string_view name, const Scenario& variant) const;
+
+  /// The engine loaded from `file` (resolved path). @throws std::out_of_range if none.
+  const fuzzy::Engine& engine(const std::filesystem::path& file) const { return engines_.at(file); }
+  const std::map<std::filesystem::path, fuzzy::Engine>& engines() const noexcept { return engines_; }
 
   /// One closed-loop run; `seed`, when given, replaces the case's noise seed.
   Run run(const CaseConfig& c, std::string_view controller, std::optional<std::uint32_t> seed = {},
