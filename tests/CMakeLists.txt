@@ -15,6 +15,10 @@ if(FUZZYTRACK_BUILD_ROBOT AND robot_test_sources)
   target_link_libraries(robot_tests PRIVATE robot::robot fuzzy::fuzzy Catch2::Catch2 fuzzytrack_warnings)
   target_compile_definitions(robot_tests PRIVATE FUZZYTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              FUZZYTRACK_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  if(TARGET robot::tuning)  # tests/robot/test_tuning.cpp
+    target_link_libraries(robot_tests PRIVATE robot::tuning)
+    target_compile_definitions(robot_tests PRIVATE FUZZYTRACK_HAS_TUNING)
+  endif()
   catch_discover_tests(robot_tests TEST_PREFIX "robot:")
 endif()
 

@@ -133,7 +133,7 @@ std::vector<TunedParameter> tunable_parameters(const Experiment& ex, std::string
   std::vector<TunedParameter> out;
   for (const auto& [section, key] : keys) {
     TunedParameter p;
-    p.name = std::string(controller) + "." + section + "." + key;
+    p.name = section + "." + key;
     p.section = section;
     p.key = key;
     p.start = p.value = field(s, section, key);
@@ -154,7 +154,7 @@ std::vector<TunedParameter> tunable_parameters(const Experiment& ex, std::string
                                     " are not a partition of triangles");
       for (std::size_t j = 1; j + 1 < peaks.size(); ++j) {  // interior peaks; each stays between its neighbours
         TunedParameter p;
-        p.name = "fpid." + std::string(gain_names[g]) + "." + o.terms[j].name;
+        p.name = std::string(gain_names[g]) + "." + o.terms[j].name;
         p.section = gain_names[g];
         p.key = o.terms[j].name;
         p.term = true;
@@ -413,11 +413,15 @@ fs::path write_tuned(const TuningResult& result, const TuningFile& file, const E
   for (const auto& p : result.parameters)
     if (!p.term) text = set_ini_value(text, p.section, p.key, exact(p.value));
 
-  // file paths, relative to the new location
-  if (const std::string w = ini_value(text, "trajectory", "file"); !w.empty()) {
-    const fs::path p = fs::path(w).is_relative() ? src_dir / w : fs::path(w);
-    text = set_ini_value(text, "trajectory", "file", relative_to(p, out));
-  }
+  // every file path of the original, relative to the new location (the keys a scenario may hold)
+  std::vector<std::pair<std::string, std::string>> path_keys{{"trajectory", "file"}, {"flc", "engine"}};
+  for (const char* sec : {"fpid", "fpid x", "fpid y", "fpid phi"})
+    for (const char* g : gain_names) path_keys.emplace_back(sec, g);
+  for (const auto& [sec, key] : path_keys)
+    if (const std::string w = ini_value(text, sec, key); !w.empty()) {
+      const fs::path p = fs::path(w).is_relative() ? src_dir / w : fs::path(w);
+      text = set_ini_value(text, sec, key, relative_to(p, out));
+    }
   if (result.controller == "flc") text = set_ini_value(text, "flc", "engine", relative_to(sc.flc_engine, out));
   if (result.controller == "fpid") {
     const auto engines = tuned_engines(ex, result.parameters);

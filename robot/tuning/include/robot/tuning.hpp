@@ -31,7 +31,7 @@ namespace robot {
 
 /// J = mean IAE_p + λ · mean TV_w over `runs`; +1e9 when it is not finite.
 struct Objective {
-  double lambda = 0.002;  ///< weight of TV_w [m s / (rad/s)]
+  double lambda = 0.005;  ///< weight of TV_w [m s / (rad/s)]
   double operator()(std::span<const Metrics> runs) const noexcept;
 };
 
