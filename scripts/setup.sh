@@ -6,8 +6,9 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${1:-$root/build}"
 shift || true
 
+# libnlopt-cxx-dev: the tuner's optimisers (tune); libopenmpi-dev + openmpi-bin: ensemble_mpi and mpirun
 packages=(cmake g++ make libeigen3-dev libboost-dev catch2 libcli11-dev nlohmann-json3-dev
-          gnuplot-nox libbenchmark-dev libfuzzylite-dev fuzzylite)
+          gnuplot-nox libbenchmark-dev libfuzzylite-dev fuzzylite libnlopt-cxx-dev libopenmpi-dev openmpi-bin)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -104,3 +104,53 @@ if(TARGET track)
            COMMAND ${CMAKE_COMMAND} -DTRACK=$<TARGET_FILE:track> -DWORK=${work}/track_det
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/track_deterministic.cmake)
 endif()
+
+# Robustness ensembles and tuning (docs/robustness.md).
+if(TARGET ensemble)
+  function(ensemble_test name)
+    add_test(NAME apps:ensemble_${name}
+             COMMAND ${CMAKE_COMMAND} -DFUZZY=$<TARGET_FILE:ensemble> ${ARGN} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzy.cmake)
+  endfunction()
+  ensemble_test(table "-DARGS=${data}/ensemble_small.ini|-j|2"
+                "-DOUT1=metric +kanayama +samson +pid +fpid +flc\n" "-DOUT2=\nIAE_p +[0-9.e-]+ ± [0-9.e-]+ \\([0-9.e-]+\\)"
+                "-DOUT3=8 runs per controller \\(2 seeds from 11 x 2 pose offsets x 2 perturbations\\)")
+  ensemble_test(out "-DARGS=${data}/ensemble_small.ini|--out|${work}/ensemble_out" "-DCLEAN=${work}/ensemble_out"
+                "-DFILES=${work}/ensemble_out/ensemble.json|${work}/ensemble_out/runs.csv|${work}/ensemble_out/boxplot/fpid.dat")
+  ensemble_test(help "-DARGS=--help" "-DOUT1=--threads" "-DOUT2=--out")
+  ensemble_test(bad_controller "-DARGS=${data}/ensemble_bad.ini" -DRC=1
+                "-DERR1=ensemble_bad\\.ini:4:15: error: \\[ensemble\\] controllers: unknown controller 'fpdi'"
+                "-DERR2=did you mean 'fpid'")
+  ensemble_test(missing_config "-DARGS=${work}/no_such_ensemble.ini" -DRC=1 "-DERR1=no_such_ensemble\\.ini")
+  add_test(NAME apps:ensemble_threads_identical
+           COMMAND ${CMAKE_COMMAND} -DENSEMBLE=$<TARGET_FILE:ensemble> -DCONFIG=${data}/ensemble_small.ini
+                   -DWORK=${work}/ensemble_threads -P ${CMAKE_CURRENT_SOURCE_DIR}/ensemble_identical.cmake)
+  if(TARGET ensemble_mpi AND MPIEXEC_EXECUTABLE)
+    add_test(NAME apps:ensemble_mpi_identical
+             COMMAND ${CMAKE_COMMAND} -DENSEMBLE=$<TARGET_FILE:ensemble> -DENSEMBLE_MPI=$<TARGET_FILE:ensemble_mpi>
+                     -DMPIEXEC=${MPIEXEC_EXECUTABLE} -DCONFIG=${data}/ensemble_small.ini -DWORK=${work}/ensemble_mpi
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/ensemble_identical.cmake)
+    add_test(NAME apps:ensemble_mpi_bad_controller
+             COMMAND ${CMAKE_COMMAND} -E env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+                     ${CMAKE_COMMAND} "-DFUZZY=${MPIEXEC_EXECUTABLE}"
+                     "-DARGS=--oversubscribe|-np|2|$<TARGET_FILE:ensemble_mpi>|${data}/ensemble_bad.ini" -DRC=1
+                     "-DERR1=ensemble_bad\\.ini:4:15: error: \\[ensemble\\] controllers: unknown controller 'fpdi'"
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzy.cmake)
+  else()
+    add_test(NAME apps:ensemble_mpi_identical
+             COMMAND sh -c "echo 'skipped: MPI not found (apt-get install libopenmpi-dev openmpi-bin), ensemble_mpi not built'; exit 77")
+    set_tests_properties(apps:ensemble_mpi_identical PROPERTIES SKIP_RETURN_CODE 77)
+  endif()
+endif()
+if(TARGET tune AND TARGET track)
+  add_test(NAME apps:tune_roundtrip
+           COMMAND ${CMAKE_COMMAND} -DTUNE=$<TARGET_FILE:tune> -DTRACK=$<TARGET_FILE:track>
+                   -DCONFIG=${data}/tune_small.ini -DWORK=${work}/tune_small
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/tune_roundtrip.cmake)
+  add_test(NAME apps:tune_bad_algorithm
+           COMMAND ${CMAKE_COMMAND} -DFUZZY=$<TARGET_FILE:tune> "-DARGS=${data}/tune_bad.ini|--out|${work}/tune_bad" -DRC=1
+                   "-DERR1=tune_bad\\.ini:4:10: error: \\[tuning\\] global: expected a derivative-free NLopt algorithm"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzy.cmake)
+elseif(TARGET ensemble)
+  add_test(NAME apps:tune_roundtrip COMMAND sh -c "echo 'skipped: NLopt not found (apt-get install libnlopt-cxx-dev), tune not built'; exit 77")
+  set_tests_properties(apps:tune_roundtrip PROPERTIES SKIP_RETURN_CODE 77)
+endif()
