@@ -217,8 +217,18 @@ inline std::string box_plots(const robot::EnsembleResult& r, const fs::path& dir
   const auto png = gnuplot_png_terminal(has_svg);
   if (!png) return "gnuplot not found (or it failed); the box-plot data is written, no figure";
   std::ostringstream gp;
-  std::string files, labels;
+  std::string files, labels, colours;
+  auto colour = [](std::string c) {  // the colours of track's figures (robot/src/plots.cpp); '*' = tuned
+    if (!c.empty() && c.back() == '*') c.pop_back();
+    if (c == "kanayama") return "#1f77b4";
+    if (c == "samson") return "#ff7f0e";
+    if (c == "pid") return "#2ca02c";
+    if (c == "fpid") return "#d62728";
+    if (c == "flc") return "#9467bd";
+    return "#7f7f7f";
+  };
   for (std::size_t c = 0; c < r.controllers.size(); ++c) {
+    colours += (c ? " " : "") + std::string(colour(r.controllers[c]));
     files += (c ? " " : "") + (fs::absolute(dir) / "boxplot" / (r.controllers[c] + ".dat")).string();
     labels += (c ? ", " : "") + std::string("\"") + r.controllers[c] + "\" " + std::to_string(c + 1);
   }
@@ -227,10 +237,10 @@ inline std::string box_plots(const robot::EnsembleResult& r, const fs::path& dir
        << "set style fill solid 0.35 border -1\nset style boxplot outliers pointtype 7\n"
        << "set style data boxplot\nset boxwidth 0.6\nunset key\nset grid ytics\n"
        << "set xtics (" << labels << ") scale 0 rotate by -30\nset xrange [0.3:" << static_cast<double>(r.controllers.size()) + 0.7
-       << "]\nfiles = \"" << files << "\"\n";
+       << "]\nfiles = \"" << files << "\"\ncolours = \"" << colours << "\"\n";
     for (std::size_t k = 0; k < metrics.size(); ++k)
       os << "set title \"" << metrics[k] << "\" noenhanced\nplot for [i=1:words(files)] word(files, i) using (i):"
-         << columns[k] << " lc i\n";
+         << columns[k] << " lc rgb word(colours, i)\n";
     os << "unset multiplot\n";
   };
   const fs::path out = fs::absolute(dir);

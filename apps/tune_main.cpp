@@ -177,6 +177,7 @@ int main(int argc, char** argv) {
       }
     report::write_text(out / "validation.md", md.str());
     report::write_text(out / "tuning.json", j.dump(2) + "\n");
+    report::write_text(out / "validation_runs.csv", report::runs_csv(val_all));  // c = hand, c* = tuned
     if (!quiet) std::cout << "\nvalidation ensemble (" << validation.size() << " runs per controller):\n\n" << md.str();
     if (!no_plots && !val_all.controllers.empty()) {
       const std::string w = report::box_plots(val_all, out, "validation",

@@ -238,6 +238,7 @@ struct Search {
   EnsembleOptions options;
   TuningProgress progress;
   unsigned budget = 0, evaluations = 0;
+  unsigned stage_end = 0;  // the current stage stops here (some NLopt methods overrun maxeval)
   double best = std::numeric_limits<double>::infinity();
   std::vector<double> best_x;
 
@@ -246,6 +247,7 @@ struct Search {
       params[i].value = params[i].term ? x[i] : params[i].start * std::exp(x[i]);
   }
   double operator()(const std::vector<double>& x) {
+    if (evaluations >= stage_end) throw nlopt::forced_stop();  // the budget is strict
     set(x);
     const double j = evaluate_objective(*ex, controller, params, members, case_name, objective, options);
     ++evaluations;
@@ -264,6 +266,7 @@ struct Search {
 std::string run_stage(Search& s, const std::string& algorithm, unsigned evaluations, std::vector<double> x,
                       const std::vector<double>& lb, const std::vector<double>& ub) {
   if (evaluations == 0) return "skipped";
+  s.stage_end = s.evaluations + evaluations;
   nlopt::opt opt(algorithm.c_str(), static_cast<unsigned>(x.size()));
   opt.set_lower_bounds(lb);
   opt.set_upper_bounds(ub);
@@ -275,7 +278,7 @@ std::string run_stage(Search& s, const std::string& algorithm, unsigned evaluati
   } catch (const nlopt::roundoff_limited&) {
     return "roundoff limited";
   } catch (const nlopt::forced_stop&) {
-    return "forced stop";
+    return "maxeval reached (stopped at the budget)";
   }
 }
 
@@ -307,6 +310,7 @@ TuningResult tune(const Experiment& ex, const TuningFile& file, std::string_view
   }
   TuningResult r;
   r.controller = s.controller;
+  s.stage_end = 1;
   r.start_objective = s(x0);
   nlopt::srand(st.seed);
   r.global_result = run_stage(s, st.global_algorithm, st.global_evaluations, x0, lb, ub);
