@@ -60,7 +60,12 @@ int main(int argc, char** argv) {
     }
     sc.controllers = controllers;
     const robot::Experiment experiment(sc);
-    for (const auto& c : controllers) (void)robot::tunable_parameters(experiment, c, tf.settings);  // setup errors first
+    for (const auto& c : controllers) try {  // setup errors first, before any run
+        (void)robot::tunable_parameters(experiment, c, tf.settings);
+      } catch (const std::invalid_argument& e) {
+        std::cerr << tf.scenario.string() << ": error: cannot tune " << c << ": " << e.what() << '\n';
+        return 1;
+      }
     const auto training = robot::expand(tf.training, experiment.scenario());
     const auto validation = robot::expand(tf.validation, experiment.scenario());
     const fs::path out = out_dir;
