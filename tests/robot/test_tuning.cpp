@@ -219,4 +219,34 @@ TEST_CASE("tuning files: bad input named by file, line and key", "[robot][tuning
   // the shipped tuning file reads
   CHECK(robot::load_tuning_file(source_path("rules/robustness/tune.ini")).validation.seeds == 50);
 }
+TEST_CASE("the shipped tuned scenarios: inside the box, better on the training set, as in the table",
+          "[robot][tuning]") {
+  const robot::TuningFile tf = robot::load_tuning_file(source_path("rules/robustness/tune.ini"));
+  const robot::Experiment paper(robot::load_scenario(tf.scenario));
+  const auto training = robot::expand(tf.training, paper.scenario());
+  const auto validation = robot::expand(tf.validation, paper.scenario());
+  const std::string table = robot_test::read_text(source_path("rules/tuned/validation.md"));
+  for (const std::string c : {"kanayama", "samson", "pid", "fpid", "flc"}) {
+    INFO(c);
+    const robot::Experiment tuned(robot::load_scenario(source_path("rules/tuned/tuned_" + c + ".ini")));
+    // every tuned number lies in [x0/range, x0*range] around the paper scenario's value
+    auto params = robot::tunable_parameters(paper, c, tf.settings);
+    const auto tuned_values = robot::tunable_parameters(tuned, c, robot::TuningSettings{});
+    for (std::size_t i = 0; i < tuned_values.size(); ++i) {
+      CHECK(tuned_values[i].start >= params[i].lower * (1 - 1e-15));
+      CHECK(tuned_values[i].start <= params[i].upper * (1 + 1e-15));
+    }
+    const auto j = [&](const robot::Experiment& ex, const std::vector<robot::EnsembleMember>& m) {
+      return tf.settings.objective(robot::run_ensemble(ex, ex.scenario(), {c}, m, "dist", {}).runs);
+    };
+    CHECK(j(tuned, training) < j(paper, training));
+    if (c == "pid" || c == "fpid") {  // the validation J of docs/robustness.md's table (4 decimals)
+      const std::string row = "| " + c + " | auto-tuned | ";
+      const auto at = table.find(row);
+      REQUIRE(at != std::string::npos);
+      const double j_valid = std::stod(table.substr(table.find(" | ", at + row.size()) + 3, 6));
+      CHECK(j(tuned, validation) == Approx(j_valid).margin(5e-5));
+    }
+  }
+}
 #endif
