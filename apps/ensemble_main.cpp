@@ -35,7 +35,8 @@ struct Ranks {
 };
 
 // Gathers every rank's block of metrics (20 doubles per run) on rank 0, in slot order.
-std::vector<robot::Metrics> gather(const std::vector<robot::Metrics>& mine, std::size_t total, const Ranks& r) {
+std::vector<robot::Metrics> gather(const std::vector<robot::Metrics>& mine, std::size_t total,
+                                   const Ranks& r) {
 #ifdef FUZZYTRACK_MPI
   constexpr int w = static_cast<int>(robot::metric_count);
   std::vector<double> send;
@@ -49,12 +50,12 @@ std::vector<robot::Metrics> gather(const std::vector<robot::Metrics>& mine, std:
     displs[static_cast<std::size_t>(k)] = static_cast<int>(b) * w;
   }
   std::vector<double> all(r.rank == 0 ? total * robot::metric_count : 0);
-  MPI_Gatherv(send.data(), static_cast<int>(send.size()), MPI_DOUBLE, all.data(), counts.data(), displs.data(),
-              MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  MPI_Gatherv(send.data(), static_cast<int>(send.size()), MPI_DOUBLE, all.data(), counts.data(),
+              displs.data(), MPI_DOUBLE, 0, MPI_COMM_WORLD);
   std::vector<robot::Metrics> out;
   for (std::size_t i = 0; r.rank == 0 && i < total; ++i)
-    out.push_back(robot::metrics_from_values(
-        std::span<const double, robot::metric_count>(all.data() + i * robot::metric_count, robot::metric_count)));
+    out.push_back(robot::metrics_from_values(std::span<const double, robot::metric_count>(
+        all.data() + i * robot::metric_count, robot::metric_count)));
   return out;
 #else
   (void)total;
@@ -69,19 +70,22 @@ int run(int argc, char** argv, const Ranks& ranks) {
       "ensemble: a Monte Carlo robustness ensemble (noise seeds x initial-pose offsets x perturbations) of\n"
       "the tracking experiment for a set of controllers; prints mean ± std (worst case) per controller\n"
       "(docs/robustness.md)." +
-          std::string(ranks.size > 1 || FUZZYTRACK_IS_MPI ? "\nMPI build: the runs are split over the ranks." : ""),
+          std::string(ranks.size > 1 || FUZZYTRACK_IS_MPI ? "\nMPI build: the runs are split over the ranks."
+                                                          : ""),
       FUZZYTRACK_IS_MPI ? "ensemble_mpi" : "ensemble"};
   app.set_version_flag("--version", std::string("ensemble (fuzzytrack) ") + FUZZYTRACK_VERSION);
   std::string file, out_dir;
   unsigned threads = 0;
   bool no_plots = false, quiet = false;
-  app.add_option("config", file, "ensemble file (INI, section [ensemble]); e.g. rules/robustness/ensemble.ini")
+  app.add_option("config", file,
+                 "ensemble file (INI, section [ensemble]); e.g. rules/robustness/ensemble.ini")
       ->required()
       ->type_name("FILE");
   app.add_option("-o,--out", out_dir, "write ensemble.json, runs.csv and box plots (ensemble.png/.svg) here")
       ->type_name("DIR");
-  app.add_option("-j,--threads", threads,
-                 FUZZYTRACK_IS_MPI ? "worker threads per rank (default 1)" : "worker threads (default: all cores)")
+  app.add_option(
+         "-j,--threads", threads,
+         FUZZYTRACK_IS_MPI ? "worker threads per rank (default 1)" : "worker threads (default: all cores)")
       ->type_name("N")
       ->check(CLI::Range(1u, 1024u));
   app.add_flag("--no-plots", no_plots, "with --out: no gnuplot figure");
@@ -100,16 +104,18 @@ int run(int argc, char** argv, const Ranks& ranks) {
     const robot::Experiment experiment(sc);
     const auto members = robot::expand(ef.spec, experiment.scenario());
     const std::size_t total = members.size() * ef.controllers.size();
-    const std::size_t begin = total * static_cast<std::size_t>(ranks.rank) / static_cast<std::size_t>(ranks.size);
-    const std::size_t end = total * static_cast<std::size_t>(ranks.rank + 1) / static_cast<std::size_t>(ranks.size);
+    const std::size_t begin =
+        total * static_cast<std::size_t>(ranks.rank) / static_cast<std::size_t>(ranks.size);
+    const std::size_t end =
+        total * static_cast<std::size_t>(ranks.rank + 1) / static_cast<std::size_t>(ranks.size);
 
     report::ProgressBar bar(root && !quiet, "ensemble");
     robot::EnsembleOptions options;
     options.threads = threads;
     options.progress = [&](std::size_t d, std::size_t n) { bar(d, n); };
     const auto t0 = std::chrono::steady_clock::now();
-    const auto mine = robot::run_slots(experiment, experiment.scenario(), ef.controllers, members, ef.spec.case_name,
-                                       begin, end, options);
+    const auto mine = robot::run_slots(experiment, experiment.scenario(), ef.controllers, members,
+                                       ef.spec.case_name, begin, end, options);
     robot::EnsembleResult result;
     result.controllers = ef.controllers;
     result.members = members;
@@ -119,14 +125,16 @@ int run(int argc, char** argv, const Ranks& ranks) {
 
     const unsigned used = threads ? threads : std::max(1u, std::thread::hardware_concurrency());
     if (!quiet)
-      std::fprintf(stderr, "ensemble: %zu runs in %.3f s (%d rank%s x %u thread%s)\n", total, seconds, ranks.size,
-                   ranks.size > 1 ? "s" : "", used, used > 1 ? "s" : "");
+      std::fprintf(stderr, "ensemble: %zu runs in %.3f s (%d rank%s x %u thread%s)\n", total, seconds,
+                   ranks.size, ranks.size > 1 ? "s" : "", used, used > 1 ? "s" : "");
     std::vector<report::Summary> summaries;
-    for (std::size_t c = 0; c < ef.controllers.size(); ++c) summaries.push_back(robot::summarize(result.of(c)));
+    for (std::size_t c = 0; c < ef.controllers.size(); ++c)
+      summaries.push_back(robot::summarize(result.of(c)));
     if (!quiet) {
       std::cout << "ensemble " << fs::path(file).filename().string() << ": scenario " << sc.name << ", case "
                 << ef.spec.case_name << ", " << members.size() << " runs per controller (" << ef.spec.seeds
-                << " seeds from " << ef.spec.first_seed << " x " << ef.spec.offsets.size() << " pose offsets x "
+                << " seeds from " << ef.spec.first_seed << " x " << ef.spec.offsets.size()
+                << " pose offsets x "
                 << members.size() / (std::size_t{ef.spec.seeds} * ef.spec.offsets.size())
                 << " perturbations)\nmean ± sample std (worst = max over the runs)\n\n";
       report::print_table(std::cout, ef.controllers, summaries);
@@ -143,8 +151,9 @@ int run(int argc, char** argv, const Ranks& ranks) {
     report::write_text(out / "runs.csv", report::runs_csv(result));
     if (!no_plots) {
       const std::string warning =
-          report::box_plots(result, out, "ensemble", "ensemble: " + sc.name + ", case " + ef.spec.case_name + ", " +
-                                                         std::to_string(members.size()) + " runs per controller");
+          report::box_plots(result, out, "ensemble",
+                            "ensemble: " + sc.name + ", case " + ef.spec.case_name + ", " +
+                                std::to_string(members.size()) + " runs per controller");
       if (!warning.empty()) std::cerr << "ensemble: warning: " << warning << '\n';
     }
     if (!quiet) std::cerr << "ensemble: wrote " << (out / "ensemble.json").string() << ", runs.csv\n";

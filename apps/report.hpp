@@ -2,8 +2,8 @@
 // Output helpers shared by the `ensemble` and `tune` programs (flags and I/O only): a progress
 // bar, the ensemble table (mean ± std, worst), ensemble.json, runs.csv, and the box-plot figure
 // through gnuplot (as `track` does: the script is written next to the images).
-#include <unistd.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -33,7 +33,9 @@ inline std::string show(double v, const char* fmt = "%.4g") {
   return buf;
 }
 
-inline std::string exact(double v) { return show(v, "%.17g"); }
+inline std::string exact(double v) {
+  return show(v, "%.17g");
+}
 
 inline std::string pad(const std::string& s, std::size_t width, bool right) {
   std::size_t chars = 0;
@@ -57,7 +59,8 @@ inline nlohmann::ordered_json json_number(double v) {
 /// A progress bar on stderr: redrawn at most 10 times a second on a terminal, else a line every 10 %.
 class ProgressBar {
  public:
-  ProgressBar(bool enabled, std::string label) : enabled_(enabled), tty_(::isatty(STDERR_FILENO) != 0), label_(std::move(label)) {}
+  ProgressBar(bool enabled, std::string label)
+      : enabled_(enabled), tty_(::isatty(STDERR_FILENO) != 0), label_(std::move(label)) {}
   void operator()(std::size_t done, std::size_t total, const std::string& extra = "") {
     if (!enabled_ || total == 0) return;
     std::lock_guard<std::mutex> lock(mutex_);
@@ -66,9 +69,10 @@ class ProgressBar {
       if (done < total && now - last_ < std::chrono::milliseconds(100)) return;
       last_ = now;
       const int width = 30, filled = static_cast<int>(width * done / total);
-      std::fprintf(stderr, "\r\033[K%s [%s%s] %3.0f%% %zu/%zu%s", label_.c_str(), std::string(filled, '#').c_str(),
-                   std::string(width - filled, '.').c_str(), 100.0 * static_cast<double>(done) / static_cast<double>(total),
-                   done, total, extra.c_str());
+      std::fprintf(stderr, "\r\033[K%s [%s%s] %3.0f%% %zu/%zu%s", label_.c_str(),
+                   std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(),
+                   100.0 * static_cast<double>(done) / static_cast<double>(total), done, total,
+                   extra.c_str());
       if (done == total) std::fprintf(stderr, "\r\033[K");
       std::fflush(stderr);
     } else {
@@ -86,8 +90,8 @@ class ProgressBar {
 };
 
 /// The metrics shown in the tables (all 20 go to the JSON and CSV).
-inline const std::vector<std::string> shown_metrics{"IAE_p", "RMS_p_lap2", "MAX_p", "MAX_p_lap2", "IAE_phi",
-                                                    "RMS_phi_lap2", "Ts_p", "TV_w", "E_fb"};
+inline const std::vector<std::string> shown_metrics{
+    "IAE_p", "RMS_p_lap2", "MAX_p", "MAX_p_lap2", "IAE_phi", "RMS_phi_lap2", "Ts_p", "TV_w", "E_fb"};
 
 using Summary = std::vector<std::pair<std::string_view, robot::MetricSummary>>;
 
@@ -117,8 +121,10 @@ inline void print_table(std::ostream& os, const std::vector<std::string>& contro
 inline nlohmann::ordered_json summary_json(const Summary& s) {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
   for (const auto& [name, v] : s)
-    j[std::string(name)] = {{"mean", json_number(v.mean)}, {"std", json_number(v.stddev)},
-                            {"min", json_number(v.min)},   {"max", json_number(v.max)},
+    j[std::string(name)] = {{"mean", json_number(v.mean)},
+                            {"std", json_number(v.stddev)},
+                            {"min", json_number(v.min)},
+                            {"max", json_number(v.max)},
                             {"worst", json_number(v.max)}};
   return j;
 }
@@ -149,8 +155,8 @@ inline std::string runs_csv(const robot::EnsembleResult& r) {
     for (std::size_t m = 0; m < r.members.size(); ++m) {
       const auto& mm = r.members[m];
       os << r.controllers[c] << ',' << m << ',' << mm.seed << ',' << exact(mm.offset[0]) << ','
-         << exact(mm.offset[1]) << ',' << exact(mm.offset[2]) << ',' << opt(mm.bias_v) << ',' << opt(mm.bias_w)
-         << ',' << opt(mm.noise_scale) << ',' << opt(mm.step);
+         << exact(mm.offset[1]) << ',' << exact(mm.offset[2]) << ',' << opt(mm.bias_v) << ','
+         << opt(mm.bias_w) << ',' << opt(mm.noise_scale) << ',' << opt(mm.step);
       for (const double v : robot::metric_values(r.of(c)[m])) os << ',' << exact(v);
       os << '\n';
     }
@@ -236,17 +242,19 @@ inline std::string box_plots(const robot::EnsembleResult& r, const fs::path& dir
     os << "set multiplot layout 2,3 title \"" << title << "\"\n"
        << "set style fill solid 0.35 border -1\nset style boxplot outliers pointtype 7\n"
        << "set style data boxplot\nset boxwidth 0.6\nunset key\nset grid ytics\n"
-       << "set xtics (" << labels << ") scale 0 rotate by -30\nset xrange [0.3:" << static_cast<double>(r.controllers.size()) + 0.7
+       << "set xtics (" << labels
+       << ") scale 0 rotate by -30\nset xrange [0.3:" << static_cast<double>(r.controllers.size()) + 0.7
        << "]\nfiles = \"" << files << "\"\ncolours = \"" << colours << "\"\n";
     for (std::size_t k = 0; k < metrics.size(); ++k)
-      os << "set title \"" << metrics[k] << "\" noenhanced\nplot for [i=1:words(files)] word(files, i) using (i):"
-         << columns[k] << " lc rgb word(colours, i)\n";
+      os << "set title \"" << metrics[k]
+         << "\" noenhanced\nplot for [i=1:words(files)] word(files, i) using (i):" << columns[k]
+         << " lc rgb word(colours, i)\n";
     os << "unset multiplot\n";
   };
   const fs::path out = fs::absolute(dir);
   if (!png->empty()) {
-    gp << "set terminal " << *png << " size 1500,900 font \",11\"\nset output \"" << (out / (name + ".png")).string()
-       << "\"\n";
+    gp << "set terminal " << *png << " size 1500,900 font \",11\"\nset output \""
+       << (out / (name + ".png")).string() << "\"\n";
     body(gp);
   }
   if (has_svg) {
@@ -256,7 +264,8 @@ inline std::string box_plots(const robot::EnsembleResult& r, const fs::path& dir
   const fs::path script = dir / (name + ".gp");
   write_text(script, gp.str());
   std::string log;
-  if (run_command("gnuplot " + shell_quote(script.string()), log) != 0) return "gnuplot failed on " + script.string() + ":\n" + log;
+  if (run_command("gnuplot " + shell_quote(script.string()), log) != 0)
+    return "gnuplot failed on " + script.string() + ":\n" + log;
   return {};
 }
 

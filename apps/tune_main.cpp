@@ -35,12 +35,18 @@ int main(int argc, char** argv) {
   std::vector<std::string> only;
   unsigned threads = 0;
   bool no_plots = false, quiet = false;
-  app.add_option("config", file, "tuning file (INI: [tuning], [training], [validation])")->required()->type_name("FILE");
+  app.add_option("config", file, "tuning file (INI: [tuning], [training], [validation])")
+      ->required()
+      ->type_name("FILE");
   app.add_option("-o,--out", out_dir, "write tuned_<controller>.ini, rules/, tuning.json, validation.md here")
       ->required()
       ->type_name("DIR");
-  app.add_option("--controller", only, "tune only this controller (repeatable)")->type_name("NAME")->take_first();
-  app.add_option("-j,--threads", threads, "worker threads (default: all cores)")->type_name("N")->check(CLI::Range(1u, 1024u));
+  app.add_option("--controller", only, "tune only this controller (repeatable)")
+      ->type_name("NAME")
+      ->take_first();
+  app.add_option("-j,--threads", threads, "worker threads (default: all cores)")
+      ->type_name("N")
+      ->check(CLI::Range(1u, 1024u));
   app.add_flag("--no-plots", no_plots, "no gnuplot figure");
   app.add_flag("-q,--quiet", quiet, "no tables, no progress");
   CLI11_PARSE(app, argc, argv);
@@ -74,22 +80,26 @@ int main(int argc, char** argv) {
     options.threads = threads;
     const auto& st = tf.settings;
     if (!quiet)
-      std::cout << "tune " << fs::path(file).filename().string() << ": scenario " << sc.name << "\n  objective J = mean IAE_p + "
-                << report::show(st.objective.lambda) << " * mean TV_w over the training ensemble (" << training.size()
-                << " runs, case " << tf.training.case_name << ", seeds " << tf.training.first_seed << ".."
+      std::cout << "tune " << fs::path(file).filename().string() << ": scenario " << sc.name
+                << "\n  objective J = mean IAE_p + " << report::show(st.objective.lambda)
+                << " * mean TV_w over the training ensemble (" << training.size() << " runs, case "
+                << tf.training.case_name << ", seeds " << tf.training.first_seed << ".."
                 << tf.training.first_seed + tf.training.seeds - 1 << ")\n  budget per controller: 1 + "
                 << st.global_evaluations << " " << st.global_algorithm << " + " << st.local_evaluations << " "
                 << st.local_algorithm << " evaluations; gains in [x0/" << report::show(st.range) << ", x0*"
                 << report::show(st.range) << "]" << (st.tune_terms ? "; F-PID output-term peaks too" : "")
-                << "\n  validation: " << validation.size() << " runs, seeds " << tf.validation.first_seed << ".."
-                << tf.validation.first_seed + tf.validation.seeds - 1 << "\n\n";
+                << "\n  validation: " << validation.size() << " runs, seeds " << tf.validation.first_seed
+                << ".." << tf.validation.first_seed + tf.validation.seeds - 1 << "\n\n";
 
     nlohmann::ordered_json j;
     j["scenario"] = sc.name;
     j["objective"] = {{"J", "mean IAE_p + lambda * mean TV_w"}, {"lambda", st.objective.lambda}};
-    j["optimiser"] = {{"global", st.global_algorithm},         {"global_evaluations", st.global_evaluations},
-                      {"local", st.local_algorithm},           {"local_evaluations", st.local_evaluations},
-                      {"range", st.range},                     {"seed", st.seed},
+    j["optimiser"] = {{"global", st.global_algorithm},
+                      {"global_evaluations", st.global_evaluations},
+                      {"local", st.local_algorithm},
+                      {"local_evaluations", st.local_evaluations},
+                      {"range", st.range},
+                      {"seed", st.seed},
                       {"tune_terms", st.tune_terms}};
     j["training"] = report::spec_json(tf.training, training.size());
     j["validation"] = report::spec_json(tf.validation, validation.size());
@@ -106,9 +116,9 @@ int main(int argc, char** argv) {
     for (const auto& c : controllers) {
       report::ProgressBar bar(!quiet, "tune " + c);
       const auto t0 = std::chrono::steady_clock::now();
-      const robot::TuningResult r = robot::tune(experiment, tf, c, options, [&](unsigned e, unsigned n, double best) {
-        bar(e, n, "  best J " + report::show(best, "%.6g"));
-      });
+      const robot::TuningResult r = robot::tune(
+          experiment, tf, c, options,
+          [&](unsigned e, unsigned n, double best) { bar(e, n, "  best J " + report::show(best, "%.6g")); });
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       const fs::path written = robot::write_tuned(r, tf, experiment, out);
 
@@ -119,7 +129,8 @@ int main(int argc, char** argv) {
           robot::run_ensemble(tuned, tuned.scenario(), {c}, training, tf.training.case_name, options).runs);
       if (j_reload != r.tuned_objective)
         throw std::runtime_error("the written " + written.string() + " gives J = " + report::exact(j_reload) +
-                                 " on the training ensemble, not the tuned " + report::exact(r.tuned_objective));
+                                 " on the training ensemble, not the tuned " +
+                                 report::exact(r.tuned_objective));
 
       const auto hand_val = robot::run_ensemble(experiment, experiment.scenario(), {c}, validation,
                                                 tf.validation.case_name, options);
@@ -145,10 +156,12 @@ int main(int argc, char** argv) {
       jc["seconds"] = seconds;
       jc["global_result"] = r.global_result;
       jc["local_result"] = r.local_result;
-      jc["training_J"] = {{"start", r.start_objective}, {"after_global", r.global_objective}, {"tuned", r.tuned_objective}};
+      jc["training_J"] = {
+          {"start", r.start_objective}, {"after_global", r.global_objective}, {"tuned", r.tuned_objective}};
       jc["validation_J"] = {{"hand", row.j_val_hand}, {"tuned", row.j_val_tuned}};
       for (const auto& p : r.parameters)
-        jc["parameters"][p.name] = {{"start", p.start}, {"tuned", p.value}, {"lower", p.lower}, {"upper", p.upper}};
+        jc["parameters"][p.name] = {
+            {"start", p.start}, {"tuned", p.value}, {"lower", p.lower}, {"upper", p.upper}};
       jc["validation"]["hand"] = report::summary_json(row.hand);
       jc["validation"]["tuned"] = report::summary_json(row.tuned);
       if (!quiet) {
@@ -157,15 +170,17 @@ int main(int argc, char** argv) {
                   << report::show(seconds, "%.1f") << " s; " << r.global_result << ", " << r.local_result
                   << "); wrote " << written.string() << "\n";
         for (const auto& p : r.parameters)
-          std::cout << "    " << report::pad(p.name, 22, false) << report::pad(report::show(p.start, "%.5g"), 10, true)
-                    << " -> " << report::show(p.value, "%.5g") << '\n';
+          std::cout << "    " << report::pad(p.name, 22, false)
+                    << report::pad(report::show(p.start, "%.5g"), 10, true) << " -> "
+                    << report::show(p.value, "%.5g") << '\n';
       }
     }
 
     // The validation table (markdown, as pasted in docs/robustness.md).
     std::ostringstream md;
     md << "| controller | gains | J train | J valid | IAE_p mean | IAE_p worst | RMS_p_lap2 mean [mm] | "
-          "RMS_p_lap2 worst [mm] | MAX_p_lap2 worst [mm] | RMS_phi_lap2 mean [mrad] | TV_w mean | TV_w worst | E_fb mean |\n"
+          "RMS_p_lap2 worst [mm] | MAX_p_lap2 worst [mm] | RMS_phi_lap2 mean [mrad] | TV_w mean | TV_w worst "
+          "| E_fb mean |\n"
        << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& row : rows)
       for (int t = 0; t < 2; ++t) {
@@ -173,21 +188,24 @@ int main(int argc, char** argv) {
         auto f = [&](const char* m) { return report::find(s, m); };
         md << "| " << row.controller << " | " << (t ? "auto-tuned" : "hand (spec)") << " | "
            << report::show(t ? row.j_train_tuned : row.j_train_hand, "%.4f") << " | "
-           << report::show(t ? row.j_val_tuned : row.j_val_hand, "%.4f") << " | " << report::show(f("IAE_p").mean, "%.4f")
-           << " | " << report::show(f("IAE_p").max, "%.4f") << " | " << report::show(1e3 * f("RMS_p_lap2").mean, "%.3f")
-           << " | " << report::show(1e3 * f("RMS_p_lap2").max, "%.3f") << " | "
-           << report::show(1e3 * f("MAX_p_lap2").max, "%.3f") << " | " << report::show(1e3 * f("RMS_phi_lap2").mean, "%.3f")
-           << " | " << report::show(f("TV_w").mean, "%.2f") << " | " << report::show(f("TV_w").max, "%.2f") << " | "
+           << report::show(t ? row.j_val_tuned : row.j_val_hand, "%.4f") << " | "
+           << report::show(f("IAE_p").mean, "%.4f") << " | " << report::show(f("IAE_p").max, "%.4f") << " | "
+           << report::show(1e3 * f("RMS_p_lap2").mean, "%.3f") << " | "
+           << report::show(1e3 * f("RMS_p_lap2").max, "%.3f") << " | "
+           << report::show(1e3 * f("MAX_p_lap2").max, "%.3f") << " | "
+           << report::show(1e3 * f("RMS_phi_lap2").mean, "%.3f") << " | "
+           << report::show(f("TV_w").mean, "%.2f") << " | " << report::show(f("TV_w").max, "%.2f") << " | "
            << report::show(f("E_fb").mean, "%.3f") << " |\n";
       }
     report::write_text(out / "validation.md", md.str());
     report::write_text(out / "tuning.json", j.dump(2) + "\n");
     report::write_text(out / "validation_runs.csv", report::runs_csv(val_all));  // c = hand, c* = tuned
-    if (!quiet) std::cout << "\nvalidation ensemble (" << validation.size() << " runs per controller):\n\n" << md.str();
+    if (!quiet)
+      std::cout << "\nvalidation ensemble (" << validation.size() << " runs per controller):\n\n" << md.str();
     if (!no_plots && !val_all.controllers.empty()) {
-      const std::string w = report::box_plots(val_all, out, "validation",
-                                              "validation: hand-tuned c and auto-tuned c*, " +
-                                                  std::to_string(validation.size()) + " runs each");
+      const std::string w = report::box_plots(
+          val_all, out, "validation",
+          "validation: hand-tuned c and auto-tuned c*, " + std::to_string(validation.size()) + " runs each");
       if (!w.empty()) std::cerr << "tune: warning: " << w << '\n';
     }
     return 0;

@@ -112,7 +112,8 @@ std::vector<Metrics> run_slots(const Experiment& experiment, const Scenario& sce
     v.simulation.step = v.pid.step = v.flc.step = s;
     variants.push_back(std::move(v));
   }
-  for (const auto& name : controllers) (void)experiment.make_controller(name, variants.front());  // throws here
+  for (const auto& name : controllers)
+    (void)experiment.make_controller(name, variants.front());  // throws here
 
   std::vector<Metrics> out(end - begin);
   std::atomic<std::size_t> next{begin};
@@ -129,7 +130,8 @@ std::vector<Metrics> run_slots(const Experiment& experiment, const Scenario& sce
         const std::size_t ci = slot / members.size();
         const EnsembleMember& m = members[slot % members.size()];
         const double s = m.step.value_or(scenario.simulation.step);
-        const std::size_t si = static_cast<std::size_t>(std::find(steps.begin(), steps.end(), s) - steps.begin());
+        const std::size_t si =
+            static_cast<std::size_t>(std::find(steps.begin(), steps.end(), s) - steps.begin());
         auto& ctrl = own[ci * steps.size() + si];
         if (!ctrl) ctrl = experiment.make_controller(controllers[ci], variants[si]);
         SimulationConfig sim = variants[si].simulation;
@@ -163,13 +165,14 @@ std::vector<Metrics> run_slots(const Experiment& experiment, const Scenario& sce
 }
 
 EnsembleResult run_ensemble(const Experiment& experiment, const Scenario& scenario,
-                            const std::vector<std::string>& controllers, const std::vector<EnsembleMember>& members,
-                            const std::string& case_name, const EnsembleOptions& options) {
+                            const std::vector<std::string>& controllers,
+                            const std::vector<EnsembleMember>& members, const std::string& case_name,
+                            const EnsembleOptions& options) {
   EnsembleResult r;
   r.controllers = controllers;
   r.members = members;
-  r.runs = run_slots(experiment, scenario, controllers, members, case_name, 0, controllers.size() * members.size(),
-                     options);
+  r.runs = run_slots(experiment, scenario, controllers, members, case_name, 0,
+                     controllers.size() * members.size(), options);
   return r;
 }
 
@@ -188,10 +191,10 @@ Metrics metrics_from_values(std::span<const double, metric_count> v) noexcept {
   // Metrics is 20 doubles in named_metrics order (checked by the test of metric_values)
   static_assert(sizeof(Metrics) == metric_count * sizeof(double));
   Metrics m{};
-  double* fields[metric_count] = {&m.IAE_p,   &m.ISE_p,   &m.RMS_p,        &m.MAX_p,        &m.RMS_p_lap2,
-                                  &m.MAX_p_lap2, &m.IAE_phi, &m.ISE_phi,   &m.RMS_phi,      &m.MAX_phi,
-                                  &m.RMS_phi_lap2, &m.MAX_phi_lap2, &m.IAE_ex, &m.IAE_ey,  &m.Ts_p,
-                                  &m.Ts_phi,  &m.TV_v,    &m.TV_w,         &m.E_u,          &m.E_fb};
+  double* fields[metric_count] = {&m.IAE_p,        &m.ISE_p,        &m.RMS_p,   &m.MAX_p,   &m.RMS_p_lap2,
+                                  &m.MAX_p_lap2,   &m.IAE_phi,      &m.ISE_phi, &m.RMS_phi, &m.MAX_phi,
+                                  &m.RMS_phi_lap2, &m.MAX_phi_lap2, &m.IAE_ex,  &m.IAE_ey,  &m.Ts_p,
+                                  &m.Ts_phi,       &m.TV_v,         &m.TV_w,    &m.E_u,     &m.E_fb};
   for (std::size_t i = 0; i < metric_count; ++i) *fields[i] = v[i];
   return m;
 }
@@ -219,8 +222,9 @@ EnsembleSpec read_ensemble_spec(Reader& r, const std::string& s, const Scenario&
   spec.first_seed = static_cast<std::uint32_t>(r.integer(s, "first_seed", spec.first_seed, 0, 4294967295LL));
   spec.seeds = static_cast<unsigned>(r.integer(s, "seeds", spec.seeds, 1, 1'000'000));
   if (!random && spec.seeds > 1)
-    r.fail(s, "seeds", "case '" + c->name + "' has no random disturbance (" +
-                           std::string(disturbance_kind(c->disturbance)) + "), so it takes no seeds");
+    r.fail(s, "seeds",
+           "case '" + c->name + "' has no random disturbance (" +
+               std::string(disturbance_kind(c->disturbance)) + "), so it takes no seeds");
   if (static_cast<unsigned long long>(spec.first_seed) + spec.seeds - 1 > 4294967295ULL)
     r.fail(s, "seeds", "the seeds run past 4294967295");
 
@@ -240,9 +244,9 @@ EnsembleSpec read_ensemble_spec(Reader& r, const std::string& s, const Scenario&
         xs.push_back(x);
       }
       if (xs.size() != 3)
-        r.fail(s, "offsets", "each offset is three numbers 'dx dy dphi' [m m rad], separated by '|'; found " +
-                                 std::to_string(xs.size()) + " in '" + detail::trim(text.substr(start, bar - start)) +
-                                 "'");
+        r.fail(s, "offsets",
+               "each offset is three numbers 'dx dy dphi' [m m rad], separated by '|'; found " +
+                   std::to_string(xs.size()) + " in '" + detail::trim(text.substr(start, bar - start)) + "'");
       spec.offsets.push_back(Pose(xs[0], xs[1], xs[2]));
       start = bar + 1;
     }
@@ -263,8 +267,9 @@ EnsembleSpec read_ensemble_spec(Reader& r, const std::string& s, const Scenario&
   }
   for (const char* key : {"bias_v", "bias_w", "noise_scale"})
     if (r.has(s, key) && !random)
-      r.fail(s, key, "a perturbation of the noise needs a bias_noise case; '" + c->name + "' is " +
-                         std::string(disturbance_kind(c->disturbance)));
+      r.fail(s, key,
+             "a perturbation of the noise needs a bias_noise case; '" + c->name + "' is " +
+                 std::string(disturbance_kind(c->disturbance)));
   spec.bias_v = r.numbers(s, "bias_v", {});
   spec.bias_w = r.numbers(s, "bias_w", {});
   spec.noise_scale = r.numbers(s, "noise_scale", {});
@@ -272,7 +277,8 @@ EnsembleSpec read_ensemble_spec(Reader& r, const std::string& s, const Scenario&
     if (!(x >= 0.0)) r.fail(s, "noise_scale", "expected factors >= 0, found " + Reader::show(x));
   spec.steps = r.numbers(s, "step", {});
   for (const double x : spec.steps)
-    if (!(x > 0.0) || !whole_steps(scenario.simulation.horizon, x) || !whole_steps(scenario.metrics.steady_from, x))
+    if (!(x > 0.0) || !whole_steps(scenario.simulation.horizon, x) ||
+        !whole_steps(scenario.metrics.steady_from, x))
       r.fail(s, "step",
              "expected steps > 0 that divide the horizon (" + Reader::show(scenario.simulation.horizon) +
                  " s) and the lap-2 start (" + Reader::show(scenario.metrics.steady_from) + " s), found " +
@@ -288,7 +294,8 @@ std::vector<std::string> read_controllers(Reader& r, const std::string& s, const
       r.fail(s, "controllers",
              "unknown controller '" + out[i] + "' (the scenario's controllers are the choices)" +
                  fuzzy::suggest(out[i], all));
-    if (std::find(out.begin(), out.begin() + static_cast<long>(i), out[i]) != out.begin() + static_cast<long>(i))
+    if (std::find(out.begin(), out.begin() + static_cast<long>(i), out[i]) !=
+        out.begin() + static_cast<long>(i))
       r.fail(s, "controllers", "controller '" + out[i] + "' listed twice");
   }
   return out;

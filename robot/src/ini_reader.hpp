@@ -301,7 +301,7 @@ class Reader {
 };
 
 [[noreturn]] inline void unknown_choice(Reader& r, std::string_view section, std::string_view key,
-                                 const std::string& value, const std::vector<std::string>& choices) {
+                                        const std::string& value, const std::vector<std::string>& choices) {
   r.fail(section, key, "unknown value '" + value + "'" + fuzzy::suggest(value, choices));
 }
 

@@ -65,7 +65,7 @@ TEST_CASE("members are the product of the lists, seeds fastest", "[robot][ensemb
   CHECK(m[3].offset[0] == 0.05);  // next offset after the seeds
   CHECK(*m[6].bias_v == 0.04);    // next bias after seeds x offsets
   CHECK(*m[0].step == 0.01);
-  CHECK(*m[12].step == 0.02);     // step slowest
+  CHECK(*m[12].step == 0.02);  // step slowest
   CHECK_FALSE(m[0].bias_w.has_value());
 
   // the member's disturbance: bias replaced, noise scaled, seed set
@@ -139,7 +139,8 @@ TEST_CASE("ensemble runs and statistics equal runs done one by one", "[robot][en
   CHECK_FALSE(same(r.of(0)[0], r.of(0)[6]));
 }
 
-TEST_CASE("threaded ensembles equal the serial one bit for bit; slot ranges concatenate", "[robot][ensemble]") {
+TEST_CASE("threaded ensembles equal the serial one bit for bit; slot ranges concatenate",
+          "[robot][ensemble]") {
   const auto& ex = short_experiment();
   const auto members = robot::expand(small_spec(), ex.scenario());
   const std::vector<std::string> controllers{"kanayama", "fpid", "flc"};
@@ -172,7 +173,8 @@ TEST_CASE("threaded ensembles equal the serial one bit for bit; slot ranges conc
   }
   CHECK_THROWS_AS(robot::run_slots(ex, ex.scenario(), controllers, members, "dist", 0, total + 1, serial),
                   std::invalid_argument);
-  CHECK_THROWS_AS(robot::run_ensemble(ex, ex.scenario(), {"pdi"}, members, "dist", serial), std::invalid_argument);
+  CHECK_THROWS_AS(robot::run_ensemble(ex, ex.scenario(), {"pdi"}, members, "dist", serial),
+                  std::invalid_argument);
 }
 
 TEST_CASE("a step perturbation runs the loop at that step", "[robot][ensemble]") {
@@ -204,8 +206,9 @@ TEST_CASE("ensemble files: keys read, bad input named by file, line and key", "[
   const auto file = source_path("rules/robustness/test.ini");
   const std::string head = "[ensemble]\nscenario = ../scenarios/paper.ini\n";
   const auto ok = robot::parse_ensemble_file(
-      head + "case = dist\ncontrollers = pid fpid\nseeds = 4\nfirst_seed = 10\n"
-             "offsets = 0 0 0 | 0.1 0 0.5\nrandom_offsets = 2\noffset_range = 0.1 0.1 0.5\nnoise_scale = 1 2\n",
+      head +
+          "case = dist\ncontrollers = pid fpid\nseeds = 4\nfirst_seed = 10\n"
+          "offsets = 0 0 0 | 0.1 0 0.5\nrandom_offsets = 2\noffset_range = 0.1 0.1 0.5\nnoise_scale = 1 2\n",
       file);
   CHECK(ok.controllers == std::vector<std::string>{"pid", "fpid"});
   CHECK(ok.spec.seeds == 4);
@@ -224,11 +227,14 @@ TEST_CASE("ensemble files: keys read, bad input named by file, line and key", "[
     }
     return std::string("no error");
   };
-  CHECK_THAT(error_of(head + "seeds = many\n"), Catch::Contains("test.ini:3:9: error: [ensemble] seeds: expected an integer"));
-  CHECK_THAT(error_of(head + "sedes = 3\n"), Catch::Contains("test.ini:3:1: error: [ensemble] unknown key 'sedes'") &&
-                                                 Catch::Contains("did you mean 'seeds'"));
-  CHECK_THAT(error_of(head + "case = nominal\nseeds = 3\n"),
-             Catch::Contains("test.ini:4:9: error: [ensemble] seeds: case 'nominal' has no random disturbance"));
+  CHECK_THAT(error_of(head + "seeds = many\n"),
+             Catch::Contains("test.ini:3:9: error: [ensemble] seeds: expected an integer"));
+  CHECK_THAT(error_of(head + "sedes = 3\n"),
+             Catch::Contains("test.ini:3:1: error: [ensemble] unknown key 'sedes'") &&
+                 Catch::Contains("did you mean 'seeds'"));
+  CHECK_THAT(
+      error_of(head + "case = nominal\nseeds = 3\n"),
+      Catch::Contains("test.ini:4:9: error: [ensemble] seeds: case 'nominal' has no random disturbance"));
   CHECK_THAT(error_of(head + "case = dsit\n"),
              Catch::Contains("test.ini:3:8: error: [ensemble] case: unknown value 'dsit'") &&
                  Catch::Contains("did you mean 'dist'"));
@@ -237,12 +243,17 @@ TEST_CASE("ensemble files: keys read, bad input named by file, line and key", "[
   CHECK_THAT(error_of(head + "offsets = 0 0 0 | 0.1 0.2\n"),
              Catch::Contains("test.ini:3:11: error: [ensemble] offsets: each offset is three numbers"));
   CHECK_THAT(error_of(head + "offsets = 0 0 x\n"), Catch::Contains("[ensemble] offsets: expected numbers"));
-  CHECK_THAT(error_of(head + "step = 0.007\n"),
-             Catch::Contains("test.ini:3:8: error: [ensemble] step: expected steps > 0 that divide the horizon"));
-  CHECK_THAT(error_of(head + "noise_scale = 1 -1\n"), Catch::Contains("[ensemble] noise_scale: expected factors >= 0"));
-  CHECK_THAT(error_of(head + "case = nominal\nbias_v = 0.1\n"),
-             Catch::Contains("test.ini:4:1: error: [ensemble] bias_v: a perturbation of the noise needs a bias_noise case") ||
-                 Catch::Contains("test.ini:4:10: error: [ensemble] bias_v: a perturbation of the noise needs a bias_noise case"));
+  CHECK_THAT(
+      error_of(head + "step = 0.007\n"),
+      Catch::Contains("test.ini:3:8: error: [ensemble] step: expected steps > 0 that divide the horizon"));
+  CHECK_THAT(error_of(head + "noise_scale = 1 -1\n"),
+             Catch::Contains("[ensemble] noise_scale: expected factors >= 0"));
+  CHECK_THAT(
+      error_of(head + "case = nominal\nbias_v = 0.1\n"),
+      Catch::Contains(
+          "test.ini:4:1: error: [ensemble] bias_v: a perturbation of the noise needs a bias_noise case") ||
+          Catch::Contains("test.ini:4:10: error: [ensemble] bias_v: a perturbation of the noise needs a "
+                          "bias_noise case"));
   CHECK_THAT(error_of("[ensemble]\nscenario = nowhere.ini\n"),
              Catch::Contains("test.ini:2:12: error: [ensemble] scenario: no such file"));
   CHECK_THAT(error_of("[ensembel]\n"), Catch::Contains("needs a section [ensemble]"));

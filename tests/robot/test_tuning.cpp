@@ -122,11 +122,11 @@ TEST_CASE("tuning lowers the training objective within the budget, and the writt
     robot::EnsembleOptions o;
     o.threads = 2;
     unsigned calls = 0;
-    const robot::TuningResult r = robot::tune(s.experiment, s.file, controller, o,
-                                              [&](unsigned e, unsigned n, double) {
-                                                ++calls;
-                                                CHECK(e <= n);
-                                              });
+    const robot::TuningResult r =
+        robot::tune(s.experiment, s.file, controller, o, [&](unsigned e, unsigned n, double) {
+          ++calls;
+          CHECK(e <= n);
+        });
     INFO(controller << ": J " << r.start_objective << " -> " << r.tuned_objective);
     // the start objective is J of the scenario as it stands, computed here from its ensemble
     const auto start_runs =
@@ -199,17 +199,20 @@ TEST_CASE("tuning files: bad input named by file, line and key", "[robot][tuning
     return std::string("no error");
   };
   CHECK(error_of(good, "", "") == "no error");
-  CHECK_THAT(error_of(good, "lambda = 0.005", "lambda = -1"), Catch::Contains("t.ini:4:10: error: [tuning] lambda"));
+  CHECK_THAT(error_of(good, "lambda = 0.005", "lambda = -1"),
+             Catch::Contains("t.ini:4:10: error: [tuning] lambda"));
   CHECK_THAT(error_of(good, "seed = 3", "seed = 3\nglobal = LN_BOBYQA"),
-             Catch::Contains("t.ini:9:10: error: [tuning] global: expected a derivative-free NLopt algorithm named GN_"));
+             Catch::Contains(
+                 "t.ini:9:10: error: [tuning] global: expected a derivative-free NLopt algorithm named GN_"));
   CHECK_THAT(error_of(good, "seed = 3", "seed = 3\nlocal = LN_BOBYQUA"),
              Catch::Contains("[tuning] local: expected a derivative-free NLopt algorithm named LN_"));
   CHECK_THAT(error_of(good, "tune_terms = false", "tune_terms = maybe"),
              Catch::Contains("[tuning] tune_terms: expected true or false"));
   CHECK_THAT(error_of(good, "controllers = pid", "controllers = pid lqr"),
              Catch::Contains("t.ini:3:15: error: [tuning] controllers: unknown controller 'lqr'"));
-  CHECK_THAT(error_of(good, "first_seed = 100", "first_seed = 2"),
-             Catch::Contains("[validation] first_seed: the validation seeds 2..3 overlap the training seeds 1..2"));
+  CHECK_THAT(
+      error_of(good, "first_seed = 100", "first_seed = 2"),
+      Catch::Contains("[validation] first_seed: the validation seeds 2..3 overlap the training seeds 1..2"));
   CHECK_THAT(error_of(good, "global_evaluations = 1", "global_evaluations = lots"),
              Catch::Contains("t.ini:5:22: error: [tuning] global_evaluations: expected an integer"));
   CHECK_THAT(error_of(good, "[validation]\ncase = dist\nfirst_seed = 100\nseeds = 2\n", ""),

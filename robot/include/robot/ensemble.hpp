@@ -31,9 +31,9 @@ namespace robot {
 /// What an ensemble varies. The members are the Cartesian product of the lists; a list left empty
 /// keeps the scenario's value.
 struct EnsembleSpec {
-  std::string case_name;         ///< the case run (its disturbance is the one perturbed)
-  std::uint32_t first_seed = 1;  ///< noise seeds first_seed .. first_seed + seeds − 1
-  unsigned seeds = 1;            ///< > 1 needs a random (bias_noise) case
+  std::string case_name;                    ///< the case run (its disturbance is the one perturbed)
+  std::uint32_t first_seed = 1;             ///< noise seeds first_seed .. first_seed + seeds − 1
+  unsigned seeds = 1;                       ///< > 1 needs a random (bias_noise) case
   std::vector<Pose> offsets{Pose::Zero()};  ///< added to the initial pose q0 [m, m, rad]
   std::vector<double> bias_v;               ///< bias b_1 on v (wheel-speed bias) [m/s]; bias_noise only
   std::vector<double> bias_w;               ///< bias b_2 on w [rad/s]; bias_noise only
@@ -87,8 +87,9 @@ struct EnsembleResult {
 
 /// All slots (run_slots over [0, controllers × members)).
 EnsembleResult run_ensemble(const Experiment& experiment, const Scenario& scenario,
-                            const std::vector<std::string>& controllers, const std::vector<EnsembleMember>& members,
-                            const std::string& case_name, const EnsembleOptions& options);
+                            const std::vector<std::string>& controllers,
+                            const std::vector<EnsembleMember>& members, const std::string& case_name,
+                            const EnsembleOptions& options);
 
 /// summarize() over a span (the runs in order).
 std::vector<std::pair<std::string_view, MetricSummary>> summarize(std::span<const Metrics> runs);

@@ -152,7 +152,8 @@ std::vector<TunedParameter> tunable_parameters(const Experiment& ex, std::string
       if (peaks.empty())
         throw std::invalid_argument("tune_terms: the output terms of " + shared_engine_file(ex, g).string() +
                                     " are not a partition of triangles");
-      for (std::size_t j = 1; j + 1 < peaks.size(); ++j) {  // interior peaks; each stays between its neighbours
+      for (std::size_t j = 1; j + 1 < peaks.size();
+           ++j) {  // interior peaks; each stays between its neighbours
         TunedParameter p;
         p.name = std::string(gain_names[g]) + "." + o.terms[j].name;
         p.section = gain_names[g];
@@ -174,7 +175,8 @@ Scenario apply_parameters(Scenario s, const std::vector<TunedParameter>& params)
   return s;
 }
 
-std::map<fs::path, fuzzy::Engine> tuned_engines(const Experiment& ex, const std::vector<TunedParameter>& params) {
+std::map<fs::path, fuzzy::Engine> tuned_engines(const Experiment& ex,
+                                                const std::vector<TunedParameter>& params) {
   std::map<fs::path, fuzzy::Engine> out;
   for (std::size_t g = 0; g < 3; ++g) {
     bool any = false;
@@ -200,7 +202,8 @@ std::map<fs::path, fuzzy::Engine> tuned_engines(const Experiment& ex, const std:
   return out;
 }
 
-double evaluate_objective(const Experiment& ex, std::string_view controller, const std::vector<TunedParameter>& params,
+double evaluate_objective(const Experiment& ex, std::string_view controller,
+                          const std::vector<TunedParameter>& params,
                           const std::vector<EnsembleMember>& members, const std::string& case_name,
                           const Objective& objective, const EnsembleOptions& options) {
   Scenario s = apply_parameters(ex.scenario(), params);
@@ -218,13 +221,20 @@ namespace {
 
 const char* result_name(nlopt::result r) {
   switch (r) {
-    case nlopt::SUCCESS: return "success";
-    case nlopt::STOPVAL_REACHED: return "stopval reached";
-    case nlopt::FTOL_REACHED: return "ftol reached";
-    case nlopt::XTOL_REACHED: return "xtol reached";
-    case nlopt::MAXEVAL_REACHED: return "maxeval reached";
-    case nlopt::MAXTIME_REACHED: return "maxtime reached";
-    default: return "failure";
+    case nlopt::SUCCESS:
+      return "success";
+    case nlopt::STOPVAL_REACHED:
+      return "stopval reached";
+    case nlopt::FTOL_REACHED:
+      return "ftol reached";
+    case nlopt::XTOL_REACHED:
+      return "xtol reached";
+    case nlopt::MAXEVAL_REACHED:
+      return "maxeval reached";
+    case nlopt::MAXTIME_REACHED:
+      return "maxtime reached";
+    default:
+      return "failure";
   }
 }
 
@@ -288,7 +298,8 @@ TuningResult tune(const Experiment& ex, const TuningFile& file, std::string_view
                   const EnsembleOptions& options, const TuningProgress& progress) {
   const TuningSettings& st = file.settings;
   for (const auto* a : {&st.global_algorithm, &st.local_algorithm})
-    if (nlopt_algorithm_from_string(a->c_str()) < 0) throw std::invalid_argument("unknown NLopt algorithm " + *a);
+    if (nlopt_algorithm_from_string(a->c_str()) < 0)
+      throw std::invalid_argument("unknown NLopt algorithm " + *a);
   Search s;
   s.ex = &ex;
   s.controller = std::string(controller);
@@ -403,15 +414,17 @@ std::string ini_value(const std::string& text, const std::string& section, const
 
 }  // namespace
 
-fs::path write_tuned(const TuningResult& result, const TuningFile& file, const Experiment& ex, const fs::path& out) {
+fs::path write_tuned(const TuningResult& result, const TuningFile& file, const Experiment& ex,
+                     const fs::path& out) {
   fs::create_directories(out);
   const Scenario& sc = ex.scenario();
   std::string text = read_file(file.scenario);
   const fs::path src_dir = file.scenario.parent_path();
   text = "; Written by `tune` (docs/robustness.md): " + sc.name + " with the " + result.controller +
          " parameters tuned\n; on the training ensemble of " + file.file.filename().string() +
-         " (J = mean IAE_p + " + exact(file.settings.objective.lambda) + " * mean TV_w: " +
-         exact(result.start_objective) + " -> " + exact(result.tuned_objective) + ").\n" + text;
+         " (J = mean IAE_p + " + exact(file.settings.objective.lambda) +
+         " * mean TV_w: " + exact(result.start_objective) + " -> " + exact(result.tuned_objective) + ").\n" +
+         text;
   text = set_ini_value(text, "scenario", "name", sc.name + "_tuned_" + result.controller);
   text = set_ini_value(text, "scenario", "controllers", result.controller);
   for (const auto& p : result.parameters)
@@ -426,7 +439,8 @@ fs::path write_tuned(const TuningResult& result, const TuningFile& file, const E
       const fs::path p = fs::path(w).is_relative() ? src_dir / w : fs::path(w);
       text = set_ini_value(text, sec, key, relative_to(p, out));
     }
-  if (result.controller == "flc") text = set_ini_value(text, "flc", "engine", relative_to(sc.flc_engine, out));
+  if (result.controller == "flc")
+    text = set_ini_value(text, "flc", "engine", relative_to(sc.flc_engine, out));
   if (result.controller == "fpid") {
     const auto engines = tuned_engines(ex, result.parameters);
     for (std::size_t g = 0; g < 3; ++g) {
@@ -443,14 +457,15 @@ fs::path write_tuned(const TuningResult& result, const TuningFile& file, const E
                                "triangle " + exact(tri.a) + " " + exact(tri.b) + " " + exact(tri.c));
         }
         if (const std::string rules = ini_value(desc, "engine", "rules"); !rules.empty()) {
-          const fs::path rp = fs::path(rules).is_relative() ? original.parent_path() / rules : fs::path(rules);
+          const fs::path rp =
+              fs::path(rules).is_relative() ? original.parent_path() / rules : fs::path(rules);
           const std::string copy = result.controller + "_" + rp.filename().string();
           write_file(out / "rules" / copy, read_file(rp));
           desc = set_ini_value(desc, "engine", "rules", copy);
         }
         const std::string name = result.controller + "_" + gain_names[g] + ".ini";
-        write_file(out / "rules" / name,
-                   "; Written by `tune`: " + original.filename().string() + " with tuned output-term peaks.\n" + desc);
+        write_file(out / "rules" / name, "; Written by `tune`: " + original.filename().string() +
+                                             " with tuned output-term peaks.\n" + desc);
         engine_path = "rules/" + name;
       }
       for (std::size_t c = 0; c < 3; ++c) {
@@ -486,8 +501,10 @@ TuningFile parse_tuning_file(std::string_view text, const fs::path& file) {
   };
   check_algorithm("global", st.global_algorithm, "GN_");
   check_algorithm("local", st.local_algorithm, "LN_");
-  st.global_evaluations = static_cast<unsigned>(r.integer(s, "global_evaluations", st.global_evaluations, 0, 10'000'000));
-  st.local_evaluations = static_cast<unsigned>(r.integer(s, "local_evaluations", st.local_evaluations, 0, 10'000'000));
+  st.global_evaluations =
+      static_cast<unsigned>(r.integer(s, "global_evaluations", st.global_evaluations, 0, 10'000'000));
+  st.local_evaluations =
+      static_cast<unsigned>(r.integer(s, "local_evaluations", st.local_evaluations, 0, 10'000'000));
   st.range = r.number(s, "range", st.range);
   if (!(st.range > 1.0)) r.fail(s, "range", "expected a factor > 1, found " + detail::Reader::show(st.range));
   st.seed = static_cast<unsigned>(r.integer(s, "seed", st.seed, 0, 4294967295LL));
@@ -501,7 +518,8 @@ TuningFile parse_tuning_file(std::string_view text, const fs::path& file) {
 
   for (const char* sec : {"training", "validation"})
     if (!r.has_section(sec))
-      throw fuzzy::Error("a tuning file needs a section [" + std::string(sec) + "] (ensemble keys)", r.where(0, 0));
+      throw fuzzy::Error("a tuning file needs a section [" + std::string(sec) + "] (ensemble keys)",
+                         r.where(0, 0));
   f.training = detail::read_ensemble_spec(r, "training", sc);
   f.validation = detail::read_ensemble_spec(r, "validation", sc);
   // validation seeds never used in training (same random case)

@@ -83,16 +83,17 @@ std::map<std::filesystem::path, fuzzy::Engine> tuned_engines(const Experiment& e
 
 /// J of `params` (their values) on `members` of the case, with `controller`.
 double evaluate_objective(const Experiment& experiment, std::string_view controller,
-                          const std::vector<TunedParameter>& params, const std::vector<EnsembleMember>& members,
-                          const std::string& case_name, const Objective& objective, const EnsembleOptions& options);
+                          const std::vector<TunedParameter>& params,
+                          const std::vector<EnsembleMember>& members, const std::string& case_name,
+                          const Objective& objective, const EnsembleOptions& options);
 
 struct TuningResult {
   std::string controller;
-  std::vector<TunedParameter> parameters;  ///< value = the tuned value
-  double start_objective = 0.0;            ///< J at the scenario's values (training)
-  double global_objective = 0.0;           ///< best J after the global stage
-  double tuned_objective = 0.0;            ///< best J overall (≤ start_objective)
-  unsigned evaluations = 0;                ///< evaluations of J, the start included
+  std::vector<TunedParameter> parameters;   ///< value = the tuned value
+  double start_objective = 0.0;             ///< J at the scenario's values (training)
+  double global_objective = 0.0;            ///< best J after the global stage
+  double tuned_objective = 0.0;             ///< best J overall (≤ start_objective)
+  unsigned evaluations = 0;                 ///< evaluations of J, the start included
   std::string global_result, local_result;  ///< NLopt's return codes, as text
 };
 
@@ -108,8 +109,8 @@ TuningResult tune(const Experiment& experiment, const TuningFile& file, std::str
 /// file paths made relative to `out`, `controllers = <controller>`; with tuned terms also
 /// `out/rules/<controller>_<kp|ki|kd>.ini` (and the rule tables they name). `track --scenario`
 /// loads it unchanged. Returns the scenario file written. @throws std::runtime_error on I/O errors.
-std::filesystem::path write_tuned(const TuningResult& result, const TuningFile& file, const Experiment& experiment,
-                                  const std::filesystem::path& out);
+std::filesystem::path write_tuned(const TuningResult& result, const TuningFile& file,
+                                  const Experiment& experiment, const std::filesystem::path& out);
 
 /// INI text with `key = value` set in `[section]` (the line replaced, else added to the section,
 /// else a new section at the end). Comments and other lines are kept.
