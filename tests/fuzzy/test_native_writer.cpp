@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <iterator>
 #include <fstream>
 #include <limits>
 #include <optional>
@@ -284,8 +285,13 @@ std::vector<std::string> shipped_engines() {
                                  data_dir + "/engines", source_dir + "/tests/apps/data"}) {
     for (const auto& entry : fs::directory_iterator(dir)) {
       const std::string ext = entry.path().extension().string();
-      if (entry.is_regular_file() && (ext == ".ini" || ext == ".json" || ext == ".xml"))
-        out.push_back(entry.path().string());
+      if (!entry.is_regular_file() || !(ext == ".ini" || ext == ".json" || ext == ".xml")) continue;
+      if (ext == ".ini") {  // tests/apps/data also holds ensemble and tuning files: engines only
+        std::ifstream in(entry.path());
+        const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        if (text.find("[engine]") == std::string::npos) continue;
+      }
+      out.push_back(entry.path().string());
     }
   }
   std::sort(out.begin(), out.end());
