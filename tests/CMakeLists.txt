@@ -7,7 +7,10 @@ add_executable(fuzzy_tests main.cpp ${fuzzy_test_sources})
 target_link_libraries(fuzzy_tests PRIVATE fuzzy::fuzzy Catch2::Catch2 fuzzytrack_warnings)
 target_compile_definitions(fuzzy_tests PRIVATE FUZZYTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            FUZZYTRACK_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-catch_discover_tests(fuzzy_tests TEST_PREFIX "fuzzy:" PROPERTIES SKIP_RETURN_CODE 4)
+catch_discover_tests(fuzzy_tests TEST_PREFIX "fuzzy:"
+                    # A test that WARNs "skipped: ..." (a peer package is absent) is reported as skipped.
+                    # (Not SKIP_RETURN_CODE: Catch2 exits with the number of failed assertions.)
+                    PROPERTIES SKIP_REGULAR_EXPRESSION "skipped: ")
 # fuzzylite 6.0 (libfuzzylite-dev), when installed: test_expression.cpp compares with fl::Function.
 find_library(FUZZYLITE_LIBRARY fuzzylite)
 find_path(FUZZYLITE_INCLUDE_DIR fl/Headers.h)
