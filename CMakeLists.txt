@@ -19,6 +19,7 @@ option(FUZZYTRACK_BUILD_ROBOT "Build the robotics part (robot::robot, track)" ON
 option(FUZZYTRACK_BUILD_APPS "Build the command-line programs" ${FUZZYTRACK_TOP_LEVEL})
 option(FUZZYTRACK_BUILD_TESTS "Build the tests" ${FUZZYTRACK_TOP_LEVEL})
 option(FUZZYTRACK_BUILD_BENCH "Build the benchmarks" ${FUZZYTRACK_TOP_LEVEL})
+option(FUZZYTRACK_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang; docs/reliability.md)" OFF)
 option(FUZZYTRACK_INSTALL "Generate the install target" ${FUZZYTRACK_TOP_LEVEL})
 
 # Warnings through a build-only interface target: linked PRIVATE, never exported.
@@ -40,6 +41,8 @@ endif()
 if(FUZZYTRACK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+elseif(FUZZYTRACK_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(FUZZYTRACK_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)

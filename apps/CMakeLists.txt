@@ -1,10 +1,15 @@
 # One small main per program: flags and I/O only, no algorithms.
 find_package(CLI11 REQUIRED)  # libcli11-dev: argument parsing with --help for free
 
+# fuzzy eval's CSV reader, shared with its fuzz harness (tests/fuzz/fuzz_csv.cpp); not installed.
+add_library(fuzzy_csv_eval STATIC csv_eval.cpp)
+target_include_directories(fuzzy_csv_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fuzzy_csv_eval PUBLIC fuzzy::fuzzy PRIVATE fuzzytrack_warnings)
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzzy_main.cpp)
   add_executable(fuzzy_cli fuzzy_main.cpp)
   set_target_properties(fuzzy_cli PROPERTIES OUTPUT_NAME fuzzy)
-  target_link_libraries(fuzzy_cli PRIVATE fuzzy::fuzzy CLI11::CLI11 fuzzytrack_warnings)
+  target_link_libraries(fuzzy_cli PRIVATE fuzzy_csv_eval fuzzy::fuzzy CLI11::CLI11 fuzzytrack_warnings)
   target_compile_definitions(fuzzy_cli PRIVATE FUZZYTRACK_VERSION="${PROJECT_VERSION}")
   if(FUZZYTRACK_INSTALL)
     install(TARGETS fuzzy_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -23,6 +23,9 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/apps/CMakeLists.txt AND FUZZYTRACK_BUILD_A
   add_subdirectory(conformance)
 endif()
 
+# The fuzz harnesses, replayed on their seeds and found crashes (tests/fuzz/CMakeLists.txt).
+add_subdirectory(fuzz)
+
 # A separate CMake project that finds the installed package, proving find_package(fuzzytrack).
 add_test(NAME consumer:find_package
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}

@@ -369,15 +369,15 @@ std::string read_file(const std::string& path) {
   return content.str();
 }
 
-Document parse_document(const std::string& path) {
-  const std::string text = read_file(path);
+Document parse_document(const std::string& path, const std::string& text) {
   const std::string ext = lowercase(std::filesystem::path(path).extension().string());
   if (ext != ".json" && ext != ".xml") return parse_ini(path, text);
 
   Document doc;
   doc.file = path;
   doc.lines = split_lines(text);
-  std::istringstream in(text);
+  // A UTF-8 byte order mark is accepted as in INI files (Boost's parsers reject it).
+  std::istringstream in(text.rfind("\xEF\xBB\xBF", 0) == 0 ? text.substr(3) : text);
   ptree raw;
   try {
     if (ext == ".json") {
@@ -813,7 +813,12 @@ class Interpreter {
 }  // namespace
 
 EngineSpec read_engine_spec(const std::string& path) {
-  const Document doc = parse_document(path);
+  const Document doc = parse_document(path, read_file(path));
+  return Interpreter(doc).run();
+}
+
+EngineSpec parse_engine_spec(std::string_view text, const std::string& path) {
+  const Document doc = parse_document(path, std::string(text));
   return Interpreter(doc).run();
 }
 

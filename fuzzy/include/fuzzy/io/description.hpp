@@ -27,6 +27,7 @@
 ///
 ///     fuzzy::Engine e = fuzzy::load_engine("rules/paper/kp.ini");
 #include <string>
+#include <string_view>
 
 #include "fuzzy/engine.hpp"
 
@@ -36,6 +37,12 @@ namespace fuzzy {
 /// @throws fuzzy::Error naming the file, line and column of the offending key (INI) or the file and
 /// key path (JSON, XML), with a suggestion for unknown keys and names.
 EngineSpec read_engine_spec(const std::string& path);
+
+/// The same on text already in memory; `path` gives the format (extension), the name in messages
+/// and the directory rule files are read from.
+///
+///     fuzzy::EngineSpec s = fuzzy::parse_engine_spec(text, "rules/paper/kp.ini");
+EngineSpec parse_engine_spec(std::string_view text, const std::string& path);
 
 /// read_engine_spec + Engine construction.
 Engine load_engine(const std::string& path);

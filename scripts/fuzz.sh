@@ -1,0 +1,85 @@
+#!/usr/bin/env bash
+# The fuzzing stage (docs/reliability.md): builds the libFuzzer harnesses of tests/fuzz with clang
+# (-fsanitize=fuzzer,address,undefined), runs each for FUZZ_SECONDS, prints per harness the
+# executions and the crashes, and fails if any harness found a crash (its input is then in
+# BUILD_DIR/crashes/NAME/; once fixed, move it to tests/data/fuzz-regressions/NAME/).
+# Usage: scripts/fuzz.sh [BUILD_DIR] [HARNESS...]
+#   FUZZ_SECONDS=60  seconds per harness      FUZZ_JOBS=2  harnesses run at once
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${1:-$root/build-fuzz}"
+shift || true
+seconds="${FUZZ_SECONDS:-60}"
+jobs="${FUZZ_JOBS:-2}"
+
+CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g -fno-omit-frame-pointer" \
+  "-DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined" \
+  "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined" \
+  -DFUZZYTRACK_FUZZ=ON -DFUZZYTRACK_BUILD_TESTS=OFF -DFUZZYTRACK_BUILD_APPS=OFF \
+  -DFUZZYTRACK_BUILD_BENCH=OFF -DFUZZYTRACK_INSTALL=OFF >/dev/null
+manifest="$build/tests/fuzz/fuzzers.txt"
+names=()
+while IFS=$'\t' read -r name _; do names+=("$name"); done <"$manifest"
+if (($#)); then names=("$@"); fi
+targets=()
+for n in "${names[@]}"; do targets+=("fuzz_$n"); done
+cmake --build "$build" -j2 --target "${targets[@]}"
+
+run_one() {  # name binary dict seeds regressions
+  local name="$1" bin="$2" dict="$3" seeds="$4" regressions="$5"
+  local corpus="$build/corpus/$name" crashes="$build/crashes/$name/" log="$build/logs/$name.log"
+  mkdir -p "$corpus" "$crashes" "$(dirname "$log")"
+  local args=(-max_total_time="$seconds" -print_final_stats=1 -timeout=10 -rss_limit_mb=2048
+              -artifact_prefix="$crashes")
+  [ -f "$dict" ] && args+=(-dict="$dict")
+  local rc=0
+  # ASAN's leak checker is on: a leak is a crash too. The corpus directory collects new inputs.
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 "$bin" "${args[@]}" "$corpus" "$seeds" "$regressions" \
+    >"$log" 2>&1 || rc=$?
+  echo "$rc" >"$log.rc"
+}
+
+start=$SECONDS
+running=0
+for name in "${names[@]}"; do
+  line="$(grep -P "^$name\t" "$manifest")"
+  IFS=$'\t' read -r _ bin dict seeds regressions <<<"$line"
+  rm -rf "$build/crashes/$name"
+  run_one "$name" "$bin" "$dict" "$seeds" "$regressions" &
+  running=$((running + 1))
+  if ((running >= jobs)); then
+    wait -n
+    running=$((running - 1))
+  fi
+done
+wait
+
+failed=0
+printf '%-18s %12s %10s %8s %8s %s\n' harness executions exec/s corpus crashes result
+for name in "${names[@]}"; do
+  log="$build/logs/$name.log"
+  rc="$(cat "$log.rc")"
+  execs="$(grep -oP 'stat::number_of_executed_units:\s*\K[0-9]+' "$log" | tail -1 || true)"
+  rate="$(grep -oP 'stat::average_exec_per_sec:\s*\K[0-9]+' "$log" | tail -1 || true)"
+  corpus="$(find "$build/corpus/$name" -type f | wc -l)"
+  crashes="$(find "$build/crashes/$name" -type f | wc -l)"
+  result=ok
+  if [ "$rc" != 0 ] || [ "$crashes" != 0 ]; then
+    result="FAILED (exit $rc; log $log)"
+    failed=1
+    [ "$crashes" = 0 ] && crashes=1
+  fi
+  printf '%-18s %12s %10s %8s %8s %s\n' "$name" "${execs:-?}" "${rate:-?}" "$corpus" "$crashes" "$result"
+done
+echo "fuzz: ${#names[@]} harnesses, ${seconds} s each, $((SECONDS - start)) s in all"
+if ((failed)); then
+  for name in "${names[@]}"; do
+    if [ "$(cat "$build/logs/$name.log.rc")" != 0 ]; then
+      echo "---- $name: the end of its log" >&2
+      tail -40 "$build/logs/$name.log" >&2
+      ls -l "$build/crashes/$name" >&2 || true
+    fi
+  done
+  exit 1
+fi

@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# The sanitized suite (docs/reliability.md): the whole test suite built with g++ under
+# AddressSanitizer + UndefinedBehaviorSanitizer (any report fails the test that triggered it),
+# then run by ctest. The benchmarks are left out, and so is consumer:find_package, which links an
+# installed copy of the library into a separate, unsanitized project.
+# Usage: scripts/sanitize.sh [BUILD_DIR]
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${1:-$root/build-asan}"
+flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g" \
+  "-DCMAKE_CXX_FLAGS=$flags" "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined" \
+  -DFUZZYTRACK_WERROR=ON -DFUZZYTRACK_BUILD_BENCH=OFF >/dev/null
+cmake --build "$build" -j2
+cd "$build"
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+ctest --output-on-failure -j2 -E '^consumer:'
