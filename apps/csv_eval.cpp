@@ -57,6 +57,23 @@ std::vector<Field> split_csv(const std::string& line) {
   return out;
 }
 
+/// `s` with control bytes written as \xNN, so that a binary file's header prints readably.
+std::string printable(const std::string& s) {
+  static const char hex[] = "0123456789ABCDEF";
+  std::string out;
+  for (const char ch : s) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c < 0x20 || c == 0x7F) {
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 0xF];
+    } else {
+      out += ch;
+    }
+  }
+  return out;
+}
+
 fuzzy::SourceLocation csv_at(const std::string& file, int line, int column, const std::string& text) {
   return fuzzy::SourceLocation{file, line, column, text};
 }
@@ -93,12 +110,12 @@ int eval_csv(const fuzzy::Engine& engine, std::istream& in, const std::string& f
                          csv_at(file, 1, f.column, header));
     }
     if (it == known.end()) {
-      throw fuzzy::Error("unknown column '" + f.text + "': not an input of engine '" + engine.spec().name +
+      throw fuzzy::Error("unknown column '" + printable(f.text) + "': not an input of engine '" + engine.spec().name +
                              "'" + fuzzy::suggest(f.text, known),
                          csv_at(file, 1, f.column, header));
     }
     if (seen.count(f.text))
-      throw fuzzy::Error("duplicate column '" + f.text + "'", csv_at(file, 1, f.column, header));
+      throw fuzzy::Error("duplicate column '" + printable(f.text) + "'", csv_at(file, 1, f.column, header));
     seen[f.text] = f.column;
     index.push_back(static_cast<std::size_t>(it - known.begin()));
   }
@@ -134,7 +151,7 @@ int eval_csv(const fuzzy::Engine& engine, std::istream& in, const std::string& f
     }
     for (std::size_t c = 0; c < fields.size(); ++c) {
       if (!parse_value(fields[c].text, read[c])) {
-        throw fuzzy::Error("expected a number for '" + columns[c].text + "', found '" + fields[c].text + "'",
+        throw fuzzy::Error("expected a number for '" + columns[c].text + "', found '" + printable(fields[c].text) + "'",
                            csv_at(file, line_no, fields[c].column, line));
       }
       inputs[index[c]] = read[c];

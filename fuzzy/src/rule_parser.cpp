@@ -513,7 +513,8 @@ class Parser {
       take(true);
       return;
     }
-    if (t.kind == Kind::rparen) fail(t, "unbalanced parentheses: ')' without a matching '('");
+    // Inside parentheses a ')' here closes them: "()" lacks a condition, it is not unbalanced.
+    if (t.kind == Kind::rparen && depth == 0) fail(t, "unbalanced parentheses: ')' without a matching '('");
     if (!is_name(t)) fail(t, "expected a condition 'variable is term', found " + describe(t));
     const Token& variable = take(true);
     Proposition p;

@@ -363,6 +363,7 @@ void check_multiple(Reader& r, const char* section, const char* key, double valu
 }  // namespace
 
 Scenario parse_scenario(std::string_view text, const std::filesystem::path& file) {
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // a UTF-8 byte order mark
   Reader r(text, file);
   Scenario sc;
   sc.file = file;

@@ -104,3 +104,48 @@ if(TARGET track)
            COMMAND ${CMAKE_COMMAND} -DTRACK=$<TARGET_FILE:track> -DWORK=${work}/track_det
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/track_deterministic.cmake)
 endif()
+
+# The malformed-input corpus (tests/data/malformed.tsv, docs/reliability.md): one test per input,
+# each expecting exit 1, the located message and nothing written for the bad line. The file is
+# read with string operations, not as a CMake list, since messages contain '[' and ']'.
+file(READ ${descriptions}/malformed.tsv manifest)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${descriptions}/malformed.tsv)
+set(malformed_count 0)
+while(NOT manifest STREQUAL "")
+  string(FIND "${manifest}" "\n" eol)
+  if(eol EQUAL -1)
+    set(row "${manifest}")
+    set(manifest "")
+  else()
+    string(SUBSTRING "${manifest}" 0 ${eol} row)
+    math(EXPR next "${eol} + 1")
+    string(SUBSTRING "${manifest}" ${next} -1 manifest)
+  endif()
+  if(row MATCHES "^#" OR row STREQUAL "")
+    continue()
+  endif()
+  if(NOT row MATCHES "^([a-z]+)\t([^\t]+)\t([^\t]+)\t([0-9]+)\t([0-9]+)\t([^\t]*)\t([^\t]+)$")
+    message(FATAL_ERROR "malformed.tsv: cannot read the line '${row}'")
+  endif()
+  set(format ${CMAKE_MATCH_1})
+  set(input ${CMAKE_MATCH_2})
+  set(reported ${CMAKE_MATCH_3})
+  set(line ${CMAKE_MATCH_4})
+  set(column ${CMAKE_MATCH_5})
+  set(expected "${CMAKE_MATCH_6}")
+  set(written ${CMAKE_MATCH_7})
+  if(format STREQUAL "scenario" AND NOT TARGET track)
+    continue()
+  endif()
+  add_test(NAME apps:malformed:${input}
+           COMMAND ${CMAKE_COMMAND} -DFUZZY=$<TARGET_FILE:fuzzy_cli> -DTRACK=$<$<TARGET_EXISTS:track>:$<TARGET_FILE:track>>
+                   -DKP_INI=${rules}/paper/kp.ini -DDATA=${descriptions} -DWORK=${work}/malformed -DFORMAT=${format}
+                   -DINPUT=${input} -DREPORTED=${reported} -DLINE=${line} -DCOLUMN=${column} "-DMESSAGE=${expected}"
+                   -DWRITTEN=${written} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_malformed.cmake)
+  math(EXPR malformed_count "${malformed_count} + 1")
+endwhile()
+message(STATUS "malformed-input corpus: ${malformed_count} CLI tests (tests/data/malformed.tsv)")
+
+# CRLF line ends and a UTF-8 byte order mark (engine, rule file and CSV): the same rows as LF
+fuzzy_cli_test(eval_crlf_bom "-DARGS=eval|${descriptions}/accepted/kp_crlf.ini|${descriptions}/accepted/kp_points_crlf.csv"
+               "-DOUT1=^e,de,kp\n0,0,0\\.666666666666666[4-7][0-9]?\n" "-DOUT2=\n-1,-1,0\\.11111111111111110?\n")

@@ -33,10 +33,11 @@ function(fuzzytrack_fuzzer name)
     add_executable(${target} fuzz_${name}.cpp replay_main.cpp)
     add_test(NAME fuzz-replay:${name} COMMAND ${target} ${seeds} ${regressions})
   endif()
+  set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   target_link_libraries(${target} PRIVATE ${arg_LIBS} fuzzytrack_warnings)
   target_compile_definitions(${target} PRIVATE FUZZYTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   file(APPEND ${fuzz_manifest}
-       "${name}\t$<TARGET_FILE:${target}>\t${CMAKE_CURRENT_SOURCE_DIR}/dict/${name}.dict\t${seeds}\t${regressions}\n")
+       "${name}\t${CMAKE_CURRENT_BINARY_DIR}/${target}\t${CMAKE_CURRENT_SOURCE_DIR}/dict/${name}.dict\t${seeds}\t${regressions}\n")
 endfunction()
 
 if(NOT TARGET fuzzy_csv_eval)  # when the apps are not built (the fuzz build)

@@ -16,6 +16,7 @@
 #include "fuzzy/io/description.hpp"
 #include "fuzzy/membership.hpp"
 #include "fuzzy/rule_parser.hpp"
+#include "../malformed_manifest.hpp"
 
 namespace {
 
@@ -363,6 +364,59 @@ TEST_CASE("one malformed description per diagnostic, with its position", "[fuzzy
                                      ": error: ";
           CHECK_THAT(std::string(e.what()), Catch::StartsWith(prefix));
         }
+      }
+    }
+  }
+}
+
+TEST_CASE("every malformed description of the corpus gives its located error", "[fuzzy][description][malformed]") {
+  const std::vector<malformed::Row> rows = malformed::rows("description");
+  CHECK(rows.size() >= 60);
+  for (const malformed::Row& row : rows) {
+    const std::string path = data_dir + "/" + row.input;
+    INFO(path);
+    try {
+      (void)fuzzy::load_engine(path);
+      FAIL("no error");
+    } catch (const fuzzy::Error& e) {
+      INFO(e.what());
+      CHECK_THAT(e.message(), Catch::Contains(row.message));
+      if (!e.location()) {  // an unreadable path: the message names it
+        CHECK(row.line == 0);
+        CHECK_THAT(e.message(), Catch::Contains(path));
+        continue;
+      }
+      CHECK(ends_with(e.location()->file, "/" + row.reported));
+      CHECK(e.location()->line == row.line);
+      CHECK(e.location()->column == row.column);
+    }
+  }
+}
+
+TEST_CASE("CRLF line ends and a UTF-8 byte order mark give the same engine as LF", "[fuzzy][description]") {
+  // tests/data/accepted/: the shipped K_P engine (INI with its rule file, JSON, XML) with a BOM and CRLF
+  const fuzzy::Engine lf = fuzzy::load_engine(FUZZYTRACK_SOURCE_DIR "/rules/paper/kp.ini");
+  for (const char* file : {"kp_crlf.ini", "kp_crlf.json", "kp_crlf.xml"}) {
+    INFO(file);
+    const fuzzy::Engine crlf = fuzzy::load_engine(data_dir + "/accepted/" + file);
+    REQUIRE(crlf.spec().rules.size() == lf.spec().rules.size());
+    REQUIRE(crlf.spec().inputs.size() == lf.spec().inputs.size());
+    for (std::size_t r = 0; r < lf.spec().rules.size(); ++r) {
+      CHECK(crlf.spec().rules[r].text == lf.spec().rules[r].text);
+      CHECK(crlf.spec().rules[r].where.line == lf.spec().rules[r].where.line);
+      CHECK(crlf.spec().rules[r].where.column == lf.spec().rules[r].where.column);
+    }
+    CHECK(crlf.spec().outputs[0].default_value == lf.spec().outputs[0].default_value);
+    fuzzy::Workspace wa = lf.make_workspace();
+    fuzzy::Workspace wb = crlf.make_workspace();
+    double a = 0.0;
+    double b = 0.0;
+    for (int i = 0; i <= 20; ++i) {
+      for (int j = 0; j <= 20; ++j) {
+        const double x[2] = {-1.0 + 0.1 * i, -1.0 + 0.1 * j};
+        CHECK(lf.evaluate(x, std::span<double>(&a, 1), wa) == fuzzy::Status::ok);
+        CHECK(crlf.evaluate(x, std::span<double>(&b, 1), wb) == fuzzy::Status::ok);
+        CHECK(a == b);  // bit for bit
       }
     }
   }

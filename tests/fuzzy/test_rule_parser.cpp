@@ -9,6 +9,7 @@
 
 #include "fuzzy/error.hpp"
 #include "fuzzy/rule_parser.hpp"
+#include "../malformed_manifest.hpp"
 
 namespace {
 
@@ -554,4 +555,41 @@ TEST_CASE("random and mutated input throws nothing but fuzzy::Error", "[fuzzy][p
     }
   }
   CHECK(parsed > 0);
+}
+
+TEST_CASE("every malformed rule file of the corpus gives its located error", "[fuzzy][parser][malformed]") {
+  const std::vector<malformed::Row> rows = malformed::rows("rules");
+  CHECK(rows.size() >= 60);
+  for (const malformed::Row& row : rows) {
+    const std::string path = FUZZYTRACK_DATA_DIR "/" + row.input;
+    INFO(path);
+    try {
+      fuzzy::read_rules(path, inputs(), outputs());
+      FAIL("no error");
+    } catch (const fuzzy::Error& e) {
+      INFO(e.what());
+      CHECK_THAT(e.message(), Catch::Contains(row.message));
+      REQUIRE(e.location().has_value());
+      CHECK(e.location()->file == FUZZYTRACK_DATA_DIR "/" + row.reported);
+      CHECK(e.location()->line == row.line);
+      CHECK(e.location()->column == row.column);
+    }
+  }
+}
+
+TEST_CASE("CRLF line ends and a UTF-8 byte order mark give the same rules as LF", "[fuzzy][parser]") {
+  const std::string lf = std::string(kp_table) + "if e is NB and (de is not PS or de is very Z) then kp is PM with 0.8\n";
+  std::string crlf;
+  for (const char c : lf) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+  const std::vector<Rule> a = parse(lf);
+  for (const std::string& text : {crlf, "\xEF\xBB\xBF" + lf, "\xEF\xBB\xBF" + crlf}) {
+    const std::vector<Rule> b = parse(text);
+    REQUIRE(a.size() == b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      CHECK(same_rule(a[i], b[i]));
+      CHECK(a[i].where.line == b[i].where.line);
+      CHECK(a[i].where.column == b[i].where.column);
+      CHECK(a[i].text == b[i].text);
+    }
+  }
 }

@@ -7,6 +7,7 @@
 
 #include "fuzzy/error.hpp"
 #include "robot/scenario.hpp"
+#include "../malformed_manifest.hpp"
 #include "temp_dir.hpp"
 
 namespace {
@@ -51,4 +52,45 @@ TEST_CASE("bad scenario files name the file, line and key", "[robot][scenario]")
 
 TEST_CASE("a missing scenario file is an error naming it", "[robot][scenario]") {
   CHECK_THROWS_WITH(robot::load_scenario("/nonexistent/dir/s.ini"), Catch::Contains("/nonexistent/dir/s.ini"));
+}
+
+TEST_CASE("every malformed scenario of the corpus gives its located error", "[robot][scenario][malformed]") {
+  const std::vector<malformed::Row> rows = malformed::rows("scenario");
+  CHECK(rows.size() >= 15);
+  for (const malformed::Row& row : rows) {
+    const std::string path = FUZZYTRACK_DATA_DIR "/" + row.input;
+    INFO(path);
+    try {
+      (void)robot::load_scenario(path);
+      FAIL("no error");
+    } catch (const fuzzy::Error& e) {
+      INFO(e.what());
+      CHECK_THAT(e.message(), Catch::Contains(row.message));
+      REQUIRE(e.location().has_value());
+      CHECK(e.location()->file == FUZZYTRACK_DATA_DIR "/" + row.reported);
+      CHECK(e.location()->line == row.line);
+      CHECK(e.location()->column == row.column);
+    }
+  }
+}
+
+TEST_CASE("a scenario with CRLF line ends and a UTF-8 byte order mark reads as the LF file", "[robot][scenario]") {
+  const std::string lf = robot_test::read_text(shipped);
+  std::string crlf = "\xEF\xBB\xBF";
+  for (const char c : lf) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+  const robot::Scenario a = robot::parse_scenario(lf, shipped);
+  const robot::Scenario b = robot::parse_scenario(crlf, shipped);
+  CHECK(a.name == b.name);
+  CHECK(a.controllers == b.controllers);
+  REQUIRE(a.cases.size() == b.cases.size());
+  for (std::size_t i = 0; i < a.cases.size(); ++i) CHECK(a.cases[i].name == b.cases[i].name);
+  CHECK(a.simulation.step == b.simulation.step);
+  CHECK(a.simulation.horizon == b.simulation.horizon);
+  CHECK(a.simulation.initial == b.simulation.initial);
+  CHECK(a.pid.channels[1].gp == b.pid.channels[1].gp);
+  CHECK(a.flc.channels[2].de_max == b.flc.channels[2].de_max);
+  CHECK(a.fpid_engines == b.fpid_engines);
+  CHECK(a.flc_engine == b.flc_engine);
+  CHECK(a.kanayama.ky == b.kanayama.ky);
+  CHECK(a.samson.g == b.samson.g);
 }
