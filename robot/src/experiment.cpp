@@ -85,6 +85,14 @@ Run Experiment::run(const CaseConfig& c, std::string_view controller, std::optio
   r.case_name = c.name;
   r.controller = std::string(controller);
   r.log = simulate(scenario_.trajectory, *ctrl, signal, sim, progress);
+  if (const auto& div = r.log.divergence) {
+    throw fuzzy::Error("the simulation diverged: case '" + c.name + "', controller '" + r.controller + "': " +
+                           describe(div->reason) + " at t = " + std::to_string(div->t) + " s (step " +
+                           std::to_string(div->step) + " of " + std::to_string(step_count(sim)) +
+                           ", value " + std::to_string(div->value) + ", bound " +
+                           std::to_string(sim.max_position_error) + " m); the run stopped there",
+                       {scenario_.file.string(), 0, 0, {}});
+  }
   r.metrics = compute_metrics(r.log, scenario_.metrics);
   return r;
 }

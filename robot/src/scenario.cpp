@@ -398,6 +398,7 @@ Scenario parse_scenario(std::string_view text, const std::filesystem::path& file
                  r.number("robot", "phi0", sim.initial[2])};
   sim.v_max = r.positive("robot", "v_max", sim.v_max);
   sim.w_max = r.positive("robot", "w_max", sim.w_max);
+  sim.max_position_error = r.positive("simulation", "max_position_error", sim.max_position_error);
 
   sc.trajectory = read_trajectory(r);
   if (const auto* w = std::get_if<WaypointSpline>(&sc.trajectory.shape());

@@ -5,6 +5,15 @@
 
 namespace robot {
 
+const char* describe(Divergence::Reason r) noexcept {
+  switch (r) {
+    case Divergence::Reason::non_finite_state: return "non-finite state";
+    case Divergence::Reason::non_finite_command: return "non-finite command";
+    case Divergence::Reason::position_error: return "position error beyond the bound";
+  }
+  return "diverged";
+}
+
 namespace {
 
 constexpr std::string_view base_columns[] = {"t",     "x",   "y",    "phi",  "x_r", "y_r",

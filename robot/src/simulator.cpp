@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace robot {
 
@@ -28,14 +29,27 @@ SimulationLog simulate(const Trajectory& reference, TrackingController& controll
     r.ref = reference.at(r.t);
     r.q = q;
     r.e = tracking_error(q, r.ref.pose());
-    if (k == n) {
+    const double position_error = std::hypot(r.e.x, r.e.y);
+    std::optional<Divergence> diverged;
+    if (!q.allFinite() || !std::isfinite(r.e.phi) || !std::isfinite(position_error)) {
+      diverged = Divergence{Divergence::Reason::non_finite_state, k, r.t, position_error};
+    } else if (position_error > c.max_position_error) {
+      diverged = Divergence{Divergence::Reason::position_error, k, r.t, position_error};
+    }
+    const ControlOutput u = k == n || diverged ? ControlOutput{} : controller.update({r.e, r.ref.v, r.ref.w});
+    if (!diverged && k < n && !(std::isfinite(u.v) && std::isfinite(u.w)))
+      diverged = Divergence{Divergence::Reason::non_finite_command, k, r.t, std::isfinite(u.v) ? u.w : u.v};
+    if (k == n || diverged) {
       constexpr double nan = std::numeric_limits<double>::quiet_NaN();
       r.v = r.w = r.v_ff = r.w_ff = nan;
       r.d = Velocity::Constant(nan);
       r.factors = {ControlOutput::nan_factors(), ControlOutput::nan_factors(), ControlOutput::nan_factors()};
+      if (diverged) {
+        log.divergence = diverged;
+        log.records.resize(k + 1);  // shrinking: no allocation
+      }
       break;
     }
-    const ControlOutput u = controller.update({r.e, r.ref.v, r.ref.w});
     r.v = std::clamp(u.v, -c.v_max, c.v_max);  // saturation (spec Sec. 4)
     r.w = std::clamp(u.w, -c.w_max, c.w_max);
     r.v_ff = u.v_ff;

@@ -149,3 +149,10 @@ message(STATUS "malformed-input corpus: ${malformed_count} CLI tests (tests/data
 # CRLF line ends and a UTF-8 byte order mark (engine, rule file and CSV): the same rows as LF
 fuzzy_cli_test(eval_crlf_bom "-DARGS=eval|${descriptions}/accepted/kp_crlf.ini|${descriptions}/accepted/kp_points_crlf.csv"
                "-DOUT1=^e,de,kp\n0,0,0\\.666666666666666[4-7][0-9]?\n" "-DOUT2=\n-1,-1,0\\.11111111111111110?\n")
+if(TARGET track)
+  # a diverging run stops with a clear report and exit 1, before any file is written
+  track_test(diverging "-DARGS=--scenario|${data}/diverging.ini|--out|${work}/diverging" -DRC=1
+             "-DCLEAN=${work}/diverging" "-DERR1=the simulation diverged: case 'nominal', controller 'kanayama'"
+             "-DERR2=position error beyond the bound at t = 0\\.000000 s"
+             "-DNO_FILES=${work}/diverging/metrics.json|${work}/diverging/nominal_kanayama.csv")
+endif()

@@ -7,6 +7,7 @@
 ///     robot::write_csv(std::cout, log);   // header "t,x,y,phi,x_r,...", %.17g numbers
 #include <array>
 #include <cstddef>
+#include <optional>
 #include <ostream>
 #include <span>
 #include <string_view>
@@ -30,10 +31,22 @@ struct StepRecord {
   std::array<GainFactors, 3> factors{};  ///< F-PID gain factors per channel (NaN otherwise)
 };
 
+/// Why and when a run stopped early (robot::simulate).
+struct Divergence {
+  enum class Reason { non_finite_state, non_finite_command, position_error } reason{};
+  std::size_t step = 0;  ///< k of the last record
+  double t = 0.0;        ///< t_k [s]
+  double value = 0.0;    ///< the position error [m], or the offending value
+};
+
+/// "non-finite state", "non-finite command", "position error beyond the bound".
+const char* describe(Divergence::Reason r) noexcept;
+
 struct SimulationLog {
   std::vector<StepRecord> records;  ///< k = 0..N
   double step = 0.01;               ///< Ts [s]
   bool has_gain_factors = false;    ///< the factors columns are meaningful (PID family)
+  std::optional<Divergence> divergence{};  ///< set when the run stopped early (records end there)
   std::size_t steps() const noexcept { return records.empty() ? 0 : records.size() - 1; }
 };
 

@@ -22,6 +22,9 @@ struct SimulationConfig {
   Pose initial{1.1, 0.8, 0.0};  ///< q0 [m, m, rad]
   double v_max = 1.0;           ///< |v| ≤ v_max [m/s]
   double w_max = 5.0;           ///< |w| ≤ w_max [rad/s]
+  /// A run whose position error hypot(e_x, e_y) exceeds this, or whose state or command stops
+  /// being finite, has diverged: it stops there (SimulationLog::divergence) [m].
+  double max_position_error = 100.0;
 };
 
 /// N = round(horizon/step).
@@ -32,6 +35,8 @@ using ProgressCallback = std::function<void(double)>;
 
 /// Runs N steps from c.initial; resets `controller` first. `disturbance` shorter than N is zero
 /// past its end. Allocates the log before the loop; the loop itself does not allocate or throw.
+/// A diverging run stops at the first bad sample k: the log then ends with record k (its command
+/// columns NaN, as at k = N) and log.divergence says when and why; no NaN state is integrated.
 SimulationLog simulate(const Trajectory& reference, TrackingController& controller,
                        const DisturbanceSignal& disturbance, const SimulationConfig& c,
                        const ProgressCallback& progress = {});
