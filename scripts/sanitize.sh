@@ -2,7 +2,9 @@
 # The sanitized suite (docs/reliability.md): the whole test suite built with g++ under
 # AddressSanitizer + UndefinedBehaviorSanitizer (any report fails the test that triggered it),
 # then run by ctest. The benchmarks are left out, and so is consumer:find_package, which links an
-# installed copy of the library into a separate, unsanitized project.
+# installed copy of the library into a separate, unsanitized project. Warnings are not errors here:
+# the normal build checks them, and GCC warns falsely under -fsanitize (-Wmaybe-uninitialized in
+# libstdc++'s <regex>, which Catch2 includes).
 # Usage: scripts/sanitize.sh [BUILD_DIR]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -10,7 +12,7 @@ build="${1:-$root/build-asan}"
 flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g" \
   "-DCMAKE_CXX_FLAGS=$flags" "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined" \
-  -DFUZZYTRACK_WERROR=ON -DFUZZYTRACK_BUILD_BENCH=OFF >/dev/null
+  -DFUZZYTRACK_WERROR=OFF -DFUZZYTRACK_BUILD_BENCH=OFF >/dev/null
 cmake --build "$build" -j2
 cd "$build"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1

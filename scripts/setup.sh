@@ -6,8 +6,10 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${1:-$root/build}"
 shift || true
 
+# clang, libclang-rt-14-dev (libFuzzer and clang's sanitizer runtimes) and clang-tidy: the fuzz and
+# clang-tidy stages of scripts/test.sh (docs/reliability.md).
 packages=(cmake g++ make libeigen3-dev libboost-dev catch2 libcli11-dev nlohmann-json3-dev
-          gnuplot-nox libbenchmark-dev libfuzzylite-dev fuzzylite)
+          gnuplot-nox libbenchmark-dev libfuzzylite-dev fuzzylite clang libclang-rt-14-dev clang-tidy)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

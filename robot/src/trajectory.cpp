@@ -171,7 +171,11 @@ WaypointSpline WaypointSpline::from_csv(const std::filesystem::path& file) {
 }
 
 PathPoint Trajectory::path(double t) const noexcept {
-  return std::visit([t](const auto& s) { return s.path(t); }, shape_);
+  // get_if, not std::visit: visit may throw bad_variant_access, which a noexcept function must not
+  if (const auto* s = std::get_if<Lemniscate>(&shape_)) return s->path(t);
+  if (const auto* s = std::get_if<Circle>(&shape_)) return s->path(t);
+  if (const auto* s = std::get_if<StraightLine>(&shape_)) return s->path(t);
+  return std::get_if<WaypointSpline>(&shape_)->path(t);
 }
 
 std::string_view Trajectory::kind() const noexcept {
