@@ -263,7 +263,7 @@ int run_surface(const std::string& engine_path, int grid, const std::string& out
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run(int argc, char** argv) {  // main without its last catch
   const std::string version = "fuzzy " FUZZYTRACK_VERSION;
   CLI::App app{
       "Evaluate, check, explain and plot fuzzy engines described in .ini/.json/.xml files "
@@ -351,4 +351,13 @@ int main(int argc, char** argv) {
     return 1;
   }
   return 2;
+}
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (...) {  // setting up the options or writing an error message threw: still no abort
+    std::fputs("fuzzy: error: unexpected failure\n", stderr);
+    return 1;
+  }
 }

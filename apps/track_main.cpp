@@ -184,7 +184,7 @@ void write_text(const fs::path& p, const std::string& text) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run(int argc, char** argv) {  // main without its last catch
   CLI::App app{
       "track: trajectory tracking of a unicycle robot with the paper's fuzzy-PID, a fixed PID, a\n"
       "fuzzy PD (FLC), Kanayama and Samson, on the cases of a scenario file (docs/tracking.md).\n"
@@ -457,6 +457,15 @@ int main(int argc, char** argv) {
     return 1;
   } catch (const std::exception& e) {
     std::cerr << "track: error: " << e.what() << '\n';
+    return 1;
+  }
+}
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (...) {  // setting up the options or writing an error message threw: still no abort
+    std::fputs("track: error: unexpected failure\n", stderr);
     return 1;
   }
 }
