@@ -36,6 +36,7 @@ Defuzzifier parse_defuzzifier(std::string_view n) {
     if (k == low) return v;
   }
   std::vector<std::string> known;
+  known.reserve(table.size());
   for (const auto& [k, v] : table) known.emplace_back(k);
   throw Error("unknown defuzzifier '" + std::string(n) + "'" + suggest(n, known));
 }

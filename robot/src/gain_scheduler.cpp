@@ -18,6 +18,7 @@ std::size_t find_input(const fuzzy::Engine& e, const char* name) {
   for (std::size_t i = 0; i < inputs.size(); ++i)
     if (inputs[i].name == name) return i;
   std::vector<std::string> known;
+  known.reserve(inputs.size());
   for (const auto& v : inputs) known.push_back(v.name);
   throw fuzzy::Error(engine_file(e) + ": a gain engine needs the input '" + name + "'" +
                      fuzzy::suggest(name, known));
@@ -29,6 +30,7 @@ std::size_t find_output(const fuzzy::Engine& e, const char* name) {
     if (outputs[i].name == name) return i;
   if (outputs.size() == 1) return 0;
   std::vector<std::string> known;
+  known.reserve(outputs.size());
   for (const auto& v : outputs) known.push_back(v.name);
   throw fuzzy::Error(engine_file(e) + ": expected one output, or one named '" + name + "'" +
                      fuzzy::suggest(name, known));
@@ -70,7 +72,9 @@ GainFactors FuzzyGainScheduler::factors(double E, double DE) noexcept {
 }
 
 GainFactors schedule(GainScheduler& s, double E, double DE) noexcept {
-  return std::visit([&](auto& g) { return g.factors(E, DE); }, s);
+  // get_if, not std::visit: visit may throw bad_variant_access, which a noexcept function must not
+  if (auto* fixed = std::get_if<FixedGainScheduler>(&s)) return fixed->factors(E, DE);
+  return std::get_if<FuzzyGainScheduler>(&s)->factors(E, DE);
 }
 
 }  // namespace robot
