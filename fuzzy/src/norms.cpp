@@ -23,6 +23,7 @@ E parse_name(std::string_view what, std::string_view name,
     if (n == low) return e;
   }
   std::vector<std::string> known;
+  known.reserve(N);
   for (const auto& [n, e] : table) known.emplace_back(n);
   throw Error("unknown " + std::string(what) + " '" + std::string(name) + "'" + suggest(name, known));
 }
