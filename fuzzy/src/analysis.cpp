@@ -361,8 +361,7 @@ void check_rules(const EngineSpec& spec, std::vector<Diagnostic>& out) {
                        "duplicate rule: same antecedent and consequent as the rule" + at_text(q.where) +
                            " ('" + rule_text(q, spec) + "')",
                        r.where});
-        reported = true;
-        break;
+        break;  // leaves the loop over the earlier rules: one report per rule
       }
       for (const Conclusion& c : r.consequent) {
         for (const Conclusion& d : q.consequent) {
@@ -560,6 +559,7 @@ Surface sample_surface(const Engine& engine, int grid) {
   for (const OutputVariable& v : spec.outputs) s.columns.push_back(v.name);
   auto axis = [&](const InputVariable& v) {
     std::vector<double> xs;
+    xs.reserve(static_cast<std::size_t>(grid));
     for (int k = 0; k < grid; ++k)
       xs.push_back(k == grid - 1 ? v.max : v.min + (v.max - v.min) * k / (grid - 1));
     return xs;

@@ -188,11 +188,7 @@ Membership make_membership(std::string_view type_in, std::span<const double> p) 
   const std::string type = detail::lowercase(type_in);
   need_finite(type, p);
   auto ordered = [&](std::initializer_list<double> v, const char* what) {
-    const double* prev = nullptr;
-    for (const double& d : v) {
-      if (prev && d < *prev) fail(type, std::string("parameters must satisfy ") + what);
-      prev = &d;
-    }
+    if (!std::is_sorted(v.begin(), v.end())) fail(type, std::string("parameters must satisfy ") + what);
   };
   auto positive = [&](double v, const char* name) {
     if (!(v > 0.0)) fail(type, std::string(name) + " must be > 0, got " + num(v));

@@ -544,7 +544,7 @@ class Interpreter {
                        std::string* term_name) const {
     const std::vector<Word> words = split_words(n.key);
     if (words.empty()) throw error(n, Part::key, 0, "empty key");
-    const std::string k(words[0].text);
+    std::string k(words[0].text);  // not const: returned by move
     if (!contains(known, k)) {
       std::string msg = "unknown key '" + k + "' in [" + section + "]";
       if (k == "defuzzifier" || k == "default")
