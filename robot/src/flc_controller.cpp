@@ -13,6 +13,7 @@ std::size_t index_of(const std::vector<fuzzy::InputVariable>& vars, const std::s
   for (std::size_t i = 0; i < vars.size(); ++i)
     if (vars[i].name == name) return i;
   std::vector<std::string> known;
+  known.reserve(vars.size());
   for (const auto& v : vars) known.push_back(v.name);
   const std::string file = e.spec().sources.empty() ? e.spec().name : e.spec().sources.front();
   throw fuzzy::Error(file + ": the FLC engine needs the input '" + name + "'" + fuzzy::suggest(name, known));
