@@ -426,6 +426,7 @@ Scenario parse_scenario(std::string_view text, const std::filesystem::path& file
     if (std::find(defined_cases.begin(), defined_cases.end(), name) == defined_cases.end())
       r.fail("scenario", "cases", "no section [case " + name + "]" + fuzzy::suggest(name, defined_cases));
   std::vector<CaseConfig> ordered;  // in the order of `cases`
+  ordered.reserve(case_names.size());
   for (const auto& name : case_names) ordered.push_back(*sc.find_case(name));
   sc.cases = std::move(ordered);
 
