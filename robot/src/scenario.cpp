@@ -109,6 +109,7 @@ void check_multiple(Reader& r, const char* section, const char* key, double valu
 }  // namespace
 
 Scenario parse_scenario(std::string_view text, const std::filesystem::path& file) {
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // a UTF-8 byte order mark
   Reader r(text, file);
   Scenario sc;
   sc.file = file;
@@ -143,6 +144,7 @@ Scenario parse_scenario(std::string_view text, const std::filesystem::path& file
                  r.number("robot", "phi0", sim.initial[2])};
   sim.v_max = r.positive("robot", "v_max", sim.v_max);
   sim.w_max = r.positive("robot", "w_max", sim.w_max);
+  sim.max_position_error = r.positive("simulation", "max_position_error", sim.max_position_error);
 
   sc.trajectory = read_trajectory(r);
   if (const auto* w = std::get_if<WaypointSpline>(&sc.trajectory.shape());
@@ -170,6 +172,7 @@ Scenario parse_scenario(std::string_view text, const std::filesystem::path& file
     if (std::find(defined_cases.begin(), defined_cases.end(), name) == defined_cases.end())
       r.fail("scenario", "cases", "no section [case " + name + "]" + fuzzy::suggest(name, defined_cases));
   std::vector<CaseConfig> ordered;  // in the order of `cases`
+  ordered.reserve(case_names.size());
   for (const auto& name : case_names) ordered.push_back(*sc.find_case(name));
   sc.cases = std::move(ordered);
 

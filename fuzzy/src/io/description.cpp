@@ -402,7 +402,8 @@ Document parse_document(const std::string& path, const std::string& text, Format
   Document doc;
   doc.file = path;
   doc.lines = split_lines(text);
-  std::istringstream in(text);
+  // A UTF-8 byte order mark is accepted as in INI files (Boost's parsers reject it).
+  std::istringstream in(text.rfind("\xEF\xBB\xBF", 0) == 0 ? text.substr(3) : text);
   ptree raw;
   try {
     if (format == Format::json) {
@@ -605,7 +606,7 @@ class Interpreter {
                        std::string* term_name) const {
     const std::vector<Word> words = split_words(n.key);
     if (words.empty()) throw error(n, Part::key, 0, "empty key");
-    const std::string k(words[0].text);
+    std::string k(words[0].text);  // not const: returned by move
     if (!contains(known, k)) {
       std::string msg = "unknown key '" + k + "' in [" + section + "]";
       const std::string kind(split_words(section).front().text);
@@ -1247,6 +1248,11 @@ void write_text_file(const std::string& path, const std::string& text) {
 
 EngineSpec read_engine_spec(const std::string& path) {
   const Document doc = parse_document(path, read_file(path), format_of(path));
+  return Interpreter(doc).run();
+}
+
+EngineSpec parse_engine_spec(std::string_view text, const std::string& path) {
+  const Document doc = parse_document(path, std::string(text), format_of(path));
   return Interpreter(doc).run();
 }
 

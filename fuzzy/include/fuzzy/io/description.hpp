@@ -54,6 +54,11 @@ EngineSpec read_engine_spec(const std::string& path);
 EngineSpec read_ini(std::string_view text, const std::string& file);
 EngineSpec read_json(std::string_view text, const std::string& file);
 EngineSpec read_xml(std::string_view text, const std::string& file);
+/// The same on text already in memory; `path` gives the format (extension), the name in messages
+/// and the directory rule files are read from.
+///
+///     fuzzy::EngineSpec s = fuzzy::parse_engine_spec(text, "rules/paper/kp.ini");
+EngineSpec parse_engine_spec(std::string_view text, const std::string& path);
 
 /// read_engine_spec + Engine construction.
 Engine load_engine(const std::string& path);
