@@ -177,6 +177,8 @@ if(TARGET tune AND TARGET track)
 elseif(TARGET ensemble)
   add_test(NAME apps:tune_roundtrip COMMAND sh -c "echo 'skipped: NLopt not found (apt-get install libnlopt-cxx-dev), tune not built'; exit 77")
   set_tests_properties(apps:tune_roundtrip PROPERTIES SKIP_RETURN_CODE 77)
+endif()
+
 # The malformed-input corpus (tests/data/malformed.tsv, docs/reliability.md): one test per input,
 # each expecting exit 1, the located message and nothing written for the bad line. The file is
 # read with string operations, not as a CMake list, since messages contain '[' and ']'.

@@ -87,7 +87,12 @@ Variable random_variable(Bytes& in, const std::string& name) {
 
 std::vector<fuzzy::Hedge> random_hedges(Bytes& in, bool allow_any) {
   std::vector<fuzzy::Hedge> h(in.pick(4) == 0 ? 1 + in.pick(2) : 0);
-  for (fuzzy::Hedge& x : h) x = static_cast<fuzzy::Hedge>(in.pick(allow_any ? 6 : 5));
+  for (fuzzy::Hedge& x : h) {
+    // the keyword hedges (any only where allowed), or a power hedge μ^e
+    const std::size_t k = in.pick(allow_any ? 7 : 6);
+    if (k == 6 || (!allow_any && k == 5)) x = fuzzy::Hedge::power(0.25 * static_cast<double>(1 + in.pick(12)));
+    else x = fuzzy::Hedge(static_cast<fuzzy::Hedge::Kind>(k));
+  }
   return h;
 }
 
