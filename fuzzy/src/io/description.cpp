@@ -1328,6 +1328,9 @@ std::vector<std::string> engine_file_extensions() {
 }
 
 EngineSpec read_any_engine(const std::string& path) {
+  std::error_code ec;  // the same messages for every format, before looking at the extension
+  if (std::filesystem::is_directory(path, ec))
+    throw Error("cannot read engine description '" + path + "': it is a directory");
   const std::string ext = lowercase(std::filesystem::path(path).extension().string());
   if (ext == ".ini" || ext == ".json" || ext == ".xml") return read_engine_spec(path);
   if (ext == ".fis") return read_fis_file(path);
