@@ -57,6 +57,9 @@ fuzzytrack_fuzzer(description_xml LIBS fuzzy::fuzzy SEEDS tests/data/description
 fuzzytrack_fuzzer(csv LIBS fuzzy_csv_eval SEEDS tests/apps/data/*.csv tests/data/paper_points.csv
                   tests/data/malformed/csv/*.csv)
 fuzzytrack_fuzzer(evaluate LIBS fuzzy::fuzzy SEEDS tests/fuzz/seeds/evaluate/*)
+fuzzytrack_fuzzer(fll LIBS fuzzy::fuzzy SEEDS tests/fuzz/seeds/fll/* tests/data/engines/*.fll)
+fuzzytrack_fuzzer(fis LIBS fuzzy::fuzzy SEEDS tests/fuzz/seeds/fis/* tests/data/engines/*.fis)
+fuzzytrack_fuzzer(fcl LIBS fuzzy::fuzzy SEEDS tests/fuzz/seeds/fcl/* tests/data/fcl/*.fcl)
 if(TARGET robot::robot)
   fuzzytrack_fuzzer(scenario LIBS robot::robot SEEDS rules/scenarios/*.ini tests/data/malformed/scenario/*.ini)
 endif()
