@@ -176,7 +176,12 @@ int main(int argc, char** argv) {
   MPI_Comm_rank(MPI_COMM_WORLD, &ranks.rank);
   MPI_Comm_size(MPI_COMM_WORLD, &ranks.size);
 #endif
-  const int rc = run(argc, argv, ranks);
+  int rc = 1;
+  try {
+    rc = run(argc, argv, ranks);
+  } catch (...) {  // setting up the options or writing an error message threw: still no abort
+    std::fputs("ensemble: error: unexpected failure\n", stderr);
+  }
 #ifdef FUZZYTRACK_MPI
   int worst = 0;  // every rank reads the same file, so they agree; take the max to be safe
   MPI_Allreduce(&rc, &worst, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);

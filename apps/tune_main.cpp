@@ -23,7 +23,8 @@
 
 namespace fs = std::filesystem;
 
-int main(int argc, char** argv) {
+namespace {
+int run(int argc, char** argv) {
   CLI::App app{
       "tune: tunes each controller's parameters to minimise J = mean IAE_p + lambda * mean TV_w over the\n"
       "training ensemble of a tuning file (NLopt: a global derivative-free method, then a local one,\n"
@@ -214,6 +215,16 @@ int main(int argc, char** argv) {
     return 1;
   } catch (const std::exception& e) {
     std::cerr << "tune: error: " << e.what() << '\n';
+    return 1;
+  }
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (...) {  // setting up the options or writing an error message threw: still no abort
+    std::fputs("tune: error: unexpected failure\n", stderr);
     return 1;
   }
 }

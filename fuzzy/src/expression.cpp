@@ -471,7 +471,7 @@ Expression Expression::parse(std::string_view text, std::span<const std::string>
 
 double Expression::evaluate(std::span<const double> values) const noexcept {
   if (program_.empty()) return std::numeric_limits<double>::quiet_NaN();
-  double stack[max_stack];
+  double stack[max_stack] = {};  // zeroed: the analyzer cannot see that parse() bounded the depth
   std::size_t sp = 0;  // number of values on the stack
   for (const Instruction& in : program_) {
     if (in.op == op_constant) {

@@ -230,7 +230,7 @@ EnsembleSpec read_ensemble_spec(Reader& r, const std::string& s, const Scenario&
 
   if (const auto v = r.value(s, "offsets")) {
     spec.offsets.clear();
-    std::string text = *v;
+    const std::string& text = *v;
     std::size_t start = 0;
     while (start <= text.size()) {
       const std::size_t bar = std::min(text.find('|', start), text.size());

@@ -261,14 +261,11 @@ class Lexer {
       while (pos_ + n < text_.size()) {
         const char d = text_[pos_ + n];
         if (d == '.' && pos_ + n + 1 < text_.size() && text_[pos_ + n + 1] == '.') break;
-        if (is_letter(d) || is_digit(d) || d == '.') {
-          ++n;
-        } else if ((d == '+' || d == '-') && (text_[pos_ + n - 1] == 'e' || text_[pos_ + n - 1] == 'E') &&
-                   !is_letter(text_[pos_])) {
-          ++n;
-        } else {
-          break;
-        }
+        const bool exponent_sign = (d == '+' || d == '-') &&
+                                   (text_[pos_ + n - 1] == 'e' || text_[pos_ + n - 1] == 'E') &&
+                                   !is_letter(text_[pos_]);
+        if (!(is_letter(d) || is_digit(d) || d == '.' || exponent_sign)) break;
+        ++n;
       }
       return take(n, Token::Kind::number);
     }

@@ -109,7 +109,7 @@ std::string_view fll_name(Defuzzifier d) noexcept {
 }
 
 /// A fuzzylite term class: its name, our long type name and its parameter count (-1: any).
-struct TermClass {
+struct TermClass {  // NOLINT(clang-analyzer-optin.performance.Padding): a constexpr table of 20 rows
   std::string_view fll;
   std::string_view type;  // make_membership name; "" for Function
   int params;
