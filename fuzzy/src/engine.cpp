@@ -1917,6 +1917,7 @@ double Engine::Impl::sampled_fuzzylite(std::size_t o, const Workspace& ws, std::
         xc += y * x;
         area += y;
       }
+      if (!(area > 0.0)) return fallback(o, ws);  // no sample saw the set
       return xc / area;
     }
     case Defuzzifier::bisector: {
@@ -1933,6 +1934,8 @@ double Engine::Impl::sampled_fuzzylite(std::size_t o, const Workspace& ws, std::
           ++right;
         }
       }
+      // No sample saw the set (a narrow term between samples): the default, as for the centroid.
+      if (!(left_area + right_area > 0.0)) return fallback(o, ws);
       return (left_area * x_right + right_area * x_left) / (left_area + right_area);
     }
     case Defuzzifier::mean_of_maximum: {
@@ -2000,6 +2003,7 @@ double Engine::Impl::sampled_octave(std::size_t o, const Workspace& ws, std::siz
         xp = x;
         yp = y;
       }
+      if (!(den > 0.0)) return fallback(o, ws);  // no sample saw the set
       return num / den;
     }
     case Defuzzifier::bisector: {
