@@ -475,7 +475,7 @@ fs::path write_tuned(const TuningResult& result, const TuningFile& file, const E
       }
     }
   }
-  const fs::path target = out / ("tuned_" + result.controller + ".ini");
+  fs::path target = out / ("tuned_" + result.controller + ".ini");
   write_file(target, text);
   return target;
 }
