@@ -159,6 +159,11 @@ if(TARGET ensemble)
                      "-DARGS=--oversubscribe|-np|2|$<TARGET_FILE:ensemble_mpi>|${data}/ensemble_bad.ini" -DRC=1
                      "-DERR1=ensemble_bad\\.ini:4:15: error: \\[ensemble\\] controllers: unknown controller 'fpdi'"
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzy.cmake)
+    # OpenMPI 4.1 keeps allocations from MPI_Init to exit, which LeakSanitizer reports (in the
+    # sanitized suite, scripts/sanitize.sh) from stacks it cannot symbolize: no leak check for the
+    # two runs under mpiexec; the ensemble code they run is leak-checked by the threaded tests.
+    set_tests_properties(apps:ensemble_mpi_identical apps:ensemble_mpi_bad_controller
+                         PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
   else()
     add_test(NAME apps:ensemble_mpi_identical
              COMMAND sh -c "echo 'skipped: MPI not found (apt-get install libopenmpi-dev openmpi-bin), ensemble_mpi not built'; exit 77")
