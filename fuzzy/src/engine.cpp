@@ -1085,7 +1085,11 @@ Status Engine::Impl::fuzzify_and_fire(std::span<const double> in, Workspace& ws)
     const InputVariable& v = spec.inputs[i];
     if (std::isnan(x)) return Status::nan_input;
     if (x < v.min || x > v.max) {
-      if (input_oor[i] == OutOfRange::error) return Status::out_of_range;
+      if (input_oor[i] == OutOfRange::error) {
+        for (std::size_t j = i + 1; j < ni; ++j)  // a NaN input anywhere takes precedence
+          if (std::isnan(in[j])) return Status::nan_input;
+        return Status::out_of_range;
+      }
       if (input_oor[i] == OutOfRange::clamp) x = std::clamp(x, v.min, v.max);
     }
     ws.x_[i] = x;

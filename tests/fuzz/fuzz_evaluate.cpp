@@ -179,8 +179,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       }
       const double fallback = v.default_value.value_or(0.5 * (v.min + v.max));
       const bool is_default = y[o] == fallback || (std::isnan(y[o]) && std::isnan(fallback));
-      if (v.defuzzifier == fuzzy::Defuzzifier::weighted_sum) {
-        FUZZ_CHECK(is_default || std::isfinite(y[o]));
+      if (v.defuzzifier == fuzzy::Defuzzifier::weighted_sum ||
+          v.defuzzifier == fuzzy::Defuzzifier::weighted_average) {
+        // Takagi-Sugeno values are not bounded by the output's range (a linear term c·x, a
+        // constant outside it: fuzzylite and MATLAB return them as they are); only never NaN,
+        // unless the default is (huge random coefficients may overflow to ±inf, which IEEE gives).
+        FUZZ_CHECK(is_default || !std::isnan(y[o]));
       } else {
         FUZZ_CHECK(is_default || (y[o] >= v.min && y[o] <= v.max));
       }
