@@ -1658,6 +1658,9 @@ void Engine::Impl::walk_adaptive(std::size_t o, Workspace& ws, std::size_t n, Vi
   const double width = hi - lo;
   double* S = ws.stack2_.data();
   const std::size_t cap = ws.stack2_.size() / 2;
+  // A bound on the work: an integrand whose error estimate is not finite (NaN memberships) or never
+  // meets the tolerance would otherwise be bisected down to the last bit everywhere.
+  std::size_t budget = 1u << 13;
   for (std::size_t j = 0; j + 1 < np; ++j) {
     std::size_t sp = 0;
     S[0] = P[j];
@@ -1671,11 +1674,13 @@ void Engine::Impl::walk_adaptive(std::size_t o, Workspace& ws, std::size_t n, Vi
       const double share = (b - a) / width;
       const double mid = 0.5 * (a + b);
       const bool tiny = !(mid > a && mid < b) || (b - a) < 1e-15 * std::max(1.0, scale);
-      if (tiny || sp + 2 >= cap ||
+      const bool estimable = std::isfinite(g.err_area) && std::isfinite(g.err_moment);
+      if (tiny || !estimable || budget == 0 || sp + 2 >= cap ||
           (g.err_area <= tol_area * share && g.err_moment <= tol_moment * share)) {
         v.smooth(a, b, g.area, g.moment, f);
         continue;
       }
+      --budget;
       // push right then left so the left half is processed first (ascending order)
       S[2 * sp] = mid;
       S[2 * sp + 1] = b;
