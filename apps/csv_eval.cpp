@@ -16,7 +16,6 @@
 #include "fuzzy/fuzzy.hpp"
 
 namespace fuzzy_cli {
-namespace {
 
 std::string join(const std::vector<std::string>& v, const char* sep) {
   std::string s;
@@ -26,9 +25,12 @@ std::string join(const std::vector<std::string>& v, const char* sep) {
 
 std::vector<std::string> input_names(const fuzzy::Engine& engine) {
   std::vector<std::string> names;
+  names.reserve(engine.spec().inputs.size());
   for (const auto& v : engine.spec().inputs) names.push_back(v.name);
   return names;
 }
+
+namespace {
 
 struct Field {
   std::string text;

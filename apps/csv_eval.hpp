@@ -9,6 +9,7 @@
 #include <iosfwd>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "fuzzy/engine.hpp"
 
@@ -16,6 +17,12 @@ namespace fuzzy_cli {
 
 /// A decimal number, nan or inf ("+" allowed), as in CSV cells and NAME=VALUE arguments.
 bool parse_value(std::string_view s, double& out);
+
+/// The strings joined with `sep` between them.
+std::string join(const std::vector<std::string>& v, const char* sep);
+
+/// The engine's input names, in order.
+std::vector<std::string> input_names(const fuzzy::Engine& engine);
 
 /// Reads the header and rows of `in`, writes the header plus the outputs' names, then one line per
 /// row (inputs, outputs) to `out`. A row whose input is NaN or rejected as out of range is written

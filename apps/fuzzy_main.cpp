@@ -42,19 +42,9 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+using fuzzy_cli::input_names;
+using fuzzy_cli::join;
 using fuzzy_cli::parse_value;
-
-std::string join(const std::vector<std::string>& v, const char* sep) {
-  std::string s;
-  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? sep : "") + v[i];
-  return s;
-}
-
-std::vector<std::string> input_names(const fuzzy::Engine& engine) {
-  std::vector<std::string> names;
-  for (const auto& v : engine.spec().inputs) names.push_back(v.name);
-  return names;
-}
 
 /// Reads an engine file of any known format (by extension) and builds it.
 fuzzy::Engine load_any(const std::string& path) {
