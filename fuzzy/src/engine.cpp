@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cassert>
 #include <cmath>
 #include <cstdint>
@@ -2172,21 +2173,30 @@ std::size_t Engine::evaluate_batch(std::span<const double> inputs, std::span<dou
     Workspace ws = make_workspace();
     return evaluate_batch(inputs, outputs, ws);
   }
-  std::vector<std::size_t> bad(threads, 0);
+  // Rows are handed out in blocks from a shared counter rather than in one fixed share per thread:
+  // the cores of a virtual machine need not run at the same speed (docs/performance.md measured
+  // one vCPU 1.5x slower than the other), and a fixed split waits for the slowest share.
+  constexpr std::size_t block = 1024;
+  std::atomic<std::size_t> next{0};
+  std::atomic<std::size_t> bad{0};
+  auto work = [&] {
+    Workspace ws = make_workspace();
+    std::size_t mine = 0;
+    for (;;) {
+      const std::size_t begin = next.fetch_add(block, std::memory_order_relaxed);
+      if (begin >= rows) break;
+      const std::size_t end = std::min(rows, begin + block);
+      mine += evaluate_batch(inputs.subspan(begin * ni, (end - begin) * ni),
+                             outputs.subspan(begin * no, (end - begin) * no), ws);
+    }
+    bad.fetch_add(mine, std::memory_order_relaxed);
+  };
   std::vector<std::thread> pool;
-  const std::size_t chunk = (rows + threads - 1) / threads;
-  for (unsigned t = 0; t < threads; ++t) {
-    const std::size_t begin = std::min(rows, t * chunk), end = std::min(rows, begin + chunk);
-    pool.emplace_back([&, t, begin, end] {
-      Workspace ws = make_workspace();
-      bad[t] = evaluate_batch(inputs.subspan(begin * ni, (end - begin) * ni),
-                              outputs.subspan(begin * no, (end - begin) * no), ws);
-    });
-  }
+  pool.reserve(threads - 1);
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();  // the calling thread is one of the workers
   for (auto& th : pool) th.join();
-  std::size_t total = 0;
-  for (std::size_t b : bad) total += b;
-  return total;
+  return bad.load();
 }
 
 std::map<std::string, double> Engine::evaluate(const std::map<std::string, double>& inputs) const {

@@ -348,13 +348,14 @@ TEST_CASE("batch evaluation equals single calls, whatever the thread count", "[f
   const std::size_t rows = 10000;
   std::vector<double> in(2 * rows);
   for (auto& p : in) p = u(rng);
-  in[6] = std::nan("");  // one bad row
+  in[6] = std::nan("");                // one bad row in the first block of 1024 rows
+  in[2 * (rows - 1)] = std::nan("");   // and one in the last
   std::vector<double> single(rows);
   Workspace ws = kp.make_workspace();
   for (std::size_t r = 0; r < rows; ++r) kp.evaluate(std::span<const double>(&in[2 * r], 2), std::span<double>(&single[r], 1), ws);
   std::vector<double> batch(rows);
   const long before = g_allocations.load();
-  CHECK(kp.evaluate_batch(in, batch, ws) == 1);
+  CHECK(kp.evaluate_batch(in, batch, ws) == 2);
   CHECK(g_allocations.load() == before);  // the workspace overload allocates nothing
   auto same = [&](const std::vector<double>& v) {
     for (std::size_t r = 0; r < rows; ++r) {
@@ -365,7 +366,7 @@ TEST_CASE("batch evaluation equals single calls, whatever the thread count", "[f
   CHECK(same(batch));
   for (unsigned threads : {1u, 2u, 4u}) {
     std::vector<double> out(rows);
-    CHECK(kp.evaluate_batch(in, out, threads) == 1);
+    CHECK(kp.evaluate_batch(in, out, threads) == 2);
     CHECK(same(out));
   }
 }

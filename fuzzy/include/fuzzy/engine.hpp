@@ -162,9 +162,10 @@ class Engine {
   std::size_t evaluate_batch(std::span<const double> inputs, std::span<double> outputs,
                              Workspace& ws) const noexcept;
 
-  /// The same, split into contiguous chunks over `threads` threads (0: all cores, and one thread
-  /// for batches too small to gain). Allocates one workspace per thread; results are identical to
-  /// the single-threaded call whatever the thread count.
+  /// The same over `threads` threads (0: all cores, and one thread for batches too small to gain;
+  /// the calling thread is one of them). Threads take blocks of 1024 rows from a shared counter,
+  /// so a slower core does less of the work. Allocates one workspace per thread; results are
+  /// identical to the single-threaded call whatever the thread count.
   std::size_t evaluate_batch(std::span<const double> inputs, std::span<double> outputs,
                              unsigned threads = 0) const;
 
