@@ -7,6 +7,7 @@
 ///     fuzzy explain rules/paper/kp.ini e=0.3 de=-0.7
 ///     fuzzy surface rules/paper/kp.ini --out plots/
 ///     fuzzy convert rules/paper/kp.ini kp.json         # between formats, by extension
+///     fuzzy compile rules/paper/kp.ini --grid 33 --out kp_table.h   # certified C lookup table
 ///
 /// Exit codes: 0 success, 1 error (engine, data, I/O; or warnings with check --werror), 2 usage.
 #include <unistd.h>
@@ -27,6 +28,8 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "csv_eval.hpp"
@@ -282,6 +285,55 @@ int run_convert(const std::string& in, const std::string& out) {
   return 0;
 }
 
+// ------------------------------------------------------------------------------------------------
+// compile
+
+// "33" or "33x17": nodes per input.
+std::pair<std::size_t, std::size_t> parse_grid(const std::string& g) {
+  const std::size_t x = g.find_first_of("xX");
+  auto one = [&](const std::string& s) {
+    std::size_t v = 0;
+    const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (ec != std::errc() || p != s.data() + s.size() || v < 2 || v > 100000) {
+      throw UsageError("--grid: '" + g + "' is not N or NXxNY with 2 <= N <= 100000");
+    }
+    return v;
+  };
+  if (x == std::string::npos) return {one(g), one(g)};
+  return {one(g.substr(0, x)), one(g.substr(x + 1))};
+}
+
+int run_compile(const std::string& engine_path, const std::string& output, const std::string& grid,
+                double tolerance, std::string name, const std::string& out) {
+  const fuzzy::Engine engine = load_any(engine_path);
+  fuzzy::SurfaceTable::Options o;
+  if (!output.empty()) o.output = engine.output_index(output);
+  std::tie(o.grid_x, o.grid_y) = parse_grid(grid);
+  o.tolerance = tolerance;
+  fuzzy::SurfaceTable t = [&] {
+    try {
+      return fuzzy::SurfaceTable::compile(engine, o);
+    } catch (const fuzzy::Error& e) {
+      throw e.at(fuzzy::SourceLocation{engine_path, 0, 0, {}});
+    }
+  }();
+  if (name.empty()) name = t.output_name() + "_table";
+  const std::string header = t.to_c_header(name);
+  std::ostream& info = out.empty() ? std::cerr : std::cout;
+  info << name << ": output '" << t.output_name() << "', " << t.grid_x() << " x " << t.grid_y() << " nodes over "
+       << t.input_x() << " x " << t.input_y() << "; certified max error " << fuzzy::format_number(t.certified_error())
+       << " (attained " << fuzzy::format_number(t.attained_error()) << " at " << t.input_x() << " = "
+       << fuzzy::format_number(t.worst_point().first) << ", " << t.input_y() << " = "
+       << fuzzy::format_number(t.worst_point().second) << "; " << t.boxes() << " boxes bounded)\n";
+  if (out.empty()) {
+    std::cout << header;
+    return 0;
+  }
+  write_file(out, header);
+  std::cout << "wrote " << out << "\n";
+  return 0;
+}
+
 }  // namespace
 
 static int run(int argc, char** argv) {  // main without its last catch
@@ -348,10 +400,26 @@ static int run(int argc, char** argv) {  // main without its last catch
   convert->add_option("OUT", convert_out, "file to write (.ini, .json, .xml); existing files are replaced")
       ->required();
 
-  for (CLI::App* sub : {eval, check, explain, surface, convert}) sub->set_version_flag("--version", version);
+  CLI::App* compile = app.add_subcommand(
+      "compile",
+      "tabulate one output of a two-input engine on a grid for bilinear interpolation, certify the "
+      "table's maximum error against the exact engine, and write it as a C header (docs/surface-table.md)");
+  std::string compile_output, compile_grid = "33", compile_name, compile_out;
+  double compile_tolerance = 0.01;
+  compile->add_option("ENGINE", engine_path, "engine description (.ini, .json, .xml, .fll, .fis, .fcl)")->required();
+  compile->add_option("--output", compile_output, "the output to tabulate (default: the first)");
+  compile->add_option("--grid", compile_grid, "nodes per input: N or NXxNY (default 33)");
+  compile->add_option("--tolerance", compile_tolerance,
+                      "refine the certificate until it is within this relative distance of an attained "
+                      "error (default 0.01)")
+      ->check(CLI::NonNegativeNumber);
+  compile->add_option("--name", compile_name, "C name of the function (default OUTPUT_table)");
+  compile->add_option("--out", compile_out, "header file to write (default: standard output)");
+
+  for (CLI::App* sub : {eval, check, explain, surface, convert, compile}) sub->set_version_flag("--version", version);
 
   if (argc > 1 && argv[1][0] != '-') {
-    const std::vector<std::string> commands{"eval", "check", "explain", "surface", "convert"};
+    const std::vector<std::string> commands{"eval", "check", "explain", "surface", "convert", "compile"};
     if (std::find(commands.begin(), commands.end(), argv[1]) == commands.end()) {
       std::cerr << "fuzzy: error: unknown command '" << argv[1] << "'" << fuzzy::suggest(argv[1], commands)
                 << "\nRun with --help for more information.\n";
@@ -371,6 +439,9 @@ static int run(int argc, char** argv) {  // main without its last catch
     if (explain->parsed()) return run_explain(engine_path, assignments, compat, resolution, width, height);
     if (surface->parsed()) return run_surface(engine_path, grid, out_dir);
     if (convert->parsed()) return run_convert(engine_path, convert_out);
+    if (compile->parsed()) {
+      return run_compile(engine_path, compile_output, compile_grid, compile_tolerance, compile_name, compile_out);
+    }
   } catch (const UsageError& e) {
     std::cerr << "fuzzy: error: " << e.what() << "\nRun with --help for more information.\n";
     return 2;

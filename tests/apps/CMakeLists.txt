@@ -108,6 +108,26 @@ foreach(engine paper/kp paper/ki paper/flc examples/tipper)
                    -DWORK=${work}/convert_roundtrip_${stem} -P ${CMAKE_CURRENT_SOURCE_DIR}/convert_roundtrip.cmake)
 endforeach()
 
+# compile (docs/surface-table.md): a certified table as a C header; refusals name the engine file
+fuzzy_cli_test(help_compile "-DARGS=compile|--help" "-DOUT1=--grid" "-DOUT2=--tolerance" "-DOUT3=--name")
+fuzzy_cli_test(compile_stdout "-DARGS=compile|${rules}/paper/kp.ini|--grid|9x5"
+               "-DOUT1=^/\\* kp_table: output 'kp'" "-DOUT2=static const double kp_table_values\\[45\\]"
+               "-DERR1=^kp_table: output 'kp', 9 x 5 nodes over e x de; certified max error 0\\.[0-9]+ \\(attained")
+fuzzy_cli_test(compile_bad_grid "-DARGS=compile|${rules}/paper/kp.ini|--grid|33y33" -DRC=2
+               "-DERR1=--grid: '33y33' is not N or NXxNY")
+fuzzy_cli_test(compile_unknown_output "-DARGS=compile|${rules}/paper/kp.ini|--output|kq" -DRC=1
+               "-DERR1=unknown output 'kq'")
+fuzzy_cli_test(compile_refused "-DARGS=compile|${descriptions}/engines/kp_gauss.ini|--out|${work}/compile_refused/t.h" -DRC=1
+               "-DCLEAN=${work}/compile_refused" "-DERR1=kp_gauss\\.ini: error: cannot compile a surface table of engine 'kp_gauss': term '[A-Z]+' of output 'kp' is a gaussian"
+               "-DNO_FILES=${work}/compile_refused/t.h")
+find_program(FUZZYTRACK_CC NAMES cc gcc clang)
+if(FUZZYTRACK_CC)
+  add_test(NAME apps:compile_c_header
+           COMMAND ${CMAKE_COMMAND} -DFUZZY=$<TARGET_FILE:fuzzy_cli> -DENGINE=${rules}/paper/kp.ini
+                   -DCC=${FUZZYTRACK_CC} -DSRC=${data}/table_check.c -DWORK=${work}/compile_c_header
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_c_header.cmake)
+endif()
+
 # a NaN input: the row is still written (NaN output), the error names file, line and column, exit 1
 fuzzy_cli_test(eval_nan_row "-DARGS=eval|${rules}/paper/kp.ini|${data}/nan_row.csv" -DRC=1
                "-DOUT1=\n0\\.3,nan,nan" "-DERR1=nan_row\\.csv:3:5: error: input 'de' is nan")

@@ -14,4 +14,5 @@
 #include "fuzzy/norms.hpp"
 #include "fuzzy/rule.hpp"
 #include "fuzzy/rule_parser.hpp"
+#include "fuzzy/surface_table.hpp"
 #include "fuzzy/variable.hpp"

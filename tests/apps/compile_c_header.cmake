@@ -1,0 +1,20 @@
+# `fuzzy compile` end to end: the header it writes compiles as strict C99 (-Werror), and the table
+# it holds stays within its certified error of the exact engine (`fuzzy eval`) on 20000 points.
+# Arguments: FUZZY (the tool), ENGINE, CC (a C compiler), SRC (table_check.c), WORK (a directory).
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "failed (${rc}): ${ARGN}\n${out}\n${err}")
+  endif()
+  message(STATUS "${out}")
+endfunction()
+run(${FUZZY} compile ${ENGINE} --grid 17 --name kp_table --out ${WORK}/kp_table.h)
+run(${CC} -std=c99 -pedantic -Wall -Wextra -Werror -ffp-contract=off -O2 -I${WORK} ${SRC} -o ${WORK}/table_check -lm)
+run(${WORK}/table_check points ${WORK}/points.csv)
+execute_process(COMMAND ${FUZZY} eval ${ENGINE} ${WORK}/points.csv OUTPUT_FILE ${WORK}/exact.csv RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "fuzzy eval failed (${rc})")
+endif()
+run(${WORK}/table_check check ${WORK}/exact.csv)
