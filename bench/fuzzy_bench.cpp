@@ -12,6 +12,8 @@
 //   343rules/...     3 inputs x 7 terms, a generated 343-rule table (built in code)
 //   gaussian/...     K_P with gaussian output terms (our centroid is integrated adaptively)
 //   K_P/specialised  a hand-written evaluator of the K_P table only (the floor)
+//   K_P/table33, K_P/table65  the compiled control surface of K_P (fuzzy::SurfaceTable, bilinear on
+//                    33x33 and 65x65 nodes), with its certified maximum error
 //   K_P/ours-batch*  Engine::evaluate_batch on the points: 4096 rows with the caller's workspace
 //                    (CPU time), 65536 rows with 1 thread and with all cores (wall-clock time)
 //   fpid_60s/ours    one 60 s run at 100 Hz of the F-PID tracking controller (needs robot::robot)
@@ -362,11 +364,18 @@ struct SpecialisedKP {
   double operator()(const Point& p) const noexcept { return specialised::kp(p[0], p[1]); }
 };
 
+// The compiled control surface (fuzzy/surface_table.hpp).
+struct Table {
+  fuzzy::SurfaceTable t;
+  double operator()(const Point& p) const noexcept { return t(p[0], p[1]); }
+};
+
 struct World {
   std::vector<Case> cases;                             // single-engine cases
   std::map<std::string, std::unique_ptr<Ours>> ours;  // by key
   std::array<std::unique_ptr<Ours>, 3> sched;          // kp, ki, kd
   SpecialisedKP specialised;
+  std::vector<std::pair<std::size_t, std::unique_ptr<Table>>> tables;  // (nodes per input, table)
   Sum3<Ours> sched_ours;
 #ifdef FUZZY_BENCH_HAVE_FUZZYLITE
   std::map<std::string, std::unique_ptr<Fl>> fl100, fl2000;
@@ -610,6 +619,30 @@ int main(int argc, char** argv) {
     }
   }
 
+  // The compiled K_P surfaces: certified when built; their error on the points as well.
+  std::vector<std::string> table_lines;
+  for (std::size_t nodes : {33u, 65u}) {
+    const double t0 = wall_ns();
+    auto t = std::make_unique<Table>(
+        Table{fuzzy::SurfaceTable::compile(g.ours["K_P"]->engine, {.grid_x = nodes, .grid_y = nodes})});
+    const double built = (wall_ns() - t0) / 1e9;
+    double worst = 0.0;
+    for (const Point& p : points()) worst = std::max(worst, std::fabs((*t)(p) - (*g.ours["K_P"])(p)));
+    char line[300];
+    std::snprintf(line, sizeof line,
+                  "K_P table %zux%zu (%zu KiB of doubles): certified max error %.4g (attained %.4g), max error on the"
+                  " points %.4g; compiled and certified in %.2f s (%zu boxes)",
+                  nodes, nodes, nodes * nodes * sizeof(double) / 1024, t->t.certified_error(), t->t.attained_error(), worst, built,
+                  t->t.boxes());
+    table_lines.push_back(line);
+    std::printf("%s\n", line);
+    if (!(worst <= t->t.certified_error())) {
+      std::fprintf(stderr, "fuzzy_bench: a table's error on the points exceeds its certificate\n");
+      return 1;
+    }
+    g.tables.emplace_back(nodes, std::move(t));
+  }
+
   // Accuracy against fuzzylite on the same points (ours is exact; for the gaussian engine it is
   // adaptive to 1e-12 relative).
   std::vector<std::string> accuracy_lines;
@@ -653,7 +686,10 @@ int main(int argc, char** argv) {
   using benchmark::kNanosecond;
   for (const Case& c : g.cases) {
     add_case(c.key + "/ours", g.ours[c.key].get());
-    if (c.key == "K_P") add_case("K_P/specialised", &g.specialised);
+    if (c.key == "K_P") {
+      add_case("K_P/specialised", &g.specialised);
+      for (auto& [nodes, t] : g.tables) add_case("K_P/table" + std::to_string(nodes), t.get());
+    }
 #ifdef FUZZY_BENCH_HAVE_FUZZYLITE
     add_case(c.key + "/fuzzylite@100", g.fl100[c.key].get());
     add_case(c.key + "/fuzzylite@2000", g.fl2000[c.key].get());
@@ -847,6 +883,15 @@ int main(int argc, char** argv) {
 #ifndef FUZZY_BENCH_HAVE_FUZZYLITE
   std::printf("fuzzylite ratios: none (fuzzylite was not found when this binary was configured)\n");
 #endif
+  for (const auto& [nodes, t] : g.tables) {
+    const std::string name = "K_P/table" + std::to_string(nodes);
+    const auto ours = median_of("K_P/ours"), tab = median_of(name);
+    if (ours && tab && *tab > 0.0) {
+      std::printf("compiled K_P table %zux%zu: %.1f ns per evaluation, %s faster than the exact engine, certified max"
+                  " error %.3g\n",
+                  nodes, nodes, *tab, ratio_text(*ours / *tab).c_str(), t->t.certified_error());
+    }
+  }
   if (const auto sim_median = median_of("fpid_60s/ours")) {
     std::printf("fpid_60s: one 60 s F-PID run (6000 steps, 54000 inferences) in %.2f ms\n", *sim_median / 1e6);
   }
@@ -871,6 +916,7 @@ int main(int argc, char** argv) {
     std::printf("\n");
     for (const auto& l : accuracy_lines) std::printf("%s\n", l.c_str());
   }
+  for (const auto& l : table_lines) std::printf("%s\n", l.c_str());
   benchmark::Shutdown();
   return 0;
 }
