@@ -53,6 +53,7 @@
 #include "fuzzy/rule_parser.hpp"
 #include "fuzzy/variable.hpp"
 #include "../text.hpp"
+#include "read_file.hpp"
 
 namespace fuzzy {
 namespace {
@@ -374,19 +375,7 @@ std::string unsupported_extension(const std::string& path, const std::string& ve
          " (known: " + known + ")";
 }
 
-std::string read_file(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec))
-    throw Error("cannot read engine description '" + path + "': no such file");
-  if (std::filesystem::is_directory(path, ec))
-    throw Error("cannot read engine description '" + path + "': it is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot read engine description '" + path + "'");
-  std::ostringstream content;
-  content << in.rdbuf();
-  if (in.bad()) throw Error("cannot read engine description '" + path + "'");
-  return content.str();
-}
+std::string read_file(const std::string& path) { return detail::read_text_file(path, "engine description"); }
 
 enum class Format { ini, json, xml };
 

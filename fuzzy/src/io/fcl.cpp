@@ -13,6 +13,7 @@
 /// numbers shortest round-trip; a fuzzy::Error for what neither can express.
 #include "fuzzy/io/fcl.hpp"
 
+#include "read_file.hpp"
 #include "semantics_pragma.hpp"
 
 #include <algorithm>
@@ -1461,12 +1462,7 @@ EngineSpec read_fcl(std::string_view text, const std::string& file) {
 }
 
 EngineSpec read_fcl_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::error_code ec;
-  if (!in || std::filesystem::is_directory(path, ec)) throw Error("cannot read FCL file '" + path + "'");
-  std::ostringstream content;
-  content << in.rdbuf();
-  return read_fcl(content.str(), path);
+  return read_fcl(detail::read_text_file(path, "FCL file"), path);
 }
 
 std::string write_fcl(const EngineSpec& spec) {

@@ -12,6 +12,7 @@
 /// writes `x is any` as 0.99.
 #include "fuzzy/io/fis.hpp"
 
+#include "read_file.hpp"
 #include "semantics_pragma.hpp"
 
 #include <algorithm>
@@ -1061,19 +1062,6 @@ class Reader {
   std::vector<std::vector<TermSite>> output_sites_;
 };
 
-std::string read_text_file(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw Error("cannot read .fis file '" + path + "': no such file");
-  if (std::filesystem::is_directory(path, ec))
-    throw Error("cannot read .fis file '" + path + "': it is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot read .fis file '" + path + "'");
-  std::ostringstream content;
-  content << in.rdbuf();
-  if (in.bad()) throw Error("cannot read .fis file '" + path + "'");
-  return content.str();
-}
-
 // ------------------------------------------------------------------------------------------------
 // The writer
 
@@ -1265,7 +1253,7 @@ EngineSpec read_fis(std::string_view text, const std::string& file) {
   return spec;
 }
 
-EngineSpec read_fis_file(const std::string& path) { return read_fis(read_text_file(path), path); }
+EngineSpec read_fis_file(const std::string& path) { return read_fis(detail::read_text_file(path, ".fis file"), path); }
 
 std::string write_fis(const EngineSpec& spec) {
   const std::string engine = "engine '" + spec.name + "'";

@@ -10,6 +10,7 @@
 /// operators the rules need.
 #include "fuzzy/io/fll.hpp"
 
+#include "read_file.hpp"
 #include "semantics_pragma.hpp"
 
 #include <algorithm>
@@ -1070,11 +1071,13 @@ EngineSpec read_fll(std::string_view text, const std::string& file) {
 }
 
 EngineSpec read_fll_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot read the file", SourceLocation{path, 0, 0, ""});
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return read_fll(buffer.str(), path);
+  std::string text;
+  try {
+    text = detail::read_text_file(path, ".fll file");
+  } catch (const Error& e) {
+    throw e.at(SourceLocation{path, 0, 0, ""});
+  }
+  return read_fll(text, path);
 }
 
 std::string write_fll(const EngineSpec& spec) {
