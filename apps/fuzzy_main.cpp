@@ -304,11 +304,13 @@ std::pair<std::size_t, std::size_t> parse_grid(const std::string& g) {
 }
 
 int run_compile(const std::string& engine_path, const std::string& output, const std::string& grid,
-                double tolerance, std::string name, const std::string& out) {
+                const std::string& placement, double tolerance, std::string name, const std::string& out) {
   const fuzzy::Engine engine = load_any(engine_path);
   fuzzy::SurfaceTable::Options o;
   if (!output.empty()) o.output = engine.output_index(output);
   std::tie(o.grid_x, o.grid_y) = parse_grid(grid);
+  using Placement = fuzzy::SurfaceTable::Placement;
+  o.placement = placement == "uniform" ? Placement::uniform : placement == "graded" ? Placement::graded : Placement::automatic;
   o.tolerance = tolerance;
   fuzzy::SurfaceTable t = [&] {
     try {
@@ -320,7 +322,8 @@ int run_compile(const std::string& engine_path, const std::string& output, const
   if (name.empty()) name = t.output_name() + "_table";
   const std::string header = t.to_c_header(name);
   std::ostream& info = out.empty() ? std::cerr : std::cout;
-  info << name << ": output '" << t.output_name() << "', " << t.grid_x() << " x " << t.grid_y() << " nodes over "
+  info << name << ": output '" << t.output_name() << "', " << t.grid_x() << " x " << t.grid_y() << " "
+       << (t.placement() == Placement::uniform ? "uniform" : "graded") << " nodes over "
        << t.input_x() << " x " << t.input_y() << "; certified max error " << fuzzy::format_number(t.certified_error())
        << " (attained " << fuzzy::format_number(t.attained_error()) << " at " << t.input_x() << " = "
        << fuzzy::format_number(t.worst_point().first) << ", " << t.input_y() << " = "
@@ -404,11 +407,15 @@ static int run(int argc, char** argv) {  // main without its last catch
       "compile",
       "tabulate one output of a two-input engine on a grid for bilinear interpolation, certify the "
       "table's maximum error against the exact engine, and write it as a C header (docs/surface-table.md)");
-  std::string compile_output, compile_grid = "33", compile_name, compile_out;
+  std::string compile_output, compile_grid = "33", compile_placement = "auto", compile_name, compile_out;
   double compile_tolerance = 0.01;
   compile->add_option("ENGINE", engine_path, "engine description (.ini, .json, .xml, .fll, .fis, .fcl)")->required();
   compile->add_option("--output", compile_output, "the output to tabulate (default: the first)");
   compile->add_option("--grid", compile_grid, "nodes per input: N or NXxNY (default 33)");
+  compile->add_option("--placement", compile_placement,
+                      "graded: nodes where the surface bends; uniform: equally spaced, faster lookup; auto: "
+                      "whichever certifies the smaller error (default)")
+      ->check(CLI::IsMember({"auto", "graded", "uniform"}));
   compile->add_option("--tolerance", compile_tolerance,
                       "refine the certificate until it is within this relative distance of an attained "
                       "error (default 0.01)")
@@ -440,7 +447,8 @@ static int run(int argc, char** argv) {  // main without its last catch
     if (surface->parsed()) return run_surface(engine_path, grid, out_dir);
     if (convert->parsed()) return run_convert(engine_path, convert_out);
     if (compile->parsed()) {
-      return run_compile(engine_path, compile_output, compile_grid, compile_tolerance, compile_name, compile_out);
+      return run_compile(engine_path, compile_output, compile_grid, compile_placement, compile_tolerance, compile_name,
+                         compile_out);
     }
   } catch (const UsageError& e) {
     std::cerr << "fuzzy: error: " << e.what() << "\nRun with --help for more information.\n";

@@ -12,8 +12,9 @@
 //   343rules/...     3 inputs x 7 terms, a generated 343-rule table (built in code)
 //   gaussian/...     K_P with gaussian output terms (our centroid is integrated adaptively)
 //   K_P/specialised  a hand-written evaluator of the K_P table only (the floor)
-//   K_P/table33, K_P/table65  the compiled control surface of K_P (fuzzy::SurfaceTable, bilinear on
-//                    33x33 and 65x65 nodes), with its certified maximum error
+//   K_P/table33, K_P/table65, K_P/table33-uniform  the compiled control surface of K_P
+//                    (fuzzy::SurfaceTable, bilinear on 33x33 and 65x65 graded nodes, 33x33 uniform
+//                    ones), with its certified maximum error
 //   K_P/ours-batch*  Engine::evaluate_batch on the points: 4096 rows with the caller's workspace
 //                    (CPU time), 65536 rows with 1 thread and with all cores (wall-clock time)
 //   fpid_60s/ours    one 60 s run at 100 Hz of the F-PID tracking controller (needs robot::robot)
@@ -375,7 +376,7 @@ struct World {
   std::map<std::string, std::unique_ptr<Ours>> ours;  // by key
   std::array<std::unique_ptr<Ours>, 3> sched;          // kp, ki, kd
   SpecialisedKP specialised;
-  std::vector<std::pair<std::size_t, std::unique_ptr<Table>>> tables;  // (nodes per input, table)
+  std::vector<std::pair<std::string, std::unique_ptr<Table>>> tables;  // (name suffix, table)
   Sum3<Ours> sched_ours;
 #ifdef FUZZY_BENCH_HAVE_FUZZYLITE
   std::map<std::string, std::unique_ptr<Fl>> fl100, fl2000;
@@ -621,18 +622,22 @@ int main(int argc, char** argv) {
 
   // The compiled K_P surfaces: certified when built; their error on the points as well.
   std::vector<std::string> table_lines;
-  for (std::size_t nodes : {33u, 65u}) {
+  using Placement = fuzzy::SurfaceTable::Placement;
+  for (const auto& [nodes, placement] : {std::pair{33u, Placement::graded}, std::pair{65u, Placement::graded},
+                                         std::pair{33u, Placement::uniform}}) {
     const double t0 = wall_ns();
-    auto t = std::make_unique<Table>(
-        Table{fuzzy::SurfaceTable::compile(g.ours["K_P"]->engine, {.grid_x = nodes, .grid_y = nodes})});
+    auto t = std::make_unique<Table>(Table{fuzzy::SurfaceTable::compile(
+        g.ours["K_P"]->engine, {.grid_x = nodes, .grid_y = nodes, .placement = placement})});
+    const std::string suffix = std::to_string(nodes) + (placement == Placement::uniform ? "-uniform" : "");
     const double built = (wall_ns() - t0) / 1e9;
     double worst = 0.0;
     for (const Point& p : points()) worst = std::max(worst, std::fabs((*t)(p) - (*g.ours["K_P"])(p)));
     char line[300];
     std::snprintf(line, sizeof line,
-                  "K_P table %zux%zu (%zu KiB of doubles): certified max error %.4g (attained %.4g), max error on the"
-                  " points %.4g; compiled and certified in %.2f s (%zu boxes)",
-                  nodes, nodes, nodes * nodes * sizeof(double) / 1024, t->t.certified_error(), t->t.attained_error(), worst, built,
+                  "K_P table%s (%zux%zu, %zu KiB of doubles): certified max error %.4g (attained %.4g), max error on"
+                  " the points %.4g; compiled and certified in %.2f s (%zu boxes)",
+                  suffix.c_str(), std::size_t{nodes}, std::size_t{nodes}, nodes * nodes * sizeof(double) / 1024,
+                  t->t.certified_error(), t->t.attained_error(), worst, built,
                   t->t.boxes());
     table_lines.push_back(line);
     std::printf("%s\n", line);
@@ -640,7 +645,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "fuzzy_bench: a table's error on the points exceeds its certificate\n");
       return 1;
     }
-    g.tables.emplace_back(nodes, std::move(t));
+    g.tables.emplace_back(suffix, std::move(t));
   }
 
   // Accuracy against fuzzylite on the same points (ours is exact; for the gaussian engine it is
@@ -688,7 +693,7 @@ int main(int argc, char** argv) {
     add_case(c.key + "/ours", g.ours[c.key].get());
     if (c.key == "K_P") {
       add_case("K_P/specialised", &g.specialised);
-      for (auto& [nodes, t] : g.tables) add_case("K_P/table" + std::to_string(nodes), t.get());
+      for (auto& [suffix, t] : g.tables) add_case("K_P/table" + suffix, t.get());
     }
 #ifdef FUZZY_BENCH_HAVE_FUZZYLITE
     add_case(c.key + "/fuzzylite@100", g.fl100[c.key].get());
@@ -883,13 +888,13 @@ int main(int argc, char** argv) {
 #ifndef FUZZY_BENCH_HAVE_FUZZYLITE
   std::printf("fuzzylite ratios: none (fuzzylite was not found when this binary was configured)\n");
 #endif
-  for (const auto& [nodes, t] : g.tables) {
-    const std::string name = "K_P/table" + std::to_string(nodes);
+  for (const auto& [suffix, t] : g.tables) {
+    const std::string name = "K_P/table" + suffix;
     const auto ours = median_of("K_P/ours"), tab = median_of(name);
     if (ours && tab && *tab > 0.0) {
-      std::printf("compiled K_P table %zux%zu: %.1f ns per evaluation, %s faster than the exact engine, certified max"
+      std::printf("compiled K_P table%s: %.1f ns per evaluation, %s faster than the exact engine, certified max"
                   " error %.3g\n",
-                  nodes, nodes, *tab, ratio_text(*ours / *tab).c_str(), t->t.certified_error());
+                  suffix.c_str(), *tab, ratio_text(*ours / *tab).c_str(), t->t.certified_error());
     }
   }
   if (const auto sim_median = median_of("fpid_60s/ours")) {

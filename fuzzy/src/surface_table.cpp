@@ -7,6 +7,7 @@
 #include <limits>
 #include <queue>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <variant>
 #include <vector>
@@ -344,6 +345,17 @@ class Model {
 
   double width() const { return ymax_ - ymin_; }
 
+  // The critical points of input `i`'s terms inside (lo, hi).
+  std::vector<double> critical(std::size_t i, double lo, double hi) const {
+    std::vector<double> c;
+    for (const InputTerm& t : inputs_[i]) {
+      for (double v : t.critical) {
+        if (v > lo && v < hi) c.push_back(v);
+      }
+    }
+    return c;
+  }
+
  private:
   std::array<std::vector<InputTerm>, 2> inputs_;
   std::vector<ModelRule> rules_;
@@ -363,6 +375,89 @@ struct Box {
   bool operator<(const Box& o) const noexcept { return bound < o.bound; }
 };
 
+// Sorted, without points closer than `gap` to each other (the ends are kept).
+std::vector<double> thin(std::vector<double> v, double lo, double hi, double gap) {
+  std::sort(v.begin(), v.end());
+  std::vector<double> out{lo};
+  for (double x : v) {
+    if (x - out.back() > gap && hi - x > gap) out.push_back(x);
+  }
+  out.push_back(hi);
+  return out;
+}
+
+std::vector<double> uniform_nodes(double lo, double hi, std::size_t n) {
+  std::vector<double> v(n);
+  const double h = (hi - lo) / static_cast<double>(n - 1);
+  for (std::size_t i = 0; i < n; ++i) v[i] = i + 1 == n ? hi : lo + static_cast<double>(i) * h;
+  return v;
+}
+
+// Graded nodes: seeds (ends and critical points), then the midpoint of the strip where the
+// bilinear interpolation misses the engine most, one at a time, until both axes have their count
+// (strips narrower than 1/512 of the range are not split again; uniform nodes fill the rest if
+// every strip is that narrow).
+template <class F>
+void grade(std::vector<double>& xs, std::vector<double>& ys, std::size_t nx, std::size_t ny, F&& f) {
+  const double min_x = (xs.back() - xs.front()) / 512.0, min_y = (ys.back() - ys.front()) / 512.0;
+  std::vector<double> v, tmp;
+  while (xs.size() < nx || ys.size() < ny) {
+    const std::size_t mx = xs.size(), my = ys.size();
+    v.resize(mx * my);
+    for (std::size_t i = 0; i < mx; ++i) {
+      for (std::size_t j = 0; j < my; ++j) v[i * my + j] = f(xs[i], ys[j]);
+    }
+    double best = -1.0;
+    bool best_x = true;
+    std::size_t best_k = 0;
+    if (mx < nx) {
+      for (std::size_t i = 0; i + 1 < mx; ++i) {
+        if (xs[i + 1] - xs[i] < min_x) continue;
+        const double xm = 0.5 * (xs[i] + xs[i + 1]);
+        double e = 0.0;
+        for (std::size_t j = 0; j < my; ++j) {
+          e = std::max(e, std::fabs(f(xm, ys[j]) - 0.5 * (v[i * my + j] + v[(i + 1) * my + j])));
+          if (j + 1 < my) {
+            const double c = 0.25 * (v[i * my + j] + v[(i + 1) * my + j] + v[i * my + j + 1] + v[(i + 1) * my + j + 1]);
+            e = std::max(e, std::fabs(f(xm, 0.5 * (ys[j] + ys[j + 1])) - c));
+          }
+        }
+        if (e > best) {
+          best = e;
+          best_x = true;
+          best_k = i;
+        }
+      }
+    }
+    if (my < ny) {
+      for (std::size_t j = 0; j + 1 < my; ++j) {
+        if (ys[j + 1] - ys[j] < min_y) continue;
+        const double ym = 0.5 * (ys[j] + ys[j + 1]);
+        double e = 0.0;
+        for (std::size_t i = 0; i < mx; ++i) {
+          e = std::max(e, std::fabs(f(xs[i], ym) - 0.5 * (v[i * my + j] + v[i * my + j + 1])));
+          if (i + 1 < mx) {
+            const double c = 0.25 * (v[i * my + j] + v[(i + 1) * my + j] + v[i * my + j + 1] + v[(i + 1) * my + j + 1]);
+            e = std::max(e, std::fabs(f(0.5 * (xs[i] + xs[i + 1]), ym) - c));
+          }
+        }
+        if (e > best) {
+          best = e;
+          best_x = false;
+          best_k = j;
+        }
+      }
+    }
+    if (best < 0.0) {  // every strip is at the narrowest: give up grading
+      xs = uniform_nodes(xs.front(), xs.back(), nx);
+      ys = uniform_nodes(ys.front(), ys.back(), ny);
+      return;
+    }
+    std::vector<double>& axis = best_x ? xs : ys;
+    axis.insert(axis.begin() + static_cast<std::ptrdiff_t>(best_k) + 1, 0.5 * (axis[best_k] + axis[best_k + 1]));
+  }
+}
+
 }  // namespace
 
 std::pair<double, double> output_bounds(const Engine& engine, std::size_t output, double x0, double x1, double y0,
@@ -373,6 +468,14 @@ std::pair<double, double> output_bounds(const Engine& engine, std::size_t output
 }
 
 SurfaceTable SurfaceTable::compile(const Engine& engine, const Options& o) {
+  if (o.placement == Placement::automatic) {
+    Options g = o, u = o;
+    g.placement = Placement::graded;
+    u.placement = Placement::uniform;
+    SurfaceTable a = compile(engine, u);
+    SurfaceTable b = compile(engine, g);
+    return b.certified_error() < a.certified_error() ? b : a;
+  }
   Model model(engine, o.output);
   const EngineSpec& s = engine.spec();
   if (o.grid_x < 2 || o.grid_y < 2) throw Error("a surface table needs at least 2 nodes along each input");
@@ -385,12 +488,8 @@ SurfaceTable SurfaceTable::compile(const Engine& engine, const Options& o) {
   t.y1_ = s.inputs[1].max;
   t.nx_ = o.grid_x;
   t.ny_ = o.grid_y;
-  const double hx = (t.x1_ - t.x0_) / static_cast<double>(t.nx_ - 1);
-  const double hy = (t.y1_ - t.y0_) / static_cast<double>(t.ny_ - 1);
-  t.inv_hx_ = 1.0 / hx;
-  t.inv_hy_ = 1.0 / hy;
-  auto node_x = [&](std::size_t i) { return i + 1 == t.nx_ ? t.x1_ : t.x0_ + static_cast<double>(i) * hx; };
-  auto node_y = [&](std::size_t j) { return j + 1 == t.ny_ ? t.y1_ : t.y0_ + static_cast<double>(j) * hy; };
+  t.inv_hx_ = static_cast<double>(t.nx_ - 1) / (t.x1_ - t.x0_);
+  t.inv_hy_ = static_cast<double>(t.ny_ - 1) / (t.y1_ - t.y0_);
 
   Workspace ws = engine.make_workspace();
   std::vector<double> out(engine.output_count());
@@ -399,6 +498,42 @@ SurfaceTable SurfaceTable::compile(const Engine& engine, const Options& o) {
     engine.evaluate(in, out, ws);
     return out[o.output];
   };
+  t.uniform_ = o.placement == Placement::uniform;
+  if (t.uniform_) {
+    t.xs_ = uniform_nodes(t.x0_, t.x1_, t.nx_);
+    t.ys_ = uniform_nodes(t.y0_, t.y1_, t.ny_);
+  } else {
+    // No cell narrower than 1/1024 of the range: keeps the bucket index at most ~2048 entries.
+    t.xs_ = thin(model.critical(0, t.x0_, t.x1_), t.x0_, t.x1_, (t.x1_ - t.x0_) / 1024.0);
+    t.ys_ = thin(model.critical(1, t.y0_, t.y1_), t.y0_, t.y1_, (t.y1_ - t.y0_) / 1024.0);
+    if (t.xs_.size() > t.nx_) t.xs_ = uniform_nodes(t.x0_, t.x1_, t.nx_);
+    if (t.ys_.size() > t.ny_) t.ys_ = uniform_nodes(t.y0_, t.y1_, t.ny_);
+    grade(t.xs_, t.ys_, t.nx_, t.ny_, exact);
+  }
+  if (!t.uniform_) {
+    // Buckets no wider than the narrowest cell: at most one node inside each.
+    auto index = [](const std::vector<double>& nodes, std::vector<unsigned short>& map, double& inv_b) {
+      double narrowest = nodes.back() - nodes.front();
+      for (std::size_t k = 0; k + 1 < nodes.size(); ++k) narrowest = std::min(narrowest, nodes[k + 1] - nodes[k]);
+      const double span = nodes.back() - nodes.front();
+      const double count = std::ceil(span / narrowest * (1.0 + 1e-9));
+      if (!(count <= 65536.0) || nodes.size() > 65535) {
+        throw Error("the graded nodes of a surface table are too uneven for its bucket index (" +
+                    format_number(span / narrowest) + " buckets); use fewer nodes or uniform placement");
+      }
+      map.resize(static_cast<std::size_t>(count));
+      inv_b = count / span;
+      for (std::size_t b = 0; b < map.size(); ++b) {
+        const double start = nodes.front() + static_cast<double>(b) * (span / count);
+        const auto it = std::upper_bound(nodes.begin() + 1, nodes.end() - 1, start);
+        map[b] = static_cast<unsigned short>(it - nodes.begin() - 1);
+      }
+    };
+    index(t.xs_, t.map_x_, t.inv_bx_);
+    index(t.ys_, t.map_y_, t.inv_by_);
+  }
+  auto node_x = [&](std::size_t i) { return t.xs_[i]; };
+  auto node_y = [&](std::size_t j) { return t.ys_[j]; };
   const double width = model.width();
   t.values_.resize(t.nx_ * t.ny_);
   for (std::size_t i = 0; i < t.nx_; ++i) {
@@ -471,11 +606,25 @@ SurfaceTable SurfaceTable::compile(const Engine& engine, const Options& o) {
 
 double SurfaceTable::operator()(double x, double y) const noexcept {
   if (std::isnan(x) || std::isnan(y)) return std::numeric_limits<double>::quiet_NaN();
-  const double u = (std::clamp(x, x0_, x1_) - x0_) * inv_hx_;
-  const double v = (std::clamp(y, y0_, y1_) - y0_) * inv_hy_;
-  const std::size_t i = std::min(static_cast<std::size_t>(u), nx_ - 2);
-  const std::size_t j = std::min(static_cast<std::size_t>(v), ny_ - 2);
-  const double s = u - static_cast<double>(i), r = v - static_cast<double>(j);
+  x = std::clamp(x, x0_, x1_);
+  y = std::clamp(y, y0_, y1_);
+  std::size_t i = 0, j = 0;
+  double s = 0, r = 0;
+  if (uniform_) {
+    const double u = (x - x0_) * inv_hx_;
+    const double v = (y - y0_) * inv_hy_;
+    i = std::min(static_cast<std::size_t>(u), nx_ - 2);
+    j = std::min(static_cast<std::size_t>(v), ny_ - 2);
+    s = u - static_cast<double>(i);
+    r = v - static_cast<double>(j);
+  } else {  // the cell whose left node is the last one ≤ x (the last cell for x at the upper end)
+    i = map_x_[std::min(static_cast<std::size_t>((x - x0_) * inv_bx_), map_x_.size() - 1)];
+    j = map_y_[std::min(static_cast<std::size_t>((y - y0_) * inv_by_), map_y_.size() - 1)];
+    if (i + 2 < nx_ && x >= xs_[i + 1]) ++i;  // the bucket holds a node: past it
+    if (j + 2 < ny_ && y >= ys_[j + 1]) ++j;
+    s = (x - xs_[i]) / (xs_[i + 1] - xs_[i]);
+    r = (y - ys_[j]) / (ys_[j + 1] - ys_[j]);
+  }
   const double* row0 = values_.data() + i * ny_ + j;
   const double* row1 = row0 + ny_;
   // (1 − t)·p + t·q rather than p + t·(q − p): exact at both ends of a cell, the last node included.
@@ -496,7 +645,8 @@ std::string SurfaceTable::to_c_header(const std::string& name) const {
   };
   std::string h;
   h += "/* " + name + ": output '" + names_[2] + "' of a fuzzy engine, compiled by fuzzytrack's `fuzzy compile`.\n";
-  h += " * Bilinear interpolation on a " + std::to_string(nx_) + " x " + std::to_string(ny_) + " grid over " + names_[0] +
+  h += " * Bilinear interpolation on a " + std::string(uniform_ ? "uniform" : "graded") + " " + std::to_string(nx_) + " x " +
+       std::to_string(ny_) + " grid over " + names_[0] +
        " in [" + num(x0_) + ", " + num(x1_) + "], " + names_[1] + " in [" + num(y0_) + ", " + num(y1_) + "]\n";
   h += " * (inputs outside are clamped to the ranges).\n";
   h += " * Certified: |" + name + "(x, y) - exact engine| <= " + num(certified_) + " everywhere in the box\n";
@@ -513,18 +663,51 @@ std::string SurfaceTable::to_c_header(const std::string& name) const {
     h += "\n";
   }
   h += "};\n\n";
+  auto array = [&](const std::string& n, const std::vector<double>& v) {
+    h += "static const double " + name + "_" + n + "[" + std::to_string(v.size()) + "] = {";
+    for (std::size_t k = 0; k < v.size(); ++k) h += std::string(k % 6 == 0 ? "\n   " : "") + " " + num(v[k]) + ",";
+    h += "\n};\n\n";
+  };
+  auto index = [&](const std::string& n, const std::vector<unsigned short>& v) {
+    h += "static const unsigned short " + name + "_" + n + "[" + std::to_string(v.size()) + "] = {";
+    for (std::size_t k = 0; k < v.size(); ++k) h += std::string(k % 16 == 0 ? "\n   " : "") + " " + std::to_string(v[k]) + ",";
+    h += "\n};\n\n";
+  };
+  if (!uniform_) {
+    array("x", xs_);
+    array("y", ys_);
+    index("bucket_x", map_x_);
+    index("bucket_y", map_y_);
+  }
   h += "static inline double " + name + "(double x, double y) {\n";
   h += "  const double x0 = " + num(x0_) + ", x1 = " + num(x1_) + ", y0 = " + num(y0_) + ", y1 = " + num(y1_) + ";\n";
-  h += "  const double inv_hx = " + num(inv_hx_) + ", inv_hy = " + num(inv_hy_) + ";\n";
+  if (uniform_) h += "  const double inv_hx = " + num(inv_hx_) + ", inv_hy = " + num(inv_hy_) + ";\n";
+  else h += "  const double inv_bx = " + num(inv_bx_) + ", inv_by = " + num(inv_by_) + ";\n";
   h += "  double u, v, s, r, a, b;\n";
   h += "  unsigned long i, j;\n";
   h += "  const double *row0, *row1;\n";
   h += "  if (x != x || y != y) return x + y; /* NaN */\n";
-  h += "  u = ((x < x0 ? x0 : x > x1 ? x1 : x) - x0) * inv_hx;\n";
-  h += "  v = ((y < y0 ? y0 : y > y1 ? y1 : y) - y0) * inv_hy;\n";
-  h += "  i = (unsigned long)u;\n  if (i > " + std::to_string(nx_ - 2) + "UL) i = " + std::to_string(nx_ - 2) + "UL;\n";
-  h += "  j = (unsigned long)v;\n  if (j > " + std::to_string(ny_ - 2) + "UL) j = " + std::to_string(ny_ - 2) + "UL;\n";
-  h += "  s = u - (double)i;\n  r = v - (double)j;\n";
+  h += "  x = x < x0 ? x0 : x > x1 ? x1 : x;\n";
+  h += "  y = y < y0 ? y0 : y > y1 ? y1 : y;\n";
+  if (uniform_) {
+    h += "  u = (x - x0) * inv_hx;\n";
+    h += "  v = (y - y0) * inv_hy;\n";
+    h += "  i = (unsigned long)u;\n  if (i > " + std::to_string(nx_ - 2) + "UL) i = " + std::to_string(nx_ - 2) + "UL;\n";
+    h += "  j = (unsigned long)v;\n  if (j > " + std::to_string(ny_ - 2) + "UL) j = " + std::to_string(ny_ - 2) + "UL;\n";
+    h += "  s = u - (double)i;\n  r = v - (double)j;\n";
+  } else {  // the cell holding the bucket's start, or the next one if the bucket holds its node
+    for (const auto& [idx, n, arr, m, buckets] :
+         {std::tuple{"i", nx_, "x", "u", map_x_.size()}, std::tuple{"j", ny_, "y", "v", map_y_.size()}}) {
+      const std::string a = name + "_" + arr;
+      h += std::string("  ") + m + " = (" + arr + " - " + arr + "0) * inv_b" + arr + ";\n";
+      h += std::string("  ") + idx + " = (unsigned long)" + m + ";\n";
+      h += std::string("  if (") + idx + " > " + std::to_string(buckets - 1) + "UL) " + idx + " = " + std::to_string(buckets - 1) + "UL;\n";
+      h += std::string("  ") + idx + " = " + name + "_bucket_" + arr + "[" + idx + "];\n";
+      h += std::string("  if (") + idx + " + 2 < " + std::to_string(n) + "UL && " + arr + " >= " + a + "[" + idx + " + 1]) ++" + idx + ";\n";
+    }
+    h += "  s = (x - " + name + "_x[i]) / (" + name + "_x[i + 1] - " + name + "_x[i]);\n";
+    h += "  r = (y - " + name + "_y[j]) / (" + name + "_y[j + 1] - " + name + "_y[j]);\n";
+  }
   h += "  row0 = " + name + "_values + i * " + std::to_string(ny_) + "UL + j;\n";
   h += "  row1 = row0 + " + std::to_string(ny_) + ";\n";
   h += "  a = (1.0 - r) * row0[0] + r * row0[1];\n";

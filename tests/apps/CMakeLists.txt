@@ -109,10 +109,13 @@ foreach(engine paper/kp paper/ki paper/flc examples/tipper)
 endforeach()
 
 # compile (docs/surface-table.md): a certified table as a C header; refusals name the engine file
-fuzzy_cli_test(help_compile "-DARGS=compile|--help" "-DOUT1=--grid" "-DOUT2=--tolerance" "-DOUT3=--name")
+fuzzy_cli_test(help_compile "-DARGS=compile|--help" "-DOUT1=--grid" "-DOUT2=--placement" "-DOUT3=--tolerance")
+fuzzy_cli_test(compile_uniform "-DARGS=compile|${rules}/paper/ki.ini|--grid|5|--placement|uniform|--name|ki5"
+               "-DOUT1=static inline double ki5\\(double x, double y\\)" "-DOUT2=inv_hx = 2\\.0"
+               "-DERR1=^ki5: output 'ki', 5 x 5 uniform nodes")
 fuzzy_cli_test(compile_stdout "-DARGS=compile|${rules}/paper/kp.ini|--grid|9x5"
                "-DOUT1=^/\\* kp_table: output 'kp'" "-DOUT2=static const double kp_table_values\\[45\\]"
-               "-DERR1=^kp_table: output 'kp', 9 x 5 nodes over e x de; certified max error 0\\.[0-9]+ \\(attained")
+               "-DERR1=^kp_table: output 'kp', 9 x 5 (graded|uniform) nodes over e x de" "-DERR2=certified max error 0\\.[0-9]+ \\(attained")
 fuzzy_cli_test(compile_bad_grid "-DARGS=compile|${rules}/paper/kp.ini|--grid|33y33" -DRC=2
                "-DERR1=--grid: '33y33' is not N or NXxNY")
 fuzzy_cli_test(compile_unknown_output "-DARGS=compile|${rules}/paper/kp.ini|--output|kq" -DRC=1

@@ -3,6 +3,7 @@
 // the compiled table reproduces the engine at its nodes.
 #include "fuzzy/surface_table.hpp"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
@@ -67,7 +68,8 @@ RuleBlock: r
 
 TEST_CASE("surface table: the certificate bounds the error everywhere, and is tight", "[fuzzy][surface]") {
   const Engine kp = load_engine(root + "/rules/paper/kp.ini");
-  const SurfaceTable t = SurfaceTable::compile(kp, {.grid_x = 17, .grid_y = 17});
+  const auto placement = GENERATE(SurfaceTable::Placement::graded, SurfaceTable::Placement::uniform);
+  const SurfaceTable t = SurfaceTable::compile(kp, {.grid_x = 17, .grid_y = 17, .placement = placement});
   REQUIRE(t.certified_error() > 0.0);
   // The attained error is real: the engine and the table differ by that much at the worst point.
   const auto [wx, wy] = t.worst_point();
@@ -99,7 +101,8 @@ TEST_CASE("surface table: the certificate bounds the error everywhere, and is ti
 
 TEST_CASE("surface table: nodes are the exact engine's values, outside inputs clamp", "[fuzzy][surface]") {
   const Engine kp = load_engine(root + "/rules/paper/kp.ini");
-  const SurfaceTable t = SurfaceTable::compile(kp, {.grid_x = 9, .grid_y = 5});
+  const SurfaceTable t =
+      SurfaceTable::compile(kp, {.grid_x = 9, .grid_y = 5, .placement = SurfaceTable::Placement::uniform});
   REQUIRE(t.values().size() == 45);
   for (std::size_t i = 0; i < 9; ++i) {
     for (std::size_t j = 0; j < 5; ++j) {
@@ -112,6 +115,40 @@ TEST_CASE("surface table: nodes are the exact engine's values, outside inputs cl
   CHECK(std::isnan(t(std::nan(""), 0.0)));
   // At zero error the paper's K_P factor is 2/3 exactly (a node of this grid).
   CHECK(t(0.0, 0.0) == Approx(2.0 / 3.0).epsilon(1e-15));
+  // Graded nodes: the range ends and the terms' vertices first, then midpoints; exact there too.
+  const SurfaceTable g =
+      SurfaceTable::compile(kp, {.grid_x = 12, .grid_y = 7, .placement = SurfaceTable::Placement::graded});
+  REQUIRE(g.nodes_x().size() == 12);
+  REQUIRE(g.nodes_y().size() == 7);
+  for (const auto* nodes : {&g.nodes_x(), &g.nodes_y()}) {
+    CHECK(std::is_sorted(nodes->begin(), nodes->end()));
+    for (double v : {-1.0, -0.5, 0.0, 0.5, 1.0}) CHECK(std::find(nodes->begin(), nodes->end(), v) != nodes->end());
+  }
+  for (std::size_t i = 0; i < 12; ++i) {
+    for (std::size_t j = 0; j < 7; ++j) {
+      const double x = g.nodes_x()[i], y = g.nodes_y()[j];
+      CHECK(g(x, y) == exact(kp, x, y));
+    }
+  }
+}
+
+TEST_CASE("surface table: graded nodes certify a smaller error than uniform ones on K_P", "[fuzzy][surface]") {
+  const Engine kp = load_engine(root + "/rules/paper/kp.ini");
+  for (std::size_t n : {9u, 17u, 33u}) {
+    const SurfaceTable u = SurfaceTable::compile(kp, {.grid_x = n, .grid_y = n, .placement = SurfaceTable::Placement::uniform});
+    const SurfaceTable g = SurfaceTable::compile(kp, {.grid_x = n, .grid_y = n, .placement = SurfaceTable::Placement::graded});
+    CHECK(g.certified_error() < u.certified_error());
+  }
+  // automatic keeps the better one: graded on K_P, uniform on K_I at 33 nodes (graded's greedy
+  // choice of nodes is not always better).
+  const Engine ki = load_engine(root + "/rules/paper/ki.ini");
+  for (const Engine* e : {&kp, &ki}) {
+    const SurfaceTable u = SurfaceTable::compile(*e, {.placement = SurfaceTable::Placement::uniform});
+    const SurfaceTable g = SurfaceTable::compile(*e, {.placement = SurfaceTable::Placement::graded});
+    const SurfaceTable a = SurfaceTable::compile(*e);
+    CHECK(a.certified_error() == std::min(u.certified_error(), g.certified_error()));
+    CHECK(a.placement() == (e == &kp ? SurfaceTable::Placement::graded : SurfaceTable::Placement::uniform));
+  }
 }
 
 TEST_CASE("surface table: finer grids certify smaller errors", "[fuzzy][surface]") {

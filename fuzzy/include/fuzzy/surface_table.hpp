@@ -1,12 +1,12 @@
 #pragma once
 /// \file surface_table.hpp
 /// A compiled form of a two-input engine: one output's control surface as a table of exact values
-/// on a uniform grid, evaluated by bilinear interpolation, with a certified maximum error against
+/// on a grid, evaluated by bilinear interpolation, with a certified maximum error against
 /// the exact engine over the whole input box (docs/surface-table.md).
 ///
 ///     fuzzy::Engine kp = fuzzy::load_engine("rules/paper/kp.ini");
 ///     fuzzy::SurfaceTable t = fuzzy::SurfaceTable::compile(kp, {.grid_x = 33, .grid_y = 33});
-///     double k = t(0.1, -0.4);        // noexcept, no allocation, ~3 ns
+///     double k = t(0.1, -0.4);        // noexcept, no allocation, a few ns
 ///     t.certified_error();            // |t(x, y) − kp(x, y)| ≤ this for every (x, y) in the box
 ///     std::string c = t.to_c_header("kp_table");   // for a microcontroller
 ///
@@ -35,10 +35,22 @@ std::pair<double, double> output_bounds(const Engine& engine, std::size_t output
 
 class SurfaceTable {
  public:
+  /// Where the nodes go along each input.
+  enum class Placement {
+    /// Both of the others, keeping the table with the smaller certified error (uniform on a tie).
+    automatic,
+    /// The range ends and the input terms' vertices (and other critical points) first, then
+    /// midpoints inserted one at a time where the interpolation is worst (a column or row at
+    /// once): nodes crowd where the surface bends. Lookup through a bucket index (one
+    /// multiplication, one table read, one comparison) and one division.
+    graded,
+    uniform,  ///< equally spaced; lookup by one multiplication
+  };
   struct Options {
     std::size_t output = 0;   ///< which output of the engine
     std::size_t grid_x = 33;  ///< nodes along the first input (≥ 2), both range ends included
     std::size_t grid_y = 33;  ///< nodes along the second input (≥ 2)
+    Placement placement = Placement::automatic;
     /// Stop refining when the certified bound is within this relative distance of the largest
     /// error attained at an evaluated point (0.01: the certificate is at most 1 % above the truth).
     double tolerance = 0.01;
@@ -66,12 +78,16 @@ class SurfaceTable {
   /// Boxes bounded while certifying.
   std::size_t boxes() const noexcept { return boxes_; }
 
+  Placement placement() const noexcept { return uniform_ ? Placement::uniform : Placement::graded; }
+  /// The nodes along each input, ascending, both range ends included.
+  const std::vector<double>& nodes_x() const noexcept { return xs_; }
+  const std::vector<double>& nodes_y() const noexcept { return ys_; }
   std::size_t grid_x() const noexcept { return nx_; }
   std::size_t grid_y() const noexcept { return ny_; }
   std::pair<double, double> range_x() const noexcept { return {x0_, x1_}; }
   std::pair<double, double> range_y() const noexcept { return {y0_, y1_}; }
   /// Node values, row-major: value(i, j) = values()[i * grid_y() + j] at
-  /// (x0 + i·hx, y0 + j·hy).
+  /// (nodes_x()[i], nodes_y()[j]).
   const std::vector<double>& values() const noexcept { return values_; }
   const std::string& input_x() const noexcept { return names_[0]; }
   const std::string& input_y() const noexcept { return names_[1]; }
@@ -89,6 +105,12 @@ class SurfaceTable {
   double inv_hx_ = 1, inv_hy_ = 1;
   std::size_t nx_ = 2, ny_ = 2;
   std::vector<double> values_;
+  std::vector<double> xs_, ys_;
+  bool uniform_ = false;
+  // Graded lookup: buckets of equal width, each no wider than the narrowest cell, holding the cell
+  // that contains the bucket's start.
+  std::vector<unsigned short> map_x_, map_y_;
+  double inv_bx_ = 1, inv_by_ = 1;
   double certified_ = 0, attained_ = 0;
   std::pair<double, double> worst_{0, 0};
   std::size_t boxes_ = 0;
