@@ -257,6 +257,52 @@ struct Engine::Impl {
   // Table rules and fast outputs only: firing writes the merged (max) degree of each consequent
   // set directly, with no list of fired conclusions to gather.
   bool direct = false;
+  // The whole evaluation in one pass for the common case: every input a partition, the rule
+  // table with at most one conclusion per key, conjunction min, and one output with the fast
+  // closed-form centroid. Each input lies in one cell [b_k, b_k+1] of its partition (terms k and
+  // k+1, either possibly 0), so only the 2^n keys of that block can fire: they are addressed
+  // directly, with no list of nonzero terms, no odometer and nothing written to the workspace
+  // (trace() takes the general path, which fills degrees_ and activation_). Same arithmetic as
+  // the general path, so the same results to the bit.
+  struct Grid {
+    static constexpr std::size_t max_inputs = 6;  // 64 corners
+    static constexpr std::size_t max_slots = 32;
+    bool enabled = false;
+    std::size_t n = 0;                 // inputs
+    struct In {
+      double lo, hi;                   // its range
+      double peak0, peak_inv;          // the search's guess (as in fuzzify_and_fire)
+      double a0, cl;                   // a of its first triangle, c of its last
+      double ntd;                      // nt as a double
+      std::size_t off, nt, stride;     // its peaks in `peak`, term count, table stride
+      OutOfRange oor;
+    };
+    std::vector<In> in;
+    struct Entry {
+      double weight;
+      std::uint32_t slot;              // == slots (a scratch degree nobody reads): no rule
+    };
+    std::vector<Entry> by_key;
+    bool unit = true;                  // every weight 1 (the product is skipped: x * 1 == x)
+    std::array<std::size_t, std::size_t{1} << max_inputs> corner{};  // key offset per corner of
+                                       // the block (bit n-1-i set: input i at term k + 1)
+    std::size_t slots = 0;             // the output's consequent sets (all of the engine's)
+    // The output's elementary intervals when every one is a partition cell and the
+    // implication is min (`cells` true); otherwise fast_centroid_sum does the centroid.
+    struct Cell {
+      double p, w;
+      std::uint32_t falling, rising;
+    };
+    bool cells = false;
+    std::vector<Cell> cell;
+    bool clip = true;                  // implication min
+    double out_lo = 0.0, out_hi = 0.0; // the output's range
+    bool lock_range = false;
+  };
+  Grid grid;
+  template <std::size_t N>
+  Status evaluate_grid(std::span<const double> in, double& value, const Workspace& ws) const noexcept;
+  Status evaluate_general(std::span<const double> in, std::span<double> out, Workspace& ws) const noexcept;
   std::vector<OutputInfo> outputs;
   std::size_t max_stack = 1;
   std::size_t max_points = 2;
@@ -883,6 +929,49 @@ Engine::Engine(EngineSpec spec) {
   }
   m.direct = m.table.enabled && std::all_of(m.outputs.begin(), m.outputs.end(),
                                             [](const Impl::OutputInfo& oi) { return oi.fast.enabled; });
+  // The grid path (see Impl::Grid).
+  {
+    Impl::Grid& g = m.grid;
+    const std::size_t ni = spec.inputs.size();
+    bool ok = m.direct && m.table.single && spec.conjunction == TNorm::minimum && m.fire == 0.0 &&
+              m.eps == 0.0 && spec.outputs.size() == 1 && ni >= 1 && ni <= Impl::Grid::max_inputs &&
+              m.slots.size() <= Impl::Grid::max_slots && !m.chained && !m.degree_hedges &&
+              std::all_of(m.partition.begin(), m.partition.end(), [](unsigned char p) { return p != 0; });
+    if (ok) {
+      g.n = ni;
+      for (std::size_t i = 0; i < ni; ++i) {
+        const std::size_t off = m.input_offset[i], nt = spec.inputs[i].terms.size();
+        g.in.push_back({spec.inputs[i].min, spec.inputs[i].max, m.peak0[i], m.peak_inv[i], m.flat[off].a,
+                        m.flat[off + nt - 1].c, static_cast<double>(nt), off, nt, m.table.stride[i],
+                        m.input_oor[i]});
+      }
+      g.slots = m.slots.size();
+      g.by_key.reserve(m.table.by_key.size());
+      for (const auto& e : m.table.by_key) {
+        if (e.concl == Impl::RuleTable::none) g.by_key.push_back({0.0, static_cast<std::uint32_t>(g.slots)});
+        else g.by_key.push_back({e.weight, e.slot});
+      }
+      for (const auto& e : g.by_key) {
+        if (e.slot != g.slots && e.weight != 1.0) g.unit = false;
+      }
+      for (std::size_t c = 0; c < (std::size_t{1} << ni); ++c) {
+        for (std::size_t i = 0; i < ni; ++i) {
+          if ((c >> (ni - 1 - i)) & 1u) g.corner[c] += m.table.stride[i];
+        }
+      }
+      const Impl::OutputInfo& oi = m.outputs[0];
+      g.clip = oi.implication == TNorm::minimum;
+      g.cells = g.clip && std::all_of(oi.fast.intervals.begin(), oi.fast.intervals.end(),
+                                      [](const Impl::FastOutput::Interval& iv) { return iv.pair; });
+      if (g.cells) {
+        for (const auto& iv : oi.fast.intervals) g.cell.push_back({iv.p, iv.w, iv.falling, iv.rising});
+      }
+      g.out_lo = spec.outputs[0].min;
+      g.out_hi = spec.outputs[0].max;
+      g.lock_range = spec.outputs[0].lock_range;
+      g.enabled = true;
+    }
+  }
   m.spec = std::move(spec);
   impl_ = std::move(impl);
 }
@@ -2129,24 +2218,159 @@ double Engine::Impl::weighted(std::size_t o, Workspace& ws, std::size_t n) const
   return num / den;  // den > 0: n > 0 pairs fired with w > 0
 }
 
+// The grid path (Impl::Grid): N inputs (0: grid.n, at run time). Computes what fuzzify_and_fire,
+// walk_table<true, ConjMin> and fast_centroid compute, with the same operations on the same
+// values, but only for the block of keys that can fire.
+template <std::size_t N>
+Status Engine::Impl::evaluate_grid(std::span<const double> in, double& value, const Workspace& ws) const noexcept {
+  constexpr std::size_t cap = N != 0 ? N : Grid::max_inputs;
+  const std::size_t n = N != 0 ? N : grid.n;
+  const Grid::In* gin = grid.in.data();
+  const double* peaks = peak.data();
+  double dlo[cap] = {}, dhi[cap] = {};  // per input: the degrees of terms k and k + 1 of its cell
+  std::size_t key = 0;        // the block's first key
+#pragma GCC unroll 6
+  for (std::size_t i = 0; i < n; ++i) {
+    const Grid::In& g = gin[i];
+    double x = in[i];
+    if (std::isnan(x)) return Status::nan_input;
+    if (x < g.lo || x > g.hi) {
+      if (g.oor == OutOfRange::error) {
+        for (std::size_t j = i + 1; j < n; ++j)  // a NaN input anywhere takes precedence
+          if (std::isnan(in[j])) return Status::nan_input;
+        return Status::out_of_range;
+      }
+      if (g.oor == OutOfRange::clamp) x = std::clamp(x, g.lo, g.hi);
+    }
+    const double* pk = peaks + g.off;
+    const std::size_t nt = g.nt;
+    // hi = the number of peaks <= x, found as in fuzzify_and_fire. Its first guess, written
+    // without branches: max(0, NaN) is 0 here, as there, and min/max/truncation give its value.
+    const double guess = std::min(std::max(0.0, (x - g.peak0) * g.peak_inv + 1.0), g.ntd);
+    std::size_t hi = static_cast<std::size_t>(static_cast<std::int64_t>(guess));
+    while (hi > 0 && x < pk[hi - 1]) --hi;
+    while (hi < nt && !(x < pk[hi])) ++hi;
+    std::size_t k;
+    if (hi > 0 && hi < nt) {
+      // b_{hi-1} <= x < b_hi: the falling side of term hi - 1 ((c - x) / (c - b), which is 1 at
+      // x = b) and the rising side of term hi ((x - a) / (b - a)), with c = b_hi, a = b_{hi-1}.
+      k = hi - 1;
+      const double w = pk[hi] - pk[hi - 1];
+      dlo[i] = (pk[hi] - x) / w;
+      dhi[i] = (x - pk[hi - 1]) / w;
+    } else if (hi == 0) {  // x < b_0: only term 0 can be nonzero (flat_triangle, rising side)
+      k = 0;
+      dlo[i] = x < g.a0 ? 0.0 : (x - g.a0) / (pk[0] - g.a0);
+      dhi[i] = 0.0;
+    } else {  // x >= b_{nt-1}: only the last term can be nonzero (flat_triangle, falling side)
+      k = nt - 2;
+      const double b = pk[nt - 1];
+      dlo[i] = 0.0;
+      dhi[i] = x > g.cl ? 0.0 : x == b ? 1.0 : (g.cl - x) / (g.cl - b);
+    }
+    key += k * g.stride;
+  }
+  // The conjunction (min) of every corner of the block, input 0 the most significant bit. A
+  // corner with a zero degree fires nothing: max with 0 leaves its set's degree as it is.
+  double cd[std::size_t{1} << cap];
+  cd[0] = dlo[0];
+  cd[1] = dhi[0];
+  std::size_t corners = 2;
+  for (std::size_t i = 1; i < n; ++i) {
+    for (std::size_t j = corners; j-- > 0;) {
+      const double c = cd[j];
+      cd[2 * j + 1] = std::min(c, dhi[i]);
+      cd[2 * j] = std::min(c, dlo[i]);
+    }
+    corners *= 2;
+  }
+  // The sets' degrees (and the scratch one), cleared 4 at a time: no call to memset.
+  double sd[Grid::max_slots + 4];
+  for (std::size_t s = 0; s <= grid.slots; s += 4) {
+    for (std::size_t t = 0; t < 4; ++t) sd[s + t] = 0.0;
+  }
+  const Grid::Entry* bk = grid.by_key.data() + key;
+  if (grid.unit) {
+    for (std::size_t c = 0; c < corners; ++c) {
+      const std::uint32_t slot = bk[grid.corner[c]].slot;
+      sd[slot] = std::max(sd[slot], cd[c]);
+    }
+  } else {
+    for (std::size_t c = 0; c < corners; ++c) {
+      const Grid::Entry& e = bk[grid.corner[c]];
+      sd[e.slot] = std::max(sd[e.slot], cd[c] * e.weight);
+    }
+  }
+  double area = 0.0, moment = 0.0;
+  if (grid.cells) {
+    // fast_centroid_sum<true> on partition cells, the same expressions.
+    for (const Grid::Cell& cl : grid.cell) {
+      const double A = sd[cl.falling], B = sd[cl.rising];
+      const double c = 1.0 - A;
+      const double area_a = A - 0.5 * A * A;
+      const double moment_a = 0.5 * A * c * c + A * A * (3.0 - 2.0 * A) * (1.0 / 6.0);
+      const double area_b = B - 0.5 * B * B;
+      const double moment_b = B * B * B * (1.0 / 3.0) + 0.5 * B * (1.0 - B * B);
+      // mm >= 0.5 ? 0.25 : mm - mm * mm, without a branch: t = min(mm, 1/2) gives 1/2 - 1/4 = 1/4
+      // exactly at and above 1/2.
+      const double t = std::min(std::min(A, B), 0.5);
+      const double area_m = t - t * t;
+      const double area_s = area_a + area_b - area_m;
+      const double moment_s = moment_a + moment_b - 0.5 * area_m;
+      // A = B = 0 (skipped there) gives +0 for both: the sums are unchanged.
+      area += cl.w * area_s;
+      moment += cl.w * (cl.p * area_s + cl.w * moment_s);
+    }
+  } else {
+    const CentroidVisitor acc = grid.clip ? fast_centroid_sum<true>(outputs[0].fast, sd)
+                                          : fast_centroid_sum<false>(outputs[0].fast, sd);
+    area = acc.area;
+    moment = acc.moment;
+  }
+  value = area > 0.0 ? std::clamp(moment / area, grid.out_lo, grid.out_hi) : fallback(0, ws);
+  return Status::ok;
+}
+
+Status Engine::Impl::evaluate_general(std::span<const double> inputs, std::span<double> out,
+                                      Workspace& ws) const noexcept {
+  const Status st = fuzzify_and_fire(inputs, ws);
+  if (st != Status::ok) {
+    for (std::size_t o = 0; o < spec.outputs.size(); ++o) out[o] = nan;
+    return st;
+  }
+  for (std::size_t o = 0; o < spec.outputs.size(); ++o) {
+    const OutputVariable& ov = spec.outputs[o];
+    double v = defuzzify(o, ws);
+    if (ov.lock_range && !std::isnan(v)) v = std::clamp(v, ov.min, ov.max);
+    if (std::isfinite(v)) ws.previous_[o] = v;
+    ws.values_[o] = v;
+    out[o] = v;
+  }
+  return Status::ok;
+}
+
 Status Engine::evaluate(std::span<const double> inputs, std::span<double> outputs,
                         Workspace& ws) const noexcept {
   const Impl& m = *impl_;
   assert(inputs.size() >= m.spec.inputs.size());
   assert(outputs.size() >= m.spec.outputs.size());
-  const Status st = m.fuzzify_and_fire(inputs, ws);
+  if (!m.grid.enabled) return m.evaluate_general(inputs, outputs, ws);
+  double v;
+  Status st;
+  switch (m.grid.n) {
+    case 2: st = m.evaluate_grid<2>(inputs, v, ws); break;
+    case 3: st = m.evaluate_grid<3>(inputs, v, ws); break;
+    default: st = m.evaluate_grid<0>(inputs, v, ws); break;
+  }
   if (st != Status::ok) {
-    for (std::size_t o = 0; o < m.spec.outputs.size(); ++o) outputs[o] = nan;
+    outputs[0] = nan;
     return st;
   }
-  for (std::size_t o = 0; o < m.spec.outputs.size(); ++o) {
-    const OutputVariable& ov = m.spec.outputs[o];
-    double v = m.defuzzify(o, ws);
-    if (ov.lock_range && !std::isnan(v)) v = std::clamp(v, ov.min, ov.max);
-    if (std::isfinite(v)) ws.previous_[o] = v;
-    ws.values_[o] = v;
-    outputs[o] = v;
-  }
+  // As evaluate_general does after defuzzify.
+  if (m.grid.lock_range && !std::isnan(v)) v = std::clamp(v, m.grid.out_lo, m.grid.out_hi);
+  if (std::isfinite(v)) ws.previous_[0] = v;
+  ws.values_[0] = v;
+  outputs[0] = v;
   return Status::ok;
 }
 
@@ -2234,7 +2458,9 @@ Trace Engine::trace(std::span<const double> inputs) const {
   Workspace ws = make_workspace();
   Trace t;
   t.outputs.assign(m.spec.outputs.size(), nan);
-  t.status = evaluate(inputs, t.outputs, ws);
+  // The general path: it leaves the degrees and activations in the workspace (the grid path
+  // does not write them). Same results.
+  t.status = m.evaluate_general(inputs, t.outputs, ws);
   if (t.status != Status::ok) return t;
   for (std::size_t i = 0; i < m.spec.inputs.size(); ++i) {
     t.input_degrees.emplace_back(ws.degrees_.begin() + static_cast<std::ptrdiff_t>(m.input_offset[i]),
