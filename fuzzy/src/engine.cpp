@@ -1852,8 +1852,10 @@ CentroidVisitor Engine::Impl::fast_centroid_sum(const FastOutput& f, const doubl
       const double moment_a = 0.5 * A * c * c + A * A * (3.0 - 2.0 * A) * (1.0 / 6.0);
       const double area_b = B - 0.5 * B * B;
       const double moment_b = B * B * B * (1.0 / 3.0) + 0.5 * B * (1.0 - B * B);
-      const double mm = std::min(A, B);
-      const double area_m = mm >= 0.5 ? 0.25 : mm - mm * mm;  // symmetric about s = 1/2
+      // min(A, B) >= 0.5 ? 0.25 : m - m², symmetric about s = 1/2; without a branch (it
+      // mispredicts): t = min(A, B, 1/2) gives 1/2 - 1/4 = 1/4 exactly at and above 1/2.
+      const double t = std::min(std::min(A, B), 0.5);
+      const double area_m = t - t * t;
       const double area_s = area_a + area_b - area_m;
       const double moment_s = moment_a + moment_b - 0.5 * area_m;
       acc.area += iv.w * area_s;
@@ -2311,8 +2313,7 @@ Status Engine::Impl::evaluate_grid(std::span<const double> in, double& value, co
       const double moment_a = 0.5 * A * c * c + A * A * (3.0 - 2.0 * A) * (1.0 / 6.0);
       const double area_b = B - 0.5 * B * B;
       const double moment_b = B * B * B * (1.0 / 3.0) + 0.5 * B * (1.0 - B * B);
-      // mm >= 0.5 ? 0.25 : mm - mm * mm, without a branch: t = min(mm, 1/2) gives 1/2 - 1/4 = 1/4
-      // exactly at and above 1/2.
+      // The lens min(A, B, s, 1 - s), without a branch, as in fast_centroid_sum.
       const double t = std::min(std::min(A, B), 0.5);
       const double area_m = t - t * t;
       const double area_s = area_a + area_b - area_m;

@@ -4,7 +4,9 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <string>
 #include <new>
@@ -393,4 +395,153 @@ TEST_CASE("adaptive centroid of clipped gaussians against a closed-form erf comp
   CHECK(rows == 321);
   INFO("max |adaptive - closed form| = " << worst);
   CHECK(worst <= 1e-12);
+}
+
+namespace {
+
+// Triangles forming a partition: peak k at peaks[k], feet at its neighbours' peaks (lo_foot and
+// hi_foot for the end terms; a foot equal to the peak is a vertical side).
+std::vector<Term> partition_terms(const std::vector<double>& peaks, double lo_foot, double hi_foot) {
+  std::vector<Term> t;
+  for (std::size_t k = 0; k < peaks.size(); ++k) {
+    const double a = k == 0 ? lo_foot : peaks[k - 1];
+    const double c = k + 1 == peaks.size() ? hi_foot : peaks[k + 1];
+    t.push_back({"t" + std::to_string(k), Triangle{a, peaks[k], c}});
+  }
+  return t;
+}
+
+// A complete table over the inputs' terms: rule `key` concludes on term table(key) (none if < 0)
+// with weight weight(key).
+template <class Table, class Weight>
+EngineSpec table_engine(std::vector<InputVariable> inputs, OutputVariable output, Table table, Weight weight) {
+  EngineSpec s;
+  s.inputs = std::move(inputs);
+  s.outputs.push_back(std::move(output));
+  std::size_t keys = 1;
+  for (const auto& v : s.inputs) keys *= v.terms.size();
+  for (std::size_t key = 0; key < keys; ++key) {
+    const long term = table(key);
+    if (term < 0) continue;
+    Rule r;
+    std::size_t rest = key;
+    for (std::size_t i = s.inputs.size(); i-- > 0;) {
+      const std::size_t nt = s.inputs[i].terms.size();
+      r.antecedent.insert(r.antecedent.begin(), Step::prop({i, rest % nt}));
+      rest /= nt;
+    }
+    // postfix: p0 p1 and p2 and ...
+    std::vector<Step> post{r.antecedent[0]};
+    for (std::size_t i = 1; i < r.antecedent.size(); ++i) {
+      post.push_back(r.antecedent[i]);
+      post.push_back(Step::op(Connective::and_));
+    }
+    r.antecedent = post;
+    r.consequent = {{0, static_cast<std::size_t>(term)}};
+    r.weight = weight(key);
+    s.rules.push_back(std::move(r));
+  }
+  return s;
+}
+
+// Engine::evaluate against Engine::trace (which always takes the general path), bit for bit, on
+// random points inside and outside the ranges, on the peaks and feet, and on NaN and infinities.
+void same_as_general_path(const Engine& e, std::uint64_t seed) {
+  Workspace ws = e.make_workspace();
+  const std::size_t ni = e.input_count();
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<double> in(ni);
+  for (int k = 0; k < 4000; ++k) {
+    for (std::size_t i = 0; i < ni; ++i) {
+      const InputVariable& v = e.spec().inputs[i];
+      const double r = u(rng), span = v.max - v.min;
+      if (r < 0.7) {
+        in[i] = v.min - 0.25 * span + 1.5 * span * u(rng);
+      } else if (r < 0.95) {  // a vertex of one of its terms
+        const auto& tri = std::get<Triangle>(v.terms[static_cast<std::size_t>(u(rng) * static_cast<double>(v.terms.size()))].mf);
+        const double p[3] = {tri.a, tri.b, tri.c};
+        in[i] = p[static_cast<std::size_t>(u(rng) * 3.0)];
+      } else if (r < 0.97) {
+        in[i] = u(rng) < 0.5 ? v.min : v.max;
+      } else {
+        const double special[3] = {INFINITY, -INFINITY, std::nan("")};
+        in[i] = special[static_cast<std::size_t>(u(rng) * 3.0)];
+      }
+    }
+    double out[1] = {0.0};
+    const Status st = e.evaluate(in, out, ws);
+    const Trace t = e.trace(in);
+    INFO("point " << k << ": " << in[0] << (ni > 1 ? ", " + std::to_string(in[1]) : std::string()));
+    REQUIRE(st == t.status);
+    if (std::isnan(t.outputs[0])) {
+      REQUIRE(std::isnan(out[0]));
+    } else {
+      std::uint64_t a = 0, b = 0;
+      std::memcpy(&a, &out[0], sizeof a);
+      std::memcpy(&b, &t.outputs[0], sizeof b);
+      REQUIRE(a == b);
+    }
+  }
+}
+
+}  // namespace
+
+TEST_CASE("partition engines: evaluate's one-pass path equals the general path bit for bit", "[fuzzy][engine][grid]") {
+  // Engine::evaluate has a one-pass path for partition inputs, a rule table with one conclusion
+  // per key, conjunction min and one closed-form centroid output; trace() takes the general path.
+  SECTION("the paper's engines") {
+    for (const char* name : {"kp", "ki", "kd", "flc"}) {
+      INFO(name);
+      same_as_general_path(load_engine(root + "/rules/paper/" + name + ".ini"), 11);
+    }
+  }
+  const std::vector<double> uniform5{-1.0, -0.5, 0.0, 0.5, 1.0};
+  const std::vector<double> uneven5{-1.0, -0.7, 0.1, 0.35, 1.0};
+  auto input = [&](const std::string& name, const std::vector<double>& peaks, double lo_foot, double hi_foot) {
+    return InputVariable{name, -1.0, 1.0, partition_terms(peaks, lo_foot, hi_foot)};
+  };
+  OutputVariable out{"y", 0.0, 1.0, partition_terms({0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0}, -1.0 / 3.0, 4.0 / 3.0)};
+  auto table = [](std::size_t key) { return static_cast<long>((key * 7 + key / 5) % 4); };
+  auto unit = [](std::size_t) { return 1.0; };
+  SECTION("weights, missing rules, uneven partitions, vertical end sides, default outside the range") {
+    OutputVariable o = out;
+    o.default_value = 2.0;
+    const EngineSpec s = table_engine({input("a", uneven5, -1.0, 1.0), input("b", uniform5, -1.5, 1.0)}, o,
+                                      [](std::size_t key) { return key % 6 == 0 ? -1L : static_cast<long>(key % 4); },
+                                      [](std::size_t key) { return key % 3 == 0 ? 0.5 : key % 7 == 0 ? 0.0 : 1.0; });
+    same_as_general_path(Engine(s), 12);
+    EngineSpec lr = s;
+    lr.outputs[0].lock_range = true;
+    same_as_general_path(Engine(lr), 13);
+  }
+  SECTION("out of range: extrapolate, error, per input") {
+    EngineSpec s = table_engine({input("a", uniform5, -1.5, 1.5), input("b", uneven5, -1.2, 1.0)}, out, table, unit);
+    s.out_of_range = OutOfRange::extrapolate;
+    same_as_general_path(Engine(s), 14);
+    s.inputs[1].out_of_range = OutOfRange::error;
+    same_as_general_path(Engine(s), 15);
+    s.inputs[0].out_of_range = OutOfRange::clamp;
+    same_as_general_path(Engine(s), 16);
+  }
+  SECTION("output sets that are not a partition, product implication") {
+    OutputVariable o = out;
+    o.terms[1].mf = Triangle{0.1, 0.4, 0.5};
+    EngineSpec s = table_engine({input("a", uniform5, -1.5, 1.5), input("b", uniform5, -1.5, 1.5)}, o, table, unit);
+    same_as_general_path(Engine(s), 17);
+    s.implication = TNorm::product;
+    same_as_general_path(Engine(s), 18);
+    s.outputs[0] = out;
+    same_as_general_path(Engine(s), 19);
+  }
+  SECTION("one, three and four inputs") {
+    same_as_general_path(Engine(table_engine({input("a", uneven5, -1.5, 1.5)}, out, table, unit)), 20);
+    const std::vector<double> three{-1.0, 0.2, 1.0};
+    same_as_general_path(Engine(table_engine({input("a", uniform5, -1.5, 1.5), input("b", three, -1.0, 1.5),
+                                              input("c", uneven5, -1.5, 1.0)}, out, table, unit)), 21);
+    same_as_general_path(Engine(table_engine({input("a", three, -1.5, 1.5), input("b", three, -1.0, 1.5),
+                                              input("c", uneven5, -1.5, 1.0), input("d", three, -1.0, 1.0)},
+                                             out, table, [](std::size_t key) { return key % 5 == 0 ? 0.75 : 1.0; })),
+                         22);
+  }
 }
