@@ -267,8 +267,6 @@ struct Engine::Impl {
   struct Grid {
     static constexpr std::size_t max_inputs = 6;  // 64 corners
     static constexpr std::size_t max_slots = 32;
-    bool enabled = false;
-    std::size_t n = 0;                 // inputs
     struct In {
       double lo, hi;                   // its range
       double peak0, peak_inv;          // the search's guess (as in fuzzify_and_fire)
@@ -277,26 +275,29 @@ struct Engine::Impl {
       std::size_t off, nt, stride;     // its peaks in `peak`, term count, table stride
       OutOfRange oor;
     };
-    std::vector<In> in;
     struct Entry {
       double weight;
       std::uint32_t slot;              // == slots (a scratch degree nobody reads): no rule
     };
-    std::vector<Entry> by_key;
-    bool unit = true;                  // every weight 1 (the product is skipped: x * 1 == x)
-    std::array<std::size_t, std::size_t{1} << max_inputs> corner{};  // key offset per corner of
-                                       // the block (bit n-1-i set: input i at term k + 1)
-    std::size_t slots = 0;             // the output's consequent sets (all of the engine's)
     // The output's elementary intervals when every one is a partition cell and the
     // implication is min (`cells` true); otherwise fast_centroid_sum does the centroid.
     struct Cell {
       double p, w;
       std::uint32_t falling, rising;
     };
-    bool cells = false;
-    std::vector<Cell> cell;
-    bool clip = true;                  // implication min
+    // (Members ordered by size, the flags last: clang-tidy's padding check.)
+    std::size_t n = 0;                 // inputs
+    std::size_t slots = 0;             // the output's consequent sets (all of the engine's)
     double out_lo = 0.0, out_hi = 0.0; // the output's range
+    std::vector<In> in;
+    std::vector<Entry> by_key;
+    std::vector<Cell> cell;
+    std::array<std::size_t, std::size_t{1} << max_inputs> corner{};  // key offset per corner of
+                                       // the block (bit n-1-i set: input i at term k + 1)
+    bool enabled = false;
+    bool unit = true;                  // every weight 1 (the product is skipped: x * 1 == x)
+    bool cells = false;
+    bool clip = true;                  // implication min
     bool lock_range = false;
   };
   Grid grid;

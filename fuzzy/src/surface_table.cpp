@@ -41,12 +41,25 @@ std::vector<double> critical_points(const Membership& mf, const std::string& wha
   if (is_piecewise_linear(mf)) return vertices(mf);
   std::vector<double> c;
   if (const auto* g = std::get_if<Gaussian>(&mf)) c = {g->mean};
-  else if (const auto* g2 = std::get_if<Gaussian2>(&mf)) c = {g2->mean1, g2->mean2};
+  else if (const auto* g2 = std::get_if<Gaussian2>(&mf)) {
+    c = {g2->mean1, g2->mean2};
+    if (g2->mean1 > g2->mean2) {  // between the means both halves act: their product peaks here
+      const double w1 = 1.0 / (g2->sigma1 * g2->sigma1), w2 = 1.0 / (g2->sigma2 * g2->sigma2);
+      c.push_back((g2->mean1 * w1 + g2->mean2 * w2) / (w1 + w2));
+    }
+  }
   else if (const auto* b = std::get_if<Bell>(&mf)) c = {b->center};
   else if (std::holds_alternative<Sigmoid>(mf)) c = {};
   else if (const auto* s = std::get_if<SShape>(&mf)) c = {s->start, s->end};
   else if (const auto* z = std::get_if<ZShape>(&mf)) c = {z->start, z->end};
-  else if (const auto* p = std::get_if<PiShape>(&mf)) c = {p->bottom_left, p->top_left, p->top_right, p->bottom_right};
+  else if (const auto* p = std::get_if<PiShape>(&mf)) {
+    if (p->top_left > p->top_right) {  // the S and Z parts overlap: the product's peak has no closed form
+      throw Error(what + " is a pishape whose rising part ends after its falling part begins (" +
+                  format_number(p->top_left) + " > " + format_number(p->top_right) +
+                  "): its extremes on an interval are not known in closed form, so no bound can be certified");
+    }
+    c = {p->bottom_left, p->top_left, p->top_right, p->bottom_right};
+  }
   else if (const auto* co = std::get_if<Cosine>(&mf)) c = {co->center - 0.5 * co->width, co->center, co->center + 0.5 * co->width};
   else if (const auto* cc = std::get_if<Concave>(&mf)) c = {cc->end};
   else if (const auto* sp = std::get_if<Spike>(&mf)) c = {sp->center};

@@ -17,14 +17,13 @@ using namespace fuzzy;
 namespace {
 const std::string root = FUZZYTRACK_SOURCE_DIR;
 
-double exact(const Engine& e, double x, double y, std::size_t output = 0) {
+double exact(const Engine& e, double x, double y) {
   Workspace ws = e.make_workspace();
   const double in[2] = {x, y};
-  std::vector<double> out(e.output_count());
+  double out[1];
   e.evaluate(in, out, ws);
-  return out[output];
+  return out[0];
 }
-
 // Gaussian, bell, ramp, trapezoid and cosine inputs; product conjunction, probabilistic-sum
 // disjunction and product implication; not/very/somewhat/extremely; weights.
 const char* mixed_fll = R"(Engine: mixed
@@ -246,4 +245,137 @@ TEST_CASE("surface table: engines it cannot certify are refused with the reason"
   const std::string h = t.to_c_header("kp_table");
   CHECK(h.find("static inline double kp_table(double x, double y)") != std::string::npos);
   CHECK(h.find("#define KP_TABLE_CERTIFIED_ERROR ") != std::string::npos);
+}
+
+namespace {
+// A random two-input Mamdani engine the compiler accepts: every supported input shape (both
+// orders of gauss2's means), piecewise-linear output terms, random t-norms, s-norms, hedges,
+// weights, and either implication.
+EngineSpec random_engine(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  auto in = [&](double lo, double hi) { return lo + (hi - lo) * u(rng); };
+  auto pick = [&](std::size_t n) { return static_cast<std::size_t>(rng() % n); };
+  EngineSpec s;
+  s.name = "random";
+  const std::vector<std::string> shapes{"triangle", "trapezoid", "rectangle", "gaussian", "gaussian2", "bell",
+                                        "sigmoid",  "sshape",    "zshape",    "pishape",  "ramp",      "cosine",
+                                        "concave",  "spike"};
+  for (int i = 0; i < 2; ++i) {
+    InputVariable v{i == 0 ? "x" : "y", -1.0, 1.0 + 2.0 * i, {}};
+    const double lo = v.min, hi = v.max, w = hi - lo;
+    const std::size_t n = 2 + pick(3);
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::string type = shapes[pick(shapes.size())];
+      std::vector<double> p;
+      std::vector<double> q{in(lo - 0.2 * w, hi + 0.2 * w), in(lo - 0.2 * w, hi + 0.2 * w), in(lo - 0.2 * w, hi + 0.2 * w),
+                            in(lo - 0.2 * w, hi + 0.2 * w)};
+      std::sort(q.begin(), q.end());
+      const double sd = in(0.05, 0.6) * w;
+      if (type == "triangle") p = {q[0], q[1], q[2]};
+      else if (type == "trapezoid") p = {q[0], q[1], q[2], q[3]};
+      else if (type == "rectangle") p = {q[0], q[2]};
+      else if (type == "gaussian") p = {q[1], sd};
+      else if (type == "gaussian2") p = u(rng) < 0.5 ? std::vector<double>{q[1], sd, q[2], 0.5 * sd} : std::vector<double>{q[2], sd, q[1], 0.7 * sd};
+      else if (type == "bell") p = {q[1], sd, in(0.5, 4.0)};
+      else if (type == "sigmoid") p = {q[1], in(-20.0, 20.0) / w};
+      else if (type == "sshape" || type == "zshape") p = {q[0], q[2]};
+      else if (type == "pishape") p = {q[0], q[1], q[2], q[3]};
+      else if (type == "ramp") p = u(rng) < 0.5 ? std::vector<double>{q[0], q[2]} : std::vector<double>{q[2], q[0]};
+      else if (type == "cosine") p = {q[1], 2.0 * sd};
+      else if (type == "concave") p = u(rng) < 0.5 ? std::vector<double>{q[0], q[2]} : std::vector<double>{q[2], q[0]};
+      else p = {q[1], sd};  // spike
+      try {
+        v.terms.push_back({"t" + std::to_string(k), make_membership(type, p)});
+      } catch (const Error&) {
+        v.terms.push_back({"t" + std::to_string(k), Triangle{q[0], q[1], q[3]}});
+      }
+    }
+    s.inputs.push_back(v);
+  }
+  OutputVariable o{"z", 0.0, 10.0, {}};
+  o.default_value = 5.0;
+  const std::size_t m = 2 + pick(3);
+  for (std::size_t k = 0; k < m; ++k) {
+    std::vector<double> q{in(-2.0, 12.0), in(-2.0, 12.0), in(-2.0, 12.0), in(-2.0, 12.0)};
+    std::sort(q.begin(), q.end());
+    q[3] += 0.5;
+    if (k % 3 == 0) o.terms.push_back({"o" + std::to_string(k), Triangle{q[0], q[1], q[3]}});
+    else if (k % 3 == 1) o.terms.push_back({"o" + std::to_string(k), Trapezoid{q[0], q[1], q[2], q[3]}});
+    else o.terms.push_back({"o" + std::to_string(k), Ramp{q[0], q[3]}});
+  }
+  s.outputs.push_back(o);
+  const std::vector<TNorm> tn{TNorm::minimum, TNorm::product, TNorm::bounded_difference, TNorm::drastic,
+                              TNorm::einstein, TNorm::hamacher, TNorm::nilpotent_minimum};
+  const std::vector<SNorm> sn{SNorm::maximum, SNorm::probabilistic_sum, SNorm::bounded_sum, SNorm::drastic,
+                              SNorm::einstein, SNorm::hamacher, SNorm::nilpotent_maximum, SNorm::normalized_sum};
+  s.conjunction = tn[pick(tn.size())];
+  s.disjunction = sn[pick(sn.size())];
+  s.implication = u(rng) < 0.5 ? TNorm::minimum : TNorm::product;
+  const std::vector<Hedge> hedges{Hedge::not_, Hedge::very, Hedge::somewhat, Hedge::extremely, Hedge::seldom,
+                                  Hedge::power(2.5)};
+  const std::size_t rules = 3 + pick(6);
+  for (std::size_t r = 0; r < rules; ++r) {
+    Rule rule;
+    auto prop = [&](std::size_t var) {
+      Proposition p{var, pick(s.inputs[var].terms.size()), {}};
+      if (u(rng) < 0.4) p.hedges.push_back(hedges[pick(hedges.size())]);
+      return Step::prop(p);
+    };
+    rule.antecedent.push_back(prop(0));
+    if (u(rng) < 0.8) {
+      rule.antecedent.push_back(prop(1));
+      rule.antecedent.push_back(Step::op(u(rng) < 0.6 ? Connective::and_ : Connective::or_));
+    }
+    rule.consequent.push_back({0, pick(m), {}});
+    rule.weight = u(rng) < 0.3 ? in(0.2, 1.0) : 1.0;
+    s.rules.push_back(rule);
+  }
+  return s;
+}
+}  // namespace
+
+TEST_CASE("output_bounds and the certificate hold on random engines (shapes, norms, hedges, weights)",
+          "[fuzzy][surface]") {
+  std::mt19937_64 rng(20261213);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int engines = 0, boxes = 0, outside = 0;
+  for (int e = 0; e < 60; ++e) {
+    const Engine engine(random_engine(rng));
+    ++engines;
+    const auto& in = engine.spec().inputs;
+    for (int b = 0; b < 40; ++b) {
+      double x0 = in[0].min + (in[0].max - in[0].min) * unit(rng), x1 = in[0].min + (in[0].max - in[0].min) * unit(rng);
+      double y0 = in[1].min + (in[1].max - in[1].min) * unit(rng), y1 = in[1].min + (in[1].max - in[1].min) * unit(rng);
+      if (x0 > x1) std::swap(x0, x1);
+      if (y0 > y1) std::swap(y0, y1);
+      if (b % 2 == 0) {
+        x1 = x0 + (x1 - x0) * 0.02;
+        y1 = y0 + (y1 - y0) * 0.02;
+      }
+      const auto [lo, hi] = output_bounds(engine, 0, x0, x1, y0, y1);
+      ++boxes;
+      for (int k = 0; k < 50; ++k) {
+        const double x = x0 + (x1 - x0) * unit(rng), y = y0 + (y1 - y0) * unit(rng);
+        const double v = exact(engine, x, y);
+        if (!(v >= lo && v <= hi)) {
+          ++outside;
+          UNSCOPED_INFO("engine " << e << ": value " << v << " at (" << x << ", " << y << ") outside [" << lo << ", "
+                                  << hi << "]");
+        }
+      }
+    }
+    if (e % 6 == 0) {  // a small table of every sixth engine, checked on random points
+      const SurfaceTable t = SurfaceTable::compile(engine, {.grid_x = 9, .grid_y = 9, .max_boxes = 20000});
+      double worst = 0.0;
+      for (int k = 0; k < 3000; ++k) {
+        const double x = in[0].min + (in[0].max - in[0].min) * unit(rng);
+        const double y = in[1].min + (in[1].max - in[1].min) * unit(rng);
+        worst = std::max(worst, std::fabs(exact(engine, x, y) - t(x, y)));
+      }
+      CHECK(worst <= t.certified_error());
+    }
+  }
+  CHECK(engines == 60);
+  CHECK(boxes == 2400);
+  CHECK(outside == 0);
 }
