@@ -133,6 +133,29 @@ bool shape_hedges_ok(const std::vector<Hedge>& hedges) {
 
 bool is_singleton(const Membership& mf) { return std::holds_alternative<Singleton>(mf); }
 
+// One cell of an output partition with min implication: on s in [0, 1] (z = p + w s) the set is
+// max(min(A, 1 - s), min(B, s)) = f + g - min(f, g), and min(min(A, 1 - s), min(B, s)) =
+// min(m, s, 1 - s) with m = min(A, B). Its area and its moment in s, in closed form; the general
+// path and the grid path both use this, so they agree to the bit. Always inlined: as a plain
+// inline function GCC 12 left it out of line in the grid path (K_P 32 -> 42 ns, FLC 33 -> 46 ns).
+struct CellSums {
+  double area, moment;
+};
+[[gnu::always_inline]] inline CellSums partition_cell(double A, double B) noexcept {
+  const double c = 1.0 - A;
+  const double area_a = A - 0.5 * A * A;
+  // ∫ s min(A, 1 - s) ds = A (1 - A)² / 2 + A² (3 - 2A) / 6, written so that A = 0 and A = 1
+  // give 0 and 1/6 exactly.
+  const double moment_a = 0.5 * A * c * c + A * A * (3.0 - 2.0 * A) * (1.0 / 6.0);
+  const double area_b = B - 0.5 * B * B;
+  const double moment_b = B * B * B * (1.0 / 3.0) + 0.5 * B * (1.0 - B * B);
+  // min(A, B) >= 0.5 ? 0.25 : m - m², symmetric about s = 1/2, without a branch: t = min(A, B, 1/2)
+  // gives 1/2 - 1/4 = 1/4 exactly at and above 1/2.
+  const double t = std::min(std::min(A, B), 0.5);
+  const double area_m = t - t * t;
+  return {area_a + area_b - area_m, moment_a + moment_b - 0.5 * area_m};
+}
+
 }  // namespace
 
 namespace {
@@ -1846,19 +1869,7 @@ CentroidVisitor Engine::Impl::fast_centroid_sum(const FastOutput& f, const doubl
       // min(min(A, 1 - s), min(B, s)) = min(m, s, 1 - s) with m = min(A, B).
       const double A = deg[iv.falling], B = deg[iv.rising];
       if (!(A > 0.0) && !(B > 0.0)) continue;
-      const double c = 1.0 - A;
-      const double area_a = A - 0.5 * A * A;
-      // ∫ s min(A, 1 - s) ds = A (1 - A)² / 2 + A² (3 - 2A) / 6, written so that A = 0 and A = 1
-      // give 0 and 1/6 exactly.
-      const double moment_a = 0.5 * A * c * c + A * A * (3.0 - 2.0 * A) * (1.0 / 6.0);
-      const double area_b = B - 0.5 * B * B;
-      const double moment_b = B * B * B * (1.0 / 3.0) + 0.5 * B * (1.0 - B * B);
-      // min(A, B) >= 0.5 ? 0.25 : m - m², symmetric about s = 1/2; without a branch (it
-      // mispredicts): t = min(A, B, 1/2) gives 1/2 - 1/4 = 1/4 exactly at and above 1/2.
-      const double t = std::min(std::min(A, B), 0.5);
-      const double area_m = t - t * t;
-      const double area_s = area_a + area_b - area_m;
-      const double moment_s = moment_a + moment_b - 0.5 * area_m;
+      const auto [area_s, moment_s] = partition_cell(A, B);
       acc.area += iv.w * area_s;
       acc.moment += iv.w * (iv.p * area_s + iv.w * moment_s);
       continue;
@@ -2309,16 +2320,7 @@ Status Engine::Impl::evaluate_grid(std::span<const double> in, double& value, co
     // fast_centroid_sum<true> on partition cells, the same expressions.
     for (const Grid::Cell& cl : grid.cell) {
       const double A = sd[cl.falling], B = sd[cl.rising];
-      const double c = 1.0 - A;
-      const double area_a = A - 0.5 * A * A;
-      const double moment_a = 0.5 * A * c * c + A * A * (3.0 - 2.0 * A) * (1.0 / 6.0);
-      const double area_b = B - 0.5 * B * B;
-      const double moment_b = B * B * B * (1.0 / 3.0) + 0.5 * B * (1.0 - B * B);
-      // The lens min(A, B, s, 1 - s), without a branch, as in fast_centroid_sum.
-      const double t = std::min(std::min(A, B), 0.5);
-      const double area_m = t - t * t;
-      const double area_s = area_a + area_b - area_m;
-      const double moment_s = moment_a + moment_b - 0.5 * area_m;
+      const auto [area_s, moment_s] = partition_cell(A, B);
       // A = B = 0 (skipped there) gives +0 for both: the sums are unchanged.
       area += cl.w * area_s;
       moment += cl.w * (cl.p * area_s + cl.w * moment_s);
