@@ -420,44 +420,38 @@ void grade(std::vector<double>& xs, std::vector<double>& ys, std::size_t nx, std
     for (std::size_t i = 0; i < mx; ++i) {
       for (std::size_t j = 0; j < my; ++j) v[i * my + j] = f(xs[i], ys[j]);
     }
+    // The interpolation's worst miss at the midpoints of strip k of one axis (along_x: the strip
+    // [xs[k], xs[k+1]] across every y): the strip's midline at the other axis's nodes and midpoints.
+    auto strip = [&](bool along_x, std::size_t k) {
+      const std::vector<double>& a = along_x ? xs : ys;
+      const std::vector<double>& b = along_x ? ys : xs;
+      auto node = [&](std::size_t ia, std::size_t ib) { return along_x ? v[ia * my + ib] : v[ib * my + ia]; };
+      auto at = [&](double pa, double pb) { return along_x ? f(pa, pb) : f(pb, pa); };
+      const double am = 0.5 * (a[k] + a[k + 1]);
+      double e = 0.0;
+      for (std::size_t j = 0; j < b.size(); ++j) {
+        e = std::max(e, std::fabs(at(am, b[j]) - 0.5 * (node(k, j) + node(k + 1, j))));
+        if (j + 1 < b.size()) {
+          const double c = 0.25 * (node(k, j) + node(k + 1, j) + node(k, j + 1) + node(k + 1, j + 1));
+          e = std::max(e, std::fabs(at(am, 0.5 * (b[j] + b[j + 1])) - c));
+        }
+      }
+      return e;
+    };
     double best = -1.0;
     bool best_x = true;
     std::size_t best_k = 0;
-    if (mx < nx) {
-      for (std::size_t i = 0; i + 1 < mx; ++i) {
-        if (xs[i + 1] - xs[i] < min_x) continue;
-        const double xm = 0.5 * (xs[i] + xs[i + 1]);
-        double e = 0.0;
-        for (std::size_t j = 0; j < my; ++j) {
-          e = std::max(e, std::fabs(f(xm, ys[j]) - 0.5 * (v[i * my + j] + v[(i + 1) * my + j])));
-          if (j + 1 < my) {
-            const double c = 0.25 * (v[i * my + j] + v[(i + 1) * my + j] + v[i * my + j + 1] + v[(i + 1) * my + j + 1]);
-            e = std::max(e, std::fabs(f(xm, 0.5 * (ys[j] + ys[j + 1])) - c));
-          }
-        }
+    for (const bool along_x : {true, false}) {
+      const std::vector<double>& a = along_x ? xs : ys;
+      if (a.size() >= (along_x ? nx : ny)) continue;  // this axis has its nodes
+      const double narrowest = along_x ? min_x : min_y;
+      for (std::size_t k = 0; k + 1 < a.size(); ++k) {
+        if (a[k + 1] - a[k] < narrowest) continue;
+        const double e = strip(along_x, k);
         if (e > best) {
           best = e;
-          best_x = true;
-          best_k = i;
-        }
-      }
-    }
-    if (my < ny) {
-      for (std::size_t j = 0; j + 1 < my; ++j) {
-        if (ys[j + 1] - ys[j] < min_y) continue;
-        const double ym = 0.5 * (ys[j] + ys[j + 1]);
-        double e = 0.0;
-        for (std::size_t i = 0; i < mx; ++i) {
-          e = std::max(e, std::fabs(f(xs[i], ym) - 0.5 * (v[i * my + j] + v[i * my + j + 1])));
-          if (i + 1 < mx) {
-            const double c = 0.25 * (v[i * my + j] + v[(i + 1) * my + j] + v[i * my + j + 1] + v[(i + 1) * my + j + 1]);
-            e = std::max(e, std::fabs(f(0.5 * (xs[i] + xs[i + 1]), ym) - c));
-          }
-        }
-        if (e > best) {
-          best = e;
-          best_x = false;
-          best_k = j;
+          best_x = along_x;
+          best_k = k;
         }
       }
     }
