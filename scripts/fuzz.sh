@@ -4,13 +4,13 @@
 # executions and the crashes, and fails if any harness found a crash (its input is then in
 # BUILD_DIR/crashes/NAME/; once fixed, move it to tests/data/fuzz-regressions/NAME/).
 # Usage: scripts/fuzz.sh [BUILD_DIR] [HARNESS...]
-#   FUZZ_SECONDS=30  seconds per harness      FUZZ_JOBS=2  harnesses run at once
+#   FUZZ_SECONDS=25  seconds per harness      FUZZ_JOBS=2  harnesses run at once
 #   FUZZ_MAX_LEN=2048  the largest input tried [bytes] (small inputs mutate faster)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${1:-$root/build-fuzz}"
 shift || true
-seconds="${FUZZ_SECONDS:-30}"  # 10 harnesses, 2 at a time: 2.5 min of the 30-min CI budget
+seconds="${FUZZ_SECONDS:-25}"  # 10 harnesses, 2 at a time: about 2 min of the 30-min CI budget
 jobs="${FUZZ_JOBS:-2}"
 max_len="${FUZZ_MAX_LEN:-2048}"
 

@@ -5,12 +5,14 @@
 # installed copy of the library into a separate, unsanitized project. Warnings are not errors here:
 # the normal build checks them, and GCC warns falsely under -fsanitize (-Wmaybe-uninitialized in
 # libstdc++'s <regex>, which Catch2 includes).
+# -g1 (line tables only): the reports keep file:line, and the build is faster than with -g (the
+# CI budget).
 # Usage: scripts/sanitize.sh [BUILD_DIR]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${1:-$root/build-asan}"
 flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g" \
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" \
   "-DCMAKE_CXX_FLAGS=$flags" "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined" \
   -DFUZZYTRACK_WERROR=OFF -DFUZZYTRACK_BUILD_BENCH=OFF >/dev/null
 cmake --build "$build" -j2

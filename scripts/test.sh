@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The whole test suite: set up, build with warnings as errors, run ctest; then the reliability
 # stages of docs/reliability.md: clang-tidy, the suite under ASan+UBSan, and the fuzz harnesses
-# (FUZZ_SECONDS each, default 30). STAGES selects some of them (default: all four):
+# (FUZZ_SECONDS each, default 25). STAGES selects some of them (default: all four):
 #   STAGES="suite tidy" bash scripts/test.sh
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
