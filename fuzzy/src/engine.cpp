@@ -2199,7 +2199,10 @@ double Engine::Impl::weighted(std::size_t o, Workspace& ws, std::size_t n) const
       std::copy(ws.values_.begin(), ws.values_.end(), ws.vars_.begin() + static_cast<std::ptrdiff_t>(ni));
       z[k] = functions[term_function[output_offset[o] + slots[ws.act_slot_[k]].term]].evaluate(ws.vars_);
     } else {
-      z[k] = compat ? tsukamoto_fuzzylite(mf, w[k], ov.min, ov.max) : tsukamoto(mf, w[k], ov.min, ov.max);
+      // A degree above 1 (an unbounded-sum disjunction) reaches the term's top: inverted at 1, not
+      // into a NaN (fuzzylite's formulas give NaN there); the weight stays w.
+      const double wk = std::min(w[k], 1.0);
+      z[k] = compat ? tsukamoto_fuzzylite(mf, wk, ov.min, ov.max) : tsukamoto(mf, wk, ov.min, ov.max);
     }
   }
   if (spec.sugeno == SugenoSemantics::locations && n > 1) {
