@@ -133,6 +133,19 @@ bool shape_hedges_ok(const std::vector<Hedge>& hedges) {
 
 bool is_singleton(const Membership& mf) { return std::holds_alternative<Singleton>(mf); }
 
+// The number of peaks <= x of a partition input (peaks ascending, nt of them): a guess from the
+// mean spacing (exact for equal spacing), then corrected against the peaks themselves, so it is
+// exact whatever the spacing. The guess is written without branches: max(0, NaN) is 0 (a NaN
+// from inf * 0), min/max/truncation give its value otherwise. Both evaluation paths use it.
+[[gnu::always_inline]] inline std::size_t peaks_at_or_below(double x, const double* pk, std::size_t nt,
+                                                            double peak0, double peak_inv) noexcept {
+  const double guess = std::min(std::max(0.0, (x - peak0) * peak_inv + 1.0), static_cast<double>(nt));
+  std::size_t hi = static_cast<std::size_t>(static_cast<std::int64_t>(guess));
+  while (hi > 0 && x < pk[hi - 1]) --hi;
+  while (hi < nt && !(x < pk[hi])) ++hi;
+  return hi;
+}
+
 // One cell of an output partition with min implication: on s in [0, 1] (z = p + w s) the set is
 // max(min(A, 1 - s), min(B, s)) = f + g - min(f, g), and min(min(A, 1 - s), min(B, s)) =
 // min(m, s, 1 - s) with m = min(A, B). Its area and its moment in s, in closed form; the general
@@ -294,7 +307,6 @@ struct Engine::Impl {
       double lo, hi;                   // its range
       double peak0, peak_inv;          // the search's guess (as in fuzzify_and_fire)
       double a0, cl;                   // a of its first triangle, c of its last
-      double ntd;                      // nt as a double
       std::size_t off, nt, stride;     // its peaks in `peak`, term count, table stride
       OutOfRange oor;
     };
@@ -966,7 +978,7 @@ Engine::Engine(EngineSpec spec) {
       for (std::size_t i = 0; i < ni; ++i) {
         const std::size_t off = m.input_offset[i], nt = spec.inputs[i].terms.size();
         g.in.push_back({spec.inputs[i].min, spec.inputs[i].max, m.peak0[i], m.peak_inv[i], m.flat[off].a,
-                        m.flat[off + nt - 1].c, static_cast<double>(nt), off, nt, m.table.stride[i],
+                        m.flat[off + nt - 1].c, off, nt, m.table.stride[i],
                         m.input_oor[i]});
       }
       g.slots = m.slots.size();
@@ -1215,12 +1227,7 @@ Status Engine::Impl::fuzzify_and_fire(std::span<const double> in, Workspace& ws)
       // Terms below the last peak <= x end at or before x, terms above the next peak start after
       // it: only those two can be nonzero (the others are 0, as membership() gives).
       const double* pk = peak.data() + off;
-      // hi = the number of peaks <= x: a guess from the mean spacing (exact for equal spacing),
-      // then corrected against the peaks themselves, so it is exact whatever the spacing.
-      const double guess = (x - peak0[i]) * peak_inv[i] + 1.0;  // NaN (inf * 0) goes to 0
-      std::size_t hi = guess > 0.0 ? (guess < static_cast<double>(nt) ? static_cast<std::size_t>(guess) : nt) : 0;
-      while (hi > 0 && x < pk[hi - 1]) --hi;
-      while (hi < nt && !(x < pk[hi])) ++hi;
+      const std::size_t hi = peaks_at_or_below(x, pk, nt, peak0[i], peak_inv[i]);
       // The other terms are 0 already: only the two written last time can be nonzero.
       const std::size_t was = ws.window_[i];
       if (was > 0) d[was - 1] = 0.0;
@@ -2261,12 +2268,7 @@ Status Engine::Impl::evaluate_grid(std::span<const double> in, double& value, co
     }
     const double* pk = peaks + g.off;
     const std::size_t nt = g.nt;
-    // hi = the number of peaks <= x, found as in fuzzify_and_fire. Its first guess, written
-    // without branches: max(0, NaN) is 0 here, as there, and min/max/truncation give its value.
-    const double guess = std::min(std::max(0.0, (x - g.peak0) * g.peak_inv + 1.0), g.ntd);
-    std::size_t hi = static_cast<std::size_t>(static_cast<std::int64_t>(guess));
-    while (hi > 0 && x < pk[hi - 1]) --hi;
-    while (hi < nt && !(x < pk[hi])) ++hi;
+    const std::size_t hi = peaks_at_or_below(x, pk, nt, g.peak0, g.peak_inv);
     std::size_t k;
     if (hi > 0 && hi < nt) {
       // b_{hi-1} <= x < b_hi: the falling side of term hi - 1 ((c - x) / (c - b), which is 1 at
