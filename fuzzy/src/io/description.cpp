@@ -20,6 +20,7 @@
 #include "fuzzy/io/fcl.hpp"
 #include "fuzzy/io/fis.hpp"
 #include "fuzzy/io/fll.hpp"
+#include "fuzzy/io/ini.hpp"
 
 // Boost.PropertyTree's JSON parser includes the deprecated <boost/bind.hpp>; keep it quiet.
 #ifndef BOOST_BIND_GLOBAL_PLACEHOLDERS
@@ -53,6 +54,7 @@
 #include "fuzzy/rule_parser.hpp"
 #include "fuzzy/variable.hpp"
 #include "../text.hpp"
+#include "lex.hpp"
 #include "read_file.hpp"
 
 namespace fuzzy {
@@ -187,90 +189,20 @@ struct Document {
   }
 };
 
-std::vector<std::string> split_lines(const std::string& text) {
-  std::vector<std::string> lines;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    std::size_t end = text.find('\n', start);
-    if (end == std::string::npos) end = text.size();
-    std::string line = text.substr(start, end - start);
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    lines.push_back(std::move(line));
-    if (end == text.size()) break;
-    start = end + 1;
-  }
-  if (!lines.empty() && lines.front().rfind("\xEF\xBB\xBF", 0) == 0) lines.front().erase(0, 3);
-  return lines;
-}
-
-/// Position of an inline comment in a value: ';' or '#' at its start or after white space.
-std::size_t comment_start(std::string_view line, std::size_t from) noexcept {
-  for (std::size_t j = from; j < line.size(); ++j) {
-    if ((line[j] == ';' || line[j] == '#') && (j == from || is_space(line[j - 1]))) return j;
-  }
-  return line.size();
-}
-
-/// The INI reader: "[section]" headers, "key = value" lines, ';' and '#' comments (whole lines,
-/// or after white space in a value). Section and key names are normalised to single spaces.
+/// INI through fuzzy::ini (which keeps every position), turned into the common tree layout.
 Document parse_ini(const std::string& file, const std::string& text) {
+  ini::Document parsed = ini::parse(text, file);
   Document doc;
   doc.file = file;
   doc.positions = true;
-  doc.lines = split_lines(text);
-  ptree* section = nullptr;
-  for (std::size_t i = 0; i < doc.lines.size(); ++i) {
-    const std::string& line = doc.lines[i];
-    const int ln = to_int(i + 1);
-    std::size_t p = 0;
-    while (p < line.size() && is_space(line[p])) ++p;
-    if (p == line.size() || line[p] == ';' || line[p] == '#') continue;
-
-    if (line[p] == '[') {
-      const std::size_t close = line.find(']', p);
-      if (close == std::string::npos) {
-        std::size_t end = line.size();
-        while (end > p && is_space(line[end - 1])) --end;
-        throw Error("expected ']' to close the section header", doc.at(ln, to_int(end + 1)));
-      }
-      std::size_t after = close + 1;
-      while (after < line.size() && is_space(line[after])) ++after;
-      if (after < line.size() && line[after] != ';' && line[after] != '#')
-        throw Error("unexpected text after the section header", doc.at(ln, to_int(after + 1)));
-      const std::string_view inner = std::string_view(line).substr(p + 1, close - p - 1);
-      const std::vector<Word> words = split_words(inner);
-      if (words.empty()) throw Error("empty section name", doc.at(ln, to_int(p + 1)));
-      section = &doc.tree.push_back(ptree::value_type(join_words(words), ptree()))->second;
-      Origin o;
-      o.line = ln;
-      o.key_column = to_int(p + 2 + words[0].offset);
-      o.name_column = words.size() > 1 ? to_int(p + 2 + words[1].offset) : 0;
-      doc.origins[section] = o;
-      continue;
+  doc.lines = std::move(parsed.lines);
+  for (const ini::Section& s : parsed.sections) {
+    ptree* section = &doc.tree.push_back(ptree::value_type(s.name, ptree()))->second;
+    doc.origins[section] = Origin{s.line, s.column, s.name_column, 0};
+    for (const ini::Entry& e : s.entries) {
+      ptree& node = section->push_back(ptree::value_type(e.key, ptree(e.value)))->second;
+      doc.origins[&node] = Origin{e.line, e.key_column, e.name_column, e.value_column};
     }
-
-    const std::size_t eq = line.find('=', p);
-    if (eq == std::string::npos) {
-      throw Error("expected 'key = value' or a '[section]' header", doc.at(ln, to_int(p + 1)));
-    }
-    const std::vector<Word> key_words = split_words(std::string_view(line).substr(p, eq - p));
-    if (key_words.empty()) throw Error("missing key before '='", doc.at(ln, to_int(p + 1)));
-    const std::string key = join_words(key_words);
-    if (section == nullptr) {
-      throw Error("key '" + key + "' before any section header (start with a section such as [engine])",
-                  doc.at(ln, to_int(p + 1)));
-    }
-    std::size_t v = eq + 1;
-    while (v < line.size() && is_space(line[v])) ++v;
-    std::size_t end = comment_start(line, v);
-    while (end > v && is_space(line[end - 1])) --end;
-    ptree& node = section->push_back(ptree::value_type(key, ptree(line.substr(v, end - v))))->second;
-    Origin o;
-    o.line = ln;
-    o.key_column = to_int(p + 1);
-    o.name_column = key_words.size() > 1 ? to_int(p + 1 + key_words[1].offset) : 0;
-    o.value_column = to_int(v + 1);
-    doc.origins[&node] = o;
   }
   return doc;
 }
@@ -390,7 +322,7 @@ Document parse_document(const std::string& path, const std::string& text, Format
 
   Document doc;
   doc.file = path;
-  doc.lines = split_lines(text);
+  doc.lines = lex::split_lines(text);
   // A UTF-8 byte order mark is accepted as in INI files (Boost's parsers reject it).
   std::istringstream in(text.rfind("\xEF\xBB\xBF", 0) == 0 ? text.substr(3) : text);
   ptree raw;
@@ -1012,7 +944,7 @@ void check_value(std::string_view s, const std::string& what, Format format) {
   if (s.empty()) refuse("it is empty");
   if (has_control(s)) refuse("it contains a line break or another control character");
   if (is_space(s.front()) || is_space(s.back())) refuse("it starts or ends with white space");
-  if (format == Format::ini && comment_start(s, 0) != s.size())
+  if (format == Format::ini && lex::comment_start(s, 0) != s.size())
     refuse("it contains ';' or '#' at its start or after white space, which starts a comment");
   if (format == Format::xml && s.find("  ") != std::string_view::npos)
     refuse("it contains a run of spaces, which XML collapses");

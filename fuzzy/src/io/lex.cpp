@@ -1,0 +1,63 @@
+#include "lex.hpp"
+
+namespace fuzzy::lex {
+
+std::vector<Word> split_words(std::string_view s) {
+  std::vector<Word> out;
+  std::size_t i = 0;
+  while (i < s.size()) {
+    while (i < s.size() && is_space(s[i])) ++i;
+    if (i >= s.size()) break;
+    const std::size_t start = i;
+    while (i < s.size() && !is_space(s[i])) ++i;
+    out.push_back({s.substr(start, i - start), start});
+  }
+  return out;
+}
+
+std::string join_words(const std::vector<Word>& words) {
+  std::string out;
+  for (const Word& w : words) {
+    if (!out.empty()) out += ' ';
+    out += w.text;
+  }
+  return out;
+}
+
+std::pair<std::size_t, std::size_t> trimmed(std::string_view s) noexcept {
+  std::size_t b = 0;
+  std::size_t e = s.size();
+  while (b < e && is_space(s[b])) ++b;
+  while (e > b && is_space(s[e - 1])) --e;
+  return {b, e};
+}
+
+std::string_view trim(std::string_view s) noexcept {
+  const auto [b, e] = trimmed(s);
+  return s.substr(b, e - b);
+}
+
+std::vector<std::string> split_lines(std::string_view text) {
+  std::vector<std::string> lines;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string_view::npos) end = text.size();
+    std::string line(text.substr(start, end - start));
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    lines.push_back(std::move(line));
+    if (end == text.size()) break;
+    start = end + 1;
+  }
+  if (!lines.empty() && lines.front().rfind("\xEF\xBB\xBF", 0) == 0) lines.front().erase(0, 3);
+  return lines;
+}
+
+std::size_t comment_start(std::string_view line, std::size_t from) noexcept {
+  for (std::size_t j = from; j < line.size(); ++j) {
+    if ((line[j] == ';' || line[j] == '#') && (j == from || is_space(line[j - 1]))) return j;
+  }
+  return line.size();
+}
+
+}  // namespace fuzzy::lex
