@@ -44,7 +44,7 @@ if(FUZZYTRACK_BUILD_TESTS)
 elseif(FUZZYTRACK_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
-if(FUZZYTRACK_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+if(FUZZYTRACK_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 

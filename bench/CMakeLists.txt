@@ -1,5 +1,5 @@
 # fuzzy_bench: this engine and fuzzylite 6.0 side by side, in one binary, on the same points
-# (issue 5; docs/performance.md). Built by default when fuzzytrack is the top-level project.
+# (docs/performance.md). Built by default when fuzzytrack is the top-level project.
 #
 #   cmake --build build --target fuzzy_bench && build/bench/fuzzy_bench --benchmark_repetitions=5
 
@@ -31,14 +31,10 @@ else()
                  "built without the fuzzylite cases")
 endif()
 
-# The 60 s tracking run needs the robotics library (robot::robot with sources, not the interface stub).
-if(TARGET robot)
-  get_target_property(_fuzzy_bench_robot_type robot TYPE)
-  if(NOT _fuzzy_bench_robot_type STREQUAL "INTERFACE_LIBRARY"
-     AND EXISTS ${PROJECT_SOURCE_DIR}/robot/include/robot/experiment.hpp)
-    target_link_libraries(fuzzy_bench PRIVATE robot::robot)
-    target_compile_definitions(fuzzy_bench PRIVATE FUZZY_BENCH_HAVE_ROBOT=1)
-  endif()
+# The 60 s tracking run needs the robotics library (not built with -DFUZZYTRACK_BUILD_ROBOT=OFF).
+if(TARGET robot::robot)
+  target_link_libraries(fuzzy_bench PRIVATE robot::robot)
+  target_compile_definitions(fuzzy_bench PRIVATE FUZZY_BENCH_HAVE_ROBOT=1)
 endif()
 
 # Thread scaling of Engine::evaluate_batch on large batches (docs/performance.md).

@@ -26,17 +26,24 @@ if(FUZZYTRACK_BUILD_ROBOT AND robot_test_sources)
   target_link_libraries(robot_tests PRIVATE robot::robot fuzzy::fuzzy Catch2::Catch2 fuzzytrack_warnings)
   target_compile_definitions(robot_tests PRIVATE FUZZYTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              FUZZYTRACK_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-  if(TARGET robot::tuning)  # tests/robot/test_tuning.cpp
+  # tests/robot/test_tuning.cpp; without NLopt it holds one test that WARNs "skipped: ...".
+  if(TARGET robot::tuning)
     target_link_libraries(robot_tests PRIVATE robot::tuning)
     target_compile_definitions(robot_tests PRIVATE FUZZYTRACK_HAS_TUNING)
   endif()
-  catch_discover_tests(robot_tests TEST_PREFIX "robot:")
+  catch_discover_tests(robot_tests TEST_PREFIX "robot:" PROPERTIES SKIP_REGULAR_EXPRESSION "skipped: ")
 endif()
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/apps/CMakeLists.txt AND FUZZYTRACK_BUILD_APPS)
+if(FUZZYTRACK_BUILD_APPS)
   add_subdirectory(apps)
   add_subdirectory(conformance)
 endif()
+
+# Checks of the tree itself (docs/reliability.md): every skip message of a test starts with
+# "skipped: ", and no source file under fuzzy/, robot/, apps/ has more than 800 lines.
+add_test(NAME check:skip_messages COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-skip-messages.sh
+                                          ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME check:file_sizes COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-limits.sh ${PROJECT_SOURCE_DIR})
 
 # The fuzz harnesses, replayed on their seeds and found crashes (tests/fuzz/CMakeLists.txt).
 add_subdirectory(fuzz)

@@ -1,4 +1,4 @@
-# Issue 2's "must show": `fuzzy eval` on the shipped K_P, K_I, K_D (and FLC) engines against the
+# `fuzzy eval` on the shipped K_P, K_I, K_D (and FLC) engines against the
 # exact centroid computed independently (tests/data/paper_exact.csv, 1e-12) and, in the fuzzylite
 # mode, against fuzzylite 6.0 at resolution 100 (tests/data/paper_fuzzylite100.csv, 1e-9).
 add_executable(compare_eval compare_eval.cpp)
@@ -24,7 +24,8 @@ foreach(engine kp ki kd flc)
   endforeach()
 endforeach()
 
-# Issue 4: the peers' own example files, read from their installed packages at test time.
+# The peers' own example files, read from their installed packages at test time
+# (docs/interoperability.md, "Conformance: the peers' own files, read from their packages").
 add_executable(peer_compare peer_compare.cpp)
 target_link_libraries(peer_compare PRIVATE fuzzy::fuzzy fuzzytrack_warnings)
 set(fl_examples /usr/share/doc/fuzzylite/examples)

@@ -1,4 +1,4 @@
-# One conformance check against a peer's own numbers (issue 4):
+# One conformance check against a peer's own numbers (docs/interoperability.md, "Conformance"):
 #   fuzzy eval ENGINE <inputs of REF> [--compat COMPAT] [--resolution RESOLUTION]
 # compared with REF (a fuzzylite .fld, or a CSV made by the peer) to TOL, or, with REF_ENGINE,
 # with `fuzzy eval REF_ENGINE` under the same flags (twins of one engine in two formats).

@@ -528,12 +528,12 @@ TEST_CASE("fis: read -> write -> read gives the same spec", "[fis][peers]") {
   if (fs::is_directory(toolkit_dir)) {
     for (const std::string& d : demos) files.push_back(toolkit_dir + "/" + d + ".fis");
   } else {
-    WARN("skipped the toolkit's demos: " << toolkit_dir << " not found");
+    WARN("skipped: the toolkit's demos, " << toolkit_dir << " not found");
   }
   if (fs::is_directory(fuzzylite_dir)) {
     for (const std::string& f : fuzzylite_fis_files()) files.push_back(f);
   } else {
-    WARN("skipped fuzzylite's examples: " << fuzzylite_dir << " not found");
+    WARN("skipped: fuzzylite's examples, " << fuzzylite_dir << " not found");
   }
   for (const std::string name : {"kp", "ki", "kd", "flc"}) files.push_back(data_dir + "/engines/" + name + ".fis");
   std::size_t round_trips = 0;

@@ -497,7 +497,7 @@ TEST_CASE(
   check_same_spec(a, b);
 
   if (!has_cli()) {
-    WARN("skipped the fuzzylite part: " << fuzzylite_cli << " not found");
+    WARN("skipped: the fuzzylite part, " << fuzzylite_cli << " not found");
     return;
   }
   TempDir dir;
@@ -790,7 +790,7 @@ TEST_CASE("fll: a chained rule (an output in a condition) is written as fuzzylit
   INFO(written);
   CHECK(written.find("  rule: if y is big then z is high\n") != std::string::npos);
   if (!has_cli()) {
-    WARN("skipped the fuzzylite part: " << fuzzylite_cli << " not found");
+    WARN("skipped: the fuzzylite part, " << fuzzylite_cli << " not found");
     return;
   }
   TempDir dir;

@@ -572,13 +572,13 @@ rule = if x is not power(0.1) high then y is big
 [block later]
 rule = if y is big then z is one
 )";
+  // The rule parser reads power(e) hedges and conditions on outputs (docs/rule-language.md,
+  // "Rules" and "Hedges"): an error here is a bug, reported with its message.
   fuzzy::EngineSpec s;
   try {
     s = fuzzy::read_ini(text, "power.ini");
   } catch (const fuzzy::Error& e) {
-    // power(e) and conditions on outputs come with the lead's rule parser (rule_parser.cpp)
-    WARN("skipped: this rule parser reads no power(e) hedges or conditions on outputs: " << e.what());
-    return;
+    FAIL("power.ini does not read: " << e.what());
   }
   REQUIRE(s.rules.size() == 3);
   REQUIRE(s.rules[0].antecedent.size() == 1);

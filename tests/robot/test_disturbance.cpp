@@ -6,7 +6,7 @@
 
 TEST_CASE("the generator reproduces numpy RandomState(2016).uniform(-1 1) bit for bit",
           "[robot][disturbance]") {
-  // spec Sec. 9: the first values of numpy's legacy stream
+  // docs/tracking.md, "The experiment in one paragraph": the first values of numpy's legacy stream
   robot::NumpyUniform rng(2016);
   CHECK(rng.uniform(-1.0, 1.0) == 0.7934107129886905);
   CHECK(rng.uniform(-1.0, 1.0) == 0.4604784287125929);
@@ -14,7 +14,7 @@ TEST_CASE("the generator reproduces numpy RandomState(2016).uniform(-1 1) bit fo
   CHECK(rng.uniform(-1.0, 1.0) == 0.48330333175082396);
 
   // ... consumed row-major (n[0,0], n[0,1], n[1,0], ...), each row held 10 steps, bounded by ε
-  const robot::BiasNoise c{};  // the spec's defaults
+  const robot::BiasNoise c{};  // the defaults: the dist case of docs/tracking.md
   const auto d = robot::make_disturbance(c, 0.01, 6000);
   REQUIRE(d.size() == 6000);
   CHECK(d.at(0)[0] == Approx(0.02 + 0.03 * 0.7934107129886905).epsilon(1e-15));

@@ -73,7 +73,7 @@ TEST_CASE("closed loop with the shipped rule files and an edited table changes t
 
 TEST_CASE("in the dist case the F-PID's lap-2 position RMS is several times lower than the FLC's",
           "[robot][experiment]") {
-  // Integral action against the bias: the FLC is a fuzzy PD (spec Sec. 7).
+  // Integral action against the bias: the FLC is a fuzzy PD (docs/tracking.md, "The FLC baseline").
   const auto& ex = shipped();
   const auto* dist = ex.scenario().find_case("dist");
   REQUIRE(dist);

@@ -73,8 +73,9 @@ TEST_CASE("the F-PID with every gain factor held at the fixed values reproduces 
 TEST_CASE("integral action removes the steady-state error of a constant bias where the PD controllers cannot",
           "[robot][pid_tracking_controller]") {
   // A straight line at v_r = 0.2 m/s (w_r = 0) under a constant input bias d = (0.02 m/s, -0.02 rad/s).
-  // At a steady state of Sec. 3, w + d2 = 0 and v + d1 = v_r; a controller with only proportional
-  // action on (e_x, e_y) must then hold e_x = -d1/K_x and e_y = -d2/K_y (K = its gain at the origin).
+  // At a steady state of the error dynamics (docs/tracking.md, "Tracking error"), w + d2 = 0 and
+  // v + d1 = v_r; a controller with only proportional action on (e_x, e_y) must then hold
+  // e_x = -d1/K_x and e_y = -d2/K_y (K = its gain at the origin).
   robot::Scenario sc = robot::load_scenario(source_path("rules/scenarios/paper.ini"));
   const double vr = 0.2, d1 = 0.02, d2 = -0.02;
   sc.trajectory = robot::StraightLine{0.0, 0.0, 0.0, vr};

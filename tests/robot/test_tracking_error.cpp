@@ -7,7 +7,7 @@
 #include "robot/trajectory.hpp"
 #include "robot/unicycle.hpp"
 
-TEST_CASE("error dynamics of Sec. 3 with disturbance match finite differences", "[robot][tracking_error]") {
+TEST_CASE("the error dynamics with disturbance match finite differences", "[robot][tracking_error]") {
   const robot::Trajectory ref = robot::Lemniscate{};
   std::mt19937 g(7);
   std::uniform_real_distribution<double> U(-1.0, 1.0);

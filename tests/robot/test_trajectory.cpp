@@ -48,7 +48,7 @@ TEST_CASE("w_r equals the finite-difference derivative of phi_r (corrected Eq. 6
   robot_test::write_text(dir / "eight.csv", csv.str());
   check_against_finite_differences(robot::WaypointSpline::from_csv(dir / "eight.csv"), 0.1, 29.9, 1e-6);
 
-  // The values of spec Sec. 2 over one lap of the lemniscate: v_r ∈ [0.1020, 0.3278] m/s,
+  // docs/tracking.md, "Reference trajectory", over one lap of the lemniscate: v_r ∈ [0.1020, 0.3278] m/s,
   // w_r ∈ [−1.2213, 1.2213] rad/s (the misprinted Eq. 6 would reach ±9.46 rad/s).
   double vmin = 1e9, vmax = 0, wmin = 1e9, wmax = -1e9;
   for (int i = 0; i <= 300000; ++i) {

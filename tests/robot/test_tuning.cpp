@@ -64,6 +64,12 @@ struct Setup {
   }
 };
 
+/// The tuning objective J of controller `c` in `ex` over the ensemble `members` (case "dist").
+double ensemble_j(const robot::TuningFile& tf, const std::string& c, const robot::Experiment& ex,
+                  const std::vector<robot::EnsembleMember>& members) {
+  return tf.settings.objective(robot::run_ensemble(ex, ex.scenario(), {c}, members, "dist", {}).runs);
+}
+
 }  // namespace
 
 TEST_CASE("the objective is mean IAE_p + lambda mean TV_w", "[robot][tuning]") {
@@ -222,13 +228,10 @@ TEST_CASE("tuning files: bad input named by file, line and key", "[robot][tuning
   // the shipped tuning file reads
   CHECK(robot::load_tuning_file(source_path("rules/robustness/tune.ini")).validation.seeds == 50);
 }
-TEST_CASE("the shipped tuned scenarios: inside the box, better on the training set, as in the table",
-          "[robot][tuning]") {
+TEST_CASE("the shipped tuned scenarios: inside the box, better on the training set", "[robot][tuning]") {
   const robot::TuningFile tf = robot::load_tuning_file(source_path("rules/robustness/tune.ini"));
   const robot::Experiment paper(robot::load_scenario(tf.scenario));
   const auto training = robot::expand(tf.training, paper.scenario());
-  const auto validation = robot::expand(tf.validation, paper.scenario());
-  const std::string table = robot_test::read_text(source_path("rules/tuned/validation.md"));
   for (const std::string c : {"kanayama", "samson", "pid", "fpid", "flc"}) {
     INFO(c);
     const robot::Experiment tuned(robot::load_scenario(source_path("rules/tuned/tuned_" + c + ".ini")));
@@ -239,17 +242,34 @@ TEST_CASE("the shipped tuned scenarios: inside the box, better on the training s
       CHECK(tuned_values[i].start >= params[i].lower * (1 - 1e-15));
       CHECK(tuned_values[i].start <= params[i].upper * (1 + 1e-15));
     }
-    const auto j = [&](const robot::Experiment& ex, const std::vector<robot::EnsembleMember>& m) {
-      return tf.settings.objective(robot::run_ensemble(ex, ex.scenario(), {c}, m, "dist", {}).runs);
-    };
-    CHECK(j(tuned, training) < j(paper, training));
-    if (c == "pid" || c == "fpid") {  // the validation J of docs/robustness.md's table (4 decimals)
-      const std::string row = "| " + c + " | auto-tuned | ";
-      const auto at = table.find(row);
-      REQUIRE(at != std::string::npos);
-      const double j_valid = std::stod(table.substr(table.find(" | ", at + row.size()) + 3, 6));
-      CHECK(j(tuned, validation) == Approx(j_valid).margin(5e-5));
-    }
+    CHECK(ensemble_j(tf, c, tuned, training) < ensemble_j(tf, c, paper, training));
   }
+}
+
+TEST_CASE("regression guard: the tuned scenarios' validation J as rules/tuned/validation.md says",
+          "[robot][tuning][regression-guard]") {
+  // Not a reference: rules/tuned/validation.md is this tuner's own output (tests/data/README.md,
+  // "Regression guards"). The check catches a change of the simulation, the metrics or the tuned
+  // files that moves the validation objective of docs/robustness.md's table (4 decimals).
+  const robot::TuningFile tf = robot::load_tuning_file(source_path("rules/robustness/tune.ini"));
+  const robot::Experiment paper(robot::load_scenario(tf.scenario));
+  const auto validation = robot::expand(tf.validation, paper.scenario());
+  const std::string table = robot_test::read_text(source_path("rules/tuned/validation.md"));
+  for (const std::string c : {"pid", "fpid"}) {
+    INFO(c);
+    const robot::Experiment tuned(robot::load_scenario(source_path("rules/tuned/tuned_" + c + ".ini")));
+    const std::string row = "| " + c + " | auto-tuned | ";
+    const auto at = table.find(row);
+    REQUIRE(at != std::string::npos);
+    const double j_valid = std::stod(table.substr(table.find(" | ", at + row.size()) + 3, 6));
+    CHECK(ensemble_j(tf, c, tuned, validation) == Approx(j_valid).margin(5e-5));
+  }
+}
+#else
+#include <catch2/catch.hpp>
+
+TEST_CASE("tuning (robot::tuning)", "[robot][tuning]") {
+  WARN("skipped: NLopt not found at configure time (apt-get install libnlopt-cxx-dev), "
+       "robot::tuning not built");
 }
 #endif
