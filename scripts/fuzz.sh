@@ -1,16 +1,41 @@
 #!/usr/bin/env bash
 # The fuzzing stage (docs/reliability.md): builds the libFuzzer harnesses of tests/fuzz with clang
-# (-fsanitize=fuzzer,address,undefined), runs each for FUZZ_SECONDS, prints per harness the
-# executions and the crashes, and fails if any harness found a crash (its input is then in
+# (-fsanitize=fuzzer,address,undefined), runs each for its share of the time, prints per harness
+# the executions and the crashes, and fails if any harness found a crash (its input is then in
 # BUILD_DIR/crashes/NAME/; once fixed, move it to tests/data/fuzz-regressions/NAME/).
 # Usage: scripts/fuzz.sh [BUILD_DIR] [HARNESS...]
-#   FUZZ_SECONDS=25  seconds per harness      FUZZ_JOBS=2  harnesses run at once
+#   FUZZ_SECONDS=25  the mean seconds per harness: each harness runs weight(NAME) * FUZZ_SECONDS / 25
+#                    seconds (the weights below; 250 s of fuzzing for the ten at the default)
+#   FUZZ_JOBS=2  harnesses run at once (longest first)
 #   FUZZ_MAX_LEN=2048  the largest input tried [bytes] (small inputs mutate faster)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${1:-$root/build-fuzz}"
 shift || true
 seconds="${FUZZ_SECONDS:-25}"  # 10 harnesses, 2 at a time: about 2 min of the 30-min CI budget
+
+# Seconds per harness at FUZZ_SECONDS=25, so that each parser reaches 10^5 executions with a 20 %
+# margin at the rates of the last fresh-clone run (docs/reliability.md, "Measured": scenario 3 300/s
+# ... csv 10 900/s) and `evaluate` gets the rest. They sum to 250 (25 s each on average).
+weight() {
+  case "$1" in
+    rules) echo 15 ;;
+    description_ini) echo 30 ;;
+    description_json) echo 17 ;;
+    description_xml) echo 23 ;;
+    csv) echo 12 ;;
+    evaluate) echo 41 ;;
+    fll) echo 29 ;;
+    fis) echo 18 ;;
+    fcl) echo 27 ;;
+    scenario) echo 38 ;;
+    *) echo 25 ;;
+  esac
+}
+seconds_of() {  # the seconds of harness $1 at FUZZ_SECONDS
+  local s=$(($(weight "$1") * seconds / 25))
+  echo $((s > 0 ? s : 1))
+}
 jobs="${FUZZ_JOBS:-2}"
 max_len="${FUZZ_MAX_LEN:-2048}"
 
@@ -24,6 +49,8 @@ manifest="$build/tests/fuzz/fuzzers.txt"
 names=()
 while IFS=$'\t' read -r name _; do names+=("$name"); done <"$manifest"
 if (($#)); then names=("$@"); fi
+# longest first: the two job slots then finish at about the same time
+mapfile -t names < <(for n in "${names[@]}"; do echo "$(seconds_of "$n") $n"; done | sort -k1,1nr -k2 | cut -d' ' -f2)
 targets=()
 for n in "${names[@]}"; do targets+=("fuzz_$n"); done
 cmake --build "$build" -j2 --target "${targets[@]}"
@@ -32,7 +59,7 @@ run_one() {  # name binary dict seeds regressions
   local name="$1" bin="$2" dict="$3" seeds="$4" regressions="$5"
   local corpus="$build/corpus/$name" crashes="$build/crashes/$name/" log="$build/logs/$name.log"
   mkdir -p "$corpus" "$crashes" "$(dirname "$log")"
-  local args=(-max_total_time="$seconds" -print_final_stats=1 -timeout=10 -rss_limit_mb=2048 -max_len="$max_len"
+  local args=(-max_total_time="$(seconds_of "$name")" -print_final_stats=1 -timeout=10 -rss_limit_mb=2048 -max_len="$max_len"
               -artifact_prefix="$crashes")
   [ -f "$dict" ] && args+=(-dict="$dict")
   local rc=0
@@ -60,7 +87,7 @@ done
 wait
 
 failed=0
-printf '%-18s %12s %10s %8s %8s %s\n' harness executions exec/s corpus crashes result
+printf '%-18s %8s %12s %10s %8s %8s %s\n' harness seconds executions exec/s corpus crashes result
 for name in "${names[@]}"; do
   log="$build/logs/$name.log"
   rc="$(cat "$log.rc")"
@@ -74,9 +101,12 @@ for name in "${names[@]}"; do
     failed=1
     [ "$crashes" = 0 ] && crashes=1
   fi
-  printf '%-18s %12s %10s %8s %8s %s\n' "$name" "${execs:-?}" "${rate:-?}" "$corpus" "$crashes" "$result"
+  printf '%-18s %8s %12s %10s %8s %8s %s\n' "$name" "$(seconds_of "$name")" "${execs:-?}" "${rate:-?}" "$corpus" \
+    "$crashes" "$result"
 done
-echo "fuzz: ${#names[@]} harnesses, ${seconds} s each, $((SECONDS - start)) s in all"
+total=0
+for name in "${names[@]}"; do total=$((total + $(seconds_of "$name"))); done
+echo "fuzz: ${#names[@]} harnesses, ${total} s of fuzzing (FUZZ_SECONDS=${seconds}), $((SECONDS - start)) s in all"
 if ((failed)); then
   for name in "${names[@]}"; do
     if [ "$(cat "$build/logs/$name.log.rc")" != 0 ]; then

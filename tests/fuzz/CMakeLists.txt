@@ -3,8 +3,10 @@
 #   fuzzytrack_fuzzer(NAME LIBS <targets> SEEDS <globs relative to the source dir>)
 # With -DFUZZYTRACK_FUZZ=ON (clang) it becomes the libFuzzer binary fuzz_NAME, run by
 # scripts/fuzz.sh with dict/NAME.dict and the seeds; in every other build it becomes replay_NAME
-# (replay_main.cpp), and the ctest fuzz-replay:NAME passes it the seeds and
-# tests/data/fuzz-regressions/NAME/ (the inputs that once crashed it).
+# (replay_main.cpp), and the ctest fuzz-replay:NAME passes it the seeds,
+# tests/data/fuzz-regressions/NAME/ (the inputs that once crashed it) and
+# tests/data/fuzz-regressions/slow/NAME/ (the inputs that once timed out: replayed, but not fed to
+# the fuzzer, where each would cost seconds under the sanitizers and its mutations as much).
 set(fuzz_seed_root ${CMAKE_CURRENT_BINARY_DIR}/seeds)
 set(fuzz_manifest ${CMAKE_CURRENT_BINARY_DIR}/fuzzers.txt)
 file(WRITE ${fuzz_manifest} "")
@@ -31,7 +33,12 @@ function(fuzzytrack_fuzzer name)
   else()
     set(target replay_${name})
     add_executable(${target} fuzz_${name}.cpp replay_main.cpp)
-    add_test(NAME fuzz-replay:${name} COMMAND ${target} ${seeds} ${regressions})
+    set(slow ${PROJECT_SOURCE_DIR}/tests/data/fuzz-regressions/slow/${name})
+    if(IS_DIRECTORY ${slow})
+      add_test(NAME fuzz-replay:${name} COMMAND ${target} ${seeds} ${regressions} ${slow})
+    else()
+      add_test(NAME fuzz-replay:${name} COMMAND ${target} ${seeds} ${regressions})
+    endif()
   endif()
   set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   target_link_libraries(${target} PRIVATE ${arg_LIBS} fuzzytrack_warnings)
