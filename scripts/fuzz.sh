@@ -62,7 +62,7 @@ run_one() {  # name binary dict seeds regressions
   # -entropic_scale_per_exec_time=1: a corpus entry's share of the mutations falls with its run
   # time, so that the few slow inputs (an evaluate engine whose adaptive integration runs to its
   # bisection budget: up to 0.2 s each natively) do not take most of the run: evaluate 4.4x the
-  # executions and 1.6x the corpus in the same 41 s (docs/reliability.md, "Throughput of the
+  # executions and 1.4x the corpus in the same 41 s (docs/reliability.md, "Throughput of the
   # evaluate harness").
   local args=(-max_total_time="$(seconds_of "$name")" -print_final_stats=1 -timeout=10 -rss_limit_mb=2048
               -max_len="$max_len" -entropic_scale_per_exec_time=1 -artifact_prefix="$crashes")
