@@ -17,6 +17,7 @@
 #include "fuzzy/membership.hpp"
 #include "fuzzy/rule.hpp"
 #include "fuzzy/rule_parser.hpp"
+#include "engine/plan.hpp"
 
 namespace fuzzy {
 namespace {
@@ -733,6 +734,7 @@ std::string explain(const Engine& engine, std::span<const double> inputs, int wi
       any = any || a > 0.0;
       out << degree_line(v.terms[k].name, w, a);
     }
+    out << detail::describe_plan(detail::plan_of(engine), o) << "\n";
     out << "aggregated set over [" << short_number(v.min) << ", " << short_number(v.max) << "] ("
         << name(v.defuzzifier) << ")\n";
     out << plot_aggregated(engine, inputs, o, t.outputs[o], width, height);

@@ -12,6 +12,7 @@
 #include <variant>
 #include <vector>
 
+#include "engine/plan.hpp"
 #include "fuzzy/analysis.hpp"
 #include "fuzzy/error.hpp"
 #include "fuzzy/membership.hpp"
@@ -97,7 +98,7 @@ Interval apply(Hedge h, Interval d) noexcept {
 
 // ---------------------------------------------------------------------------------------------
 struct ModelRule {
-  std::vector<Step> antecedent;
+  std::size_t begin, end;  // its lowered program in Model::program_ (the engine's plan's)
   double weight;
   TNorm conjunction;
   SNorm disjunction;
@@ -155,7 +156,8 @@ class Model {
     if (out.defuzzifier != Defuzzifier::centroid) refuse(oname + " uses " + std::string(name(out.defuzzifier)) + " (only centroid is supported)");
     if (s.integration != Integration::exact) refuse("its integration is " + std::string(name(s.integration)) + " (only exact is supported)");
     if (out.lock_previous) refuse(oname + " has lock_previous (the table has no state)");
-    if (out.aggregation.value_or(s.aggregation) != SNorm::maximum) refuse(oname + " aggregates with " + std::string(name(out.aggregation.value_or(s.aggregation))) + " (only maximum is supported)");
+    const SNorm aggregation = detail::plan_of(engine).outputs[output].aggregation;
+    if (aggregation != SNorm::maximum) refuse(oname + " aggregates with " + std::string(name(aggregation)) + " (only maximum is supported)");
     for (const Term& t : out.terms) {
       if (!is_piecewise_linear(t.mf)) refuse("term '" + t.name + "' of " + oname + " is a " + std::string(type_name(t.mf)) + " (output terms must be piecewise linear)");
     }
@@ -168,22 +170,27 @@ class Model {
         inputs_[i].push_back({t.mf, critical_points(t.mf, "term '" + t.name + "' of input '" + s.inputs[i].name + "'")});
       }
     }
-    bool have_implication = false;
-    for (const Rule& r : s.rules) {
-      const RuleBlock* b = r.block < s.blocks.size() ? &s.blocks[r.block] : nullptr;
-      for (const Step& st : r.antecedent) {
-        if (st.kind == Step::Kind::proposition && st.proposition.output) refuse("a rule has a condition on an output (\"" + r.text + "\")");
+    // The rules as the engine's plan lowered them: their programs, operators and consequent sets.
+    const detail::Plan& plan = detail::plan_of(engine);
+    implication_ = plan.outputs[output].implication;
+    program_ = plan.program;
+    hedges_ = plan.hedges;
+    offset_ = {plan.input_offset[0], plan.input_offset[1]};
+    for (const detail::LoweredRule& r : plan.rules) {
+      const std::string& text = s.rules[r.spec_index].text;
+      for (std::size_t k = r.begin; k < r.end; ++k) {
+        if (plan.program[k].output) refuse("a rule has a condition on an output (\"" + text + "\")");
       }
-      for (const Conclusion& c : r.consequent) {
-        if (c.variable != output) continue;
-        if (!c.hedges.empty()) refuse("a rule has a hedge on its conclusion (\"" + r.text + "\")");
-        const TNorm imp = b && b->implication ? *b->implication : s.implication;
-        if (imp != TNorm::minimum && imp != TNorm::product) refuse("its implication is " + std::string(name(imp)) + " (only minimum and product are supported)");
-        if (have_implication && imp != implication_) refuse("its rule blocks use different implications");
-        implication_ = imp;
-        have_implication = true;
-        rules_.push_back({r.antecedent, r.weight, b && b->conjunction ? *b->conjunction : s.conjunction,
-                          b && b->disjunction ? *b->disjunction : s.disjunction, c.term});
+      for (std::size_t c = r.concl_begin; c < r.concl_end; ++c) {
+        if (plan.concl_output[c] != output) continue;
+        const detail::Slot& set = plan.slots[plan.concl_slot[c]];
+        if (!set.hedges.empty() || plan.concl_hedge_end[c] > plan.concl_hedge_begin[c]) {
+          refuse("a rule has a hedge on its conclusion (\"" + text + "\")");
+        }
+        if (implication_ != TNorm::minimum && implication_ != TNorm::product) {
+          refuse("its implication is " + std::string(name(implication_)) + " (only minimum and product are supported)");
+        }
+        rules_.push_back({r.begin, r.end, r.weight, r.conjunction, r.disjunction, set.term});
       }
     }
     // Elementary intervals of the output range and each term's line on them.
@@ -222,11 +229,15 @@ class Model {
     std::vector<Interval> stack;
     for (const ModelRule& r : rules_) {
       stack.clear();
-      for (const Step& st : r.antecedent) {
+      for (std::size_t k = r.begin; k < r.end; ++k) {
+        const detail::Instr& st = program_[k];
         if (st.kind == Step::Kind::proposition) {
-          const Proposition& p = st.proposition;
-          Interval d = p.term == no_term ? Interval{1.0, 1.0} : deg[p.variable][p.term];
-          for (auto h = p.hedges.rbegin(); h != p.hedges.rend(); ++h) d = apply(*h, d);
+          Interval d{1.0, 1.0};
+          if (st.degree != no_term) {
+            const std::size_t i = st.degree >= offset_[1] ? 1 : 0;
+            d = deg[i][st.degree - offset_[i]];
+          }
+          for (std::size_t h = st.hedge_end; h > st.hedge_begin; --h) d = apply(hedges_[h - 1], d);
           stack.push_back(d);
         } else {
           const Interval b = stack.back();
@@ -372,6 +383,9 @@ class Model {
  private:
   std::array<std::vector<InputTerm>, 2> inputs_;
   std::vector<ModelRule> rules_;
+  std::vector<detail::Instr> program_;  // the plan's lowered antecedents
+  std::vector<Hedge> hedges_;           // ... and their hedges
+  std::array<std::size_t, 2> offset_{};  // per input: its first term in the program's degrees
   std::vector<Elementary> pieces_;
   std::size_t terms_ = 0;
   TNorm implication_ = TNorm::minimum;

@@ -35,6 +35,7 @@ struct RuleBlock {
   std::optional<SNorm> disjunction{};
   std::optional<TNorm> implication{};
   SourceLocation where{};
+  bool operator==(const RuleBlock&) const = default;
 };
 
 /// Takagi-Sugeno outputs (weighted_average / weighted_sum): which rule outputs are averaged.
@@ -74,6 +75,7 @@ struct EngineSpec {
   SugenoSemantics sugeno = SugenoSemantics::rules;
   ConclusionHedges conclusion_hedges = ConclusionHedges::reshape;
   std::vector<std::string> sources{};  ///< files it was read from (for messages)
+  bool operator==(const EngineSpec&) const = default;
 };
 
 /// Result of one evaluation. Outputs are always written.
@@ -81,44 +83,36 @@ enum class Status {
   ok,
   nan_input,     ///< an input was NaN: every output is NaN
   out_of_range,  ///< OutOfRange::error and an input outside its range: every output is NaN
+  wrong_workspace,  ///< the workspace was not made by this engine (or a copy): every output is NaN
 };
 
 class Engine;
+namespace detail {
+struct Plan;
+struct WorkspaceData;
+/// The engine's compiled plan, for the library's own backends (surface tables, explain).
+const Plan& plan_of(const Engine& engine) noexcept;
+}  // namespace detail
 
 /// Scratch memory for one evaluation at a time. Made by Engine::make_workspace (allocates once);
 /// reused across calls without allocating. One per thread. For engines with `lock_previous`
 /// outputs (or Function terms reading outputs) it also carries the outputs' last values from one
-/// call to the next, as fuzzylite's engine does.
+/// call to the next, as fuzzylite's engine does. It belongs to the engine that made it (and to that
+/// engine's copies): evaluating another engine with it, or with a default-constructed one, gives
+/// Status::wrong_workspace.
 class Workspace {
  public:
-  Workspace() = default;
+  Workspace() noexcept;
+  ~Workspace();
+  Workspace(const Workspace& other);
+  Workspace& operator=(const Workspace& other);
+  Workspace(Workspace&& other) noexcept;
+  Workspace& operator=(Workspace&& other) noexcept;
 
  private:
   friend class Engine;
-  friend struct EngineAccess;
-  std::vector<double> degrees_;      // per input term: membership of the input
-  std::vector<double> stack_;        // antecedent evaluation
-  std::vector<double> activation_;   // per conclusion: degree of its rule (0 = not fired)
-  std::vector<double> act_degree_;   // per activated term of the output being defuzzified
-  std::vector<std::size_t> act_slot_;// the conclusion slot (term, hedges) of each activated term
-  std::vector<double> points_;       // breakpoints of the aggregated set
-  std::vector<double> line_l_;       // per activated term: value at the left end of a piece
-  std::vector<double> line_r_;       // ... and at its right end
-  std::vector<std::size_t> cursor_;  // per activated term: current segment of its shape
-  std::vector<std::size_t> fired_;   // conclusions whose rule fired in this evaluation
-  std::size_t fired_count_ = 0;
-  std::vector<std::size_t> nonzero_; // per input (at its term offset): the terms with μ > 0
-  std::vector<std::size_t> odometer_;// rule-table walk over the nonzero terms
-  std::vector<double> slot_degree_;  // per consequent set of one output: its activation
-  std::vector<double> cross_;        // crossings inside one elementary interval
-  std::vector<double> stack2_;       // adaptive integration work stack
-  std::vector<std::size_t> window_;  // per partition input: the terms last written nonzero
-  std::vector<double> out_degree_;   // per output term: activation so far (chained conditions)
-  std::vector<double> x_;            // the inputs as evaluated (clamped), for linear terms
-  std::vector<double> values_;       // per output: its value in this evaluation so far
-  std::vector<double> previous_;     // per output: the last finite value (lock_previous)
-  std::vector<double> act_value_;    // per activated Sugeno term: its value z
-  std::vector<double> vars_;         // inputs then outputs, for Function terms
+  const void* owner_ = nullptr;  // the plan that made it
+  std::unique_ptr<detail::WorkspaceData> data_;
 };
 
 /// Per-output detail of one evaluation, for explain and tests (allocates).
@@ -148,8 +142,9 @@ class Engine {
   Workspace make_workspace() const;
 
   /// Evaluates inputs[i] (in the order of spec().inputs) into outputs[j] (order of spec().outputs).
-  /// noexcept and allocation-free when `ws` came from make_workspace() of this engine (or of a
-  /// copy). Sizes must match input_count()/output_count() (checked with assert only).
+  /// noexcept and allocation-free. `ws` must come from make_workspace() of this engine (or of a
+  /// copy), else Status::wrong_workspace. Sizes must match input_count()/output_count() (checked
+  /// with assert only).
   Status evaluate(std::span<const double> inputs, std::span<double> outputs,
                   Workspace& ws) const noexcept;
 
@@ -191,7 +186,8 @@ class Engine {
   Engine emulating(Integration peer, int resolution = 0) const;
 
  private:
-  struct Impl;
+  struct Impl;  // the plan and its evaluator (fuzzy/src/engine/evaluator.hpp)
+  friend const detail::Plan& detail::plan_of(const Engine& engine) noexcept;
   std::shared_ptr<const Impl> impl_;
 };
 

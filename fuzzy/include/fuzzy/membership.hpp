@@ -18,58 +18,121 @@
 namespace fuzzy {
 
 /// Triangle with feet a, c and peak b (a ≤ b ≤ c, a < c). a == b or b == c gives a shoulder.
-struct Triangle { double a, b, c; };
+struct Triangle {
+  double a, b, c;
+  bool operator==(const Triangle&) const = default;
+};
 /// Trapezoid with feet a, d and plateau [b, c] (a ≤ b ≤ c ≤ d, a < d).
-struct Trapezoid { double a, b, c, d; };
+struct Trapezoid {
+  double a, b, c, d;
+  bool operator==(const Trapezoid&) const = default;
+};
 /// 1 on [start, end], 0 elsewhere.
-struct Rectangle { double start, end; };
+struct Rectangle {
+  double start, end;
+  bool operator==(const Rectangle&) const = default;
+};
 /// exp(-(x-mean)²/(2σ²)), σ > 0.
-struct Gaussian { double mean, sigma; };
+struct Gaussian {
+  double mean, sigma;
+  bool operator==(const Gaussian&) const = default;
+};
 /// Left gaussian (mean1, sigma1) below mean1, 1 on [mean1, mean2], right gaussian above mean2
 /// (MATLAB gauss2mf: parameters sigma1 mean1 sigma2 mean2 there; here stored by meaning).
-struct Gaussian2 { double mean1, sigma1, mean2, sigma2; };
+struct Gaussian2 {
+  double mean1, sigma1, mean2, sigma2;
+  bool operator==(const Gaussian2&) const = default;
+};
 /// Generalized bell 1/(1+|(x-center)/width|^(2·slope)), width ≠ 0.
-struct Bell { double center, width, slope; };
+struct Bell {
+  double center, width, slope;
+  bool operator==(const Bell&) const = default;
+};
 /// 1/(1+exp(-slope·(x-inflection))).
-struct Sigmoid { double inflection, slope; };
+struct Sigmoid {
+  double inflection, slope;
+  bool operator==(const Sigmoid&) const = default;
+};
 /// Difference of sigmoids |sig(left, rising) − sig(right, falling)| (fuzzylite's; Octave's dsigmf
 /// clips the difference to [0, 1] instead), each sig = 1/(1+exp(-slope(x-inflection))).
-struct SigmoidDifference { double left, rising, falling, right; };
+struct SigmoidDifference {
+  double left, rising, falling, right;
+  bool operator==(const SigmoidDifference&) const = default;
+};
 /// Product of sigmoids: sig(left, rising) · sig(right, falling).
-struct SigmoidProduct { double left, rising, falling, right; };
+struct SigmoidProduct {
+  double left, rising, falling, right;
+  bool operator==(const SigmoidProduct&) const = default;
+};
 /// S-shaped spline from 0 at start to 1 at end (MATLAB smf), start < end.
-struct SShape { double start, end; };
+struct SShape {
+  double start, end;
+  bool operator==(const SShape&) const = default;
+};
 /// Z-shaped spline from 1 at start to 0 at end (MATLAB zmf), start < end.
-struct ZShape { double start, end; };
+struct ZShape {
+  double start, end;
+  bool operator==(const ZShape&) const = default;
+};
 /// Pi-shaped: S from bottom_left to top_left, 1, Z from top_right to bottom_right (MATLAB pimf).
-struct PiShape { double bottom_left, top_left, top_right, bottom_right; };
+struct PiShape {
+  double bottom_left, top_left, top_right, bottom_right;
+  bool operator==(const PiShape&) const = default;
+};
 /// Ramp from 0 at start to 1 at end (falling when end < start); start ≠ end.
-struct Ramp { double start, end; };
+struct Ramp {
+  double start, end;
+  bool operator==(const Ramp&) const = default;
+};
 /// Raised cosine centred at center with support width: 0.5(1+cos(2π(x-center)/width)) on |x-c| ≤ w/2.
-struct Cosine { double center, width; };
+struct Cosine {
+  double center, width;
+  bool operator==(const Cosine&) const = default;
+};
 /// Concave: (end-inflection)/(2·end-inflection-x) for inflection ≤ end and x < end, 1 beyond
 /// (mirrored when inflection > end), as fuzzylite's Concave.
-struct Concave { double inflection, end; };
+struct Concave {
+  double inflection, end;
+  bool operator==(const Concave&) const = default;
+};
 /// Spike: exp(-|10(x-center)/width|), width > 0 (fuzzylite's Spike).
-struct Spike { double center, width; };
+struct Spike {
+  double center, width;
+  bool operator==(const Spike&) const = default;
+};
 /// Binary (fuzzylite 6.0 semantics): 1 for x ≥ start when direction > start (e.g. +inf), 1 for
 /// x ≤ start when direction < start (e.g. -inf), else 0. direction ≠ start.
-struct Binary { double start, direction; };
+struct Binary {
+  double start, direction;
+  bool operator==(const Binary&) const = default;
+};
 /// Piecewise-linear through points (x non-decreasing, y in [0, 1]): linear interpolation inside
 /// [x_first, x_last] and the end values held outside, as fuzzylite's Discrete.
-struct PiecewiseLinear { std::vector<std::pair<double, double>> points; };
+struct PiecewiseLinear {
+  std::vector<std::pair<double, double>> points;
+  bool operator==(const PiecewiseLinear&) const = default;
+};
 /// Singleton at value: membership 1 at exactly value, 0 elsewhere. In a Mamdani output it acts as a
 /// weighted-average location; in a weighted-average/sum output it is the Sugeno constant.
-struct Singleton { double value; };
+struct Singleton {
+  double value;
+  bool operator==(const Singleton&) const = default;
+};
 /// First-order Takagi-Sugeno output term: c_1·x_1 + … + c_n·x_n + c_0 over the engine's n inputs
 /// (coefficients in input order, then the constant: MATLAB's `linear` [c1 … cn c0], fuzzylite's
 /// Linear). Only in weighted-average / weighted-sum outputs; membership() gives NaN (it needs the
 /// inputs, which only the engine has).
-struct Linear { std::vector<double> coefficients; };
+struct Linear {
+  std::vector<double> coefficients;
+  bool operator==(const Linear&) const = default;
+};
 /// A formula over the engine's input and output variables (fuzzylite's Function term), e.g.
 /// "fabs(outputFx - trueFx)"; see fuzzy/expression.hpp for the grammar. Only in weighted-average /
 /// weighted-sum outputs, where it gives the rule's value; membership() gives NaN.
-struct Function { std::string formula; };
+struct Function {
+  std::string formula;
+  bool operator==(const Function&) const = default;
+};
 
 using Membership = std::variant<Triangle, Trapezoid, Rectangle, Gaussian, Gaussian2, Bell, Sigmoid,
                                 SigmoidDifference, SigmoidProduct, SShape, ZShape, PiShape, Ramp,

@@ -32,6 +32,7 @@ struct Term {
   std::string name;
   Membership mf;
   SourceLocation where{};  ///< where it was defined (for diagnostics); may be empty
+  bool operator==(const Term&) const = default;
 };
 
 struct InputVariable {
@@ -45,6 +46,7 @@ struct InputVariable {
 
   /// Index of the term called `term`, or nullopt.
   std::optional<std::size_t> find_term(std::string_view term) const noexcept;
+  bool operator==(const InputVariable&) const = default;
 };
 
 struct OutputVariable {
@@ -72,6 +74,7 @@ struct OutputVariable {
   double fallback() const noexcept {
     return default_value ? *default_value : 0.5 * (min + max);
   }
+  bool operator==(const OutputVariable&) const = default;
 };
 
 /// @throws fuzzy::Error: empty or inverted or non-finite range, no terms, duplicate term names,
