@@ -15,7 +15,7 @@ using detail::lowercase;
 }  // namespace
 
 Defuzzifier parse_defuzzifier(std::string_view n) {
-  static const std::array<std::pair<std::string_view, Defuzzifier>, 14> table{{
+  static const std::array<std::pair<std::string_view, Defuzzifier>, 18> table{{
       {"centroid", Defuzzifier::centroid},
       {"bisector", Defuzzifier::bisector},
       {"mean_of_maximum", Defuzzifier::mean_of_maximum},
@@ -30,6 +30,10 @@ Defuzzifier parse_defuzzifier(std::string_view n) {
       {"weighted_sum", Defuzzifier::weighted_sum},
       {"wtsum", Defuzzifier::weighted_sum},
       {"weightedsum", Defuzzifier::weighted_sum},
+      {"weighted_average_custom", Defuzzifier::weighted_average_custom},
+      {"weightedaveragecustom", Defuzzifier::weighted_average_custom},
+      {"weighted_sum_custom", Defuzzifier::weighted_sum_custom},
+      {"weightedsumcustom", Defuzzifier::weighted_sum_custom},
   }};
   const std::string low = lowercase(n);
   for (const auto& [k, v] : table) {
@@ -50,6 +54,8 @@ std::string_view name(Defuzzifier d) noexcept {
     case Defuzzifier::largest_of_maximum: return "largest_of_maximum";
     case Defuzzifier::weighted_average: return "weighted_average";
     case Defuzzifier::weighted_sum: return "weighted_sum";
+    case Defuzzifier::weighted_average_custom: return "weighted_average_custom";
+    case Defuzzifier::weighted_sum_custom: return "weighted_sum_custom";
   }
   return "centroid";
 }

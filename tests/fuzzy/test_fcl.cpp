@@ -392,6 +392,10 @@ std::string fll_defuzzifier(fuzzy::Defuzzifier d) {
       return "WeightedAverage";
     case fuzzy::Defuzzifier::weighted_sum:
       return "WeightedSum";
+    case fuzzy::Defuzzifier::weighted_average_custom:
+      return "WeightedAverageCustom";
+    case fuzzy::Defuzzifier::weighted_sum_custom:
+      return "WeightedSumCustom";
   }
   return "?";
 }

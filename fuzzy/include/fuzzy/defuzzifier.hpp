@@ -19,7 +19,13 @@ enum class Defuzzifier {
   largest_of_maximum,
   weighted_average,   ///< Σ w_i z_i / Σ w_i over fired rules (singleton / Sugeno outputs)
   weighted_sum,       ///< Σ w_i z_i
+  /// fuzzylite 6.0's WeightedAverageCustom: the products and sums of weighted_average done by the
+  /// output's implication and aggregation, S(I(w_i, z_i)) / S(w_i) (product and unbounded_sum
+  /// give weighted_average).
+  weighted_average_custom,
+  weighted_sum_custom,  ///< fuzzylite 6.0's WeightedSumCustom: S(I(w_i, z_i))
 };
+
 
 /// How the aggregated set is integrated for centroid, bisector and the maxima.
 enum class Integration {
@@ -31,7 +37,8 @@ enum class Integration {
 };
 
 /// "centroid", "bisector", "mom"/"mean_of_maximum", "som", "lom", "wtaver"/"weighted_average",
-/// "wtsum"/"weighted_sum". @throws fuzzy::Error with a suggestion.
+/// "wtsum"/"weighted_sum", "weighted_average_custom", "weighted_sum_custom". @throws fuzzy::Error
+/// with a suggestion.
 Defuzzifier parse_defuzzifier(std::string_view name);
 std::string_view name(Defuzzifier d) noexcept;
 /// "exact", "fuzzylite", "octave". @throws fuzzy::Error.

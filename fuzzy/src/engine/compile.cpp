@@ -23,7 +23,12 @@ Error term_error(const Term& t, const std::string& msg) {
   return t.where.line > 0 ? e.at(t.where) : e;
 }
 
-bool is_weighted(Defuzzifier d) { return d == Defuzzifier::weighted_average || d == Defuzzifier::weighted_sum; }
+// weighted_average, weighted_sum and their custom forms: the rule outputs are values (Takagi-
+// Sugeno) or inverted monotonic terms (Tsukamoto), not areas.
+bool is_weighted(Defuzzifier d) {
+  return d == Defuzzifier::weighted_average || d == Defuzzifier::weighted_sum ||
+         d == Defuzzifier::weighted_average_custom || d == Defuzzifier::weighted_sum_custom;
+}
 
 bool is_sugeno(const Membership& mf) {
   return std::holds_alternative<Singleton>(mf) || std::holds_alternative<Linear>(mf) ||
@@ -329,7 +334,10 @@ void lower_conclusions(const EngineSpec& spec, const Rule& r, TNorm implication,
     m.concl_hedge_end.push_back(m.hedges.size());
     m.concl_inverse.push_back(on_degree && !m.cumulative ? 1 : 0);
     if (on_degree && !c.hedges.empty()) m.degree_hedges = true;
-    if (!weighted_output) {
+    // The custom weighted forms use the implication: one per output, as for Mamdani outputs.
+    const bool custom = cov.defuzzifier == Defuzzifier::weighted_average_custom ||
+                        cov.defuzzifier == Defuzzifier::weighted_sum_custom;
+    if (!weighted_output || custom) {
       if (output_implication[c.variable] && *output_implication[c.variable] != implication) {
         throw rule_error(r, "output '" + cov.name + "' is concluded on by rule blocks with different "
                             "implications (" + std::string(name(*output_implication[c.variable])) +

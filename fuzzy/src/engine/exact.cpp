@@ -18,27 +18,27 @@ using detail::kMaxGauss;
 using detail::sort_unique;
 
 detail::GaussTable::GaussTable() {
-    for (int n = 1; n <= kMaxGauss; ++n) {
-      for (int i = 0; i < n; ++i) {
-        double x = std::cos(std::numbers::pi * (i + 0.75) / (n + 0.5));
-        double dp = 1.0;
-        for (int it = 0; it < 100; ++it) {
-          double p0 = 1.0, p1 = x;
-          for (int k = 2; k <= n; ++k) {
-            const double p2 = ((2.0 * k - 1.0) * x * p1 - (k - 1.0) * p0) / k;
-            p0 = p1;
-            p1 = p2;
-          }
-          if (n == 1) p0 = 1.0;
-          dp = n * (x * p1 - p0) / (x * x - 1.0);
-          const double dx = p1 / dp;
-          x -= dx;
-          if (std::fabs(dx) < 1e-17) break;
+  for (int n = 1; n <= kMaxGauss; ++n) {
+    for (int i = 0; i < n; ++i) {
+      double x = std::cos(std::numbers::pi * (i + 0.75) / (n + 0.5));
+      double dp = 1.0;
+      for (int it = 0; it < 100; ++it) {
+        double p0 = 1.0, p1 = x;
+        for (int k = 2; k <= n; ++k) {
+          const double p2 = ((2.0 * k - 1.0) * x * p1 - (k - 1.0) * p0) / k;
+          p0 = p1;
+          p1 = p2;
         }
-        node[n][i] = 0.5 * (1.0 - x);
-        weight[n][i] = 1.0 / ((1.0 - x * x) * dp * dp);  // 2/((1-x²)P'²) scaled by 1/2
+        if (n == 1) p0 = 1.0;
+        dp = n * (x * p1 - p0) / (x * x - 1.0);
+        const double dx = p1 / dp;
+        x -= dx;
+        if (std::fabs(dx) < 1e-17) break;
       }
+      node[n][i] = 0.5 * (1.0 - x);
+      weight[n][i] = 1.0 / ((1.0 - x * x) * dp * dp);  // 2/((1-x²)P'²) scaled by 1/2
     }
+  }
 }
 
 const detail::GaussTable& detail::gauss() {

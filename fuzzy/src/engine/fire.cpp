@@ -42,12 +42,11 @@ double simple_degree(const detail::Plan& m, const detail::LoweredRule& r, const 
   }
   return degree;
 }
-}  // namespace
 
 // Firing one rule: the conclusions' activations, and either the merged degree of each consequent
 // set (Direct) or the list of fired conclusions.
 template <bool Direct>
-static void fire_conclusions(const detail::Plan& m, const detail::LoweredRule& r, double degree,
+void fire_conclusions(const detail::Plan& m, const detail::LoweredRule& r, double degree,
                              detail::WorkspaceData& ws) noexcept {
   degree *= r.weight;
   if (!(degree > m.fire)) degree = 0.0;
@@ -64,6 +63,7 @@ static void fire_conclusions(const detail::Plan& m, const detail::LoweredRule& r
     }
   }
 }
+}  // namespace
 
 void Engine::Impl::fire_rule(const LoweredRule& r, double degree, Ws& ws) const noexcept {
   if (degree_hedges || chained) {

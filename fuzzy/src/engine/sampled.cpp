@@ -211,12 +211,24 @@ double Engine::Impl::weighted(std::size_t o, Ws& ws, std::size_t n) const noexce
     }
   }
   double num = 0.0, den = 0.0;
+  const Defuzzifier d = ov.defuzzifier;
+  if (d == Defuzzifier::weighted_average_custom || d == Defuzzifier::weighted_sum_custom) {
+    // fuzzylite 6.0's custom forms: the implication multiplies, the aggregation sums.
+    const TNorm imp = outputs[o].implication;
+    const SNorm agg = outputs[o].aggregation;
+    for (std::size_t k = 0; k < n; ++k) {
+      if (w[k] == 0.0) continue;
+      num = apply(agg, num, apply(imp, w[k], z[k]));
+      den = apply(agg, den, w[k]);
+    }
+    return d == Defuzzifier::weighted_sum_custom ? num : num / den;
+  }
   for (std::size_t k = 0; k < n; ++k) {
     if (w[k] == 0.0) continue;
     num += w[k] * z[k];
     den += w[k];
   }
-  if (ov.defuzzifier == Defuzzifier::weighted_sum) return num;
+  if (d == Defuzzifier::weighted_sum) return num;
   return num / den;  // den > 0: n > 0 pairs fired with w > 0
 }
 

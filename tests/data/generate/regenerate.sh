@@ -24,6 +24,8 @@ octave generate/octave_membership.m generate/membership_cases_octave.csv members
 "$tmp/fl_reference" operators > norms_hedges_fuzzylite.csv
 g++ -std=c++17 -O2 -o "$tmp/fl_tsukamoto" generate/fl_tsukamoto.cpp -lfuzzylite
 "$tmp/fl_tsukamoto" > tsukamoto_fuzzylite.csv
+g++ -std=c++17 -O2 -o "$tmp/fl_weighted_custom" generate/fl_weighted_custom.cpp -lfuzzylite
+"$tmp/fl_weighted_custom" > weighted_custom_fuzzylite.csv
 
 # 3. the paper's engines
 $py generate/paper_reference.py  # paper_points.csv, paper_exact.csv, engines/*.fll, engines/*.fis
