@@ -11,7 +11,6 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fuzzy/error.hpp>
 #include <iostream>
 #include <string>
 #include <thread>
@@ -122,6 +121,7 @@ int run(int argc, char** argv, const Ranks& ranks) {
     result.runs = gather(mine, total, ranks);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!root) return 0;
+    if (report::report_diverged(FUZZYTRACK_IS_MPI ? "ensemble_mpi" : "ensemble", result)) return 1;
 
     const unsigned used = threads ? threads : std::max(1u, std::thread::hardware_concurrency());
     if (!quiet)
@@ -158,12 +158,8 @@ int run(int argc, char** argv, const Ranks& ranks) {
     }
     if (!quiet) std::cerr << "ensemble: wrote " << (out / "ensemble.json").string() << ", runs.csv\n";
     return 0;
-  } catch (const fuzzy::Error& e) {
-    if (root) std::cerr << e.what() << '\n';
-    return 1;
   } catch (const std::exception& e) {
-    if (root) std::cerr << "ensemble: error: " << e.what() << '\n';
-    return 1;
+    return root ? report::print_error("ensemble", e) : 1;
   }
 }
 

@@ -32,6 +32,7 @@
 #include <utility>
 #include <vector>
 
+#include "common.hpp"
 #include "csv_eval.hpp"
 #include "fuzzy/analysis.hpp"
 #include "fuzzy/fuzzy.hpp"
@@ -146,11 +147,7 @@ int run_explain(const std::string& engine_path, const std::vector<std::string>& 
 // ------------------------------------------------------------------------------------------------
 // surface
 
-std::string shell_quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
+using report::shell_quote;
 
 std::string gnuplot_quote(const std::string& s) {
   std::string out = "'";
@@ -453,12 +450,8 @@ static int run(int argc, char** argv) {  // main without its last catch
   } catch (const UsageError& e) {
     std::cerr << "fuzzy: error: " << e.what() << "\nRun with --help for more information.\n";
     return 2;
-  } catch (const fuzzy::Error& e) {
-    std::cerr << e.what() << "\n";
-    return 1;
   } catch (const std::exception& e) {
-    std::cerr << "fuzzy: error: " << e.what() << "\n";
-    return 1;
+    return report::print_error("fuzzy", e);
   }
   return 2;
 }

@@ -9,25 +9,18 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
-#include <array>
-#include <atomic>
-#include <chrono>
-#include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <fuzzy/error.hpp>
 #include <iostream>
-#include <map>
-#include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <sstream>
 #include <string>
-#include <thread>
 #include <vector>
 
+#include "report.hpp"
+#include "robot/ensemble.hpp"
 #include "robot/experiment.hpp"
 #include "robot/metrics.hpp"
 #include "robot/plots.hpp"
@@ -62,124 +55,6 @@ std::optional<fs::path> find_default_scenario(std::vector<fs::path>& tried) {
     if (fs::is_regular_file(c, ec)) return c.lexically_normal();
   }
   return std::nullopt;
-}
-
-struct Units {
-  const char* name;
-  const char* unit;
-};
-const std::map<std::string_view, const char*> metric_units{
-    {"IAE_p", "m s"},    {"ISE_p", "m² s"},   {"RMS_p", "m"},          {"MAX_p", "m"},
-    {"RMS_p_lap2", "m"}, {"MAX_p_lap2", "m"}, {"IAE_phi", "rad s"},    {"ISE_phi", "rad² s"},
-    {"RMS_phi", "rad"},  {"MAX_phi", "rad"},  {"RMS_phi_lap2", "rad"}, {"MAX_phi_lap2", "rad"},
-    {"IAE_ex", "m s"},   {"IAE_ey", "m s"},   {"Ts_p", "s"},           {"Ts_phi", "s"},
-    {"TV_v", "m/s"},     {"TV_w", "rad/s"},   {"E_u", "SI² s"},        {"E_fb", "SI² s"}};
-
-// %-width column text; UTF-8 aware enough for the superscripts in the unit strings.
-std::string pad(const std::string& s, std::size_t width, bool right) {
-  std::size_t chars = 0;
-  for (unsigned char c : s) chars += (c & 0xC0) != 0x80;
-  if (chars >= width) return s;
-  const std::string fill(width - chars, ' ');
-  return right ? fill + s : s + fill;
-}
-
-std::string show(double v, const char* fmt = "%.4g") {
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, fmt, v);
-  return buf;
-}
-
-void print_table(std::ostream& os, const std::string& title, const std::vector<const robot::Run*>& runs) {
-  os << title << '\n';
-  std::ostringstream head;
-  head << pad("metric", 14, false) << pad("unit", 8, false);
-  for (const auto* r : runs) head << pad(r->controller, 11, true);
-  os << head.str() << '\n' << std::string(22 + 11 * runs.size(), '-') << '\n';
-  for (std::size_t i = 0; i < robot::metric_count; ++i) {
-    const auto name = robot::named_metrics(runs.front()->metrics)[i].first;
-    os << pad(std::string(name), 14, false) << pad(metric_units.at(name), 8, false);
-    for (const auto* r : runs) os << pad(show(robot::named_metrics(r->metrics)[i].second), 11, true);
-    os << '\n';
-  }
-  os << '\n';
-}
-
-// A number for metrics.json: +inf (never settled) has no JSON form and is written as null.
-nlohmann::ordered_json json_number(double v) {
-  if (!std::isfinite(v)) return nullptr;
-  return v;
-}
-
-std::string shell_quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-// Runs a command, capturing stdout and stderr; returns the exit status (-1 if it could not start).
-int run_command(const std::string& cmd, std::string& output) {
-  output.clear();
-  FILE* p = ::popen((cmd + " 2>&1").c_str(), "r");
-  if (!p) return -1;
-  char buf[512];
-  while (std::fgets(buf, sizeof buf, p)) output += buf;
-  const int status = ::pclose(p);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-// "pngcairo", else "png"; "" when gnuplot cannot be run.
-std::optional<std::string> gnuplot_png_terminal(bool& has_svg) {
-  std::string out;
-  const int rc = run_command("gnuplot -e 'set terminal'", out);
-  if (rc != 0) return std::nullopt;
-  auto has = [&](const char* t) {
-    return out.find(std::string("\n") + t + " ") != std::string::npos ||
-           out.find(std::string(" ") + t + " ") != std::string::npos;
-  };
-  has_svg = has("svg");
-  if (has("pngcairo")) return std::string("pngcairo");
-  if (has("png")) return std::string("png");
-  return std::string();
-}
-
-class Progress {
- public:
-  Progress(bool enabled, std::size_t total) : enabled_(enabled), total_(total) {}
-  void step(const std::string& what) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    ++done_;
-    what_ = what;
-    if (!enabled_) return;
-    std::fprintf(stderr, "\r\033[K[%zu/%zu] %s", done_, total_, what.c_str());
-    std::fflush(stderr);
-  }
-  /// Fraction done of the current run (single-threaded use).
-  void within(double fraction) {
-    if (!enabled_) return;
-    const auto now = std::chrono::steady_clock::now();  // at most 10 updates a second
-    if (now - last_ < std::chrono::milliseconds(100) && fraction < 1.0) return;
-    last_ = now;
-    std::fprintf(stderr, "\r\033[K[%zu/%zu] %s %3.0f%%", done_, total_, what_.c_str(), 100.0 * fraction);
-    std::fflush(stderr);
-  }
-  void finish() {
-    if (enabled_ && done_ > 0) std::fprintf(stderr, "\r\033[K");
-  }
-
- private:
-  bool enabled_;
-  std::size_t total_, done_ = 0;
-  std::string what_;
-  std::chrono::steady_clock::time_point last_{};
-  std::mutex mutex_;
-};
-
-void write_text(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  out << text;
-  if (!out) throw std::runtime_error("cannot write " + p.string());
 }
 
 }  // namespace
@@ -268,15 +143,20 @@ static int run(int argc, char** argv) {  // main without its last catch
     const robot::Scenario& sc = experiment.scenario();
     const bool tty = ::isatty(STDERR_FILENO) != 0;
 
-    // The runs, case by case.
+    // The runs, case by case; a diverged run stops the program before any file is written.
     std::vector<robot::Run> runs;
     runs.reserve(sc.cases.size() * sc.controllers.size());
-    Progress progress(tty && !quiet, sc.cases.size() * sc.controllers.size());
+    report::RunProgress progress(tty && !quiet, sc.cases.size() * sc.controllers.size());
     for (const auto& c : sc.cases)
       for (const auto& ctrl : sc.controllers) {
         progress.step(c.name + " / " + ctrl);
         runs.push_back(experiment.run(c, ctrl, robot::is_random(c.disturbance) ? seed : std::nullopt,
                                       [&progress](double f) { progress.within(f); }));
+        if (runs.back().status() == robot::SimulationStatus::diverged) {
+          progress.finish();
+          std::cerr << sc.file.string() << ": error: " << robot::describe_divergence(runs.back(), sc) << '\n';
+          return 1;
+        }
       }
     progress.finish();
 
@@ -292,83 +172,42 @@ static int run(int argc, char** argv) {  // main without its last catch
             "case " + c.name + " (disturbance: " + std::string(robot::disturbance_kind(c.disturbance));
         if (const auto* b = std::get_if<robot::BiasNoise>(&c.disturbance))
           title += ", seed " + std::to_string(seed.value_or(b->seed));
-        print_table(std::cout, title + ")", row);
+        report::print_runs_table(std::cout, title + ")", row);
       }
     }
 
-    // Ensemble over seeds (random cases only).
+    // Ensemble over seeds (random cases only): robot::run_ensemble per case.
     nlohmann::ordered_json ensemble_json;
     if (seeds > 0) {
-      struct Job {
-        const robot::CaseConfig* c;
-        std::string controller;
-        std::uint32_t seed;
-      };
-      std::vector<Job> jobs;
+      bool any = false;
       for (const auto& c : sc.cases) {
         const auto* b = std::get_if<robot::BiasNoise>(&c.disturbance);
         if (!b) continue;
-        const std::uint32_t s0 = seed.value_or(b->seed);
-        for (const auto& ctrl : sc.controllers)
-          for (unsigned i = 0; i < seeds; ++i) jobs.push_back({&c, ctrl, s0 + i});
-      }
-      if (jobs.empty()) {
-        std::cerr << "track: warning: --seeds: the scenario has no random case; no ensemble run\n";
-      } else {
-        std::vector<robot::Metrics> results(jobs.size());
-        std::atomic<std::size_t> next{0};
-        Progress ep(!quiet && tty, jobs.size());
-        std::atomic<std::size_t> done{0};
-        auto worker = [&] {
-          for (std::size_t j; (j = next++) < jobs.size();) {
-            results[j] = experiment.run(*jobs[j].c, jobs[j].controller, jobs[j].seed).metrics;
-            ep.step("ensemble " + jobs[j].c->name + " / " + jobs[j].controller);
-            const std::size_t d = ++done;
-            if (!quiet && !tty && d % std::max<std::size_t>(1, jobs.size() / 10) == 0)
-              std::fprintf(stderr, "track: ensemble %zu/%zu runs\n", d, jobs.size());
-          }
-        };
-        const unsigned n_threads = std::max(1u, std::min(std::thread::hardware_concurrency(), 8u));
-        std::vector<std::thread> pool;
-        for (unsigned t = 0; t < n_threads; ++t) pool.emplace_back(worker);
-        for (auto& t : pool) t.join();
-        ep.finish();
-
-        const char* shown[] = {"RMS_p_lap2", "MAX_p_lap2", "RMS_phi_lap2", "IAE_p", "Ts_p", "TV_w", "E_fb"};
-        for (const auto& c : sc.cases) {
-          if (!robot::is_random(c.disturbance)) continue;
-          std::map<std::string, std::vector<std::pair<std::string_view, robot::MetricSummary>>> per;
-          for (const auto& ctrl : sc.controllers) {
-            std::vector<robot::Metrics> ms;
-            for (std::size_t j = 0; j < jobs.size(); ++j)
-              if (jobs[j].c == &c && jobs[j].controller == ctrl) ms.push_back(results[j]);
-            per[ctrl] = robot::summarize(ms);
-            auto& jc = ensemble_json[c.name][ctrl];
-            for (const auto& [name, s] : per[ctrl])
-              jc[std::string(name)] = {{"mean", json_number(s.mean)},
-                                       {"std", json_number(s.stddev)},
-                                       {"min", json_number(s.min)},
-                                       {"max", json_number(s.max)}};
-          }
-          if (quiet) continue;
-          const auto* b = std::get_if<robot::BiasNoise>(&c.disturbance);
-          const std::uint32_t s0 = seed.value_or(b->seed);
-          std::cout << "ensemble: case " << c.name << ", " << seeds << " seeds " << s0 << ".."
-                    << s0 + seeds - 1 << " (mean ± sample std)\n";
-          std::ostringstream head;
-          head << pad("metric", 14, false);
-          for (const auto& ctrl : sc.controllers) head << pad(ctrl, 20, true);
-          std::cout << head.str() << '\n' << std::string(14 + 20 * sc.controllers.size(), '-') << '\n';
-          for (const char* m : shown) {
-            std::cout << pad(m, 14, false);
-            for (const auto& ctrl : sc.controllers)
-              for (const auto& [name, s] : per[ctrl])
-                if (name == m) std::cout << pad(show(s.mean) + " ± " + show(s.stddev, "%.2g"), 20, true);
-            std::cout << '\n';
-          }
-          std::cout << '\n';
+        any = true;
+        robot::EnsembleSpec spec;
+        spec.case_name = c.name;
+        spec.first_seed = seed.value_or(b->seed);
+        spec.seeds = seeds;
+        report::ProgressBar bar(!quiet, "track: ensemble " + c.name);
+        robot::EnsembleOptions options;
+        options.progress = [&](std::size_t d, std::size_t n) { bar(d, n); };
+        const robot::EnsembleResult r = robot::run_ensemble(experiment, sc, sc.controllers,
+                                                            robot::expand(spec, sc), c.name, options);
+        if (report::report_diverged("track", r)) return 1;
+        std::vector<report::Summary> summaries;
+        for (std::size_t i = 0; i < sc.controllers.size(); ++i) {
+          summaries.push_back(robot::summarize(r.of(i)));
+          ensemble_json[c.name][sc.controllers[i]] = report::summary_json(summaries.back(), false);
         }
+        if (quiet) continue;
+        std::cout << "ensemble: case " << c.name << ", " << seeds << " seeds " << spec.first_seed << ".."
+                  << spec.first_seed + seeds - 1 << " (mean ± sample std)\n";
+        report::print_summary_table(
+            std::cout, {"RMS_p_lap2", "MAX_p_lap2", "RMS_phi_lap2", "IAE_p", "Ts_p", "TV_w", "E_fb"},
+            sc.controllers, summaries, 20, false);
+        std::cout << '\n';
       }
+      if (!any) std::cerr << "track: warning: --seeds: the scenario has no random case; no ensemble run\n";
     }
 
     if (out_dir.empty()) return 0;
@@ -380,41 +219,15 @@ static int run(int argc, char** argv) {  // main without its last catch
     for (const auto& r : runs) {
       auto& j = metrics_json[r.case_name][r.controller];
       for (const auto& [name, value] : robot::named_metrics(r.metrics))
-        j[std::string(name)] = json_number(value);
+        j[std::string(name)] = report::json_number(value);
     }
-    write_text(out / "metrics.json", metrics_json.dump(2) + "\n");
-    if (!ensemble_json.is_null()) write_text(out / "ensemble.json", ensemble_json.dump(2) + "\n");
-
-    std::map<std::string, robot::PlotCase> plot_cases;
+    report::write_text(out / "metrics.json", metrics_json.dump(2) + "\n");
+    if (!ensemble_json.is_null()) report::write_text(out / "ensemble.json", ensemble_json.dump(2) + "\n");
     for (const auto& r : runs) {
-      const fs::path csv = out / (r.case_name + "_" + r.controller + ".csv");
+      const fs::path csv = out / robot::run_csv_name(r);
       std::ofstream f(csv, std::ios::binary);
       robot::write_csv(f, r.log, r.log.has_gain_factors);
       if (!f) throw std::runtime_error("cannot write " + csv.string());
-      auto& pc = plot_cases[r.case_name];
-      pc.name = r.case_name;
-      pc.scenario = sc.name;
-      pc.steady_from = sc.metrics.steady_from;
-      const robot::DisturbanceConfig& d = sc.find_case(r.case_name)->disturbance;
-      pc.disturbed = !std::holds_alternative<robot::NoDisturbance>(d);
-      pc.v_max = sc.simulation.v_max;
-      pc.w_max = sc.simulation.w_max;
-      if (const auto* b = std::get_if<robot::BiasNoise>(&d)) {
-        pc.bias_v = b->bias[0];
-        pc.bias_w = b->bias[1];
-        pc.bound = b->bound;
-      }
-      pc.runs.push_back({r.controller, fs::absolute(csv), r.log.has_gain_factors});
-    }
-    for (auto& [name, pc] : plot_cases) {  // zoom on the transient: until the slowest settles
-      std::vector<const robot::SimulationLog*> logs;
-      double until = 1.0;
-      for (const auto& r : runs)
-        if (r.case_name == name) {
-          logs.push_back(&r.log);
-          if (std::isfinite(r.metrics.Ts_p)) until = std::max(until, r.metrics.Ts_p);
-        }
-      pc.transient_box = robot::transient_box(logs, std::min(until, 10.0));
     }
     if (!quiet)
       std::cerr << "track: wrote " << (out / "metrics.json").string() << " and " << runs.size()
@@ -422,7 +235,7 @@ static int run(int argc, char** argv) {  // main without its last catch
 
     if (no_plots) return 0;
     bool has_svg = false;
-    const auto png = gnuplot_png_terminal(has_svg);
+    const auto png = report::gnuplot_png_terminal(has_svg);
     if (!png) {
       std::cerr
           << "track: warning: gnuplot not found (or it failed); skipping the plots (the data is written)\n";
@@ -434,30 +247,24 @@ static int run(int argc, char** argv) {  // main without its last catch
     }
     const fs::path plots = out / "plots";
     fs::create_directories(plots);
-    robot::PlotOptions options{*png, has_svg, fs::absolute(plots)};
+    const robot::PlotOptions options{*png, has_svg, fs::absolute(plots)};
     std::size_t images = 0;
-    for (const auto& c : sc.cases) {
-      for (const auto& script : robot::plot_scripts(plot_cases.at(c.name), options)) {
+    for (const auto& plot_case : robot::plot_cases(sc, runs, out))
+      for (const auto& script : robot::plot_scripts(plot_case, options)) {
         const fs::path gp = plots / (script.name + ".gp");
-        write_text(gp, script.text);
         std::string log;
-        if (run_command("gnuplot " + shell_quote(gp.string()), log) != 0) {
+        if (!report::run_gnuplot(gp, script.text, log)) {
           std::cerr << "track: warning: gnuplot failed on " << gp.string() << ":\n" << log;
           continue;
         }
         images += (png->empty() ? 0 : 1) + (has_svg ? 1 : 0);
       }
-    }
     if (!quiet)
       std::cerr << "track: wrote " << images << " images to " << plots.string() << " (terminal "
                 << (png->empty() ? "svg only" : *png) << ")\n";
     return 0;
-  } catch (const fuzzy::Error& e) {
-    std::cerr << e.what() << '\n';
-    return 1;
   } catch (const std::exception& e) {
-    std::cerr << "track: error: " << e.what() << '\n';
-    return 1;
+    return report::print_error("track", e);
   }
 }
 

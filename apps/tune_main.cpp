@@ -69,8 +69,8 @@ int run(int argc, char** argv) {
     const robot::Experiment experiment(sc);
     for (const auto& c : controllers) try {  // setup errors first, before any run
         (void)robot::tunable_parameters(experiment, c, tf.settings);
-      } catch (const std::invalid_argument& e) {
-        std::cerr << tf.scenario.string() << ": error: cannot tune " << c << ": " << e.what() << '\n';
+      } catch (const robot::ConfigError& e) {
+        std::cerr << tf.scenario.string() << ": error: cannot tune " << c << ": " << e.message() << '\n';
         return 1;
       }
     const auto training = robot::expand(tf.training, experiment.scenario());
@@ -137,6 +137,7 @@ int run(int argc, char** argv) {
                                                 tf.validation.case_name, options);
       const auto tuned_val =
           robot::run_ensemble(tuned, tuned.scenario(), {c}, validation, tf.validation.case_name, options);
+      if (report::report_diverged("tune", hand_val) || report::report_diverged("tune", tuned_val)) return 1;
       Row row{c,
               r.start_objective,
               r.tuned_objective,
@@ -210,12 +211,8 @@ int run(int argc, char** argv) {
       if (!w.empty()) std::cerr << "tune: warning: " << w << '\n';
     }
     return 0;
-  } catch (const fuzzy::Error& e) {
-    std::cerr << e.what() << '\n';
-    return 1;
   } catch (const std::exception& e) {
-    std::cerr << "tune: error: " << e.what() << '\n';
-    return 1;
+    return report::print_error("tune", e);
   }
 }
 }  // namespace

@@ -1,5 +1,4 @@
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(Boost 1.74 REQUIRED)
 
 file(GLOB robot_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 if(robot_sources)
@@ -11,8 +10,9 @@ add_library(robot::robot ALIAS robot)
 if(robot_sources)
   target_include_directories(robot PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-  target_link_libraries(robot PUBLIC fuzzy::fuzzy Eigen3::Eigen
-                              PRIVATE Boost::headers $<BUILD_INTERFACE:fuzzytrack_warnings>)
+  # robot/internal/: headers private to robot and robot_tuning (the INI reader), never installed
+  target_include_directories(robot PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/internal)
+  target_link_libraries(robot PUBLIC fuzzy::fuzzy Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:fuzzytrack_warnings>)
   set_target_properties(robot PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME robot)
 else()
   target_include_directories(robot INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -27,14 +27,14 @@ find_package(NLopt CONFIG QUIET)
 if(robot_sources AND NLopt_FOUND)
   add_library(robot_tuning STATIC ${CMAKE_CURRENT_SOURCE_DIR}/tuning/src/tuning.cpp)
   add_library(robot::tuning ALIAS robot_tuning)
-  target_include_directories(robot_tuning PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tuning/include)
+  target_include_directories(robot_tuning PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tuning/include
+                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/internal)
   if(TARGET NLopt::nlopt_cxx)
     set(FUZZYTRACK_NLOPT_TARGET NLopt::nlopt_cxx)
   else()
     set(FUZZYTRACK_NLOPT_TARGET NLopt::nlopt)
   endif()
-  target_link_libraries(robot_tuning PUBLIC robot::robot PRIVATE ${FUZZYTRACK_NLOPT_TARGET} Boost::headers
-                                                                 fuzzytrack_warnings)
+  target_link_libraries(robot_tuning PUBLIC robot::robot PRIVATE ${FUZZYTRACK_NLOPT_TARGET} fuzzytrack_warnings)
 else()
   message(STATUS "NLopt not found (apt-get install libnlopt-cxx-dev): the tuner `tune` is not built")
 endif()

@@ -7,7 +7,8 @@
 namespace robot {
 
 double NumpyUniform::sample() noexcept {
-  // numpy legacy random_sample (rk_double): 27 + 26 bits of two MT19937 outputs (spec Sec. 9)
+  // numpy legacy random_sample (rk_double): 27 + 26 bits of two MT19937 outputs (docs/tracking.md,
+  // "The experiment in one paragraph")
   const auto a = static_cast<double>(generator_() >> 5);
   const auto b = static_cast<double>(generator_() >> 6);
   return (a * 67108864.0 + b) / 9007199254740992.0;

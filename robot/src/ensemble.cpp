@@ -3,16 +3,14 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <fstream>
-#include <fuzzy/error.hpp>
 #include <memory>
 #include <mutex>
 #include <sstream>
-#include <stdexcept>
 #include <thread>
 
-#include "ensemble_reader.hpp"
+#include "robot/detail/ensemble_reader.hpp"
 #include "robot/disturbance.hpp"
+#include "robot/error.hpp"
 
 namespace robot {
 
@@ -33,20 +31,20 @@ std::vector<std::optional<T>> or_none(const std::vector<T>& v) {
 
 std::vector<EnsembleMember> expand(const EnsembleSpec& spec, const Scenario& scenario) {
   const CaseConfig* c = scenario.find_case(spec.case_name);
-  if (!c) throw std::invalid_argument("no case '" + spec.case_name + "' in the scenario");
+  if (!c) throw ConfigError("no case '" + spec.case_name + "' in the scenario");
   const bool random = is_random(c->disturbance);
-  if (spec.seeds == 0) throw std::invalid_argument("an ensemble needs at least one seed");
+  if (spec.seeds == 0) throw ConfigError("an ensemble needs at least one seed");
   if (!random && spec.seeds > 1)
-    throw std::invalid_argument("case '" + c->name + "' has no random disturbance, so only one seed");
+    throw ConfigError("case '" + c->name + "' has no random disturbance, so only one seed");
   if (!random && (!spec.bias_v.empty() || !spec.bias_w.empty() || !spec.noise_scale.empty()))
-    throw std::invalid_argument("bias and noise perturbations need a bias_noise case");
-  if (spec.offsets.empty()) throw std::invalid_argument("an ensemble needs at least one pose offset");
+    throw ConfigError("bias and noise perturbations need a bias_noise case");
+  if (spec.offsets.empty()) throw ConfigError("an ensemble needs at least one pose offset");
   for (const double s : spec.noise_scale)
-    if (!(s >= 0.0)) throw std::invalid_argument("a noise scale must be >= 0");
+    if (!(s >= 0.0)) throw ConfigError("a noise scale must be >= 0");
   for (const double s : spec.steps)
     if (!(s > 0.0) || !whole_steps(scenario.simulation.horizon, s) ||
         !whole_steps(scenario.metrics.steady_from, s))
-      throw std::invalid_argument("the step " + std::to_string(s) +
+      throw ConfigError("the step " + std::to_string(s) +
                                   " s must be positive and divide the horizon and the lap-2 start");
   const std::uint32_t own_seed = random ? std::get<BiasNoise>(c->disturbance).seed : 0;
 
@@ -93,12 +91,12 @@ std::vector<Metrics> run_slots(const Experiment& experiment, const Scenario& sce
                                const std::vector<EnsembleMember>& members, const std::string& case_name,
                                std::size_t begin, std::size_t end, const EnsembleOptions& options) {
   const std::size_t total = controllers.size() * members.size();
-  if (begin > end || end > total) throw std::invalid_argument("run_slots: range outside the job list");
+  if (begin > end || end > total) throw ConfigError("run_slots: range outside the job list");
   const CaseConfig* c = scenario.find_case(case_name);
-  if (!c) throw std::invalid_argument("no case '" + case_name + "' in the scenario");
+  if (!c) throw ConfigError("no case '" + case_name + "' in the scenario");
   for (const auto& name : controllers)
     if (std::find(controller_names.begin(), controller_names.end(), name) == controller_names.end())
-      throw std::invalid_argument("unknown controller '" + name + "'");
+      throw ConfigError("unknown controller '" + name + "'");
 
   // The distinct steps, each with its scenario variant (the controllers depend on Ts).
   std::vector<double> steps;
@@ -138,7 +136,7 @@ std::vector<Metrics> run_slots(const Experiment& experiment, const Scenario& sce
         sim.initial += m.offset;
         const DisturbanceSignal d = make_disturbance(member_disturbance(*c, m), sim.step, step_count(sim));
         const SimulationLog log = simulate(scenario.trajectory, *ctrl, d, sim);
-        out[slot - begin] = compute_metrics(log, scenario.metrics);
+        out[slot - begin] = run_metrics(log, scenario.metrics);
         const std::size_t n = ++done;
         if (options.progress) {
           std::lock_guard<std::mutex> lock(progress_mutex);
@@ -174,6 +172,10 @@ EnsembleResult run_ensemble(const Experiment& experiment, const Scenario& scenar
   r.runs = run_slots(experiment, scenario, controllers, members, case_name, 0,
                      controllers.size() * members.size(), options);
   return r;
+}
+
+std::size_t EnsembleResult::diverged() const noexcept {
+  return static_cast<std::size_t>(std::count_if(runs.begin(), runs.end(), is_diverged));
 }
 
 std::vector<std::pair<std::string_view, MetricSummary>> summarize(std::span<const Metrics> runs) {
@@ -313,7 +315,7 @@ EnsembleFile parse_ensemble_file(std::string_view text, const std::filesystem::p
   EnsembleFile f;
   f.file = file;
   const std::string s = "ensemble";
-  if (!r.has_section(s)) throw fuzzy::Error("an ensemble file needs a section [ensemble]", r.where(0, 0));
+  if (!r.has_section(s)) throw ConfigError("an ensemble file needs a section [ensemble]", r.where(0, 0));
   Scenario sc = detail::read_scenario_key(r, s, f.scenario);
   f.controllers = detail::read_controllers(r, s, sc);
   f.spec = detail::read_ensemble_spec(r, s, sc);
@@ -322,11 +324,7 @@ EnsembleFile parse_ensemble_file(std::string_view text, const std::filesystem::p
 }
 
 EnsembleFile load_ensemble_file(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw fuzzy::Error("cannot open the ensemble file", {file.string(), 0, 0, {}});
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_ensemble_file(text.str(), file);
+  return parse_ensemble_file(detail::read_text(file, "ensemble"), file);
 }
 
 }  // namespace robot

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <fuzzy/error.hpp>
 #include <fuzzy/io/description.hpp>
-#include <stdexcept>
 
 #include "robot/flc_controller.hpp"
 #include "robot/kanayama.hpp"
@@ -26,7 +25,8 @@ Experiment::Experiment(Scenario scenario) : Experiment(std::move(scenario), {}) 
 Experiment::Experiment(Scenario scenario, std::map<std::filesystem::path, fuzzy::Engine> preloaded)
     : scenario_(std::move(scenario)), engines_(std::move(preloaded)) {
   auto load = [this](const std::filesystem::path& p) {
-    if (!p.empty() && !engines_.count(p)) engines_.emplace(p, fuzzy::load_engine(p.string()));
+    if (!p.empty() && !engines_.count(p))
+      engines_.emplace(p, as_config_error([&] { return fuzzy::load_engine(p.string()); }));
   };
   if (wants(scenario_, "fpid"))
     for (const auto& channel : scenario_.fpid_engines)
@@ -42,7 +42,7 @@ Experiment::Experiment(Scenario scenario, std::map<std::filesystem::path, fuzzy:
     const double t = static_cast<double>(k) * sim.step;
     const double v = scenario_.trajectory.at(t).v;
     if (!(v > 1e-9))
-      throw fuzzy::Error(
+      throw ConfigError(
           "the reference stops at t = " + std::to_string(t) + " s (v_r = 0), where its heading is undefined",
           {scenario_.file.string(), 0, 0, {}});
   }
@@ -70,7 +70,8 @@ std::unique_ptr<TrackingController> Experiment::make_controller(std::string_view
         s.pid, std::array<GainScheduler, 3>{scheduler(0), scheduler(1), scheduler(2)});
   }
   if (name == "flc") return std::make_unique<FuzzyPdController>(s.flc, engines_.at(s.flc_engine));
-  throw std::invalid_argument("unknown controller '" + std::string(name) + "'");
+  const std::vector<std::string> known(controller_names.begin(), controller_names.end());
+  throw ConfigError("unknown controller '" + std::string(name) + "'" + fuzzy::suggest(name, known));
 }
 
 DisturbanceConfig with_seed(DisturbanceConfig d, std::uint32_t seed) {
@@ -92,16 +93,18 @@ Run Experiment::run(const CaseConfig& c, std::string_view controller, std::optio
   r.case_name = c.name;
   r.controller = std::string(controller);
   r.log = simulate(scenario_.trajectory, *ctrl, signal, sim, progress);
-  if (const auto& div = r.log.divergence) {
-    throw fuzzy::Error("the simulation diverged: case '" + c.name + "', controller '" + r.controller + "': " +
-                           describe(div->reason) + " at t = " + std::to_string(div->t) + " s (step " +
-                           std::to_string(div->step) + " of " + std::to_string(step_count(sim)) +
-                           ", value " + std::to_string(div->value) + ", bound " +
-                           std::to_string(sim.max_position_error) + " m); the run stopped there",
-                       {scenario_.file.string(), 0, 0, {}});
-  }
-  r.metrics = compute_metrics(r.log, scenario_.metrics);
+  r.metrics = run_metrics(r.log, scenario_.metrics);
   return r;
+}
+
+std::string describe_divergence(const Run& r, const Scenario& s) {
+  const auto& div = r.log.divergence;
+  if (!div) return {};
+  return "the simulation diverged: case '" + r.case_name + "', controller '" + r.controller + "': " +
+         describe(div->reason) + " at t = " + std::to_string(div->t) + " s (step " +
+         std::to_string(div->step) + " of " + std::to_string(step_count(s.simulation)) + ", value " +
+         std::to_string(div->value) +
+         ", bound " + std::to_string(s.simulation.max_position_error) + " m); the run stopped there";
 }
 
 std::vector<std::pair<std::string_view, MetricSummary>> summarize(const std::vector<Metrics>& metrics) {

@@ -1,4 +1,5 @@
 #include "robot/flc_controller.hpp"
+#include "robot/error.hpp"
 
 #include <algorithm>
 #include <fuzzy/error.hpp>
@@ -16,7 +17,7 @@ std::size_t index_of(const std::vector<fuzzy::InputVariable>& vars, const std::s
   known.reserve(vars.size());
   for (const auto& v : vars) known.push_back(v.name);
   const std::string file = e.spec().sources.empty() ? e.spec().name : e.spec().sources.front();
-  throw fuzzy::Error(file + ": the FLC engine needs the input '" + name + "'" + fuzzy::suggest(name, known));
+  throw ConfigError(file + ": the FLC engine needs the input '" + name + "'" + fuzzy::suggest(name, known));
 }
 
 std::size_t output_of(const fuzzy::Engine& e) {
@@ -25,7 +26,7 @@ std::size_t output_of(const fuzzy::Engine& e) {
     if (outs[i].name == "u") return i;
   if (outs.size() == 1) return 0;
   const std::string file = e.spec().sources.empty() ? e.spec().name : e.spec().sources.front();
-  throw fuzzy::Error(file + ": the FLC engine needs one output, or one named 'u'");
+  throw ConfigError(file + ": the FLC engine needs one output, or one named 'u'");
 }
 
 }  // namespace
@@ -45,7 +46,8 @@ FuzzyPdController::FuzzyPdController(const FlcConfig& c, const fuzzy::Engine& en
 
 double FuzzyPdController::channel_output(int c, double e) noexcept {
   const FlcChannelConfig& ch = config_.channels[c];
-  const double d = derivatives_[c].update(e);  // the same filtered derivative as the PID (Sec. 5)
+  // the same filtered derivative as the PID (docs/tracking.md, "The FLC baseline")
+  const double d = derivatives_[c].update(e);
   in_[e_index_] = std::clamp(e / ch.e_max, -1.0, 1.0);
   in_[de_index_] = std::clamp(d / ch.de_max, -1.0, 1.0);
   engine_.evaluate(in_, out_, workspaces_[c]);

@@ -1,4 +1,5 @@
 #include "robot/gain_scheduler.hpp"
+#include "robot/error.hpp"
 
 #include <fuzzy/error.hpp>
 #include <fuzzy/io/description.hpp>
@@ -20,7 +21,7 @@ std::size_t find_input(const fuzzy::Engine& e, const char* name) {
   std::vector<std::string> known;
   known.reserve(inputs.size());
   for (const auto& v : inputs) known.push_back(v.name);
-  throw fuzzy::Error(engine_file(e) + ": a gain engine needs the input '" + name + "'" +
+  throw ConfigError(engine_file(e) + ": a gain engine needs the input '" + name + "'" +
                      fuzzy::suggest(name, known));
 }
 
@@ -32,7 +33,7 @@ std::size_t find_output(const fuzzy::Engine& e, const char* name) {
   std::vector<std::string> known;
   known.reserve(outputs.size());
   for (const auto& v : outputs) known.push_back(v.name);
-  throw fuzzy::Error(engine_file(e) + ": expected one output, or one named '" + name + "'" +
+  throw ConfigError(engine_file(e) + ": expected one output, or one named '" + name + "'" +
                      fuzzy::suggest(name, known));
 }
 
@@ -61,13 +62,15 @@ FuzzyGainScheduler::FuzzyGainScheduler(const fuzzy::Engine& kp, const fuzzy::Eng
 FuzzyGainScheduler FuzzyGainScheduler::from_files(const std::filesystem::path& kp,
                                                   const std::filesystem::path& ki,
                                                   const std::filesystem::path& kd) {
-  return FuzzyGainScheduler(fuzzy::load_engine(kp.string()), fuzzy::load_engine(ki.string()),
-                            fuzzy::load_engine(kd.string()));
+  auto load = [](const std::filesystem::path& p) {
+    return as_config_error([&] { return fuzzy::load_engine(p.string()); });
+  };
+  return FuzzyGainScheduler(load(kp), load(ki), load(kd));
 }
 
 GainFactors FuzzyGainScheduler::factors(double E, double DE) noexcept {
   // paper Eq. 11: F_KP = f_P(e, de/dt), F_KI = f_I(e, de/dt), F_KD = f_D(e, de/dt), on the
-  // normalised inputs of spec Sec. 5
+  // normalised inputs (docs/tracking.md, "PID channels")
   return {gains_[0](E, DE), gains_[1](E, DE), gains_[2](E, DE)};
 }
 

@@ -31,7 +31,7 @@ std::array<std::pair<std::string_view, double>, metric_count> named_metrics(cons
 
 namespace {
 
-// trap(f) = Ts(Σ_{k=a}^{b} f_k − (f_a + f_b)/2) (spec Sec. 11)
+// trap(f) = Ts(Σ_{k=a}^{b} f_k − (f_a + f_b)/2)
 template <class F>
 double trap(const std::vector<StepRecord>& r, std::size_t a, std::size_t b, double ts, F f) {
   if (b <= a) return 0.0;
@@ -47,7 +47,7 @@ double maximum(const std::vector<StepRecord>& r, std::size_t a, std::size_t b, F
   return m;
 }
 
-// t_{j+1} for the last j with f_j > threshold; 0 if none; +∞ if j = N (spec Sec. 11)
+// t_{j+1} for the last j with f_j > threshold; 0 if none; +∞ if j = N
 template <class F>
 double settling_time(const std::vector<StepRecord>& r, double threshold, F f) {
   const std::size_t n = r.size() - 1;
@@ -103,6 +103,19 @@ Metrics compute_metrics(const SimulationLog& log, const MetricsConfig& c) {
   m.E_u *= ts;
   m.E_fb *= ts;
   return m;
+}
+
+Metrics diverged_metrics() noexcept {
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  return {nan, nan, nan, nan, nan, nan, nan, nan, nan, nan, nan, nan, nan, nan, nan, nan, nan, nan, nan, nan};
+}
+
+bool is_diverged(const Metrics& m) noexcept {
+  return std::isnan(m.IAE_p);
+}
+
+Metrics run_metrics(const SimulationLog& log, const MetricsConfig& c) {
+  return log.status() == SimulationStatus::diverged ? diverged_metrics() : compute_metrics(log, c);
 }
 
 }  // namespace robot

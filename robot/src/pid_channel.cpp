@@ -10,7 +10,8 @@ DerivativeFilter::DerivativeFilter(double step, double tau, bool angular) noexce
     : step_(step), alpha_(tau / (tau + step)), angular_(angular) {}
 
 double DerivativeFilter::update(double e) noexcept {
-  // spec Sec. 5: r_k = 0 at k = 0, else the backward difference (wrapped on the φ channel)
+  // docs/tracking.md, "PID channels": r_k = 0 at k = 0, else the backward difference (wrapped on
+  // the φ channel)
   double r = 0.0;
   if (!first_) r = (angular_ ? wrap_angle(e - previous_) : e - previous_) / step_;
   first_ = false;
@@ -30,7 +31,8 @@ PidChannel::PidChannel(const PidChannelConfig& config, double step, double tau, 
 
 const PidSignals& PidChannel::advance(double e) noexcept {
   s_.e = e;
-  // anti-windup clamp of the accumulated integral ∫₀ᵗ e (paper Eq. 10; spec Sec. 5)
+  // anti-windup clamp of the accumulated integral ∫₀ᵗ e (paper Eq. 10; docs/tracking.md, "PID
+  // channels")
   s_.integral = std::clamp(s_.integral + step_ * e, -config_.i_max, config_.i_max);
   s_.derivative = derivative_.update(e);
   s_.E = std::clamp(e / config_.e_max, -1.0, 1.0);

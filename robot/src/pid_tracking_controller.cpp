@@ -14,7 +14,7 @@ ControlOutput PidTrackingController::update(const ControlInput& in) noexcept {
   const double e[3] = {in.e.x, in.e.y, in.e.phi};
   double u[3];
   ControlOutput out;
-  for (int c = 0; c < 3; ++c) {  // channels x, y, φ (spec Sec. 10: order x, y, φ)
+  for (int c = 0; c < 3; ++c) {  // channels x, y, φ (docs/tracking.md, "Mapping three channels onto (v, w)")
     const PidSignals& s = channels_[c].advance(e[c]);
     // paper Eq. 11: each channel infers its own F_KP, F_KI, F_KD from its own (E, DE): 3 inferences
     out.factors[c] = schedule(schedulers_[c], s.E, s.DE);

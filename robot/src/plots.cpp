@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <sstream>
+#include <variant>
 
 #include "robot/simulation_log.hpp"
 
@@ -28,14 +29,18 @@ struct Style {
   std::string label, color;
 };
 
+const std::map<std::string, Style, std::less<>>& known_styles() {
+  static const std::map<std::string, Style, std::less<>> known{{"kanayama", {"Kanayama", "#1f77b4"}},
+                                                               {"samson", {"Samson", "#ff7f0e"}},
+                                                               {"pid", {"PID", "#2ca02c"}},
+                                                               {"fpid", {"F-PID", "#d62728"}},
+                                                               {"flc", {"FLC", "#9467bd"}}};
+  return known;
+}
+
 Style style_of(const std::string& controller, std::size_t index) {
-  static const std::map<std::string, Style> known{{"kanayama", {"Kanayama", "#1f77b4"}},
-                                                  {"samson", {"Samson", "#ff7f0e"}},
-                                                  {"pid", {"PID", "#2ca02c"}},
-                                                  {"fpid", {"F-PID", "#d62728"}},
-                                                  {"flc", {"FLC", "#9467bd"}}};
   static const char* cycle[] = {"#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
-  if (auto it = known.find(controller); it != known.end()) return it->second;
+  if (auto it = known_styles().find(controller); it != known_styles().end()) return it->second;
   return {controller, cycle[index % 5]};
 }
 
@@ -248,6 +253,47 @@ std::vector<PlotScript> plot_scripts(const PlotCase& c, const PlotOptions& o) {
     if (c.runs[i].has_factors && c.runs[i].controller != "pid")
       figures.push_back(gains_figure(c, c.runs[i], i));
   for (const auto& f : figures) out.push_back({f.name, render(f, o)});
+  return out;
+}
+
+std::string controller_color(std::string_view controller) {
+  const auto it = known_styles().find(controller);
+  return it == known_styles().end() ? std::string() : it->second.color;
+}
+
+std::string run_csv_name(const Run& run) {
+  return run.case_name + "_" + run.controller + ".csv";
+}
+
+std::vector<PlotCase> plot_cases(const Scenario& scenario, const std::vector<Run>& runs,
+                                 const std::filesystem::path& csv_dir) {
+  std::vector<PlotCase> out;
+  for (const CaseConfig& c : scenario.cases) {
+    PlotCase pc;
+    pc.name = c.name;
+    pc.scenario = scenario.name;
+    pc.steady_from = scenario.metrics.steady_from;
+    pc.disturbed = !std::holds_alternative<NoDisturbance>(c.disturbance);
+    pc.v_max = scenario.simulation.v_max;
+    pc.w_max = scenario.simulation.w_max;
+    if (const auto* b = std::get_if<BiasNoise>(&c.disturbance)) {
+      pc.bias_v = b->bias[0];
+      pc.bias_w = b->bias[1];
+      pc.bound = b->bound;
+    }
+    std::vector<const SimulationLog*> logs;
+    double until = 1.0;  // zoom on the transient: until the slowest settles
+    for (const Run& r : runs)
+      if (r.case_name == c.name) {
+        pc.runs.push_back(
+            {r.controller, std::filesystem::absolute(csv_dir / run_csv_name(r)), r.log.has_gain_factors});
+        logs.push_back(&r.log);
+        if (std::isfinite(r.metrics.Ts_p)) until = std::max(until, r.metrics.Ts_p);
+      }
+    if (pc.runs.empty()) continue;
+    pc.transient_box = transient_box(logs, std::min(until, 10.0));
+    out.push_back(std::move(pc));
+  }
   return out;
 }
 

@@ -1,18 +1,11 @@
 #include "robot/scenario.hpp"
 
-#include "ini_reader.hpp"
-
 #include <algorithm>
-#include <boost/property_tree/ini_parser.hpp>
-#include <boost/property_tree/ptree.hpp>
-#include <charconv>
 #include <cmath>
-#include <fstream>
 #include <fuzzy/error.hpp>
-#include <limits>
-#include <map>
-#include <set>
-#include <sstream>
+
+#include "robot/detail/ini_reader.hpp"
+#include "robot/error.hpp"
 
 namespace robot {
 
@@ -25,7 +18,6 @@ const CaseConfig* Scenario::find_case(std::string_view case_name) const noexcept
 namespace {
 
 using detail::Reader;
-using detail::trim;
 using detail::unknown_choice;
 
 Trajectory read_trajectory(Reader& r) {
@@ -109,8 +101,7 @@ void check_multiple(Reader& r, const char* section, const char* key, double valu
 }  // namespace
 
 Scenario parse_scenario(std::string_view text, const std::filesystem::path& file) {
-  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // a UTF-8 byte order mark
-  Reader r(text, file);
+  Reader r(text, file);  // CRLF line ends and a UTF-8 byte order mark are read as LF text
   Scenario sc;
   sc.file = file;
 
@@ -129,10 +120,10 @@ Scenario parse_scenario(std::string_view text, const std::filesystem::path& file
   }
   std::vector<std::string> defined_cases;
   for (const auto& s : r.sections())
-    if (s.rfind("case ", 0) == 0) defined_cases.push_back(trim(s.substr(5)));
+    if (s.rfind("case ", 0) == 0) defined_cases.push_back(s.substr(5));
   const std::vector<std::string> case_names = r.words("scenario", "cases", defined_cases);
   if (case_names.empty())
-    throw fuzzy::Error("no cases: add a section [case NAME] (e.g. [case nominal] with disturbance = none)",
+    throw ConfigError("no cases: add a section [case NAME] (e.g. [case nominal] with disturbance = none)",
                        r.where(0, 0));
 
   // [simulation], [robot]
@@ -241,11 +232,7 @@ Scenario parse_scenario(std::string_view text, const std::filesystem::path& file
 }
 
 Scenario load_scenario(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw fuzzy::Error("cannot open the scenario file", {file.string(), 0, 0, {}});
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_scenario(text.str(), file);
+  return parse_scenario(detail::read_text(file, "scenario"), file);
 }
 
 }  // namespace robot

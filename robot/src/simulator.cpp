@@ -23,7 +23,8 @@ SimulationLog simulate(const Trajectory& reference, TrackingController& controll
   const std::size_t report_every = std::max<std::size_t>(1, n / 100);
 
   Pose q = c.initial;
-  for (std::size_t k = 0;; ++k) {  // spec Sec. 10, order of operations
+  // docs/tracking.md, "Decisions beyond the spec": Order of a step
+  for (std::size_t k = 0;; ++k) {
     StepRecord& r = log.records[k];
     r.t = static_cast<double>(k) * c.step;
     r.ref = reference.at(r.t);
@@ -50,7 +51,8 @@ SimulationLog simulate(const Trajectory& reference, TrackingController& controll
       }
       break;
     }
-    r.v = std::clamp(u.v, -c.v_max, c.v_max);  // saturation (spec Sec. 4)
+    // saturation (docs/tracking.md, "Decisions beyond the spec": Saturation)
+    r.v = std::clamp(u.v, -c.v_max, c.v_max);
     r.w = std::clamp(u.w, -c.w_max, c.w_max);
     r.v_ff = u.v_ff;
     r.w_ff = u.w_ff;

@@ -23,7 +23,7 @@ TrackingError tracking_error(const Pose& robot, const Pose& reference) noexcept 
 
 Eigen::Vector3d error_rate(const TrackingError& e, const Velocity& u, const Velocity& d, double v_r,
                            double w_r) noexcept {
-  // paper Eq. 5 with the input disturbance of spec Sec. 3
+  // paper Eq. 5 with the input disturbance (docs/tracking.md, "Tracking error")
   const double v = u[0] + d[0], w = u[1] + d[1];
   return {w * e.y - v + v_r * std::cos(e.phi), -w * e.x + v_r * std::sin(e.phi), w_r - w};
 }

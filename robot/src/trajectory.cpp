@@ -1,4 +1,5 @@
 #include "robot/trajectory.hpp"
+#include "robot/error.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -87,12 +88,12 @@ std::vector<double> natural_spline_moments(const std::vector<double>& t, const s
 
 WaypointSpline::WaypointSpline(std::vector<double> t, std::vector<double> x, std::vector<double> y)
     : t_(std::move(t)), x_(std::move(x)), y_(std::move(y)) {
-  if (t_.size() < 2) throw std::invalid_argument("waypoint trajectory: need at least 2 waypoints");
+  if (t_.size() < 2) throw ConfigError("waypoint trajectory: need at least 2 waypoints");
   if (x_.size() != t_.size() || y_.size() != t_.size())
-    throw std::invalid_argument("waypoint trajectory: t, x, y have different lengths");
+    throw ConfigError("waypoint trajectory: t, x, y have different lengths");
   for (std::size_t i = 1; i < t_.size(); ++i)
     if (!(t_[i] > t_[i - 1]))
-      throw std::invalid_argument("waypoint trajectory: times must be strictly increasing (t[" +
+      throw ConfigError("waypoint trajectory: times must be strictly increasing (t[" +
                                   std::to_string(i) + "] = " + std::to_string(t_[i]) + ")");
   mx_ = natural_spline_moments(t_, x_);
   my_ = natural_spline_moments(t_, y_);
@@ -119,7 +120,7 @@ PathPoint WaypointSpline::path(double t) const noexcept {
 
 WaypointSpline WaypointSpline::from_csv(const std::filesystem::path& file) {
   std::ifstream in(file);
-  if (!in) throw fuzzy::Error("cannot open the waypoint file", {file.string(), 0, 0, {}});
+  if (!in) throw ConfigError("cannot open the waypoint file", {file.string(), 0, 0, {}});
   std::vector<double> t, x, y;
   std::string line;
   int number = 0;
@@ -154,18 +155,18 @@ WaypointSpline WaypointSpline::from_csv(const std::filesystem::path& file) {
     }
     seen_data = true;
     const fuzzy::SourceLocation where{file.string(), number, numeric ? 1 : bad_column, line};
-    if (!numeric) throw fuzzy::Error("expected numbers 't, x, y'", where);
+    if (!numeric) throw ConfigError("expected numbers 't, x, y'", where);
     if (fields.size() != 3)
-      throw fuzzy::Error("expected 3 values 't, x, y', found " + std::to_string(fields.size()), where);
+      throw ConfigError("expected 3 values 't, x, y', found " + std::to_string(fields.size()), where);
     if (!t.empty() && !(fields[0] > t.back()))
-      throw fuzzy::Error("times must increase strictly (previous t = " + std::to_string(t.back()) + ")",
+      throw ConfigError("times must increase strictly (previous t = " + std::to_string(t.back()) + ")",
                          where);
     t.push_back(fields[0]);
     x.push_back(fields[1]);
     y.push_back(fields[2]);
   }
   if (t.size() < 2)
-    throw fuzzy::Error("need at least 2 waypoints, found " + std::to_string(t.size()),
+    throw ConfigError("need at least 2 waypoints, found " + std::to_string(t.size()),
                        {file.string(), 0, 0, {}});
   return WaypointSpline(std::move(t), std::move(x), std::move(y));
 }

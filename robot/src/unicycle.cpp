@@ -16,7 +16,7 @@ Pose unicycle_rate(const Pose& q, const Velocity& u, const Velocity& d) noexcept
 }
 
 Pose rk4_step(const Pose& q, const Velocity& u, const Velocity& d, double dt) noexcept {
-  // classical RK4, u + d zero-order held over the step (spec Sec. 10)
+  // classical RK4, u + d zero-order held over the step (docs/tracking.md, "Plant")
   const Pose k1 = unicycle_rate(q, u, d);
   const Pose k2 = unicycle_rate(q + 0.5 * dt * k1, u, d);
   const Pose k3 = unicycle_rate(q + 0.5 * dt * k2, u, d);

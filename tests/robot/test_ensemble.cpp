@@ -81,12 +81,12 @@ TEST_CASE("members are the product of the lists, seeds fastest", "[robot][ensemb
   robot::EnsembleSpec nominal;
   nominal.case_name = "nominal";
   nominal.seeds = 2;
-  CHECK_THROWS_AS(robot::expand(nominal, ex.scenario()), std::invalid_argument);
+  CHECK_THROWS_AS(robot::expand(nominal, ex.scenario()), robot::ConfigError);
   nominal.seeds = 1;
   nominal.bias_v = {0.01};
-  CHECK_THROWS_AS(robot::expand(nominal, ex.scenario()), std::invalid_argument);
+  CHECK_THROWS_AS(robot::expand(nominal, ex.scenario()), robot::ConfigError);
   spec.steps = {0.03};  // does not divide 4 s
-  CHECK_THROWS_AS(robot::expand(spec, ex.scenario()), std::invalid_argument);
+  CHECK_THROWS_AS(robot::expand(spec, ex.scenario()), robot::ConfigError);
 }
 
 TEST_CASE("ensemble runs and statistics equal runs done one by one", "[robot][ensemble]") {
@@ -172,9 +172,9 @@ TEST_CASE("threaded ensembles equal the serial one bit for bit; slot ranges conc
     for (std::size_t i = 0; i < total; ++i) CHECK(same(joined[i], ref.runs[i]));
   }
   CHECK_THROWS_AS(robot::run_slots(ex, ex.scenario(), controllers, members, "dist", 0, total + 1, serial),
-                  std::invalid_argument);
+                  robot::ConfigError);
   CHECK_THROWS_AS(robot::run_ensemble(ex, ex.scenario(), {"pdi"}, members, "dist", serial),
-                  std::invalid_argument);
+                  robot::ConfigError);
 }
 
 TEST_CASE("a step perturbation runs the loop at that step", "[robot][ensemble]") {
@@ -260,4 +260,24 @@ TEST_CASE("ensemble files: keys read, bad input named by file, line and key", "[
   CHECK_THROWS_AS(robot::load_ensemble_file(source_path("rules/robustness/no_such.ini")), fuzzy::Error);
   // the shipped example reads
   CHECK(robot::load_ensemble_file(source_path("rules/robustness/ensemble.ini")).spec.seeds == 25);
+}
+
+TEST_CASE("a run that diverges is a status of the ensemble, not an error: NaN metrics, counted",
+          "[robot][ensemble][divergence]") {
+  robot::Scenario s = short_scenario();
+  const robot::Experiment bounded(s);
+  s.simulation.max_position_error = 0.05;  // q0 is 0.1 m off the reference: every run stops at step 0
+  const robot::Experiment tight(s);
+  const auto members = robot::expand(small_spec(), tight.scenario());
+  const std::vector<std::string> controllers{"pid", "kanayama"};
+  const auto r = robot::run_ensemble(tight, tight.scenario(), controllers, members, "dist", {});
+  CHECK(r.diverged() == controllers.size() * members.size());
+  for (const auto& m : r.runs)
+    for (const double v : robot::metric_values(m)) CHECK(std::isnan(v));
+  // the same run through Experiment::run has the status and the same (NaN) metrics
+  const robot::Run one = tight.run(*tight.scenario().find_case("dist"), "pid", members[0].seed);
+  CHECK(one.status() == robot::SimulationStatus::diverged);
+  CHECK(same(one.metrics, r.runs[0]));
+  // with the shipped bound no run diverges
+  CHECK(robot::run_ensemble(bounded, bounded.scenario(), controllers, members, "dist", {}).diverged() == 0);
 }

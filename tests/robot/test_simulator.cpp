@@ -1,7 +1,8 @@
 // The simulator's defined behaviour on a diverging run (robot/simulator.hpp): it stops at the
 // first sample whose state, error or command is not finite, or whose position error passes the
 // bound, keeps the records up to there (no NaN state integrated) and says why; Experiment::run
-// turns that into an error naming the case and controller. Controllers on NaN and infinite errors.
+// returns that as the run's status (SimulationStatus::diverged, NaN metrics) and
+// describe_divergence names the case and controller. Controllers on NaN and infinite errors.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
@@ -101,23 +102,26 @@ TEST_CASE("a non-finite initial state stops the run at step 0", "[robot][simulat
   CHECK(log.records.size() == 1);
 }
 
-TEST_CASE("Experiment::run reports a diverged run as an error naming case and controller", "[robot][simulator][divergence]") {
+TEST_CASE("Experiment::run returns a diverged run with its status, described with case and controller", "[robot][simulator][divergence]") {
   std::string text = robot_test::read_text(robot_test::source_path("rules/scenarios/paper.ini"));
   const std::string from = "max_position_error = 100";
   REQUIRE(text.find(from) != std::string::npos);
   text.replace(text.find(from), from.size(), "max_position_error = 0.05");  // q0 is 0.1 m off
   const robot::Experiment ex(robot::parse_scenario(text, robot_test::source_path("rules/scenarios/paper.ini")));
   for (const char* controller : {"kanayama", "fpid"}) {
-    try {
-      (void)ex.run(*ex.scenario().find_case("nominal"), controller, std::nullopt);
-      FAIL("no error");
-    } catch (const fuzzy::Error& e) {
-      const std::string what = e.what();
-      CHECK_THAT(what, Catch::Contains("the simulation diverged: case 'nominal', controller '" + std::string(controller) + "'"));
-      CHECK_THAT(what, Catch::Contains("position error beyond the bound at t = 0.000000 s (step 0 of 6000"));
-      CHECK_THAT(what, Catch::Contains("paper.ini"));
-    }
+    const robot::Run r = ex.run(*ex.scenario().find_case("nominal"), controller, std::nullopt);
+    REQUIRE(r.status() == robot::SimulationStatus::diverged);
+    CHECK(r.log.divergence->step == 0);
+    CHECK(robot::is_diverged(r.metrics));
+    for (const auto& [name, value] : robot::named_metrics(r.metrics)) CHECK(std::isnan(value));
+    const std::string what = robot::describe_divergence(r, ex.scenario());
+    CHECK_THAT(what, Catch::Contains("the simulation diverged: case 'nominal', controller '" + std::string(controller) + "'"));
+    CHECK_THAT(what, Catch::Contains("position error beyond the bound at t = 0.000000 s (step 0 of 6000"));
   }
+  const robot::Run ok = robot::Experiment(shipped()).run(*shipped().find_case("nominal"), "kanayama");
+  CHECK(ok.status() == robot::SimulationStatus::completed);
+  CHECK_FALSE(robot::is_diverged(ok.metrics));
+  CHECK(robot::describe_divergence(ok, shipped()).empty());
 }
 
 TEST_CASE("controllers on NaN and infinite errors: no finite command from a NaN, infinity saturates or stops", "[robot][simulator][behaviour]") {

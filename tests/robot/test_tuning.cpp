@@ -111,7 +111,7 @@ TEST_CASE("parameters per controller, applied to the scenario", "[robot][tuning]
   auto ws2 = original.make_workspace();
   original.evaluate(in, b, ws2);
   CHECK(a[0] == Approx(b[0]).epsilon(1e-12));
-  CHECK_THROWS_AS(robot::tunable_parameters(s.experiment, "lqr", st), std::invalid_argument);
+  CHECK_THROWS_AS(robot::tunable_parameters(s.experiment, "lqr", st), robot::ConfigError);
 }
 
 TEST_CASE("tuning lowers the training objective within the budget, and the written files reproduce it",

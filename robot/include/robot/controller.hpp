@@ -2,7 +2,8 @@
 /// \file controller.hpp
 /// The one small interface every tracking controller implements, and the feedforward of paper
 /// Eq. 8 that they share. Controllers are built (and validated, and may throw) before the loop;
-/// update() is noexcept and does not allocate. Saturation is the simulator's (spec Sec. 4).
+/// update() is noexcept and does not allocate. Saturation is the simulator's (docs/tracking.md,
+/// "Decisions beyond the spec": Saturation).
 ///
 ///     std::unique_ptr<robot::TrackingController> c = ...;
 ///     c->reset();
@@ -16,7 +17,8 @@
 
 namespace robot {
 
-/// The three feedback channels of the F-PID (spec Sec. 4.1), in update order.
+/// The three feedback channels of the F-PID, in update order (docs/tracking.md, "Mapping three
+/// channels onto (v, w)").
 enum class Channel { x = 0, y = 1, phi = 2 };
 inline constexpr std::array<std::string_view, 3> channel_names{"x", "y", "phi"};
 

@@ -1,8 +1,8 @@
 #pragma once
 /// \file disturbance.hpp
-/// Input-channel disturbances d = [d1, d2]ᵀ [m/s, rad/s] (spec Sec. 9), tabulated per control step
-/// before the loop, and the seeded generator that reproduces numpy's legacy
-/// RandomState(seed).uniform stream bit for bit.
+/// Input-channel disturbances d = [d1, d2]ᵀ [m/s, rad/s], tabulated per control step before the
+/// loop, and the seeded generator that reproduces numpy's legacy RandomState(seed).uniform stream
+/// bit for bit (docs/tracking.md, "Decisions beyond the spec": Disturbance table).
 ///
 ///     robot::NumpyUniform rng{2016};
 ///     rng.uniform(-1.0, 1.0);   // 0.7934107129886905, then 0.4604784287125929, ...
@@ -35,7 +35,8 @@ class NumpyUniform {
 struct NoDisturbance {};
 
 /// d_i[k] = clamp(b_i + σ_i·n[k / hold, i], ±ε), n = RandomState(seed).uniform(−1, 1) drawn row by
-/// row (n[0,0], n[0,1], n[1,0], ...), each row held for `hold` steps (spec Sec. 9).
+/// row (n[0,0], n[0,1], n[1,0], ...), each row held for `hold` steps (docs/tracking.md, "The
+/// experiment in one paragraph").
 struct BiasNoise {
   Velocity bias{0.02, -0.02};  ///< b [m/s, rad/s]
   Velocity sigma{0.03, 0.03};  ///< σ: half-width of the uniform noise

@@ -21,6 +21,7 @@
 #include <string_view>
 #include <vector>
 
+#include "robot/error.hpp"
 #include "robot/experiment.hpp"
 #include "robot/metrics.hpp"
 #include "robot/scenario.hpp"
@@ -49,7 +50,7 @@ struct EnsembleMember {
 };
 
 /// The members in index order: step (slowest), bias_v, bias_w, noise_scale, offset, seed (fastest).
-/// @throws std::invalid_argument when the spec does not fit the scenario (unknown case, seeds or
+/// @throws ConfigError when the spec does not fit the scenario (unknown case, seeds or
 /// bias / noise lists on a case that is not bias_noise, a step that does not divide the horizon).
 std::vector<EnsembleMember> expand(const EnsembleSpec& spec, const Scenario& scenario);
 
@@ -66,10 +67,11 @@ struct EnsembleOptions {
 };
 
 /// Runs slots [begin, end) of the job list `controllers × members` (slot = c·members.size() + m)
-/// and returns their metrics in slot order. `scenario` gives the numbers (gains, ...) and must name
-/// the rule files `experiment` loaded. Each worker builds its controllers once (one workspace per
-/// engine per thread, the engines shared) and reuses them across its runs.
-/// @throws std::invalid_argument for an unknown controller or a bad range (before any run).
+/// and returns their metrics in slot order; a run that diverged has diverged_metrics() (all NaN,
+/// is_diverged). `scenario` gives the numbers (gains, ...) and must name the rule files
+/// `experiment` loaded. Each worker builds its controllers once (one workspace per engine per
+/// thread, the engines shared) and reuses them across its runs.
+/// @throws ConfigError for an unknown controller or a bad range (before any run).
 std::vector<Metrics> run_slots(const Experiment& experiment, const Scenario& scenario,
                                const std::vector<std::string>& controllers,
                                const std::vector<EnsembleMember>& members, const std::string& case_name,
@@ -78,11 +80,13 @@ std::vector<Metrics> run_slots(const Experiment& experiment, const Scenario& sce
 struct EnsembleResult {
   std::vector<std::string> controllers;
   std::vector<EnsembleMember> members;
-  std::vector<Metrics> runs;  ///< runs[c · members.size() + m]
+  std::vector<Metrics> runs;  ///< runs[c · members.size() + m]; is_diverged() for a run that diverged
   /// The runs of controller c, in member order.
   std::span<const Metrics> of(std::size_t c) const {
     return std::span<const Metrics>(runs).subspan(c * members.size(), members.size());
   }
+  /// The number of runs that diverged.
+  std::size_t diverged() const noexcept;
 };
 
 /// All slots (run_slots over [0, controllers × members)).
@@ -108,7 +112,7 @@ struct EnsembleFile {
   EnsembleSpec spec;
 };
 
-/// Reads an ensemble file and checks it against its scenario. @throws fuzzy::Error naming
+/// Reads an ensemble file and checks it against its scenario. @throws ConfigError naming
 /// file:line:column and the key.
 EnsembleFile load_ensemble_file(const std::filesystem::path& file);
 EnsembleFile parse_ensemble_file(std::string_view text, const std::filesystem::path& file);

@@ -10,6 +10,7 @@
 #include <fuzzy/engine.hpp>
 #include <vector>
 
+#include "robot/error.hpp"
 #include "robot/controller.hpp"
 #include "robot/pid_channel.hpp"
 
@@ -22,7 +23,7 @@ struct FlcChannelConfig {
 };
 
 struct FlcConfig {
-  /// Channels x, y, φ; defaults of spec Sec. 7.
+  /// Channels x, y, φ; defaults of docs/tracking.md, "The FLC baseline".
   std::array<FlcChannelConfig, 3> channels{FlcChannelConfig{0.27, 0.10, 8.0},
                                            FlcChannelConfig{3.0, 0.10, 9.0},
                                            FlcChannelConfig{3.5, 1.00, 105.0}};
@@ -33,7 +34,7 @@ struct FlcConfig {
 class FuzzyPdController final : public TrackingController {
  public:
   /// `engine`: inputs `e`, `de`, one output (named `u`, or the only one).
-  /// @throws fuzzy::Error when the engine does not have that shape.
+  /// @throws ConfigError when the engine does not have that shape.
   FuzzyPdController(const FlcConfig& config, const fuzzy::Engine& engine);
 
   ControlOutput update(const ControlInput& in) noexcept override;

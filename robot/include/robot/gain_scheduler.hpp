@@ -14,6 +14,7 @@
 #include <variant>
 #include <vector>
 
+#include "robot/error.hpp"
 #include "robot/pid_channel.hpp"
 
 namespace robot {
@@ -33,9 +34,9 @@ class FixedGainScheduler {
 /// engine, so factors() is noexcept and allocation-free; copies get their own workspaces.
 class FuzzyGainScheduler {
  public:
-  /// @throws fuzzy::Error when an engine lacks the inputs `e`, `de` or the output, naming its file.
+  /// @throws ConfigError when an engine lacks the inputs `e`, `de` or the output, naming its file.
   FuzzyGainScheduler(const fuzzy::Engine& kp, const fuzzy::Engine& ki, const fuzzy::Engine& kd);
-  /// fuzzy::load_engine on each file, then the constructor above. @throws fuzzy::Error.
+  /// fuzzy::load_engine on each file, then the constructor above. @throws ConfigError.
   static FuzzyGainScheduler from_files(const std::filesystem::path& kp, const std::filesystem::path& ki,
                                        const std::filesystem::path& kd);
 

@@ -1,6 +1,7 @@
 #pragma once
 /// \file metrics.hpp
-/// The metrics of spec Sec. 11, computed from a log (trapezoid rule on the sample grid).
+/// The metrics of docs/tracking.md ("The experiment in one paragraph", "Decisions beyond the spec":
+/// Metrics), computed from a log (trapezoid rule on the sample grid).
 ///
 ///     robot::Metrics m = robot::compute_metrics(log, {});
 ///     for (const auto& [name, value] : robot::named_metrics(m)) ...   // "IAE_p", 0.0721...
@@ -36,5 +37,13 @@ std::array<std::pair<std::string_view, double>, metric_count> named_metrics(cons
 /// e_p,k = hypot(e_x, e_y), e_h,k = |e_φ|; trap(f) = Ts(Σ f_k − (f_0 + f_N)/2); the window metrics use
 /// k = round(steady_from/Ts)..N and divide by its length; TV, E_u, E_fb over the N applied commands.
 Metrics compute_metrics(const SimulationLog& log, const MetricsConfig& c);
+
+/// The metrics of a run that diverged: every one NaN, so that no mean, table or objective takes
+/// the stopped run for a finished one (and the status travels with the numbers, e.g. over MPI).
+Metrics diverged_metrics() noexcept;
+/// True for diverged_metrics() (a finished run's metrics are finite or +inf, never NaN).
+bool is_diverged(const Metrics& m) noexcept;
+/// compute_metrics for a completed run, diverged_metrics() for a diverged one.
+Metrics run_metrics(const SimulationLog& log, const MetricsConfig& c);
 
 }  // namespace robot

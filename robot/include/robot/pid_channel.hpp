@@ -1,8 +1,8 @@
 #pragma once
 /// \file pid_channel.hpp
-/// One discrete PID channel (spec Sec. 5): filtered derivative, clamped integral, the normalised
-/// fuzzy inputs (E, DE), and the F-PID law u = F_KP·G_P·e + F_KI·G_I·∫e + F_KD·G_D·ė (paper
-/// Eqs. 9-13). Shared by the fixed PID and the fuzzy PID; the FLC uses its derivative filter.
+/// One discrete PID channel (docs/tracking.md, "PID channels"): filtered derivative, clamped
+/// integral, the normalised fuzzy inputs (E, DE), and the F-PID law
+/// u = F_KP·G_P·e + F_KI·G_I·∫e + F_KD·G_D·ė (paper Eqs. 9-13). Shared by the fixed PID and the fuzzy PID; the FLC uses its derivative filter.
 ///
 ///     robot::PidChannel ch{{.gp = 6, .gi = 8, .gd = 0.1, .e_max = 0.1, .de_max = 0.2, .i_max = 0.1},
 ///                          0.01, 0.05, false};
@@ -17,7 +17,7 @@ struct GainFactors {
   double kd = 0.0;
 };
 
-/// The settings of one channel (spec Sec. 5.1).
+/// The settings of one channel (defaults: rules/scenarios/paper.ini).
 struct PidChannelConfig {
   double gp = 0.0;      ///< G_P [u/e]
   double gi = 0.0;      ///< G_I [u/(e·s)]
@@ -27,7 +27,7 @@ struct PidChannelConfig {
   double i_max = 1.0;   ///< integral clamp |I| ≤ i_max [e·s]
 };
 
-/// First-order filtered backward difference (spec Sec. 5):
+/// First-order filtered backward difference (docs/tracking.md, "PID channels"):
 /// r_k = 0 at k = 0, else (e_k − e_{k−1})/Ts (wrapped difference on angular channels);
 /// D_k = α D_{k−1} + (1 − α) r_k, α = τ/(τ + Ts).
 class DerivativeFilter {

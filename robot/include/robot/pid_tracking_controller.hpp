@@ -16,7 +16,7 @@
 namespace robot {
 
 struct PidTrackingConfig {
-  /// Channels x (→ v), y (→ w), φ (→ w); defaults of spec Sec. 5.1.
+  /// Channels x (→ v), y (→ w), φ (→ w); defaults: rules/scenarios/paper.ini.
   std::array<PidChannelConfig, 3> channels{PidChannelConfig{6.0, 8.0, 0.1, 0.10, 0.20, 0.10},
                                            PidChannelConfig{67.5, 62.5, 1.0, 0.10, 0.20, 0.10},
                                            PidChannelConfig{7.875, 0.4, 0.1, 1.00, 2.00, 0.50}};

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "robot/experiment.hpp"
+#include "robot/scenario.hpp"
 #include "robot/simulation_log.hpp"
 
 namespace robot {
@@ -40,6 +42,20 @@ struct PlotCase {
 /// The bounding box of the robots' and the reference's paths over t ≤ until, with a margin
 /// (for PlotCase::transient_box).
 std::vector<double> transient_box(const std::vector<const SimulationLog*>& logs, double until);
+
+/// "<case>_<controller>.csv": the file of a run's log (write_csv) in an output directory.
+std::string run_csv_name(const Run& run);
+
+/// One PlotCase per case of `scenario` that has runs, in the scenario's order: its runs in the
+/// order given, their CSVs `csv_dir / run_csv_name(run)` (made absolute), the saturation lines, the
+/// disturbance's bias and bound, and the transient zoomed until the slowest run settles (Ts_p,
+/// 1 s to 10 s).
+std::vector<PlotCase> plot_cases(const Scenario& scenario, const std::vector<Run>& runs,
+                                 const std::filesystem::path& csv_dir);
+
+/// The colour of a controller in every figure ("#d62728" for fpid); "" for a name not in
+/// controller_names.
+std::string controller_color(std::string_view controller);
 
 struct PlotOptions {
   std::string png_terminal = "pngcairo";  ///< "pngcairo" or "png"; "" = no PNG

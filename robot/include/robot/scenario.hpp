@@ -1,14 +1,14 @@
 #pragma once
 /// \file scenario.hpp
-/// The scenario file: every number of the experiment as a setting (INI, read with
-/// Boost.PropertyTree). rules/scenarios/paper.ini is the spec's experiment and documents every key;
-/// a key left out takes the default written in the config structs (the spec's value).
+/// The scenario file: every number of the experiment as a setting (INI, read with fuzzy/io/ini.hpp).
+/// rules/scenarios/paper.ini is the paper's experiment and documents every key; a key left out
+/// takes the default written in the config structs (docs/tracking.md).
 ///
 ///     robot::Scenario s = robot::load_scenario("rules/scenarios/paper.ini");
 ///     s.cases[1].name;        // "dist"
 ///     s.controllers;          // {"kanayama", "samson", "pid", "fpid", "flc"}
 ///
-/// Errors point into the file like a compiler's, with the key:
+/// Errors (robot::ConfigError) point into the file like a compiler's, with the key:
 ///
 ///     paper.ini:41:6: error: [pid x] gp: expected a number, found 'six'
 #include <array>
@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "robot/disturbance.hpp"
+#include "robot/error.hpp"
 #include "robot/flc_controller.hpp"
 #include "robot/kanayama.hpp"
 #include "robot/metrics.hpp"
@@ -62,7 +63,7 @@ struct Scenario {
 
 /// Reads and validates a scenario (unknown sections or keys, malformed or out-of-range numbers,
 /// unknown controllers or disturbance types, missing rule or waypoint files).
-/// @throws fuzzy::Error naming the file, line and key.
+/// Repeated sections or keys are errors too. @throws ConfigError naming the file, line, column and key.
 Scenario load_scenario(const std::filesystem::path& file);
 
 /// The same from text; `file` is used in messages and to resolve relative paths.

@@ -1,8 +1,8 @@
 #pragma once
 /// \file simulation_log.hpp
-/// The time series of one closed-loop run (spec Sec. 10), one record per sample k = 0..N, and its
-/// CSV form. At k = N only the state, reference and error exist; the command and disturbance
-/// columns hold NaN there.
+/// The time series of one closed-loop run (docs/tracking.md, "Decisions beyond the spec": Order
+/// of a step), one record per sample k = 0..N, its status, and its CSV form. At k = N only the
+/// state, reference and error exist; the command and disturbance columns hold NaN there.
 ///
 ///     robot::write_csv(std::cout, log);   // header "t,x,y,phi,x_r,...", %.17g numbers
 #include <array>
@@ -31,6 +31,10 @@ struct StepRecord {
   std::array<GainFactors, 3> factors{};  ///< F-PID gain factors per channel (NaN otherwise)
 };
 
+/// How a run ended. A diverged run is a result, not an error: its log ends at the bad sample and
+/// SimulationLog::divergence says when and why.
+enum class SimulationStatus { completed, diverged };
+
 /// Why and when a run stopped early (robot::simulate).
 struct Divergence {
   enum class Reason { non_finite_state, non_finite_command, position_error } reason{};
@@ -48,6 +52,9 @@ struct SimulationLog {
   bool has_gain_factors = false;    ///< the factors columns are meaningful (PID family)
   std::optional<Divergence> divergence{};  ///< set when the run stopped early (records end there)
   std::size_t steps() const noexcept { return records.empty() ? 0 : records.size() - 1; }
+  SimulationStatus status() const noexcept {
+    return divergence ? SimulationStatus::diverged : SimulationStatus::completed;
+  }
 };
 
 /// Column names of the CSV, in order; the 9 gain-factor columns (F_kp_x, F_ki_x, F_kd_x, F_kp_y,

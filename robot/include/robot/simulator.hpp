@@ -1,8 +1,9 @@
 #pragma once
 /// \file simulator.hpp
-/// The closed loop of spec Sec. 10: sample the reference, compute e_k, log, call the controller,
-/// saturate, integrate one RK4 step with u + d held. The simulator owns time and state; controllers
-/// hold only their own filter and integral states.
+/// The closed loop (docs/tracking.md, "Decisions beyond the spec": Order of a step): sample the
+/// reference, compute e_k, log, call the controller, saturate, integrate one RK4 step with u + d
+/// held. The simulator owns time and state; controllers hold only their own filter and integral
+/// states. A run that diverges stops early with SimulationStatus::diverged (not an error).
 ///
 ///     robot::SimulationLog log = robot::simulate(trajectory, controller, disturbance, config);
 #include <cstddef>

@@ -30,7 +30,7 @@ Eigen::Matrix3d world_to_robot(double phi) noexcept;
 TrackingError tracking_error(const Pose& robot, const Pose& reference) noexcept;
 
 /// ė along the plant with input u, disturbance d and reference velocities v_r, w_r (paper Eq. 5
-/// with the disturbance terms of spec Sec. 3):
+/// with the disturbance terms, docs/tracking.md, "Tracking error"):
 /// ė_x = (w + d2) e_y − (v + d1) + v_r cos e_φ,  ė_y = −(w + d2) e_x + v_r sin e_φ,
 /// ė_φ = w_r − (w + d2).
 Eigen::Vector3d error_rate(const TrackingError& e, const Velocity& u, const Velocity& d, double v_r,

@@ -3,7 +3,7 @@
 /// Reference trajectories: each gives the planar path and its first two time derivatives, from which
 /// the reference pose ζ_r, v_r and w_r follow (paper Eq. 6, corrected).
 ///
-///     robot::Trajectory ref = robot::Lemniscate{};          // the spec's figure eight
+///     robot::Trajectory ref = robot::Lemniscate{};          // the paper's figure eight
 ///     robot::ReferenceState r = ref.at(0.0);
 ///     // r.x == 1.1, r.y == 0.9, r.phi == atan2(2, 1), r.v == 0.3278 [m/s], r.w == 0 [rad/s]
 #include <Eigen/Core>
@@ -12,6 +12,7 @@
 #include <variant>
 #include <vector>
 
+#include "robot/error.hpp"
 #include "robot/unicycle.hpp"
 
 namespace robot {
@@ -39,7 +40,8 @@ struct ReferenceState {
 /// φ_r = atan2(ẏ_r, ẋ_r). Forward motion; w_r is 0 where v_r is 0.
 ReferenceState reference_from_path(const PathPoint& p) noexcept;
 
-/// Lemniscate of Gerono (spec Sec. 2): x = cx + ax sin Ωt, y = cy + ay sin 2Ωt, Ω = 2π/period.
+/// Lemniscate of Gerono (docs/tracking.md, "The experiment in one paragraph"):
+/// x = cx + ax sin Ωt, y = cy + ay sin 2Ωt, Ω = 2π/period.
 struct Lemniscate {
   double center_x = 1.1;     ///< [m]
   double center_y = 0.9;     ///< [m]
@@ -79,12 +81,12 @@ struct StraightLine {
 ///     auto s = robot::WaypointSpline::from_csv("path.csv");   // lines "t, x, y"
 class WaypointSpline {
  public:
-  /// @throws std::invalid_argument with fewer than 2 points, sizes that differ, or times that are
+  /// @throws ConfigError with fewer than 2 points, sizes that differ, or times that are
   /// not strictly increasing.
   WaypointSpline(std::vector<double> t, std::vector<double> x, std::vector<double> y);
 
   /// Reads "t, x, y" rows (comma or whitespace separated; '#' comments; one optional header line).
-  /// @throws fuzzy::Error naming the file and line of a malformed row.
+  /// @throws ConfigError naming the file and line of a malformed row.
   static WaypointSpline from_csv(const std::filesystem::path& file);
 
   PathPoint path(double t) const noexcept;

@@ -22,7 +22,7 @@ Eigen::Matrix<double, 3, 2> input_matrix(double phi) noexcept;
 Pose unicycle_rate(const Pose& q, const Velocity& u, const Velocity& d) noexcept;
 
 /// One classical Runge-Kutta 4 step of length `dt` [s] with u + d held constant over the step
-/// (spec Sec. 10).
+/// (docs/tracking.md, "Plant").
 Pose rk4_step(const Pose& q, const Velocity& u, const Velocity& d, double dt) noexcept;
 
 }  // namespace robot

@@ -4,15 +4,13 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <fuzzy/error.hpp>
+#include <fuzzy/io/ini.hpp>
 #include <limits>
 #include <nlopt.hpp>
-#include <set>
-#include <sstream>
-#include <stdexcept>
 
-#include "../../src/ensemble_reader.hpp"
-#include "../../src/ini_reader.hpp"
+#include "robot/detail/ensemble_reader.hpp"
+#include "robot/detail/ini_reader.hpp"
+#include "robot/error.hpp"
 
 namespace robot {
 
@@ -68,7 +66,7 @@ double& field(Scenario& s, const std::string& section, const std::string& key) {
     if (key == "zeta") return s.samson.zeta;
     if (key == "g") return s.samson.g;
   }
-  throw std::invalid_argument("no tunable number [" + section + "] " + key);
+  throw ConfigError("no tunable number [" + section + "] " + key);
 }
 
 std::size_t gain_output(const fuzzy::Engine& e, const char* name) {
@@ -76,7 +74,7 @@ std::size_t gain_output(const fuzzy::Engine& e, const char* name) {
   for (std::size_t i = 0; i < outs.size(); ++i)
     if (outs[i].name == name) return i;
   if (outs.size() == 1) return 0;
-  throw std::invalid_argument("engine '" + e.spec().name + "' has no output '" + name + "'");
+  throw ConfigError("engine '" + e.spec().name + "' has no output '" + name + "'");
 }
 
 // Peaks of an output whose terms are triangles forming a partition (term j's feet on the peaks of
@@ -102,7 +100,7 @@ std::vector<double> partition_peaks(const fuzzy::OutputVariable& out) {
 const fs::path& shared_engine_file(const Experiment& ex, std::size_t g) {
   const auto& files = ex.scenario().fpid_engines;
   if (files[0][g] != files[1][g] || files[0][g] != files[2][g])
-    throw std::invalid_argument(std::string("tune_terms needs the same ") + gain_names[g] +
+    throw ConfigError(std::string("tune_terms needs the same ") + gain_names[g] +
                                 " rule file in all three channels");
   return files[0][g];
 }
@@ -127,9 +125,9 @@ std::vector<TunedParameter> tunable_parameters(const Experiment& ex, std::string
   } else if (controller == "samson") {
     for (const char* k : {"zeta", "g"}) keys.emplace_back("samson", k);
   } else {
-    throw std::invalid_argument("unknown controller '" + std::string(controller) + "'");
+    throw ConfigError("unknown controller '" + std::string(controller) + "'");
   }
-  if (!(settings.range > 1.0)) throw std::invalid_argument("the search range must be > 1");
+  if (!(settings.range > 1.0)) throw ConfigError("the search range must be > 1");
   std::vector<TunedParameter> out;
   for (const auto& [section, key] : keys) {
     TunedParameter p;
@@ -138,7 +136,7 @@ std::vector<TunedParameter> tunable_parameters(const Experiment& ex, std::string
     p.key = key;
     p.start = p.value = field(s, section, key);
     if (!(p.start > 0.0))
-      throw std::invalid_argument("[" + section + "] " + key + " is " + exact(p.start) +
+      throw ConfigError("[" + section + "] " + key + " is " + exact(p.start) +
                                   ": a gain searched on a log scale must start above 0");
     p.lower = p.start / settings.range;
     p.upper = p.start * settings.range;
@@ -150,7 +148,7 @@ std::vector<TunedParameter> tunable_parameters(const Experiment& ex, std::string
       const auto& o = e.spec().outputs[gain_output(e, gain_names[g])];
       const std::vector<double> peaks = partition_peaks(o);
       if (peaks.empty())
-        throw std::invalid_argument("tune_terms: the output terms of " + shared_engine_file(ex, g).string() +
+        throw ConfigError("tune_terms: the output terms of " + shared_engine_file(ex, g).string() +
                                     " are not a partition of triangles");
       for (std::size_t j = 1; j + 1 < peaks.size();
            ++j) {  // interior peaks; each stays between its neighbours
@@ -299,7 +297,7 @@ TuningResult tune(const Experiment& ex, const TuningFile& file, std::string_view
   const TuningSettings& st = file.settings;
   for (const auto* a : {&st.global_algorithm, &st.local_algorithm})
     if (nlopt_algorithm_from_string(a->c_str()) < 0)
-      throw std::invalid_argument("unknown NLopt algorithm " + *a);
+      throw ConfigError("unknown NLopt algorithm " + *a);
   Search s;
   s.ex = &ex;
   s.controller = std::string(controller);
@@ -336,89 +334,75 @@ TuningResult tune(const Experiment& ex, const TuningFile& file, std::string_view
 
 // ---- files ---------------------------------------------------------------------------------------
 
-std::string set_ini_value(const std::string& text, const std::string& section, const std::string& key,
-                          const std::string& value) {
-  std::vector<std::string> lines;
-  {
-    std::istringstream in(text);
-    for (std::string l; std::getline(in, l);) lines.push_back(l);
-  }
-  std::string current;
-  int section_line = -1, last_key_line = -1;
-  for (std::size_t i = 0; i < lines.size(); ++i) {
-    const std::string t = detail::trim(lines[i]);
-    if (t.empty() || t[0] == ';' || t[0] == '#') continue;
-    if (t[0] == '[') {
-      current = detail::trim(t.substr(1, t.find(']') - 1));
-      if (current == section) section_line = last_key_line = static_cast<int>(i);
-      continue;
-    }
-    const auto eq = t.find('=');
-    if (current != section || eq == std::string::npos) continue;
-    last_key_line = static_cast<int>(i);
-    if (detail::trim(t.substr(0, eq)) == key) {
-      lines[i] = key + " = " + value;
-      section_line = -2;  // done
-      break;
-    }
-  }
-  if (section_line >= 0) {
-    lines.insert(lines.begin() + last_key_line + 1, key + " = " + value);
-  } else if (section_line == -1) {
-    if (!lines.empty() && !detail::trim(lines.back()).empty()) lines.emplace_back();
-    lines.push_back("[" + section + "]");
-    lines.push_back(key + " = " + value);
-  }
-  std::string out;
-  for (const auto& l : lines) out += l + "\n";
-  return out;
-}
-
 namespace {
 
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + p.string());
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+// Where [section] and its "key = value" are in INI text, as fuzzy::ini read it (0 = absent).
+struct Found {
+  std::vector<std::string> lines;
+  int section_line = 0;  ///< the header
+  int last_line = 0;     ///< the section's last key, else its header
+  int entry_line = 0;
+  std::string value;     ///< the entry's value, comment stripped
+};
+
+Found find_entry(const std::string& text, const std::string& section, const std::string& key) {
+  fuzzy::ini::Document doc = detail::parse_ini(text, "<text>");
+  Found f;
+  if (const fuzzy::ini::Section* s = doc.find(section)) {
+    f.section_line = s->line;
+    f.last_line = s->entries.empty() ? s->line : s->entries.back().line;
+    for (const auto& e : s->entries)
+      if (e.key == key) {
+        f.entry_line = e.line;
+        f.value = e.value;
+      }
+  }
+  f.lines = std::move(doc.lines);
+  return f;
+}
+
+// The value of [section] key in INI text (comment stripped), or "".
+std::string ini_value(const std::string& text, const std::string& section, const std::string& key) {
+  return find_entry(text, section, key).value;
 }
 
 void write_file(const fs::path& p, const std::string& text) {
   std::ofstream out(p, std::ios::binary);
   out << text;
-  if (!out) throw std::runtime_error("cannot write " + p.string());
+  if (!out) throw ConfigError("cannot write the file", {p.string(), 0, 0, {}});
 }
 
 std::string relative_to(const fs::path& target, const fs::path& dir) {
   return fs::relative(fs::absolute(target), fs::absolute(dir)).generic_string();
 }
 
-// The value of [section] key in INI text (comment stripped), or "".
-std::string ini_value(const std::string& text, const std::string& section, const std::string& key) {
-  std::istringstream in(text);
-  std::string current;
-  for (std::string l; std::getline(in, l);) {
-    const std::string t = detail::trim(l);
-    if (t.empty() || t[0] == ';' || t[0] == '#') continue;
-    if (t[0] == '[') {
-      current = detail::trim(t.substr(1, t.find(']') - 1));
-      continue;
-    }
-    const auto eq = t.find('=');
-    if (current == section && eq != std::string::npos && detail::trim(t.substr(0, eq)) == key)
-      return detail::strip_comment(detail::trim(t.substr(eq + 1)));
-  }
-  return {};
-}
-
 }  // namespace
+
+std::string set_ini_value(const std::string& text, const std::string& section, const std::string& key,
+                          const std::string& value) {
+  Found f = find_entry(text, section, key);
+  std::vector<std::string>& lines = f.lines;
+  if (text.empty() || text.back() == '\n') lines.pop_back();  // the empty "line" after the last '\n'
+  const std::string line = key + " = " + value;
+  if (f.entry_line > 0) {
+    lines[static_cast<std::size_t>(f.entry_line - 1)] = line;
+  } else if (f.section_line > 0) {  // after the section's last key, else after its header
+    lines.insert(lines.begin() + f.last_line, line);
+  } else {
+    if (!lines.empty() && !detail::trim(lines.back()).empty()) lines.emplace_back();
+    lines.push_back("[" + section + "]");
+    lines.push_back(line);
+  }
+  std::string out;
+  for (const auto& l : lines) out += l + "\n";
+  return out;
+}
 
 fs::path write_tuned(const TuningResult& result, const TuningFile& file, const Experiment& ex,
                      const fs::path& out) {
   fs::create_directories(out);
   const Scenario& sc = ex.scenario();
-  std::string text = read_file(file.scenario);
+  std::string text = detail::read_text(file.scenario, "scenario");
   const fs::path src_dir = file.scenario.parent_path();
   text = "; Written by `tune` (docs/robustness.md): " + sc.name + " with the " + result.controller +
          " parameters tuned\n; on the training ensemble of " + file.file.filename().string() +
@@ -449,7 +433,7 @@ fs::path write_tuned(const TuningResult& result, const TuningFile& file, const E
       const fs::path& original = sc.fpid_engines[0][g];
       if (auto e = engines.find(original); e != engines.end()) {
         fs::create_directories(out / "rules");
-        std::string desc = read_file(original);
+        std::string desc = detail::read_text(original, "engine");
         const auto& o = e->second.spec().outputs[gain_output(e->second, gain_names[g])];
         for (const auto& t : o.terms) {
           const auto& tri = std::get<fuzzy::Triangle>(t.mf);
@@ -460,7 +444,7 @@ fs::path write_tuned(const TuningResult& result, const TuningFile& file, const E
           const fs::path rp =
               fs::path(rules).is_relative() ? original.parent_path() / rules : fs::path(rules);
           const std::string copy = result.controller + "_" + rp.filename().string();
-          write_file(out / "rules" / copy, read_file(rp));
+          write_file(out / "rules" / copy, detail::read_text(rp, "rule"));
           desc = set_ini_value(desc, "engine", "rules", copy);
         }
         const std::string name = result.controller + "_" + gain_names[g] + ".ini";
@@ -485,7 +469,7 @@ TuningFile parse_tuning_file(std::string_view text, const fs::path& file) {
   TuningFile f;
   f.file = file;
   const std::string s = "tuning";
-  if (!r.has_section(s)) throw fuzzy::Error("a tuning file needs a section [tuning]", r.where(0, 0));
+  if (!r.has_section(s)) throw ConfigError("a tuning file needs a section [tuning]", r.where(0, 0));
   const Scenario sc = detail::read_scenario_key(r, s, f.scenario);
   f.controllers = detail::read_controllers(r, s, sc);
   TuningSettings& st = f.settings;
@@ -518,7 +502,7 @@ TuningFile parse_tuning_file(std::string_view text, const fs::path& file) {
 
   for (const char* sec : {"training", "validation"})
     if (!r.has_section(sec))
-      throw fuzzy::Error("a tuning file needs a section [" + std::string(sec) + "] (ensemble keys)",
+      throw ConfigError("a tuning file needs a section [" + std::string(sec) + "] (ensemble keys)",
                          r.where(0, 0));
   f.training = detail::read_ensemble_spec(r, "training", sc);
   f.validation = detail::read_ensemble_spec(r, "validation", sc);
@@ -539,11 +523,7 @@ TuningFile parse_tuning_file(std::string_view text, const fs::path& file) {
 }
 
 TuningFile load_tuning_file(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw fuzzy::Error("cannot open the tuning file", {file.string(), 0, 0, {}});
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_tuning_file(text.str(), file);
+  return parse_tuning_file(detail::read_text(file, "tuning"), file);
 }
 
 }  // namespace robot

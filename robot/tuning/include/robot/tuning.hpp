@@ -23,13 +23,14 @@
 #include <vector>
 
 #include "robot/ensemble.hpp"
+#include "robot/error.hpp"
 #include "robot/experiment.hpp"
 #include "robot/metrics.hpp"
 #include "robot/scenario.hpp"
 
 namespace robot {
 
-/// J = mean IAE_p + λ · mean TV_w over `runs`; +1e9 when it is not finite.
+/// J = mean IAE_p + λ · mean TV_w over `runs`; +1e9 when it is not finite (a diverged run).
 struct Objective {
   double lambda = 0.005;  ///< weight of TV_w [m s / (rad/s)]
   double operator()(std::span<const Metrics> runs) const noexcept;
@@ -65,12 +66,12 @@ struct TuningFile {
   EnsembleSpec training, validation;
 };
 
-/// @throws fuzzy::Error naming file:line:column and the key.
+/// @throws ConfigError naming file:line:column and the key.
 TuningFile load_tuning_file(const std::filesystem::path& file);
 TuningFile parse_tuning_file(std::string_view text, const std::filesystem::path& file);
 
 /// The parameters tuned for `controller`, at the scenario's values (start = value).
-/// @throws std::invalid_argument for an unknown controller, a zero start value (no log box), or
+/// @throws ConfigError for an unknown controller, a zero start value (no log box), or
 /// tune_terms on engines whose output terms are not a triangle partition.
 std::vector<TunedParameter> tunable_parameters(const Experiment& experiment, std::string_view controller,
                                                const TuningSettings& settings);
@@ -101,19 +102,22 @@ struct TuningResult {
 using TuningProgress = std::function<void(unsigned, unsigned, double)>;
 
 /// Tunes `controller` on the training ensemble of `file`. Deterministic for a given seed, whatever
-/// the thread count. @throws std::invalid_argument for a bad algorithm name or controller.
+/// the thread count. A run that diverges counts as J = 1e9 (its metrics are NaN): a status of the
+/// search, not an error. @throws ConfigError for a bad algorithm name or controller.
 TuningResult tune(const Experiment& experiment, const TuningFile& file, std::string_view controller,
                   const EnsembleOptions& options, const TuningProgress& progress = {});
 
 /// Writes `out/tuned_<controller>.ini`: the scenario file of `file` with the tuned numbers, its
 /// file paths made relative to `out`, `controllers = <controller>`; with tuned terms also
 /// `out/rules/<controller>_<kp|ki|kd>.ini` (and the rule tables they name). `track --scenario`
-/// loads it unchanged. Returns the scenario file written. @throws std::runtime_error on I/O errors.
+/// loads it unchanged. Returns the scenario file written. @throws ConfigError naming a file that
+/// cannot be read or written.
 std::filesystem::path write_tuned(const TuningResult& result, const TuningFile& file,
                                   const Experiment& experiment, const std::filesystem::path& out);
 
-/// INI text with `key = value` set in `[section]` (the line replaced, else added to the section,
-/// else a new section at the end). Comments and other lines are kept.
+/// INI text with `key = value` set in `[section]` (the line replaced, else added after the
+/// section's last key, else a new section at the end), at the positions fuzzy::ini reads. Comments
+/// and other lines are kept; line ends become LF. @throws ConfigError when `text` is not valid INI.
 std::string set_ini_value(const std::string& text, const std::string& section, const std::string& key,
                           const std::string& value);
 

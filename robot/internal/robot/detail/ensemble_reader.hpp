@@ -1,11 +1,12 @@
 #pragma once
-// Private to robot/: the ensemble keys of a section (shared by ensemble files and the [training] /
-// [validation] sections of tuning files). Errors name file:line:column and the key.
+// Private to robot::robot and robot::tuning: the ensemble keys of a section (shared by ensemble
+// files and the [training] / [validation] sections of tuning files). Errors are robot::ConfigError
+// naming file:line:column and the key.
 #include <filesystem>
 #include <string>
 #include <vector>
 
-#include "ini_reader.hpp"
+#include "robot/detail/ini_reader.hpp"
 #include "robot/ensemble.hpp"
 #include "robot/scenario.hpp"
 

@@ -1,0 +1,247 @@
+#include "report.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+
+#include "robot/plots.hpp"
+
+namespace report {
+
+ProgressBar::ProgressBar(bool enabled, std::string label)
+    : enabled_(enabled), tty_(::isatty(STDERR_FILENO) != 0), label_(std::move(label)) {}
+
+void ProgressBar::operator()(std::size_t done, std::size_t total, const std::string& extra) {
+  if (!enabled_ || total == 0) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (tty_) {
+    const auto now = std::chrono::steady_clock::now();
+    if (done < total && now - last_ < std::chrono::milliseconds(100)) return;
+    last_ = now;
+    const int width = 30, filled = static_cast<int>(width * done / total);
+    std::fprintf(stderr, "\r\033[K%s [%s%s] %3.0f%% %zu/%zu%s", label_.c_str(),
+                 std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(),
+                 100.0 * static_cast<double>(done) / static_cast<double>(total), done, total, extra.c_str());
+    if (done == total) std::fprintf(stderr, "\r\033[K");
+    std::fflush(stderr);
+  } else {
+    const std::size_t tenth = std::max<std::size_t>(1, total / 10);
+    if (done % tenth == 0 || done == total)
+      std::fprintf(stderr, "%s: %zu/%zu%s\n", label_.c_str(), done, total, extra.c_str());
+  }
+}
+
+void RunProgress::step(const std::string& what) {
+  ++done_;
+  what_ = what;
+  if (!enabled_) return;
+  std::fprintf(stderr, "\r\033[K[%zu/%zu] %s", done_, total_, what.c_str());
+  std::fflush(stderr);
+}
+
+void RunProgress::within(double fraction) {
+  if (!enabled_) return;
+  const auto now = std::chrono::steady_clock::now();
+  if (now - last_ < std::chrono::milliseconds(100) && fraction < 1.0) return;
+  last_ = now;
+  std::fprintf(stderr, "\r\033[K[%zu/%zu] %s %3.0f%%", done_, total_, what_.c_str(), 100.0 * fraction);
+  std::fflush(stderr);
+}
+
+void RunProgress::finish() {
+  if (enabled_ && done_ > 0) std::fprintf(stderr, "\r\033[K");
+}
+
+const robot::MetricSummary& find(const Summary& s, std::string_view name) {
+  for (const auto& [n, v] : s)
+    if (n == name) return v;
+  throw std::out_of_range("no metric " + std::string(name));
+}
+
+namespace {
+
+const std::map<std::string_view, const char*> metric_units{
+    {"IAE_p", "m s"},    {"ISE_p", "m² s"},   {"RMS_p", "m"},          {"MAX_p", "m"},
+    {"RMS_p_lap2", "m"}, {"MAX_p_lap2", "m"}, {"IAE_phi", "rad s"},    {"ISE_phi", "rad² s"},
+    {"RMS_phi", "rad"},  {"MAX_phi", "rad"},  {"RMS_phi_lap2", "rad"}, {"MAX_phi_lap2", "rad"},
+    {"IAE_ex", "m s"},   {"IAE_ey", "m s"},   {"Ts_p", "s"},           {"Ts_phi", "s"},
+    {"TV_v", "m/s"},     {"TV_w", "rad/s"},   {"E_u", "SI² s"},        {"E_fb", "SI² s"}};
+
+/// The metrics of the ensemble tables (all 20 go to the JSON and CSV).
+const std::vector<std::string> shown_metrics{"IAE_p",        "RMS_p_lap2", "MAX_p", "MAX_p_lap2", "IAE_phi",
+                                             "RMS_phi_lap2", "Ts_p",       "TV_w",  "E_fb"};
+
+}  // namespace
+
+void print_runs_table(std::ostream& os, const std::string& title,
+                      const std::vector<const robot::Run*>& runs) {
+  os << title << '\n';
+  os << pad("metric", 14, false) << pad("unit", 8, false);
+  for (const auto* r : runs) os << pad(r->controller, 11, true);
+  os << '\n' << std::string(22 + 11 * runs.size(), '-') << '\n';
+  for (std::size_t i = 0; i < robot::metric_count; ++i) {
+    const auto name = robot::named_metrics(runs.front()->metrics)[i].first;
+    os << pad(std::string(name), 14, false) << pad(metric_units.at(name), 8, false);
+    for (const auto* r : runs) os << pad(show(robot::named_metrics(r->metrics)[i].second), 11, true);
+    os << '\n';
+  }
+  os << '\n';
+}
+
+void print_summary_table(std::ostream& os, const std::vector<std::string>& metrics,
+                         const std::vector<std::string>& controllers, const std::vector<Summary>& summaries,
+                         std::size_t width, bool worst) {
+  os << pad("metric", 14, false);
+  for (const auto& c : controllers) os << pad(c, width, true);
+  os << '\n' << std::string(14 + width * controllers.size(), '-') << '\n';
+  for (const auto& m : metrics) {
+    os << pad(m, 14, false);
+    for (const auto& s : summaries) {
+      const auto& v = find(s, m);
+      os << pad(show(v.mean) + " ± " + show(v.stddev, "%.2g") + (worst ? " (" + show(v.max) + ")" : ""),
+                width, true);
+    }
+    os << '\n';
+  }
+}
+
+void print_table(std::ostream& os, const std::vector<std::string>& controllers,
+                 const std::vector<Summary>& summaries) {
+  print_summary_table(os, shown_metrics, controllers, summaries, 30, true);
+}
+
+nlohmann::ordered_json summary_json(const Summary& s, bool worst) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (const auto& [name, v] : s) {
+    auto& m = j[std::string(name)];
+    m = {{"mean", json_number(v.mean)},
+         {"std", json_number(v.stddev)},
+         {"min", json_number(v.min)},
+         {"max", json_number(v.max)}};
+    if (worst) m["worst"] = json_number(v.max);
+  }
+  return j;
+}
+
+nlohmann::ordered_json spec_json(const robot::EnsembleSpec& spec, std::size_t members) {
+  nlohmann::ordered_json j;
+  j["case"] = spec.case_name;
+  j["first_seed"] = spec.first_seed;
+  j["seeds"] = spec.seeds;
+  nlohmann::ordered_json offs = nlohmann::ordered_json::array();
+  for (const auto& o : spec.offsets) offs.push_back({o[0], o[1], o[2]});
+  j["offsets"] = offs;
+  j["bias_v"] = spec.bias_v;
+  j["bias_w"] = spec.bias_w;
+  j["noise_scale"] = spec.noise_scale;
+  j["step"] = spec.steps;
+  j["runs_per_controller"] = members;
+  return j;
+}
+
+std::string runs_csv(const robot::EnsembleResult& r) {
+  std::ostringstream os;
+  os << "controller,member,seed,dx,dy,dphi,bias_v,bias_w,noise_scale,step";
+  for (const auto& [name, v] : robot::named_metrics(robot::Metrics{})) os << ',' << name;
+  os << '\n';
+  auto opt = [](const std::optional<double>& v) { return v ? exact(*v) : std::string(); };
+  for (std::size_t c = 0; c < r.controllers.size(); ++c)
+    for (std::size_t m = 0; m < r.members.size(); ++m) {
+      const auto& mm = r.members[m];
+      os << r.controllers[c] << ',' << m << ',' << mm.seed << ',' << exact(mm.offset[0]) << ','
+         << exact(mm.offset[1]) << ',' << exact(mm.offset[2]) << ',' << opt(mm.bias_v) << ','
+         << opt(mm.bias_w) << ',' << opt(mm.noise_scale) << ',' << opt(mm.step);
+      for (const double v : robot::metric_values(r.of(c)[m])) os << ',' << exact(v);
+      os << '\n';
+    }
+  return os.str();
+}
+
+bool report_diverged(std::string_view program, const robot::EnsembleResult& r) {
+  const std::size_t n = r.diverged();
+  if (n == 0) return false;
+  std::cerr << program << ": error: " << n << " of " << r.runs.size()
+            << " runs diverged (their metrics are NaN, null in the JSON):";
+  for (std::size_t c = 0; c < r.controllers.size(); ++c) {
+    const auto runs = r.of(c);
+    const auto k = static_cast<std::size_t>(std::count_if(runs.begin(), runs.end(), robot::is_diverged));
+    if (k > 0) std::cerr << ' ' << r.controllers[c] << " " << k;
+  }
+  std::cerr << '\n';
+  return true;
+}
+
+std::string box_plots(const robot::EnsembleResult& r, const fs::path& dir, const std::string& name,
+                      const std::string& title) {
+  const std::vector<std::string> metrics{"IAE_p", "RMS_p_lap2", "MAX_p_lap2", "RMS_phi_lap2", "TV_w", "E_fb"};
+  fs::create_directories(dir / "boxplot");
+  const auto names = robot::named_metrics(robot::Metrics{});
+  std::vector<int> columns;
+  for (const auto& m : metrics)
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (names[i].first == m) columns.push_back(static_cast<int>(i) + 1);
+  for (std::size_t c = 0; c < r.controllers.size(); ++c) {
+    std::ostringstream os;
+    os << "#";
+    for (const auto& [n, v] : names) os << ' ' << n;
+    os << '\n';
+    for (const auto& m : r.of(c)) {
+      bool first = true;
+      for (const double v : robot::metric_values(m)) {
+        os << (first ? "" : " ") << (std::isfinite(v) ? exact(v) : std::string("NaN"));
+        first = false;
+      }
+      os << '\n';
+    }
+    write_text(dir / "boxplot" / (r.controllers[c] + ".dat"), os.str());
+  }
+  bool has_svg = false;
+  const auto png = gnuplot_png_terminal(has_svg);
+  if (!png) return "gnuplot not found (or it failed); the box-plot data is written, no figure";
+  std::ostringstream gp;
+  std::string files, labels, colours;
+  for (std::size_t c = 0; c < r.controllers.size(); ++c) {
+    std::string controller = r.controllers[c];  // '*' = tuned, in the colour of its controller
+    if (!controller.empty() && controller.back() == '*') controller.pop_back();
+    const std::string colour = robot::controller_color(controller);
+    colours += (c ? " " : "") + (colour.empty() ? std::string("#7f7f7f") : colour);
+    files += (c ? " " : "") + (fs::absolute(dir) / "boxplot" / (r.controllers[c] + ".dat")).string();
+    labels += (c ? ", " : "") + std::string("\"") + r.controllers[c] + "\" " + std::to_string(c + 1);
+  }
+  auto body = [&](std::ostream& os) {
+    os << "set multiplot layout 2,3 title \"" << title << "\"\n"
+       << "set style fill solid 0.35 border -1\nset style boxplot outliers pointtype 7\n"
+       << "set style data boxplot\nset boxwidth 0.6\nunset key\nset grid ytics\n"
+       << "set xtics (" << labels
+       << ") scale 0 rotate by -30\nset xrange [0.3:" << static_cast<double>(r.controllers.size()) + 0.7
+       << "]\nfiles = \"" << files << "\"\ncolours = \"" << colours << "\"\n";
+    for (std::size_t k = 0; k < metrics.size(); ++k)
+      os << "set title \"" << metrics[k]
+         << "\" noenhanced\nplot for [i=1:words(files)] word(files, i) using (i):" << columns[k]
+         << " lc rgb word(colours, i)\n";
+    os << "unset multiplot\n";
+  };
+  const fs::path out = fs::absolute(dir);
+  if (!png->empty()) {
+    gp << "set terminal " << *png << " size 1500,900 font \",11\"\nset output \""
+       << (out / (name + ".png")).string() << "\"\n";
+    body(gp);
+  }
+  if (has_svg) {
+    gp << "set terminal svg size 1500,900\nset output \"" << (out / (name + ".svg")).string() << "\"\n";
+    body(gp);
+  }
+  const fs::path script = dir / (name + ".gp");
+  std::string log;
+  if (!run_gnuplot(script, gp.str(), log)) return "gnuplot failed on " + script.string() + ":\n" + log;
+  return {};
+}
+
+}  // namespace report
