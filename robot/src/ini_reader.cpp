@@ -34,8 +34,10 @@ int first_column(std::string_view line) {
   return p == std::string_view::npos ? 1 : static_cast<int>(p) + 1;
 }
 
-// A syntax error of fuzzy::ini in the words these files have always used for the three common
-// cases (an unclosed header, a line without '=', a key before any section); others as they are.
+// A syntax error of fuzzy::ini in the scenario files' own words for the three common cases, at
+// the line's first character: an unclosed header ("unmatched '['"), a line without '=' ("'='
+// character not found in line"), a key before any section ("key 'K' outside any section").
+// Other syntax errors keep fuzzy::ini's message and position.
 ConfigError syntax_error(const fuzzy::Error& e) {
   const auto& where = e.location();
   if (!where || where->line <= 0) return ConfigError(e);

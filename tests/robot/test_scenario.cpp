@@ -4,8 +4,10 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <string>
+#include <tuple>
 
 #include "fuzzy/error.hpp"
+#include "robot/error.hpp"
 #include "robot/scenario.hpp"
 #include "../malformed_manifest.hpp"
 #include "temp_dir.hpp"
@@ -93,4 +95,25 @@ TEST_CASE("a scenario with CRLF line ends and a UTF-8 byte order mark reads as t
   CHECK(a.flc_engine == b.flc_engine);
   CHECK(a.kanayama.ky == b.kanayama.ky);
   CHECK(a.samson.g == b.samson.g);
+}
+
+TEST_CASE("repeated sections and keys, and INI syntax errors, are located errors", "[robot][scenario]") {
+  auto error_of = [](const std::string& text) -> std::tuple<std::string, int, int> {
+    try {
+      (void)robot::parse_scenario(text, "s.ini");
+    } catch (const robot::ConfigError& e) {
+      REQUIRE(e.location().has_value());
+      return {e.message(), e.location()->line, e.location()->column};
+    }
+    return {"no error", 0, 0};
+  };
+  CHECK(error_of("[scenario]\nname = s\n\n[simulation]\nstep = 0.01\n[scenario]\n") ==
+        std::tuple<std::string, int, int>{"duplicate section name [scenario] (first on line 1)", 6, 1});
+  CHECK(error_of("[scenario]\nname = s\n  name = t\n") ==
+        std::tuple<std::string, int, int>{"duplicate key name 'name' in [scenario] (first on line 2)", 3, 3});
+  CHECK(error_of("name = s\n[scenario]\n") ==
+        std::tuple<std::string, int, int>{"key 'name' outside any section", 1, 1});
+  CHECK(error_of("[scenario]\n  cases\n") ==
+        std::tuple<std::string, int, int>{"'=' character not found in line", 2, 3});
+  CHECK(error_of("[scenario]\n [case x\n") == std::tuple<std::string, int, int>{"unmatched '['", 2, 2});
 }
