@@ -167,14 +167,15 @@ std::string runs_csv(const robot::EnsembleResult& r) {
 bool report_diverged(std::string_view program, const robot::EnsembleResult& r) {
   const std::size_t n = r.diverged();
   if (n == 0) return false;
-  std::cerr << program << ": error: " << n << " of " << r.runs.size()
-            << " runs diverged (their metrics are NaN, null in the JSON):";
+  std::cerr << program << ": error: " << n << " of " << r.runs.size() << " runs diverged (";
+  const char* sep = "";
   for (std::size_t c = 0; c < r.controllers.size(); ++c) {
     const auto runs = r.of(c);
-    const auto k = static_cast<std::size_t>(std::count_if(runs.begin(), runs.end(), robot::is_diverged));
-    if (k > 0) std::cerr << ' ' << r.controllers[c] << " " << k;
+    const auto k = std::count_if(runs.begin(), runs.end(), robot::is_diverged);
+    if (k > 0) std::cerr << sep << r.controllers[c] << ": " << k;
+    if (k > 0) sep = ", ";
   }
-  std::cerr << '\n';
+  std::cerr << "); no statistics are written\n";
   return true;
 }
 

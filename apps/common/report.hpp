@@ -70,7 +70,8 @@ nlohmann::ordered_json spec_json(const robot::EnsembleSpec& spec, std::size_t me
 /// One row per run: controller, member, its perturbations and the 20 metrics (%.17g).
 std::string runs_csv(const robot::EnsembleResult& r);
 
-/// Prints "<program>: error: N of M runs diverged (...)" when some did; returns whether any did.
+/// Prints "<program>: error: N of M runs diverged (c: k, ...)" when some did (their metrics are
+/// NaN: no statistic describes them); returns whether any did.
 bool report_diverged(std::string_view program, const robot::EnsembleResult& r);
 
 /// Box plots (one panel per metric, one box per controller) of the runs in `dir/boxplot/<c>.dat`:
