@@ -45,7 +45,7 @@ std::vector<EnsembleMember> expand(const EnsembleSpec& spec, const Scenario& sce
     if (!(s > 0.0) || !whole_steps(scenario.simulation.horizon, s) ||
         !whole_steps(scenario.metrics.steady_from, s))
       throw ConfigError("the step " + std::to_string(s) +
-                                  " s must be positive and divide the horizon and the lap-2 start");
+                        " s must be positive and divide the horizon and the lap-2 start");
   const std::uint32_t own_seed = random ? std::get<BiasNoise>(c->disturbance).seed : 0;
 
   std::vector<EnsembleMember> out;

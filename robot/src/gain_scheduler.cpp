@@ -22,7 +22,7 @@ std::size_t find_input(const fuzzy::Engine& e, const char* name) {
   known.reserve(inputs.size());
   for (const auto& v : inputs) known.push_back(v.name);
   throw ConfigError(engine_file(e) + ": a gain engine needs the input '" + name + "'" +
-                     fuzzy::suggest(name, known));
+                    fuzzy::suggest(name, known));
 }
 
 std::size_t find_output(const fuzzy::Engine& e, const char* name) {
@@ -34,7 +34,7 @@ std::size_t find_output(const fuzzy::Engine& e, const char* name) {
   known.reserve(outputs.size());
   for (const auto& v : outputs) known.push_back(v.name);
   throw ConfigError(engine_file(e) + ": expected one output, or one named '" + name + "'" +
-                     fuzzy::suggest(name, known));
+                    fuzzy::suggest(name, known));
 }
 
 }  // namespace

@@ -118,7 +118,8 @@ void Reader::fail(std::string_view section, std::string_view key, const std::str
 }
 
 std::string Reader::text(std::string_view section, std::string_view key, std::string fallback) {
-  return has(section, key) ? entry(section, key)->value : fallback;
+  if (!has(section, key)) return fallback;
+  return entry(section, key)->value;
 }
 
 namespace {

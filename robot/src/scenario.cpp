@@ -124,7 +124,7 @@ Scenario parse_scenario(std::string_view text, const std::filesystem::path& file
   const std::vector<std::string> case_names = r.words("scenario", "cases", defined_cases);
   if (case_names.empty())
     throw ConfigError("no cases: add a section [case NAME] (e.g. [case nominal] with disturbance = none)",
-                       r.where(0, 0));
+                      r.where(0, 0));
 
   // [simulation], [robot]
   SimulationConfig& sim = sc.simulation;

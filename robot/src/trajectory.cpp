@@ -93,8 +93,8 @@ WaypointSpline::WaypointSpline(std::vector<double> t, std::vector<double> x, std
     throw ConfigError("waypoint trajectory: t, x, y have different lengths");
   for (std::size_t i = 1; i < t_.size(); ++i)
     if (!(t_[i] > t_[i - 1]))
-      throw ConfigError("waypoint trajectory: times must be strictly increasing (t[" +
-                                  std::to_string(i) + "] = " + std::to_string(t_[i]) + ")");
+      throw ConfigError("waypoint trajectory: times must be strictly increasing (t[" + std::to_string(i) +
+                        "] = " + std::to_string(t_[i]) + ")");
   mx_ = natural_spline_moments(t_, x_);
   my_ = natural_spline_moments(t_, y_);
 }
@@ -160,14 +160,14 @@ WaypointSpline WaypointSpline::from_csv(const std::filesystem::path& file) {
       throw ConfigError("expected 3 values 't, x, y', found " + std::to_string(fields.size()), where);
     if (!t.empty() && !(fields[0] > t.back()))
       throw ConfigError("times must increase strictly (previous t = " + std::to_string(t.back()) + ")",
-                         where);
+                        where);
     t.push_back(fields[0]);
     x.push_back(fields[1]);
     y.push_back(fields[2]);
   }
   if (t.size() < 2)
     throw ConfigError("need at least 2 waypoints, found " + std::to_string(t.size()),
-                       {file.string(), 0, 0, {}});
+                      {file.string(), 0, 0, {}});
   return WaypointSpline(std::move(t), std::move(x), std::move(y));
 }
 

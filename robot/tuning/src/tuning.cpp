@@ -101,7 +101,7 @@ const fs::path& shared_engine_file(const Experiment& ex, std::size_t g) {
   const auto& files = ex.scenario().fpid_engines;
   if (files[0][g] != files[1][g] || files[0][g] != files[2][g])
     throw ConfigError(std::string("tune_terms needs the same ") + gain_names[g] +
-                                " rule file in all three channels");
+                      " rule file in all three channels");
   return files[0][g];
 }
 
@@ -137,7 +137,7 @@ std::vector<TunedParameter> tunable_parameters(const Experiment& ex, std::string
     p.start = p.value = field(s, section, key);
     if (!(p.start > 0.0))
       throw ConfigError("[" + section + "] " + key + " is " + exact(p.start) +
-                                  ": a gain searched on a log scale must start above 0");
+                        ": a gain searched on a log scale must start above 0");
     p.lower = p.start / settings.range;
     p.upper = p.start * settings.range;
     out.push_back(p);
@@ -149,7 +149,7 @@ std::vector<TunedParameter> tunable_parameters(const Experiment& ex, std::string
       const std::vector<double> peaks = partition_peaks(o);
       if (peaks.empty())
         throw ConfigError("tune_terms: the output terms of " + shared_engine_file(ex, g).string() +
-                                    " are not a partition of triangles");
+                          " are not a partition of triangles");
       for (std::size_t j = 1; j + 1 < peaks.size();
            ++j) {  // interior peaks; each stays between its neighbours
         TunedParameter p;
@@ -296,8 +296,7 @@ TuningResult tune(const Experiment& ex, const TuningFile& file, std::string_view
                   const EnsembleOptions& options, const TuningProgress& progress) {
   const TuningSettings& st = file.settings;
   for (const auto* a : {&st.global_algorithm, &st.local_algorithm})
-    if (nlopt_algorithm_from_string(a->c_str()) < 0)
-      throw ConfigError("unknown NLopt algorithm " + *a);
+    if (nlopt_algorithm_from_string(a->c_str()) < 0) throw ConfigError("unknown NLopt algorithm " + *a);
   Search s;
   s.ex = &ex;
   s.controller = std::string(controller);
@@ -503,7 +502,7 @@ TuningFile parse_tuning_file(std::string_view text, const fs::path& file) {
   for (const char* sec : {"training", "validation"})
     if (!r.has_section(sec))
       throw ConfigError("a tuning file needs a section [" + std::string(sec) + "] (ensemble keys)",
-                         r.where(0, 0));
+                        r.where(0, 0));
   f.training = detail::read_ensemble_spec(r, "training", sc);
   f.validation = detail::read_ensemble_spec(r, "validation", sc);
   // validation seeds never used in training (same random case)
