@@ -1,9 +1,10 @@
 #include "robot/flc_controller.hpp"
-#include "robot/error.hpp"
 
 #include <algorithm>
 #include <fuzzy/error.hpp>
 #include <string>
+
+#include "robot/error.hpp"
 
 namespace robot {
 

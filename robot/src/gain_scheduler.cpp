@@ -1,9 +1,10 @@
 #include "robot/gain_scheduler.hpp"
-#include "robot/error.hpp"
 
 #include <fuzzy/error.hpp>
 #include <fuzzy/io/description.hpp>
 #include <string>
+
+#include "robot/error.hpp"
 
 namespace robot {
 

@@ -1,5 +1,4 @@
 #include "robot/trajectory.hpp"
-#include "robot/error.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -9,6 +8,8 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+
+#include "robot/error.hpp"
 
 namespace robot {
 

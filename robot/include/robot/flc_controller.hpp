@@ -10,8 +10,8 @@
 #include <fuzzy/engine.hpp>
 #include <vector>
 
-#include "robot/error.hpp"
 #include "robot/controller.hpp"
+#include "robot/error.hpp"
 #include "robot/pid_channel.hpp"
 
 namespace robot {

@@ -32,8 +32,6 @@ class Reader {
  public:
   Reader(std::string_view text, std::filesystem::path file);
 
-  const std::filesystem::path& file() const { return file_; }
-  const fuzzy::ini::Document& document() const { return doc_; }
   fuzzy::SourceLocation where(int line, int column) const { return doc_.at(line, column); }
 
   bool has_section(std::string_view s) const { return doc_.find(s) != nullptr; }
