@@ -72,19 +72,19 @@ Metrics compute_metrics(const SimulationLog& log, const MetricsConfig& c) {
   auto eh = [](const StepRecord& s) { return std::abs(s.e.phi); };
   auto eh2 = [](const StepRecord& s) { return s.e.phi * s.e.phi; };
 
+  // IAE, ISE, RMS and MAX over the run, RMS and MAX over the window, of an error f (f2 = f²)
+  auto error_metrics = [&](auto f, auto f2, double& iae, double& ise, double& rms, double& max, double& rms2,
+                           double& max2) {
+    iae = trap(r, 0, n, ts, f);
+    ise = trap(r, 0, n, ts, f2);
+    rms = std::sqrt(ise / horizon);
+    max = maximum(r, 0, n, f);
+    rms2 = window > 0.0 ? std::sqrt(trap(r, k0, n, ts, f2) / window) : 0.0;
+    max2 = maximum(r, k0, n, f);
+  };
   Metrics m{};
-  m.IAE_p = trap(r, 0, n, ts, ep);
-  m.ISE_p = trap(r, 0, n, ts, ep2);
-  m.RMS_p = std::sqrt(m.ISE_p / horizon);
-  m.MAX_p = maximum(r, 0, n, ep);
-  m.RMS_p_lap2 = window > 0.0 ? std::sqrt(trap(r, k0, n, ts, ep2) / window) : 0.0;
-  m.MAX_p_lap2 = maximum(r, k0, n, ep);
-  m.IAE_phi = trap(r, 0, n, ts, eh);
-  m.ISE_phi = trap(r, 0, n, ts, eh2);
-  m.RMS_phi = std::sqrt(m.ISE_phi / horizon);
-  m.MAX_phi = maximum(r, 0, n, eh);
-  m.RMS_phi_lap2 = window > 0.0 ? std::sqrt(trap(r, k0, n, ts, eh2) / window) : 0.0;
-  m.MAX_phi_lap2 = maximum(r, k0, n, eh);
+  error_metrics(ep, ep2, m.IAE_p, m.ISE_p, m.RMS_p, m.MAX_p, m.RMS_p_lap2, m.MAX_p_lap2);
+  error_metrics(eh, eh2, m.IAE_phi, m.ISE_phi, m.RMS_phi, m.MAX_phi, m.RMS_phi_lap2, m.MAX_phi_lap2);
   m.IAE_ex = trap(r, 0, n, ts, [](const StepRecord& s) { return std::abs(s.e.x); });
   m.IAE_ey = trap(r, 0, n, ts, [](const StepRecord& s) { return std::abs(s.e.y); });
   m.Ts_p = settling_time(r, c.settle_position, ep);
