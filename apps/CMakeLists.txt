@@ -20,7 +20,8 @@ target_link_libraries(fuzzy_csv_eval PUBLIC fuzzy::fuzzy PRIVATE fuzzytrack_warn
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzzy_main.cpp)
   add_executable(fuzzy_cli fuzzy_main.cpp)
   set_target_properties(fuzzy_cli PROPERTIES OUTPUT_NAME fuzzy)
-  target_link_libraries(fuzzy_cli PRIVATE fuzzy_csv_eval app_common fuzzy::fuzzy CLI11::CLI11 fuzzytrack_warnings)
+  target_link_libraries(fuzzy_cli PRIVATE fuzzy_csv_eval app_common fuzzy::fuzzy CLI11::CLI11
+                                  fuzzytrack_warnings)
   target_compile_definitions(fuzzy_cli PRIVATE FUZZYTRACK_VERSION="${PROJECT_VERSION}")
   if(FUZZYTRACK_INSTALL)
     install(TARGETS fuzzy_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -48,8 +49,8 @@ if(FUZZYTRACK_BUILD_ROBOT AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ensemble_main.c
   find_package(MPI COMPONENTS CXX QUIET)
   if(MPI_CXX_FOUND)
     add_executable(ensemble_mpi ensemble_main.cpp)
-    target_link_libraries(ensemble_mpi PRIVATE app_common robot::robot fuzzy::fuzzy CLI11::CLI11 Threads::Threads
-                                               MPI::MPI_CXX fuzzytrack_warnings)
+    target_link_libraries(ensemble_mpi PRIVATE app_common robot::robot fuzzy::fuzzy CLI11::CLI11
+                                               Threads::Threads MPI::MPI_CXX fuzzytrack_warnings)
     target_compile_definitions(ensemble_mpi PRIVATE FUZZYTRACK_VERSION="${PROJECT_VERSION}" FUZZYTRACK_MPI
                                FUZZYTRACK_IS_MPI=1)
   else()

@@ -12,7 +12,8 @@ if(robot_sources)
                                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   # robot/internal/: headers private to robot and robot_tuning (the INI reader), never installed
   target_include_directories(robot PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/internal)
-  target_link_libraries(robot PUBLIC fuzzy::fuzzy Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:fuzzytrack_warnings>)
+  target_link_libraries(robot PUBLIC fuzzy::fuzzy Eigen3::Eigen
+                              PRIVATE $<BUILD_INTERFACE:fuzzytrack_warnings>)
   set_target_properties(robot PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME robot)
 else()
   target_include_directories(robot INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -34,7 +35,8 @@ if(robot_sources AND NLopt_FOUND)
   else()
     set(FUZZYTRACK_NLOPT_TARGET NLopt::nlopt)
   endif()
-  target_link_libraries(robot_tuning PUBLIC robot::robot PRIVATE ${FUZZYTRACK_NLOPT_TARGET} fuzzytrack_warnings)
+  target_link_libraries(robot_tuning PUBLIC robot::robot
+                                     PRIVATE ${FUZZYTRACK_NLOPT_TARGET} fuzzytrack_warnings)
 else()
   message(STATUS "NLopt not found (apt-get install libnlopt-cxx-dev): the tuner `tune` is not built")
 endif()

@@ -2,7 +2,8 @@
 /// \file pid_channel.hpp
 /// One discrete PID channel (docs/tracking.md, "PID channels"): filtered derivative, clamped
 /// integral, the normalised fuzzy inputs (E, DE), and the F-PID law
-/// u = F_KP·G_P·e + F_KI·G_I·∫e + F_KD·G_D·ė (paper Eqs. 9-13). Shared by the fixed PID and the fuzzy PID; the FLC uses its derivative filter.
+/// u = F_KP·G_P·e + F_KI·G_I·∫e + F_KD·G_D·ė (paper Eqs. 9-13). Shared by the fixed PID and the
+/// fuzzy PID; the FLC uses its derivative filter.
 ///
 ///     robot::PidChannel ch{{.gp = 6, .gi = 8, .gd = 0.1, .e_max = 0.1, .de_max = 0.2, .i_max = 0.1},
 ///                          0.01, 0.05, false};
