@@ -4,6 +4,8 @@
 #include <fuzzy/io/description.hpp>
 #include <string>
 
+#include "robot/error.hpp"
+
 namespace robot {
 
 namespace {
@@ -20,8 +22,8 @@ std::size_t find_input(const fuzzy::Engine& e, const char* name) {
   std::vector<std::string> known;
   known.reserve(inputs.size());
   for (const auto& v : inputs) known.push_back(v.name);
-  throw fuzzy::Error(engine_file(e) + ": a gain engine needs the input '" + name + "'" +
-                     fuzzy::suggest(name, known));
+  throw ConfigError(engine_file(e) + ": a gain engine needs the input '" + name + "'" +
+                    fuzzy::suggest(name, known));
 }
 
 std::size_t find_output(const fuzzy::Engine& e, const char* name) {
@@ -32,8 +34,8 @@ std::size_t find_output(const fuzzy::Engine& e, const char* name) {
   std::vector<std::string> known;
   known.reserve(outputs.size());
   for (const auto& v : outputs) known.push_back(v.name);
-  throw fuzzy::Error(engine_file(e) + ": expected one output, or one named '" + name + "'" +
-                     fuzzy::suggest(name, known));
+  throw ConfigError(engine_file(e) + ": expected one output, or one named '" + name + "'" +
+                    fuzzy::suggest(name, known));
 }
 
 }  // namespace
@@ -61,13 +63,15 @@ FuzzyGainScheduler::FuzzyGainScheduler(const fuzzy::Engine& kp, const fuzzy::Eng
 FuzzyGainScheduler FuzzyGainScheduler::from_files(const std::filesystem::path& kp,
                                                   const std::filesystem::path& ki,
                                                   const std::filesystem::path& kd) {
-  return FuzzyGainScheduler(fuzzy::load_engine(kp.string()), fuzzy::load_engine(ki.string()),
-                            fuzzy::load_engine(kd.string()));
+  auto load = [](const std::filesystem::path& p) {
+    return as_config_error([&] { return fuzzy::load_engine(p.string()); });
+  };
+  return FuzzyGainScheduler(load(kp), load(ki), load(kd));
 }
 
 GainFactors FuzzyGainScheduler::factors(double E, double DE) noexcept {
   // paper Eq. 11: F_KP = f_P(e, de/dt), F_KI = f_I(e, de/dt), F_KD = f_D(e, de/dt), on the
-  // normalised inputs of spec Sec. 5
+  // normalised inputs (docs/tracking.md, "PID channels")
   return {gains_[0](E, DE), gains_[1](E, DE), gains_[2](E, DE)};
 }
 

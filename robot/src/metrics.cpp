@@ -31,7 +31,7 @@ std::array<std::pair<std::string_view, double>, metric_count> named_metrics(cons
 
 namespace {
 
-// trap(f) = Ts(Σ_{k=a}^{b} f_k − (f_a + f_b)/2) (spec Sec. 11)
+// trap(f) = Ts(Σ_{k=a}^{b} f_k − (f_a + f_b)/2)
 template <class F>
 double trap(const std::vector<StepRecord>& r, std::size_t a, std::size_t b, double ts, F f) {
   if (b <= a) return 0.0;
@@ -47,7 +47,7 @@ double maximum(const std::vector<StepRecord>& r, std::size_t a, std::size_t b, F
   return m;
 }
 
-// t_{j+1} for the last j with f_j > threshold; 0 if none; +∞ if j = N (spec Sec. 11)
+// t_{j+1} for the last j with f_j > threshold; 0 if none; +∞ if j = N
 template <class F>
 double settling_time(const std::vector<StepRecord>& r, double threshold, F f) {
   const std::size_t n = r.size() - 1;
@@ -72,19 +72,19 @@ Metrics compute_metrics(const SimulationLog& log, const MetricsConfig& c) {
   auto eh = [](const StepRecord& s) { return std::abs(s.e.phi); };
   auto eh2 = [](const StepRecord& s) { return s.e.phi * s.e.phi; };
 
+  // IAE, ISE, RMS and MAX over the run, RMS and MAX over the window, of an error f (f2 = f²)
+  auto error_metrics = [&](auto f, auto f2, double& iae, double& ise, double& rms, double& max, double& rms2,
+                           double& max2) {
+    iae = trap(r, 0, n, ts, f);
+    ise = trap(r, 0, n, ts, f2);
+    rms = std::sqrt(ise / horizon);
+    max = maximum(r, 0, n, f);
+    rms2 = window > 0.0 ? std::sqrt(trap(r, k0, n, ts, f2) / window) : 0.0;
+    max2 = maximum(r, k0, n, f);
+  };
   Metrics m{};
-  m.IAE_p = trap(r, 0, n, ts, ep);
-  m.ISE_p = trap(r, 0, n, ts, ep2);
-  m.RMS_p = std::sqrt(m.ISE_p / horizon);
-  m.MAX_p = maximum(r, 0, n, ep);
-  m.RMS_p_lap2 = window > 0.0 ? std::sqrt(trap(r, k0, n, ts, ep2) / window) : 0.0;
-  m.MAX_p_lap2 = maximum(r, k0, n, ep);
-  m.IAE_phi = trap(r, 0, n, ts, eh);
-  m.ISE_phi = trap(r, 0, n, ts, eh2);
-  m.RMS_phi = std::sqrt(m.ISE_phi / horizon);
-  m.MAX_phi = maximum(r, 0, n, eh);
-  m.RMS_phi_lap2 = window > 0.0 ? std::sqrt(trap(r, k0, n, ts, eh2) / window) : 0.0;
-  m.MAX_phi_lap2 = maximum(r, k0, n, eh);
+  error_metrics(ep, ep2, m.IAE_p, m.ISE_p, m.RMS_p, m.MAX_p, m.RMS_p_lap2, m.MAX_p_lap2);
+  error_metrics(eh, eh2, m.IAE_phi, m.ISE_phi, m.RMS_phi, m.MAX_phi, m.RMS_phi_lap2, m.MAX_phi_lap2);
   m.IAE_ex = trap(r, 0, n, ts, [](const StepRecord& s) { return std::abs(s.e.x); });
   m.IAE_ey = trap(r, 0, n, ts, [](const StepRecord& s) { return std::abs(s.e.y); });
   m.Ts_p = settling_time(r, c.settle_position, ep);
@@ -103,6 +103,19 @@ Metrics compute_metrics(const SimulationLog& log, const MetricsConfig& c) {
   m.E_u *= ts;
   m.E_fb *= ts;
   return m;
+}
+
+Metrics diverged_metrics() noexcept {
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  return {nan, nan, nan, nan, nan, nan, nan, nan, nan, nan, nan, nan, nan, nan, nan, nan, nan, nan, nan, nan};
+}
+
+bool is_diverged(const Metrics& m) noexcept {
+  return std::isnan(m.IAE_p);
+}
+
+Metrics run_metrics(const SimulationLog& log, const MetricsConfig& c) {
+  return log.status() == SimulationStatus::diverged ? diverged_metrics() : compute_metrics(log, c);
 }
 
 }  // namespace robot
