@@ -17,18 +17,16 @@ add_library(fuzzy_csv_eval STATIC csv_eval.cpp)
 target_include_directories(fuzzy_csv_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fuzzy_csv_eval PUBLIC fuzzy::fuzzy PRIVATE fuzzytrack_warnings)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzzy_main.cpp)
-  add_executable(fuzzy_cli fuzzy_main.cpp)
-  set_target_properties(fuzzy_cli PROPERTIES OUTPUT_NAME fuzzy)
-  target_link_libraries(fuzzy_cli PRIVATE fuzzy_csv_eval app_common fuzzy::fuzzy CLI11::CLI11
-                                  fuzzytrack_warnings)
-  target_compile_definitions(fuzzy_cli PRIVATE FUZZYTRACK_VERSION="${PROJECT_VERSION}")
-  if(FUZZYTRACK_INSTALL)
-    install(TARGETS fuzzy_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-  endif()
+add_executable(fuzzy_cli fuzzy_main.cpp)
+set_target_properties(fuzzy_cli PROPERTIES OUTPUT_NAME fuzzy)
+target_link_libraries(fuzzy_cli PRIVATE fuzzy_csv_eval app_common fuzzy::fuzzy CLI11::CLI11
+                                fuzzytrack_warnings)
+target_compile_definitions(fuzzy_cli PRIVATE FUZZYTRACK_VERSION="${PROJECT_VERSION}")
+if(FUZZYTRACK_INSTALL)
+  install(TARGETS fuzzy_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 
-if(FUZZYTRACK_BUILD_ROBOT AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/track_main.cpp)
+if(FUZZYTRACK_BUILD_ROBOT)
   add_executable(track track_main.cpp)
   target_link_libraries(track PRIVATE app_common robot::robot fuzzy::fuzzy CLI11::CLI11 fuzzytrack_warnings)
   target_compile_definitions(track PRIVATE FUZZYTRACK_VERSION="${PROJECT_VERSION}"
@@ -40,7 +38,7 @@ endif()
 
 # Robustness ensembles and tuning (docs/robustness.md). `ensemble_mpi` is the same program split
 # over MPI ranks (libopenmpi-dev); MPI stays in this app target, never in robot::robot.
-if(FUZZYTRACK_BUILD_ROBOT AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ensemble_main.cpp)
+if(FUZZYTRACK_BUILD_ROBOT)
   find_package(Threads REQUIRED)
   add_executable(ensemble ensemble_main.cpp)
   target_link_libraries(ensemble PRIVATE app_common robot::robot fuzzy::fuzzy CLI11::CLI11 Threads::Threads
