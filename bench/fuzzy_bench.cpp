@@ -1,5 +1,5 @@
 // fuzzy_bench: this engine against fuzzylite 6.0, side by side in one process, on one fixed seeded
-// set of random points (issue 5, docs/performance.md).
+// set of random points (docs/performance.md).
 //
 //   build/bench/fuzzy_bench --benchmark_repetitions=5
 //

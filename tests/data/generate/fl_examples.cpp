@@ -1,6 +1,6 @@
 // fuzzylite 6.0 on its own example engines (/usr/share/doc/fuzzylite/examples, package
 // `fuzzylite`), at a very high resolution, on the inputs of each example's .fld table: the
-// reference that the exact mode is checked against (tests/conformance/, issue 4).
+// reference that the exact mode is checked against (tests/conformance/).
 //
 //   g++ -std=c++17 -O2 fl_examples.cpp -lfuzzylite -o fl_examples
 //   ./fl_examples EXAMPLE.fll EXAMPLE.fld RESOLUTION STRIDE > out.csv
