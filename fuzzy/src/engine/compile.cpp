@@ -219,6 +219,8 @@ void plan_inputs(const EngineSpec& spec, Plan& m) {
     double inv = part ? static_cast<double>(nt - 1) / (m.flat[off + nt - 1].b - m.flat[off].b) : 0.0;
     if (!std::isfinite(inv)) inv = 0.0;  // only a guess: the search corrects it
     m.peak_inv.push_back(inv);
+    m.input.push_back({spec.inputs[i].min, spec.inputs[i].max, m.peak0[i], inv, m.flat[off].a,
+                       m.flat[off + nt - 1].c, off, nt, 0, m.input_oor[i], part});
   }
 }
 
@@ -444,6 +446,7 @@ bool plan_table(const EngineSpec& spec, Plan& m) {
   table.stride.assign(spec.inputs.size(), 0);
   for (std::size_t i = spec.inputs.size(); i-- > 0;) {
     table.stride[i] = keys;
+    m.input[i].stride = keys;
     keys *= spec.inputs[i].terms.size();
     if (keys > (1u << 20)) ok = false;
   }
@@ -553,11 +556,6 @@ bool plan_grid(const EngineSpec& spec, Plan& m) {
                   std::all_of(m.partition.begin(), m.partition.end(), [](unsigned char p) { return p != 0; });
   if (!ok) return false;
   g.n = ni;
-  for (std::size_t i = 0; i < ni; ++i) {
-    const std::size_t off = m.input_offset[i], nt = spec.inputs[i].terms.size();
-    g.in.push_back({spec.inputs[i].min, spec.inputs[i].max, m.peak0[i], m.peak_inv[i], m.flat[off].a,
-                    m.flat[off + nt - 1].c, off, nt, m.table.stride[i], m.input_oor[i]});
-  }
   g.slots = m.slots.size();
   g.by_key.reserve(m.table.by_key.size());
   for (const auto& e : m.table.by_key) {

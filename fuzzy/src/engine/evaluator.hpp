@@ -52,6 +52,37 @@ struct PartitionCell {
   return {nt - 2, 0.0, x > cl ? 0.0 : x == b ? 1.0 : (cl - x) / (cl - b)};
 }
 
+// Fuzzification, input by input, for both evaluation paths: a NaN input ends it with nan_input, an
+// input out of its range with OutOfRange::error with out_of_range (a NaN anywhere takes
+// precedence); otherwise the input is clamped or kept as its rule says, and a partition input's
+// cell (partition_degrees) goes to the policy's cell(i, x, cell), another input to terms(i, x).
+// N != 0: N inputs, every one a partition (the grid path); N == 0: n inputs of any kind.
+template <std::size_t N, class Policy>
+[[gnu::always_inline]] inline Status fuzzify(const InputPlan* ins, std::size_t n, std::span<const double> in,
+                                             const double* peaks, Policy& policy) noexcept {
+  const std::size_t count = N != 0 ? N : n;
+#pragma GCC unroll 6
+  for (std::size_t i = 0; i < count; ++i) {
+    const InputPlan& g = ins[i];
+    double x = in[i];
+    if (std::isnan(x)) return Status::nan_input;
+    if (x < g.lo || x > g.hi) {
+      if (g.oor == OutOfRange::error) {
+        for (std::size_t j = i + 1; j < count; ++j)
+          if (std::isnan(in[j])) return Status::nan_input;
+        return Status::out_of_range;
+      }
+      if (g.oor == OutOfRange::clamp) x = std::clamp(x, g.lo, g.hi);
+    }
+    if (N != 0 || g.partition) {
+      policy.cell(i, x, partition_degrees(x, peaks + g.off, g.nt, g.peak0, g.peak_inv, g.a0, g.cl));
+    } else {
+      policy.terms(i, x);
+    }
+  }
+  return Status::ok;
+}
+
 // One cell of an output partition with min implication: on s in [0, 1] (z = p + w s) the set is
 // max(min(A, 1 - s), min(B, s)) = f + g - min(f, g), and min(min(A, 1 - s), min(B, s)) =
 // min(m, s, 1 - s) with m = min(A, B). Its area and its moment in s, in closed form; the general

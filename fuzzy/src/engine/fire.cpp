@@ -193,59 +193,59 @@ Status Engine::Impl::fuzzify_and_fire(std::span<const double> in, Ws& ws) const 
   bool none = false;  // some input has no nonzero term: no table rule fires
   const bool tabled = path != Path::general;
   const bool direct = path == Path::grid || path == Path::table_direct;
-  for (std::size_t i = 0; i < ni; ++i) {
-    double x = in[i];
-    const InputVariable& v = spec.inputs[i];
-    if (std::isnan(x)) return Status::nan_input;
-    if (x < v.min || x > v.max) {
-      if (input_oor[i] == OutOfRange::error) {
-        for (std::size_t j = i + 1; j < ni; ++j)  // a NaN input anywhere takes precedence
-          if (std::isnan(in[j])) return Status::nan_input;
-        return Status::out_of_range;
-      }
-      if (input_oor[i] == OutOfRange::clamp) x = std::clamp(x, v.min, v.max);
-    }
-    ws.x_[i] = x;
-    const std::size_t off = input_offset[i];
-    const std::size_t nt = v.terms.size();
-    double* d = ws.degrees_.data() + off;
-    const FlatTriangle* ft = flat.data() + off;
-    if (partition[i]) {
+  // Writes every term's degree to the workspace and, for the rule table, the nonzero terms.
+  struct Record {
+    const Impl& m;
+    Ws& ws;
+    std::size_t* nz;
+    std::size_t* count;
+    bool tabled;
+    bool& none;
+    void cell(std::size_t i, double x, detail::PartitionCell c) noexcept {
       // Only the two terms of x's cell can be nonzero (the others are 0, as membership() gives);
       // only the two written last time need clearing.
-      const detail::PartitionCell cell = detail::partition_degrees(x, peak.data() + off, nt, peak0[i], peak_inv[i],
-                                                                   ft[0].a, ft[nt - 1].c);
+      ws.x_[i] = x;
+      const std::size_t off = m.input_offset[i];
+      double* d = ws.degrees_.data() + off;
       const std::size_t was = ws.window_[i];
       d[was] = 0.0;
       d[was + 1] = 0.0;
-      ws.window_[i] = cell.k;
-      d[cell.k] = cell.lo;
-      d[cell.k + 1] = cell.hi;
-      std::size_t c = 0;
-      if (cell.lo > 0.0) nz[off + c++] = cell.k;
-      if (cell.hi > 0.0) nz[off + c++] = cell.k + 1;
-      count[i] = c;
-      if (c == 0) none = true;
-      continue;
+      ws.window_[i] = c.k;
+      d[c.k] = c.lo;
+      d[c.k + 1] = c.hi;
+      std::size_t k = 0;
+      if (c.lo > 0.0) nz[off + k++] = c.k;
+      if (c.hi > 0.0) nz[off + k++] = c.k + 1;
+      count[i] = k;
+      if (k == 0) none = true;
     }
-    for (std::size_t t = 0; t < nt; ++t) {
-      const FlatTriangle& tri = ft[t];
-      if (tri.is) {
-        d[t] = flat_triangle(x, tri.a, tri.b, tri.c);
-        continue;
-      }
-      const double mu = membership(v.terms[t].mf, x, eps);
-      d[t] = std::isnan(mu) ? 0.0 : mu;
-    }
-    if (tabled) {
-      std::size_t c = 0;
+    void terms(std::size_t i, double x) noexcept {
+      ws.x_[i] = x;
+      const std::size_t off = m.input_offset[i];
+      const std::size_t nt = m.spec.inputs[i].terms.size();
+      double* d = ws.degrees_.data() + off;
+      const FlatTriangle* ft = m.flat.data() + off;
       for (std::size_t t = 0; t < nt; ++t) {
-        if (d[t] > 0.0) nz[off + c++] = t;
+        const FlatTriangle& tri = ft[t];
+        if (tri.is) {
+          d[t] = flat_triangle(x, tri.a, tri.b, tri.c);
+          continue;
+        }
+        const double mu = membership(m.spec.inputs[i].terms[t].mf, x, m.eps);
+        d[t] = std::isnan(mu) ? 0.0 : mu;
       }
-      count[i] = c;
-      if (c == 0) none = true;
+      if (tabled) {
+        std::size_t c = 0;
+        for (std::size_t t = 0; t < nt; ++t) {
+          if (d[t] > 0.0) nz[off + c++] = t;
+        }
+        count[i] = c;
+        if (c == 0) none = true;
+      }
     }
-  }
+  } record{*this, ws, nz, count, tabled, none};
+  const Status st = detail::fuzzify<0>(input.data(), ni, in, peak.data(), record);
+  if (st != Status::ok) return st;
   ws.fired_count_ = 0;
   if (direct) std::fill(ws.slot_degree_.begin(), ws.slot_degree_.end(), 0.0);
   if (chained) std::fill(ws.out_degree_.begin(), ws.out_degree_.end(), 0.0);
@@ -326,30 +326,23 @@ template <std::size_t N>
 Status Engine::Impl::evaluate_grid(std::span<const double> in, double& value, const Ws& ws) const noexcept {
   constexpr std::size_t cap = N != 0 ? N : Grid::max_inputs;
   const std::size_t n = N != 0 ? N : grid.n;
-  const Grid::In* gin = grid.in.data();
-  const double* peaks = peak.data();
   double dlo[cap] = {}, dhi[cap] = {};  // per input: the degrees of terms k and k + 1 of its cell
-  std::size_t key = 0;        // the block's first key
-#pragma GCC unroll 6
-  for (std::size_t i = 0; i < n; ++i) {
-    const Grid::In& g = gin[i];
-    double x = in[i];
-    if (std::isnan(x)) return Status::nan_input;
-    if (x < g.lo || x > g.hi) {
-      if (g.oor == OutOfRange::error) {
-        for (std::size_t j = i + 1; j < n; ++j)  // a NaN input anywhere takes precedence
-          if (std::isnan(in[j])) return Status::nan_input;
-        return Status::out_of_range;
-      }
-      if (g.oor == OutOfRange::clamp) x = std::clamp(x, g.lo, g.hi);
+  // Keeps each cell's degrees and the block's first key; nothing is written to the workspace.
+  struct Block {
+    const detail::InputPlan* inputs;
+    double* lo;
+    double* hi;
+    std::size_t key = 0;
+    void cell(std::size_t i, double, detail::PartitionCell c) noexcept {
+      lo[i] = c.lo;
+      hi[i] = c.hi;
+      key += c.k * inputs[i].stride;
     }
-    const detail::PartitionCell cell =
-        detail::partition_degrees(x, peaks + g.off, g.nt, g.peak0, g.peak_inv, g.a0, g.cl);
-    dlo[i] = cell.lo;
-    dhi[i] = cell.hi;
-    const std::size_t k = cell.k;
-    key += k * g.stride;
-  }
+    void terms(std::size_t, double) noexcept {}  // not called: every grid input is a partition
+  } block{input.data(), dlo, dhi};
+  const Status st = detail::fuzzify<N>(input.data(), n, in, peak.data(), block);
+  if (st != Status::ok) return st;
+  const std::size_t key = block.key;
   // The conjunction (min) of every corner of the block, input 0 the most significant bit. A
   // corner with a zero degree fires nothing: max with 0 leaves its set's degree as it is.
   double cd[std::size_t{1} << cap];

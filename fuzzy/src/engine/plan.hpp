@@ -134,6 +134,17 @@ struct FlatTriangle {  // input terms that are finite triangles, evaluated witho
   double a = 0, b = 0, c = 0;
 };
 
+// An input as the fuzzification kernel reads it (evaluator.hpp, fuzzify): its range and rule, and
+// for a partition input the data of its cell search.
+struct InputPlan {
+  double lo, hi;                   // its range
+  double peak0, peak_inv;          // the search's guess (partition inputs)
+  double a0, cl;                   // a of its first triangle, c of its last (partition inputs)
+  std::size_t off, nt, stride;     // its first term, term count, rule-table stride
+  OutOfRange oor;
+  bool partition;
+};
+
 // The grid path: every input a partition, the rule table with at most one conclusion per key,
 // conjunction min, and one output with the fast closed-form centroid. Each input lies in one cell
 // [b_k, b_k+1] of its partition (terms k and k+1, either possibly 0), so only the 2^n keys of that
@@ -142,13 +153,6 @@ struct FlatTriangle {  // input terms that are finite triangles, evaluated witho
 struct Grid {
   static constexpr std::size_t max_inputs = 6;  // 64 corners
   static constexpr std::size_t max_slots = 32;
-  struct In {
-    double lo, hi;                   // its range
-    double peak0, peak_inv;          // the search's guess
-    double a0, cl;                   // a of its first triangle, c of its last
-    std::size_t off, nt, stride;     // its peaks in Plan::peak, term count, table stride
-    OutOfRange oor;
-  };
   struct Entry {
     double weight;
     std::uint32_t slot;              // == slots (a scratch degree nobody reads): no rule
@@ -163,7 +167,6 @@ struct Grid {
   std::size_t n = 0;                 // inputs
   std::size_t slots = 0;             // the output's consequent sets (all of the engine's)
   double out_lo = 0.0, out_hi = 0.0; // the output's range
-  std::vector<In> in;
   std::vector<Entry> by_key;
   std::vector<Cell> cell;
   std::array<std::size_t, std::size_t{1} << max_inputs> corner{};  // key offset per corner of
@@ -198,6 +201,7 @@ struct Plan {
   std::vector<unsigned char> partition;
   std::vector<double> peak;               // per input term: b of its triangle (partition inputs)
   std::vector<double> peak0, peak_inv;    // per partition input: first peak, (n - 1) / peak span
+  std::vector<InputPlan> input;           // per input, for the fuzzification kernel
 
   // Rules, lowered.
   std::vector<Instr> program;
