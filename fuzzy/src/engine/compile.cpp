@@ -190,7 +190,6 @@ void compile_functions(const EngineSpec& spec, Plan& m) {
 
 // Term offsets, the finite triangles, and which inputs are partitions.
 void plan_inputs(const EngineSpec& spec, Plan& m) {
-  for (const auto& v : spec.inputs) m.input_oor.push_back(v.out_of_range.value_or(spec.out_of_range));
   m.input_offset.resize(spec.inputs.size());
   for (std::size_t i = 0; i < spec.inputs.size(); ++i) {
     m.input_offset[i] = m.term_count;
@@ -214,13 +213,11 @@ void plan_inputs(const EngineSpec& spec, Plan& m) {
         if (!(g.is && f.b < g.b && g.a == f.b && f.c == g.b)) part = false;
       }
     }
-    m.partition.push_back(part ? 1 : 0);
-    m.peak0.push_back(part ? m.flat[off].b : 0.0);
+    const double peak0 = part ? m.flat[off].b : 0.0;
     double inv = part ? static_cast<double>(nt - 1) / (m.flat[off + nt - 1].b - m.flat[off].b) : 0.0;
     if (!std::isfinite(inv)) inv = 0.0;  // only a guess: the search corrects it
-    m.peak_inv.push_back(inv);
-    m.input.push_back({spec.inputs[i].min, spec.inputs[i].max, m.peak0[i], inv, m.flat[off].a,
-                       m.flat[off + nt - 1].c, off, nt, 0, m.input_oor[i], part});
+    m.input.push_back({spec.inputs[i].min, spec.inputs[i].max, peak0, inv, m.flat[off].a, m.flat[off + nt - 1].c,
+                       off, nt, 0, spec.inputs[i].out_of_range.value_or(spec.out_of_range), part});
   }
 }
 
@@ -553,7 +550,7 @@ bool plan_grid(const EngineSpec& spec, Plan& m) {
                   m.fire == 0.0 && m.eps == 0.0 && spec.outputs.size() == 1 && ni >= 1 &&
                   ni <= Grid::max_inputs && m.slots.size() <= Grid::max_slots && !m.chained &&
                   !m.degree_hedges &&
-                  std::all_of(m.partition.begin(), m.partition.end(), [](unsigned char p) { return p != 0; });
+                  std::all_of(m.input.begin(), m.input.end(), [](const InputPlan& in) { return in.partition; });
   if (!ok) return false;
   g.n = ni;
   g.slots = m.slots.size();

@@ -193,14 +193,11 @@ struct Plan {
   // Inputs.
   std::vector<std::size_t> input_offset;  // per input: its first term in the term degrees
   std::size_t term_count = 0;
-  std::vector<OutOfRange> input_oor;      // per input: its out-of-range rule
   std::vector<FlatTriangle> flat;         // per input term
-  // Per input: its terms are finite triangles forming a partition (peaks strictly increasing, each
-  // peak at its neighbours' feet: a_{k+1} = b_k, c_k = b_{k+1}), so at most the two terms around x
-  // are nonzero, found by a search over the peaks.
-  std::vector<unsigned char> partition;
   std::vector<double> peak;               // per input term: b of its triangle (partition inputs)
-  std::vector<double> peak0, peak_inv;    // per partition input: first peak, (n - 1) / peak span
+  // Per input. A partition input's terms are finite triangles forming a partition (peaks strictly
+  // increasing, each peak at its neighbours' feet: a_{k+1} = b_k, c_k = b_{k+1}), so at most the
+  // two terms around x are nonzero, found by a search over the peaks.
   std::vector<InputPlan> input;           // per input, for the fuzzification kernel
 
   // Rules, lowered.
