@@ -1,8 +1,8 @@
 // Stage 2 of the evaluator: fuzzification and firing. Two paths run the same kernels: the
 // general path (any plan; it leaves the degrees and activations in the workspace for trace) and the
-// grid path (Path::grid; only the block of keys around the inputs, nothing written). Both fuzzify a
-// partition input through partition_degrees and sum output cells through partition_cell, so they
-// agree to the bit.
+// grid path (Path::grid; only the block of keys around the inputs, nothing written). Both fuzzify
+// through detail::fuzzify (a policy each: Record and Block) and sum output cells through
+// partition_cell, so they agree to the bit.
 #include <algorithm>
 #include <cmath>
 #include <type_traits>
