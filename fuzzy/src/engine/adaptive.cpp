@@ -100,8 +100,10 @@ void Engine::Impl::walk_adaptive(std::size_t o, Ws& ws, std::size_t n, Visitor& 
   double* S = ws.stack2_.data();
   const std::size_t cap = ws.stack2_.size() / 2;
   // A bound on the work: an integrand whose error estimate is not finite (NaN memberships) or never
-  // meets the tolerance would otherwise be bisected down to the last bit everywhere.
-  std::size_t budget = 1u << 13;
+  // meets the tolerance would otherwise be bisected down to the last bit everywhere. Each bisection
+  // evaluates the n activated sets at 15 nodes, so the budget keeps that to about 2^17 membership
+  // evaluations per output (at least 64 bisections).
+  std::size_t budget = std::max<std::size_t>(64, (std::size_t{1} << 17) / (15 * std::max<std::size_t>(n, 1)));
   for (std::size_t j = 0; j + 1 < np; ++j) {
     std::size_t sp = 0;
     S[0] = P[j];
