@@ -246,6 +246,20 @@ TEST_CASE("defined behaviour: out of range, NaN, infinity, no rule fired", "[fuz
   }
 }
 
+TEST_CASE("sampled modes: a fired set that no sample sees gives the output's default", "[fuzzy][engine][sampled]") {
+  // A triangle of width 2e-4 centred on 0.5002: fuzzylite's midpoints 0.005 + 0.01 i and Octave's
+  // linspace(0, 1, 101) both step over it, so the sampled area is 0 although the rule fires fully.
+  EngineSpec s = one_input({{"A", Triangle{0.5001, 0.5002, 0.5003}}}, 0, 1, "if x is all then y is A\n");
+  s.outputs[0].default_value = 0.25;
+  for (const Defuzzifier d : {Defuzzifier::centroid, Defuzzifier::bisector}) {
+    s.outputs[0].defuzzifier = d;
+    const Engine exact(s);
+    CHECK_THAT(eval1(exact, 0.3), WithinAbs(0.5002, 1e-12));  // symmetric set: centroid = bisector = apex
+    CHECK(eval1(exact.with_integration(Integration::fuzzylite), 0.3) == 0.25);
+    CHECK(eval1(exact.with_integration(Integration::octave), 0.3) == 0.25);
+  }
+}
+
 TEST_CASE("validation errors at build time", "[fuzzy][engine][validation]") {
   EngineSpec s = one_input({{"A", Triangle{0, 1, 2}}}, 0, 2, "if x is hi then y is A\n");
   SECTION("empty range") {
