@@ -173,13 +173,12 @@ fuzzy::EngineSpec rules343_spec() {
   for (const char* v : {"x1", "x2", "x3"}) s.inputs.push_back({v, -1.0, 1.0, terms()});
   s.outputs.push_back({"u", -1.0, 1.0, terms()});
   s.outputs[0].default_value = 0.0;
-  using fuzzy::Step;
+  using fuzzy::Condition;
   for (std::size_t i = 0; i < 7; ++i) {
     for (std::size_t j = 0; j < 7; ++j) {
       for (std::size_t k = 0; k < 7; ++k) {
         fuzzy::Rule r;
-        r.antecedent = {Step::prop({0, i}), Step::prop({1, j}), Step::op(fuzzy::Connective::and_),
-                        Step::prop({2, k}), Step::op(fuzzy::Connective::and_)};
+        r.antecedent = Condition::is(0, i) && Condition::is(1, j) && Condition::is(2, k);
         r.consequent = {{0, (i + j + k + 1) / 3}};
         s.rules.push_back(std::move(r));
       }

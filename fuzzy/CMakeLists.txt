@@ -1,8 +1,7 @@
 find_package(Boost 1.74 REQUIRED)  # property_tree (header-only)
 find_package(Threads REQUIRED)     # Engine::evaluate_batch
 
-file(GLOB fuzzy_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*.cpp)
+file(GLOB_RECURSE fuzzy_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(fuzzy ${fuzzy_sources})
 add_library(fuzzy::fuzzy ALIAS fuzzy)
 target_include_directories(fuzzy PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

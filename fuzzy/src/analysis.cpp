@@ -94,20 +94,13 @@ std::string rule_text(const Rule& r, const EngineSpec& spec) {
 }
 
 bool well_formed(const Rule& r, const EngineSpec& spec) {
-  int depth = 0;
-  for (const Step& s : r.antecedent) {
-    if (s.kind == Step::Kind::proposition) {
-      if (s.proposition.variable >= spec.inputs.size()) return false;
-      if (s.proposition.term != no_term &&
-          s.proposition.term >= spec.inputs[s.proposition.variable].terms.size())
-        return false;
-      ++depth;
-    } else {
-      if (depth < 2) return false;
-      --depth;
-    }
-  }
-  if (depth != 1) return false;
+  bool ok = true;
+  r.antecedent.for_each([&](const Proposition& p) {
+    if (p.variable >= spec.inputs.size() ||
+        (p.term != no_term && p.term >= spec.inputs[p.variable].terms.size()))
+      ok = false;
+  });
+  if (!ok) return false;
   return std::all_of(r.consequent.begin(), r.consequent.end(), [&](const Conclusion& c) {
     return c.variable < spec.outputs.size() && c.term < spec.outputs[c.variable].terms.size();
   });
@@ -171,30 +164,21 @@ class FireCheck {
 
   /// True when the antecedent is 0 for every input (nullopt-free: unknown counts as "can fire").
   bool never_fires(const Rule& r) const {
-    std::vector<std::optional<Boxes>> stack;
-    for (const Step& s : r.antecedent) {
-      if (s.kind == Step::Kind::proposition) {
-        stack.emplace_back(proposition(s.proposition));
-        continue;
-      }
-      std::optional<Boxes> b = std::move(stack.back());
-      stack.pop_back();
-      std::optional<Boxes> a = std::move(stack.back());
-      stack.pop_back();
-      if (!a || !b) {
-        stack.emplace_back(std::nullopt);
-      } else if (s.connective == Connective::and_) {
-        stack.push_back(conjunction(*a, *b));
-      } else {
-        Boxes u = std::move(*a);
-        for (Box& x : *b) u.push_back(std::move(x));
-        if (u.size() > max_boxes)
-          stack.emplace_back(std::nullopt);
-        else
-          stack.emplace_back(std::move(u));
-      }
-    }
-    return stack.size() == 1 && stack.back() && stack.back()->empty();
+    const std::optional<Boxes> b = nonzero(r.antecedent);
+    return b && b->empty();
+  }
+
+  /// The condition's nonzero set, or nullopt when it is too complex to tell.
+  std::optional<Boxes> nonzero(const Condition& c) const {
+    if (c.is_proposition()) return proposition(c.proposition());
+    std::optional<Boxes> a = nonzero(c.left());
+    std::optional<Boxes> b = nonzero(c.right());
+    if (!a || !b) return std::nullopt;
+    if (c.connective() == Connective::and_) return conjunction(*a, *b);
+    Boxes u = std::move(*a);
+    for (Box& x : *b) u.push_back(std::move(x));
+    if (u.size() > max_boxes) return std::nullopt;
+    return u;
   }
 
  private:
@@ -228,35 +212,28 @@ std::string render(const Expr& e) {
   return s + ")";
 }
 
-std::string antecedent_key(const Rule& r) {
-  std::vector<Expr> stack;
-  for (const Step& s : r.antecedent) {
-    if (s.kind == Step::Kind::proposition) {
-      const Proposition& p = s.proposition;
-      Expr leaf;
-      leaf.text = std::to_string(p.variable) + ":" +
-                  (p.term == no_term ? std::string("*") : std::to_string(p.term)) + ":" + hedge_key(p.hedges);
-      stack.push_back(std::move(leaf));
-      continue;
-    }
-    Expr b = std::move(stack.back());
-    stack.pop_back();
-    Expr a = std::move(stack.back());
-    stack.pop_back();
-    Expr n;
-    n.leaf = false;
-    n.connective = s.connective;
-    for (Expr* x : {&a, &b}) {
-      if (!x->leaf && x->connective == s.connective) {
-        for (Expr& k : x->kids) n.kids.push_back(std::move(k));
-      } else {
-        n.kids.push_back(std::move(*x));
-      }
-    }
-    stack.push_back(std::move(n));
+Expr expression(const Condition& c) {
+  Expr n;
+  if (c.is_proposition()) {
+    const Proposition& p = c.proposition();
+    n.text = std::to_string(p.variable) + ":" + (p.term == no_term ? std::string("*") : std::to_string(p.term)) +
+             ":" + hedge_key(p.hedges);
+    return n;
   }
-  return render(stack.back());
+  n.leaf = false;
+  n.connective = c.connective();
+  for (const Condition* operand : {&c.left(), &c.right()}) {
+    Expr x = expression(*operand);
+    if (!x.leaf && x.connective == n.connective) {
+      for (Expr& k : x.kids) n.kids.push_back(std::move(k));
+    } else {
+      n.kids.push_back(std::move(x));
+    }
+  }
+  return n;
 }
+
+std::string antecedent_key(const Rule& r) { return render(expression(r.antecedent)); }
 
 std::string consequent_key(const Rule& r) {
   std::vector<std::string> parts;
@@ -293,11 +270,9 @@ void check_unused_input_terms(const EngineSpec& spec, std::vector<Diagnostic>& o
   std::vector<std::vector<bool>> used;
   for (const InputVariable& v : spec.inputs) used.emplace_back(v.terms.size(), false);
   for (const Rule& r : spec.rules) {
-    for (const Step& s : r.antecedent) {
-      if (s.kind == Step::Kind::proposition && s.proposition.variable < used.size() &&
-          s.proposition.term < used[s.proposition.variable].size())
-        used[s.proposition.variable][s.proposition.term] = true;
-    }
+    r.antecedent.for_each([&](const Proposition& p) {
+      if (p.variable < used.size() && p.term < used[p.variable].size()) used[p.variable][p.term] = true;
+    });
   }
   for (std::size_t i = 0; i < spec.inputs.size(); ++i) {
     for (std::size_t t = 0; t < spec.inputs[i].terms.size(); ++t) {
@@ -339,15 +314,14 @@ void check_rules(const EngineSpec& spec, std::vector<Diagnostic>& out) {
     } else if (fire.never_fires(r)) {
       std::string why =
           "no input makes its antecedent nonzero (propositions on the same input with disjoint supports)";
-      for (const Step& s : r.antecedent) {
-        if (s.kind != Step::Kind::proposition) continue;
-        if (fire.proposition(s.proposition).empty()) {
-          const InputVariable& v = spec.inputs[s.proposition.variable];
-          why = "'" + proposition_text(s.proposition, spec) + "' is 0 over the whole range [" +
-                short_number(v.min) + ", " + short_number(v.max) + "] of " + v.name;
-          break;
-        }
-      }
+      bool found = false;
+      r.antecedent.for_each([&](const Proposition& p) {
+        if (found || !fire.proposition(p).empty()) return;
+        found = true;
+        const InputVariable& v = spec.inputs[p.variable];
+        why = "'" + proposition_text(p, spec) + "' is 0 over the whole range [" + short_number(v.min) +
+              ", " + short_number(v.max) + "] of " + v.name;
+      });
       out.push_back({Diagnostic::Kind::rule_never_fires, "rule can never fire: " + why, r.where});
     }
 
@@ -385,12 +359,12 @@ void check_rules(const EngineSpec& spec, std::vector<Diagnostic>& out) {
 void check_table(const EngineSpec& spec, std::vector<Diagnostic>& out) {
   if (spec.inputs.size() != 2 || spec.rules.empty()) return;
   for (const Rule& r : spec.rules) {
-    const auto& a = r.antecedent;
-    if (a.size() != 3 || a[0].kind != Step::Kind::proposition || a[1].kind != Step::Kind::proposition ||
-        a[2].kind != Step::Kind::connective || a[2].connective != Connective::and_)
+    const Condition& a = r.antecedent;
+    if (a.is_proposition() || a.connective() != Connective::and_ || !a.left().is_proposition() ||
+        !a.right().is_proposition())
       return;
-    const Proposition& p = a[0].proposition;
-    const Proposition& q = a[1].proposition;
+    const Proposition& p = a.left().proposition();
+    const Proposition& q = a.right().proposition();
     if (p.variable == q.variable || !p.hedges.empty() || !q.hedges.empty() || p.term == no_term ||
         q.term == no_term)
       return;
@@ -406,8 +380,8 @@ void check_table(const EngineSpec& spec, std::vector<Diagnostic>& out) {
                                          [&](const Conclusion& c) { return c.variable == o; });
       if (!concludes) continue;
       concluded = true;
-      const Proposition& p = r.antecedent[0].proposition;
-      const Proposition& q = r.antecedent[1].proposition;
+      const Proposition& p = r.antecedent.left().proposition();
+      const Proposition& q = r.antecedent.right().proposition();
       const std::size_t i = p.variable == 0 ? p.term : q.term;
       const std::size_t j = p.variable == 0 ? q.term : p.term;
       if (i < covered.size() && j < covered[i].size()) covered[i][j] = true;
@@ -580,13 +554,6 @@ Surface sample_surface(const Engine& engine, int grid) {
     }
   }
   return s;
-}
-
-std::string format_number(double v) {
-  if (std::isnan(v)) return "nan";
-  char buf[64];
-  const auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  return ec == std::errc() ? std::string(buf, ptr) : short_number(v, 17);
 }
 
 std::string summary(const EngineSpec& spec) {

@@ -16,6 +16,7 @@
 #include "fuzzy/error.hpp"
 #include "fuzzy/expression.hpp"
 #include "fuzzy/rule_parser.hpp"
+#include "rule_lowering.hpp"
 
 namespace fuzzy {
 namespace {
@@ -695,7 +696,6 @@ Engine::Engine(EngineSpec spec) {
     if (!(r.weight >= 0.0 && r.weight <= 1.0)) {
       throw rule_error(r, "rule weight must be in [0, 1], got " + std::to_string(r.weight));
     }
-    if (r.antecedent.empty()) throw rule_error(r, "rule has no antecedent");
     if (r.consequent.empty()) throw rule_error(r, "rule has no conclusion");
     Impl::CompiledRule cr{m.program.size(), 0, r.weight, m.concl_slot.size(), 0};
     cr.spec_index = rule_index;
@@ -703,7 +703,7 @@ Engine::Engine(EngineSpec spec) {
     cr.disjunction = block && block->disjunction ? *block->disjunction : spec.disjunction;
     const TNorm implication = block && block->implication ? *block->implication : spec.implication;
     std::size_t depth = 0;
-    for (const Step& s : r.antecedent) {
+    for (const Step& s : lower(r.antecedent)) {
       Impl::Instr ins{s.kind, s.connective};
       if (s.kind == Step::Kind::proposition) {
         const Proposition& p = s.proposition;

@@ -1,5 +1,7 @@
 #include "fuzzy/hedge.hpp"
 
+#include "fuzzy/number.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <string>
@@ -35,9 +37,7 @@ std::string_view name(Hedge h) noexcept {
 
 std::string to_string(Hedge h) {
   if (h.kind() != Hedge::pow_) return std::string(name(h));
-  char buf[64];
-  const auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, h.exponent());
-  return "power(" + std::string(buf, ec == std::errc() ? ptr : buf) + ")";
+  return "power(" + format_number(h.exponent()) + ")";
 }
 
 double apply_inverse(Hedge h, double w) noexcept {

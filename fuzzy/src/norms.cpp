@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "fuzzy/error.hpp"
+#include "io/names.hpp"
 #include "text.hpp"
 
 namespace fuzzy {
@@ -85,32 +86,7 @@ constexpr std::array<std::pair<std::string_view, SNorm>, 26> snorm_names{{
 TNorm parse_tnorm(std::string_view n) { return parse_name("t-norm", n, tnorm_names); }
 SNorm parse_snorm(std::string_view n) { return parse_name("s-norm", n, snorm_names); }
 
-std::string_view name(TNorm t) noexcept {
-  switch (t) {
-    case TNorm::minimum: return "minimum";
-    case TNorm::product: return "product";
-    case TNorm::bounded_difference: return "bounded_difference";
-    case TNorm::drastic: return "drastic";
-    case TNorm::einstein: return "einstein";
-    case TNorm::hamacher: return "hamacher";
-    case TNorm::nilpotent_minimum: return "nilpotent_minimum";
-  }
-  return "minimum";
-}
-
-std::string_view name(SNorm s) noexcept {
-  switch (s) {
-    case SNorm::maximum: return "maximum";
-    case SNorm::probabilistic_sum: return "probabilistic_sum";
-    case SNorm::bounded_sum: return "bounded_sum";
-    case SNorm::drastic: return "drastic";
-    case SNorm::einstein: return "einstein";
-    case SNorm::hamacher: return "hamacher";
-    case SNorm::nilpotent_maximum: return "nilpotent_maximum";
-    case SNorm::normalized_sum: return "normalized_sum";
-    case SNorm::unbounded_sum: return "unbounded_sum";
-  }
-  return "maximum";
-}
+std::string_view name(TNorm t) noexcept { return names::name_of(names::tnorms, &names::Row<TNorm>::ours, t); }
+std::string_view name(SNorm s) noexcept { return names::name_of(names::snorms, &names::Row<SNorm>::ours, s); }
 
 }  // namespace fuzzy

@@ -3,6 +3,8 @@
 /// a lexer that keeps positions, and a recursive-descent parser emitting postfix antecedents.
 #include "fuzzy/rule_parser.hpp"
 
+#include "fuzzy/number.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -16,6 +18,7 @@
 #include <system_error>
 #include <utility>
 #include <vector>
+#include "io/lex.hpp"
 #include "text.hpp"
 
 namespace fuzzy {
@@ -28,9 +31,10 @@ namespace {
 using detail::iequal;
 using detail::lower;
 
-bool is_letter(char c) noexcept { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_'; }
-bool is_digit(char c) noexcept { return c >= '0' && c <= '9'; }
-bool is_space(char c) noexcept { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+using lex::is_digit;
+using lex::is_letter;
+using lex::is_space;
+using lex::to_int;
 
 /// Hedge keywords, in the order of fuzzy::Hedge.
 struct HedgeName {
@@ -48,7 +52,6 @@ std::optional<Hedge> hedge_keyword(std::string_view word) noexcept {
   return std::nullopt;
 }
 
-std::string hedge_text(Hedge h) { return to_string(h); }
 
 /// Reserved words (case-insensitive): they cannot be variable or term names.
 bool is_keyword(std::string_view word) noexcept {
@@ -58,12 +61,6 @@ bool is_keyword(std::string_view word) noexcept {
   return hedge_keyword(word).has_value();
 }
 
-/// Shortest text that reads back to the same double.
-std::string format_number(double x) {
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, x);
-  return std::string(buffer, result.ptr);
-}
 
 template <class Variable>
 std::vector<std::string> names_of(std::span<const Variable> variables) {
@@ -117,12 +114,6 @@ struct Token {
   int end_column = 1;     ///< one past the last byte
   std::string message{};  ///< for invalid tokens: the lexer's error
 };
-
-int to_int(std::size_t n) noexcept {
-  return n >= static_cast<std::size_t>(std::numeric_limits<int>::max())
-             ? std::numeric_limits<int>::max()
-             : static_cast<int>(n);
-}
 
 /// "unexpected character" message, naming non-ASCII characters by their code point.
 std::string bad_character(std::string_view line, std::size_t i, std::size_t& length) {
@@ -265,13 +256,6 @@ void lex(std::string_view text, std::vector<std::string_view>& lines, std::vecto
   }
 }
 
-std::string describe(const Token& t) {
-  switch (t.kind) {
-    case Kind::newline: return "the end of the line";
-    case Kind::end_of_file: return "the end of the file";
-    default: return "'" + std::string(t.text) + "'";
-  }
-}
 
 // ---------------------------------------------------------------------------------------------
 // Parser
@@ -280,9 +264,9 @@ constexpr int max_depth = 200;  // parentheses nesting (keeps the recursion boun
 
 class Parser {
  public:
-  Parser(std::string_view text, std::string_view file, std::span<const InputVariable> inputs,
+  Parser(std::string_view text, const RulePlacement& placement, std::span<const InputVariable> inputs,
          std::span<const OutputVariable> outputs)
-      : file_(file), inputs_(inputs), outputs_(outputs) {
+      : place_(placement), inputs_(inputs), outputs_(outputs) {
     lex(text, lines_, tokens_);
   }
 
@@ -336,14 +320,49 @@ class Parser {
     return t.kind == Kind::identifier && !is_keyword(t.text);
   }
 
+  std::string describe(const Token& t) const {
+    switch (t.kind) {
+      case Kind::newline: return std::string(place_.line_end);
+      case Kind::end_of_file: return std::string(place_.text_end);
+      default: return "'" + std::string(t.text) + "'";
+    }
+  }
+
+  /// The file position of line `line`, column `column` (1-based) of the text.
   SourceLocation location(int line, int column) const {
+    const std::string_view text_line =
+        line >= 1 && static_cast<std::size_t>(line) <= lines_.size() ? lines_[static_cast<std::size_t>(line - 1)]
+                                                                      : std::string_view{};
     SourceLocation where;
-    where.file = std::string(file_);
-    where.line = line;
-    where.column = column;
-    if (line >= 1 && static_cast<std::size_t>(line) <= lines_.size())
-      where.line_text = std::string(lines_[static_cast<std::size_t>(line - 1)]);
+    where.file = place_.start.file;
+    if (!place_.pieces.empty()) {
+      const std::size_t line_offset =
+          text_line.data() ? static_cast<std::size_t>(text_line.data() - lines_.front().data()) : 0;
+      const std::size_t c = static_cast<std::size_t>(std::max(column, 1) - 1) + line_offset;
+      for (const RulePlacement::Piece& p : place_.pieces) {
+        if (c >= p.end) continue;
+        where.line = p.line;
+        where.column = p.column + (p.verbatim && c >= p.begin ? to_int(c - p.begin) : 0);
+        if (place_.line_text) where.line_text = place_.line_text(where.line);
+        return where;
+      }
+      return place_.end;
+    }
+    if (place_.start.line <= 0) {  // the file's positions are unknown: positions in the text
+      where.line = line;
+      where.column = column;
+      where.line_text = std::string(text_line);
+      return where;
+    }
+    where.line = place_.start.line + line - 1;
+    where.column = line == 1 ? place_.start.column + column - 1 : column;
+    where.line_text = line == 1 && !place_.start.line_text.empty() ? place_.start.line_text : std::string(text_line);
     return where;
+  }
+  /// "line L, column C" of a token, in the file.
+  std::string position_text(const Token& t) const {
+    const SourceLocation at = location(t);
+    return "line " + std::to_string(at.line) + ", column " + std::to_string(at.column);
   }
   SourceLocation location(const Token& t) const { return location(t.line, t.column); }
 
@@ -448,7 +467,7 @@ class Parser {
     Rule rule;
     rule.where = location(if_token);
 
-    parse_disjunction(rule.antecedent, 0);
+    rule.antecedent = parse_disjunction(0);
     {
       const Token& t = peek(true);
       if (t.kind == Kind::rparen) fail(t, "unbalanced parentheses: ')' without a matching '('");
@@ -478,43 +497,42 @@ class Parser {
       if (t.kind == Kind::newline || t.kind == Kind::end_of_file) break;
       if (keyword(t, "or")) fail(t, "conclusions are joined with 'and', not 'or'");
       fail(t, "unexpected " + describe(t) +
-                  " after the conclusion; expected 'and', 'with' or the end of the line");
+                  " after the conclusion; expected 'and', 'with' or " + std::string(place_.line_end));
     }
     rule.text = source_text(first, pos_ - 1);
     return rule;
   }
 
-  void parse_disjunction(std::vector<Step>& out, int depth) {
-    parse_conjunction(out, depth);
+  Condition parse_disjunction(int depth) {
+    Condition out = parse_conjunction(depth);
     while (keyword(peek(true), "or")) {
       take(true);
-      parse_conjunction(out, depth);
-      out.push_back(Step::op(Connective::or_));
+      out = Condition::or_(std::move(out), parse_conjunction(depth));
     }
+    return out;
   }
 
-  void parse_conjunction(std::vector<Step>& out, int depth) {
-    parse_primary(out, depth);
+  Condition parse_conjunction(int depth) {
+    Condition out = parse_primary(depth);
     while (keyword(peek(true), "and")) {
       take(true);
-      parse_primary(out, depth);
-      out.push_back(Step::op(Connective::and_));
+      out = Condition::and_(std::move(out), parse_primary(depth));
     }
+    return out;
   }
 
-  void parse_primary(std::vector<Step>& out, int depth) {
+  Condition parse_primary(int depth) {
     const Token& t = peek(true);
     if (t.kind == Kind::lparen) {
       if (depth >= max_depth) fail(t, "parentheses nested too deeply (more than 200 levels)");
       const Token& open = take(true);
-      parse_disjunction(out, depth + 1);
+      Condition inner = parse_disjunction(depth + 1);
       const Token& close = peek(true);
       if (close.kind != Kind::rparen)
         fail(close, "unbalanced parentheses: missing ')' before " + describe(close) +
-                        " to close the '(' at line " + std::to_string(open.line) + ", column " +
-                        std::to_string(open.column));
+                        " to close the '(' at " + position_text(open));
       take(true);
-      return;
+      return inner;
     }
     // Inside parentheses a ')' here closes them: "()" lacks a condition, it is not unbalanced.
     if (t.kind == Kind::rparen && depth == 0) fail(t, "unbalanced parentheses: ')' without a matching '('");
@@ -531,7 +549,7 @@ class Parser {
     if (!term) p.term = no_term;
     else if (output) p.term = resolve_term(*term, outputs_[p.variable], "output");
     else p.term = resolve_term(*term, inputs_[p.variable], "input");
-    out.push_back(Step::prop(std::move(p)));
+    return Condition(std::move(p));
   }
 
   void parse_conclusion(std::vector<Conclusion>& out) {
@@ -572,8 +590,7 @@ class Parser {
     take(true);
     const Token& close = peek(true);
     if (close.kind != Kind::rparen)
-      fail(close, "missing ')' to close the 'power(' at line " + std::to_string(open.line) +
-                      ", column " + std::to_string(open.column) + ", found " + describe(close));
+      fail(close, "missing ')' to close the 'power(' at " + position_text(open) + ", found " + describe(close));
     take(true);
     return Hedge::power(e);
   }
@@ -640,7 +657,7 @@ class Parser {
     const OutputVariable& output = outputs_[out_var];
     const auto missing_end = [&](const Token& t) {
       if (t.kind == Kind::end_of_file) fail(table, "table without 'end' (the file ends inside it)");
-      fail(t, "missing 'end' of the table started at line " + std::to_string(table.line));
+      fail(t, "missing 'end' of the table started at line " + std::to_string(location(table).line));
     };
 
     // Header row: the column terms.
@@ -660,7 +677,7 @@ class Parser {
         for (std::size_t k = 0; k < columns.size(); ++k)
           if (columns[k] == term)
             fail(t, "duplicate column '" + std::string(t.text) + "' in the table's header row (first at column " +
-                        std::to_string(column_at[k]) + ")");
+                        std::to_string(location(t.line, column_at[k]).column) + ")");
         columns.push_back(term);
         column_at.push_back(t.column);
         take(false);
@@ -685,7 +702,7 @@ class Parser {
       for (std::size_t k = 0; k < seen_rows.size(); ++k)
         if (seen_rows[k] == row)
           fail(head, "duplicate row '" + std::string(head.text) + "' in the table (first at line " +
-                         std::to_string(seen_at[k]) + ")");
+                         std::to_string(location(seen_at[k], 1).line) + ")");
       seen_rows.push_back(row);
       seen_at.push_back(head.line);
       take(false);
@@ -714,8 +731,7 @@ class Parser {
         const std::size_t term = resolve_term(cell, output, "output");
         const std::size_t col = columns[count];
         Rule rule;
-        rule.antecedent = {Step::prop({row_var, row, {}}), Step::prop({col_var, col, {}}),
-                           Step::op(Connective::and_)};
+        rule.antecedent = Condition::is(row_var, row) && Condition::is(col_var, col);
         rule.consequent = {Conclusion{out_var, term, {}}};
         rule.weight = weight;
         rule.where = location(cell);
@@ -729,7 +745,7 @@ class Parser {
     }
   }
 
-  std::string_view file_;
+  const RulePlacement& place_;
   std::span<const InputVariable> inputs_;
   std::span<const OutputVariable> outputs_;
   std::vector<std::string_view> lines_;
@@ -737,30 +753,21 @@ class Parser {
   std::size_t pos_ = 0;
 };
 
-// ---------------------------------------------------------------------------------------------
-// Writing rules back
-
-std::string proposition_text(const std::string& variable, const std::vector<Hedge>& hedges,
-                             const std::string* term) {
-  std::string out = variable + " is";
-  bool ends_with_any = false;
-  for (Hedge h : hedges) {
-    out += ' ';
-    out += hedge_text(h);
-    ends_with_any = h == Hedge::any;
-  }
-  if (term) out += " " + *term;
-  else if (!ends_with_any) out += " any";
-  return out;
-}
-
 }  // namespace
+
+std::vector<Rule> parse_rules(std::string_view text, const RulePlacement& placement,
+                              std::span<const InputVariable> inputs,
+                              std::span<const OutputVariable> outputs) {
+  Parser parser(text, placement, inputs, outputs);
+  return parser.parse_file();
+}
 
 std::vector<Rule> parse_rules(std::string_view text, std::string_view file,
                               std::span<const InputVariable> inputs,
                               std::span<const OutputVariable> outputs) {
-  Parser parser(text, file, inputs, outputs);
-  return parser.parse_file();
+  RulePlacement placement;
+  placement.start.file = std::string(file);
+  return parse_rules(text, placement, inputs, outputs);
 }
 
 std::vector<Rule> read_rules(const std::string& path, std::span<const InputVariable> inputs,
@@ -773,65 +780,6 @@ std::vector<Rule> read_rules(const std::string& path, std::span<const InputVaria
   content << in.rdbuf();
   if (in.bad()) throw Error("cannot read file '" + path + "'");
   return parse_rules(content.str(), path, inputs, outputs);
-}
-
-std::string to_string(const Rule& rule, std::span<const InputVariable> inputs,
-                      std::span<const OutputVariable> outputs) {
-  // Postfix to infix: each stack entry keeps its precedence (1 = or, 2 = and, 3 = proposition).
-  // Connectives are left-associative, so a right operand of the same precedence is parenthesised
-  // ("a and (b and c)"); that keeps parse(to_string(r)) identical to r.
-  struct Part {
-    std::string text;
-    int precedence;
-  };
-  std::vector<Part> stack;
-  for (const Step& step : rule.antecedent) {
-    if (step.kind == Step::Kind::proposition) {
-      const Proposition& p = step.proposition;
-      const std::size_t count = p.output ? outputs.size() : inputs.size();
-      const char* kind = p.output ? "output" : "input";
-      if (p.variable >= count)
-        throw Error("rule refers to " + std::string(kind) + " " + std::to_string(p.variable) +
-                    " but there are " + std::to_string(count) + " " + kind + "s", rule.where);
-      const std::string& vname = p.output ? outputs[p.variable].name : inputs[p.variable].name;
-      const std::size_t terms = p.output ? outputs[p.variable].terms.size() : inputs[p.variable].terms.size();
-      if (p.term != no_term && p.term >= terms)
-        throw Error("rule refers to term " + std::to_string(p.term) + " of " + kind + " '" + vname +
-                    "', which has " + std::to_string(terms) + " terms", rule.where);
-      const std::string* tname = p.term == no_term ? nullptr
-                                 : p.output ? &outputs[p.variable].terms[p.term].name
-                                            : &inputs[p.variable].terms[p.term].name;
-      stack.push_back({proposition_text(vname, p.hedges, tname), 3});
-      continue;
-    }
-    if (stack.size() < 2) throw Error("malformed rule antecedent (a connective lacks an operand)", rule.where);
-    Part right = std::move(stack.back());
-    stack.pop_back();
-    Part left = std::move(stack.back());
-    stack.pop_back();
-    const int precedence = step.connective == Connective::and_ ? 2 : 1;
-    if (left.precedence < precedence) left.text = "(" + left.text + ")";
-    if (right.precedence <= precedence) right.text = "(" + right.text + ")";
-    stack.push_back({left.text + (precedence == 2 ? " and " : " or ") + right.text, precedence});
-  }
-  if (stack.size() != 1) throw Error("malformed rule antecedent (not a single condition)", rule.where);
-  if (rule.consequent.empty()) throw Error("rule has no conclusion", rule.where);
-
-  std::string out = "if " + stack.back().text + " then ";
-  for (std::size_t i = 0; i < rule.consequent.size(); ++i) {
-    const Conclusion& c = rule.consequent[i];
-    if (c.variable >= outputs.size())
-      throw Error("rule refers to output " + std::to_string(c.variable) + " but there are " +
-                  std::to_string(outputs.size()) + " outputs", rule.where);
-    const OutputVariable& v = outputs[c.variable];
-    if (c.term >= v.terms.size())
-      throw Error("rule refers to term " + std::to_string(c.term) + " of output '" + v.name +
-                  "', which has " + std::to_string(v.terms.size()) + " terms", rule.where);
-    if (i > 0) out += " and ";
-    out += proposition_text(v.name, c.hedges, &v.terms[c.term].name);
-  }
-  if (rule.weight != 1.0) out += " with " + format_number(rule.weight);
-  return out;
 }
 
 }  // namespace fuzzy

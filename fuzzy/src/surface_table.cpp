@@ -16,6 +16,7 @@
 #include "fuzzy/error.hpp"
 #include "fuzzy/membership.hpp"
 #include "fuzzy/variable.hpp"
+#include "rule_lowering.hpp"
 
 namespace fuzzy {
 namespace {
@@ -171,9 +172,9 @@ class Model {
     bool have_implication = false;
     for (const Rule& r : s.rules) {
       const RuleBlock* b = r.block < s.blocks.size() ? &s.blocks[r.block] : nullptr;
-      for (const Step& st : r.antecedent) {
-        if (st.kind == Step::Kind::proposition && st.proposition.output) refuse("a rule has a condition on an output (\"" + r.text + "\")");
-      }
+      bool on_output = false;
+      r.antecedent.for_each([&](const Proposition& p) { on_output = on_output || p.output; });
+      if (on_output) refuse("a rule has a condition on an output (\"" + r.text + "\")");
       for (const Conclusion& c : r.consequent) {
         if (c.variable != output) continue;
         if (!c.hedges.empty()) refuse("a rule has a hedge on its conclusion (\"" + r.text + "\")");
@@ -182,7 +183,7 @@ class Model {
         if (have_implication && imp != implication_) refuse("its rule blocks use different implications");
         implication_ = imp;
         have_implication = true;
-        rules_.push_back({r.antecedent, r.weight, b && b->conjunction ? *b->conjunction : s.conjunction,
+        rules_.push_back({lower(r.antecedent), r.weight, b && b->conjunction ? *b->conjunction : s.conjunction,
                           b && b->disjunction ? *b->disjunction : s.disjunction, c.term});
       }
     }

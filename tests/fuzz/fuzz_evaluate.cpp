@@ -128,8 +128,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       prop.hedges = random_hedges(in, true);
       const std::size_t terms = spec.inputs[prop.variable].terms.size();
       prop.term = !prop.hedges.empty() && prop.hedges.back() == fuzzy::Hedge::any ? fuzzy::no_term : in.pick(terms);
-      rule.antecedent.push_back(fuzzy::Step::prop(prop));
-      if (p > 0) rule.antecedent.push_back(fuzzy::Step::op(in.pick(2) ? fuzzy::Connective::and_ : fuzzy::Connective::or_));
+      if (p == 0) {
+        rule.antecedent = prop;
+      } else {
+        const fuzzy::Connective c = in.pick(2) ? fuzzy::Connective::and_ : fuzzy::Connective::or_;
+        rule.antecedent = fuzzy::Condition::join(c, std::move(rule.antecedent), prop);
+      }
     }
     const std::size_t conclusions = 1 + in.pick(2);
     for (std::size_t c = 0; c < conclusions; ++c) {

@@ -39,22 +39,7 @@ const std::vector<fuzzy::OutputVariable>& outputs() {
 }
 
 bool same(const fuzzy::Rule& a, const fuzzy::Rule& b) {
-  if (a.antecedent.size() != b.antecedent.size() || a.consequent.size() != b.consequent.size() ||
-      a.weight != b.weight)
-    return false;
-  for (std::size_t i = 0; i < a.antecedent.size(); ++i) {
-    const fuzzy::Step& x = a.antecedent[i];
-    const fuzzy::Step& y = b.antecedent[i];
-    if (x.kind != y.kind || x.connective != y.connective || x.proposition.variable != y.proposition.variable ||
-        x.proposition.term != y.proposition.term || x.proposition.hedges != y.proposition.hedges)
-      return false;
-  }
-  for (std::size_t i = 0; i < a.consequent.size(); ++i) {
-    const fuzzy::Conclusion& x = a.consequent[i];
-    const fuzzy::Conclusion& y = b.consequent[i];
-    if (x.variable != y.variable || x.term != y.term || x.hedges != y.hedges) return false;
-  }
-  return true;
+  return a.antecedent == b.antecedent && a.consequent == b.consequent && a.weight == b.weight;
 }
 
 }  // namespace
@@ -69,7 +54,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   for (const fuzzy::Rule& r : rules) {
-    FUZZ_CHECK(!r.antecedent.empty() && !r.consequent.empty());
+    FUZZ_CHECK(!r.consequent.empty());
     FUZZ_CHECK(r.weight >= 0.0 && r.weight <= 1.0);
     const std::string written = fuzzy::to_string(r, inputs(), outputs());
     const std::vector<fuzzy::Rule> again = fuzzy::parse_rules(written, "written.rules", inputs(), outputs());

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "fuzzy/fuzzy.hpp"
+#include "postfix.hpp"
 
 // GCC 12 flags free() in a replaced operator delete as mismatched (a false positive).
 #pragma GCC diagnostic ignored "-Wmismatched-new-delete"
@@ -425,18 +426,15 @@ EngineSpec table_engine(std::vector<InputVariable> inputs, OutputVariable output
     if (term < 0) continue;
     Rule r;
     std::size_t rest = key;
+    std::vector<std::size_t> terms(s.inputs.size());
     for (std::size_t i = s.inputs.size(); i-- > 0;) {
       const std::size_t nt = s.inputs[i].terms.size();
-      r.antecedent.insert(r.antecedent.begin(), Step::prop({i, rest % nt}));
+      terms[i] = rest % nt;
       rest /= nt;
     }
-    // postfix: p0 p1 and p2 and ...
-    std::vector<Step> post{r.antecedent[0]};
-    for (std::size_t i = 1; i < r.antecedent.size(); ++i) {
-      post.push_back(r.antecedent[i]);
-      post.push_back(Step::op(Connective::and_));
-    }
-    r.antecedent = post;
+    // p0 and p1 and p2 ...
+    r.antecedent = fuzzy::Condition::is(0, terms[0]);
+    for (std::size_t i = 1; i < terms.size(); ++i) r.antecedent = r.antecedent && fuzzy::Condition::is(i, terms[i]);
     r.consequent = {{0, static_cast<std::size_t>(term)}};
     r.weight = weight(key);
     s.rules.push_back(std::move(r));

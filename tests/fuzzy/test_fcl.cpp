@@ -26,6 +26,7 @@
 #include "fuzzy/error.hpp"
 #include "fuzzy/io/fcl.hpp"
 #include "fuzzy/membership.hpp"
+#include "postfix.hpp"
 
 namespace {
 
@@ -184,12 +185,12 @@ void check_same_spec(const fuzzy::EngineSpec& a, const fuzzy::EngineSpec& b) {
     INFO("rule " << i + 1 << ": " << x.text);
     CHECK(x.block == y.block);
     CHECK(same_double(x.weight, y.weight));
-    REQUIRE(x.antecedent.size() == y.antecedent.size());
-    for (std::size_t s = 0; s < x.antecedent.size(); ++s) {
-      const fuzzy::Step& p = x.antecedent[s];
-      const fuzzy::Step& q = y.antecedent[s];
+    REQUIRE(test::postfix(x.antecedent).size() == test::postfix(y.antecedent).size());
+    for (std::size_t s = 0; s < test::postfix(x.antecedent).size(); ++s) {
+      const test::Step p = test::postfix(x.antecedent)[s];
+      const test::Step q = test::postfix(y.antecedent)[s];
       REQUIRE(p.kind == q.kind);
-      if (p.kind == fuzzy::Step::Kind::connective) {
+      if (p.kind == test::Step::Kind::connective) {
         CHECK(p.connective == q.connective);
       } else {
         CHECK(p.proposition.variable == q.proposition.variable);
@@ -491,7 +492,7 @@ void check_against_fuzzylite(const fuzzy::EngineSpec& spec, const Fll& fll, bool
       const std::string consequent =
           text.substr(then, with == std::string::npos ? std::string::npos : with - then);
       std::size_t props = 0;
-      for (const fuzzy::Step& s : r.antecedent) props += s.kind == fuzzy::Step::Kind::proposition;
+      for (const test::Step& s : test::postfix(r.antecedent)) props += s.kind == test::Step::Kind::proposition;
       CHECK(props == count_of(antecedent, " is "));
       CHECK(r.consequent.size() == count_of(consequent, " is "));
       const double w = with == std::string::npos ? 1.0 : std::strtod(text.c_str() + with + 6, nullptr);
@@ -647,8 +648,8 @@ TEST_CASE("fcl: numbers and names written in two example files", "[fcl][peers]")
   CHECK(std::get<fuzzy::Function>(s.outputs[2].terms[0].mf).formula == "fabs(outputFx-trueFx)");
   // RULE 10 : if inputX is any  then trueFx is fx and diffFx is diff
   const fuzzy::Rule& r = s.rules[9];
-  REQUIRE(r.antecedent.size() == 1);
-  CHECK(r.antecedent[0].proposition.term == fuzzy::no_term);
+  REQUIRE(test::postfix(r.antecedent).size() == 1);
+  CHECK(test::postfix(r.antecedent)[0].proposition.term == fuzzy::no_term);
   CHECK(r.consequent.size() == 2);
   CHECK(r.where.line == 67);
   CHECK(r.where.column == 13);
@@ -663,12 +664,12 @@ TEST_CASE("fcl: a chained engine's conditions on outputs", "[fcl][peers]") {
   const fuzzy::EngineSpec s = fuzzy::read_fcl_file(chained.string());
   REQUIRE(s.rules.size() == 6);
   // RULE 4 : if Power is LOW then InversePower is HIGH
-  const fuzzy::Proposition& p = s.rules[3].antecedent[0].proposition;
+  const fuzzy::Proposition p = test::postfix(s.rules[3].antecedent)[0].proposition;
   CHECK(p.output);
   CHECK(p.variable == 0);  // Power
   CHECK(p.term == 0);      // LOW
   CHECK(s.rules[3].consequent[0].variable == 1);
-  CHECK(!s.rules[0].antecedent[0].proposition.output);
+  CHECK(!test::postfix(s.rules[0].antecedent)[0].proposition.output);
 }
 
 TEST_CASE("fcl: read -> write -> read gives the same spec, every example", "[fcl][peers]") {
@@ -771,30 +772,30 @@ TEST_CASE("fcl: the standard's syntax, against the numbers written in the file",
   REQUIRE(s.rules.size() == 4);
   // RULE 1 : IF level IS low AND rate IS NOT rising THEN valve IS open, alarm IS on;
   const fuzzy::Rule& r1 = s.rules[0];
-  REQUIRE(r1.antecedent.size() == 3);
-  CHECK(r1.antecedent[1].proposition.variable == 1);
-  CHECK(r1.antecedent[1].proposition.term == 2);
-  REQUIRE(r1.antecedent[1].proposition.hedges.size() == 1);
-  CHECK(r1.antecedent[1].proposition.hedges[0] == fuzzy::Hedge::not_);
-  CHECK(r1.antecedent[2].connective == fuzzy::Connective::and_);
+  REQUIRE(test::postfix(r1.antecedent).size() == 3);
+  CHECK(test::postfix(r1.antecedent)[1].proposition.variable == 1);
+  CHECK(test::postfix(r1.antecedent)[1].proposition.term == 2);
+  REQUIRE(test::postfix(r1.antecedent)[1].proposition.hedges.size() == 1);
+  CHECK(test::postfix(r1.antecedent)[1].proposition.hedges[0] == fuzzy::Hedge::not_);
+  CHECK(test::postfix(r1.antecedent)[2].connective == fuzzy::Connective::and_);
   REQUIRE(r1.consequent.size() == 2);
   CHECK(r1.consequent[1].variable == 1);
   CHECK(r1.consequent[1].term == 1);
   CHECK(r1.where.line == 51);
   // RULE 3 : IF NOT (level IS low) AND <newline> NOT rate IS falling THEN valve IS close WITH 0.5;
   const fuzzy::Rule& r3 = s.rules[2];
-  REQUIRE(r3.antecedent.size() == 3);
-  CHECK(r3.antecedent[0].proposition.hedges == std::vector<fuzzy::Hedge>{fuzzy::Hedge::not_});
-  CHECK(r3.antecedent[0].proposition.term == 0);
-  CHECK(r3.antecedent[1].proposition.hedges == std::vector<fuzzy::Hedge>{fuzzy::Hedge::not_});
-  CHECK(r3.antecedent[1].proposition.variable == 1);
-  CHECK(r3.antecedent[1].proposition.term == 0);
+  REQUIRE(test::postfix(r3.antecedent).size() == 3);
+  CHECK(test::postfix(r3.antecedent)[0].proposition.hedges == std::vector<fuzzy::Hedge>{fuzzy::Hedge::not_});
+  CHECK(test::postfix(r3.antecedent)[0].proposition.term == 0);
+  CHECK(test::postfix(r3.antecedent)[1].proposition.hedges == std::vector<fuzzy::Hedge>{fuzzy::Hedge::not_});
+  CHECK(test::postfix(r3.antecedent)[1].proposition.variable == 1);
+  CHECK(test::postfix(r3.antecedent)[1].proposition.term == 0);
   CHECK(r3.weight == 0.5);
   // RULE 4 : IF (level IS high OR rate IS rising) AND level IS NOT low THEN alarm IS off;
   const fuzzy::Rule& r4 = s.rules[3];
-  REQUIRE(r4.antecedent.size() == 5);
-  CHECK(r4.antecedent[2].connective == fuzzy::Connective::or_);
-  CHECK(r4.antecedent[4].connective == fuzzy::Connective::and_);
+  REQUIRE(test::postfix(r4.antecedent).size() == 5);
+  CHECK(test::postfix(r4.antecedent)[2].connective == fuzzy::Connective::or_);
+  CHECK(test::postfix(r4.antecedent)[4].connective == fuzzy::Connective::and_);
   REQUIRE_NOTHROW(fuzzy::Engine(s));
 
   // And it survives our writer to the bit.
@@ -819,7 +820,7 @@ TEST_CASE("fcl: the example of docs/formats-fcl.md reads as it says", "[fcl]") {
   CHECK(*s.outputs[0].default_value == 15.0);
   REQUIRE(s.rules.size() == 2);
   CHECK(s.rules[1].weight == 0.5);
-  CHECK(s.rules[1].antecedent[0].proposition.hedges == std::vector<fuzzy::Hedge>{fuzzy::Hedge::not_});
+  CHECK(test::postfix(s.rules[1].antecedent)[0].proposition.hedges == std::vector<fuzzy::Hedge>{fuzzy::Hedge::not_});
   REQUIRE_NOTHROW(fuzzy::Engine(s));
 }
 
@@ -896,26 +897,24 @@ TEST_CASE("fcl: a spec with every feature FCL can hold round-trips to the bit", 
               {"", std::nullopt, std::nullopt, std::nullopt}};
   using fuzzy::Connective;
   using fuzzy::Hedge;
-  using fuzzy::Step;
+  using fuzzy::Condition;
   fuzzy::Rule r1;  // if (a is tri or a is very somewhat pts) and b is not x then y is L and z is k with 1/3
-  r1.antecedent = {Step::prop({0, 0}), Step::prop({0, 17, {Hedge::very, Hedge::somewhat}}),
-                   Step::op(Connective::or_), Step::prop({1, 0, {Hedge::not_}}), Step::op(Connective::and_)};
+  r1.antecedent = (Condition::is(0, 0) || Condition::is(0, 17, {Hedge::very, Hedge::somewhat})) &&
+                  Condition::is(1, 0, {Hedge::not_});
   r1.consequent = {{0, 0}, {1, 0}};
   r1.weight = third;
   fuzzy::Rule r2;  // if a is extremely seldom bin or (b is x and a is any) then w is very m
-  r2.antecedent = {Step::prop({0, 16, {Hedge::extremely, Hedge::seldom}}), Step::prop({1, 0}),
-                   Step::prop({0, fuzzy::no_term, {Hedge::any}}), Step::op(Connective::and_),
-                   Step::op(Connective::or_)};
+  r2.antecedent = Condition::is(0, 16, {Hedge::extremely, Hedge::seldom}) ||
+                  (Condition::is(1, 0) && Condition::is(0, fuzzy::no_term, {Hedge::any}));
   r2.consequent = {{2, 0, {Hedge::very}}};
   r2.block = 1;
   fuzzy::Rule r3;  // if y is H and a is one then z is c with 0   (a condition on an output)
-  r3.antecedent = {Step::prop({0, 1, {}, true}), Step::prop({0, 18}), Step::op(Connective::and_)};
+  r3.antecedent = Condition::output_is(0, 1) && Condition::is(0, 18);
   r3.consequent = {{1, 2}};
   r3.weight = 0.0;
   r3.block = 2;
   fuzzy::Rule r4;  // if a is tri and (b is x and a is rect) then y is H   (a right-nested and)
-  r4.antecedent = {Step::prop({0, 0}), Step::prop({1, 0}), Step::prop({0, 2}), Step::op(Connective::and_),
-                   Step::op(Connective::and_)};
+  r4.antecedent = Condition::is(0, 0) && (Condition::is(1, 0) && Condition::is(0, 2));
   r4.consequent = {{0, 1}};
   s.rules = {r1, r4, r2, r3};  // grouped by block, as FCL holds them
 
@@ -940,7 +939,7 @@ TEST_CASE("fcl: a native spec is written with every operator stated", "[fcl]") {
   s.inputs = {{"e", -1, 1, {{"N", fuzzy::Triangle{-2, -1, 0}}, {"P", fuzzy::Triangle{0, 1, 2}}}}};
   s.outputs = {{"u", 0, 1, {{"lo", fuzzy::Triangle{0, 0, 1}}, {"hi", fuzzy::Triangle{0, 1, 1}}}}};
   fuzzy::Rule r;
-  r.antecedent = {fuzzy::Step::prop({0, 0})};
+  r.antecedent = fuzzy::Condition::is(0, 0);
   r.consequent = {{0, 1}};
   s.rules = {r};
   const std::string text = fuzzy::write_fcl(s);
@@ -966,7 +965,7 @@ TEST_CASE("fcl: the writer refuses what FCL cannot express", "[fcl]") {
   base.inputs = {{"e", -1, 1, {{"N", fuzzy::Triangle{-2, -1, 0}}}}};
   base.outputs = {{"u", 0, 1, {{"lo", fuzzy::Triangle{0, 0, 1}}}}};
   fuzzy::Rule r;
-  r.antecedent = {fuzzy::Step::prop({0, 0})};
+  r.antecedent = fuzzy::Condition::is(0, 0);
   r.consequent = {{0, 0}};
   base.rules = {r};
   REQUIRE_NOTHROW(fuzzy::write_fcl(base));
@@ -983,7 +982,7 @@ TEST_CASE("fcl: the writer refuses what FCL cannot express", "[fcl]") {
   };
   {
     fuzzy::EngineSpec s = base;
-    s.rules[0].antecedent[0].proposition.hedges = {fuzzy::Hedge::power(3.0)};
+    test::proposition(s.rules[0].antecedent, 0).hedges = {fuzzy::Hedge::power(3.0)};
     refused(s, "power hedge power(3)");
   }
   {

@@ -25,6 +25,7 @@
 #include "fuzzy/io/description.hpp"
 #include "fuzzy/io/fis.hpp"
 #include "fuzzy/membership.hpp"
+#include "postfix.hpp"
 
 namespace {
 
@@ -219,8 +220,8 @@ void check_against_text(const fuzzy::EngineSpec& spec, const std::string& text) 
     for (std::size_t i = 0; i < tr.in.size(); ++i)
       if (tr.in[i] != 0) used.push_back(i);
     std::vector<std::size_t> props;
-    for (const fuzzy::Step& s : rule.antecedent) {
-      if (s.kind == fuzzy::Step::Kind::proposition) {
+    for (const test::Step& s : test::postfix(rule.antecedent)) {
+      if (s.kind == test::Step::Kind::proposition) {
         props.push_back(s.proposition.variable);
         const double code = tr.in[s.proposition.variable];
         CHECK(!s.proposition.output);
@@ -319,10 +320,10 @@ void check_same_spec(const fuzzy::EngineSpec& a, const fuzzy::EngineSpec& b) {
     CHECK(x.text == y.text);
     CHECK(same_bits(x.weight, y.weight));
     CHECK(x.block == y.block);
-    REQUIRE(x.antecedent.size() == y.antecedent.size());
-    for (std::size_t s = 0; s < x.antecedent.size(); ++s) {
-      const auto& p = x.antecedent[s];
-      const auto& q = y.antecedent[s];
+    REQUIRE(test::postfix(x.antecedent).size() == test::postfix(y.antecedent).size());
+    for (std::size_t s = 0; s < test::postfix(x.antecedent).size(); ++s) {
+      const auto p = test::postfix(x.antecedent)[s];
+      const auto q = test::postfix(y.antecedent)[s];
       CHECK(p.kind == q.kind);
       CHECK(p.connective == q.connective);
       CHECK(p.proposition.variable == q.proposition.variable);
@@ -420,15 +421,15 @@ TEST_CASE("fis: the toolkit's six demos parse as their text says", "[fis][peers]
   CHECK(g.mean == 15.0);
   // Rule 3: "-2.3 -1.3, 2 (0.5) : 1" = Age is not μ³(Old) and Risk is not μ³(Low) -> About-Fifty, 0.5.
   const fuzzy::Rule& r3 = ip.rules[2];
-  REQUIRE(r3.antecedent.size() == 3);
-  CHECK(r3.antecedent[0].proposition.variable == 0);
-  CHECK(r3.antecedent[0].proposition.term == 1);
-  CHECK(same_hedges(r3.antecedent[0].proposition.hedges, {fuzzy::Hedge::not_, fuzzy::Hedge::power(3.0)}));
-  CHECK(r3.antecedent[1].proposition.term == 0);
-  CHECK(same_hedges(r3.antecedent[1].proposition.hedges, {fuzzy::Hedge::not_, fuzzy::Hedge::power(3.0)}));
-  CHECK(r3.antecedent[2].connective == fuzzy::Connective::and_);
+  REQUIRE(test::postfix(r3.antecedent).size() == 3);
+  CHECK(test::postfix(r3.antecedent)[0].proposition.variable == 0);
+  CHECK(test::postfix(r3.antecedent)[0].proposition.term == 1);
+  CHECK(same_hedges(test::postfix(r3.antecedent)[0].proposition.hedges, {fuzzy::Hedge::not_, fuzzy::Hedge::power(3.0)}));
+  CHECK(test::postfix(r3.antecedent)[1].proposition.term == 0);
+  CHECK(same_hedges(test::postfix(r3.antecedent)[1].proposition.hedges, {fuzzy::Hedge::not_, fuzzy::Hedge::power(3.0)}));
+  CHECK(test::postfix(r3.antecedent)[2].connective == fuzzy::Connective::and_);
   CHECK(r3.weight == 0.5);
-  CHECK(ip.rules[0].antecedent[2].connective == fuzzy::Connective::or_);
+  CHECK(test::postfix(ip.rules[0].antecedent)[2].connective == fuzzy::Connective::or_);
 
   const auto st = fuzzy::read_fis_file(toolkit_dir + "/sugeno_tip_calculator.fis");
   CHECK(st.implication == fuzzy::TNorm::product);
@@ -437,12 +438,12 @@ TEST_CASE("fis: the toolkit's six demos parse as their text says", "[fis][peers]
   CHECK(std::get<fuzzy::Singleton>(st.outputs[1].terms[2].mf).value == 20.0);
   // Rule 1: "1.30 1.30, 1.30 1.20 1.00": μ³ conditions; conclusions μ³(Low), very(Low), Low.
   const fuzzy::Rule& s1 = st.rules[0];
-  CHECK(same_hedges(s1.antecedent[0].proposition.hedges, {fuzzy::Hedge::power(3.0)}));
+  CHECK(same_hedges(test::postfix(s1.antecedent)[0].proposition.hedges, {fuzzy::Hedge::power(3.0)}));
   CHECK(same_hedges(s1.consequent[0].hedges, {fuzzy::Hedge::power(3.0)}));
   CHECK(same_hedges(s1.consequent[1].hedges, {fuzzy::Hedge::very}));
   CHECK(s1.consequent[2].hedges.empty());
   // Rule 10: "2.40 2.40, 3.00 3.20 3.30": μ⁴ conditions.
-  CHECK(same_hedges(st.rules[9].antecedent[0].proposition.hedges, {fuzzy::Hedge::power(4.0)}));
+  CHECK(same_hedges(test::postfix(st.rules[9].antecedent)[0].proposition.hedges, {fuzzy::Hedge::power(4.0)}));
   CHECK(same_hedges(st.rules[9].consequent[2].hedges, {fuzzy::Hedge::power(3.0)}));
 
   const auto ca = fuzzy::read_fis_file(toolkit_dir + "/cubic_approximator.fis");
@@ -511,9 +512,9 @@ TEST_CASE("fis: fuzzylite's example files parse as their text says, or fail clea
   CHECK(std::get<fuzzy::Function>(approx.outputs[1].terms[0].mf).formula == "sin ( inputX ) /inputX");
   // "0.990 , 0.000 1.000 1.000": inputX is any.
   const auto& last = approx.rules.back();
-  REQUIRE(last.antecedent.size() == 1);
-  CHECK(last.antecedent[0].proposition.term == fuzzy::no_term);
-  CHECK(same_hedges(last.antecedent[0].proposition.hedges, {fuzzy::Hedge::any}));
+  REQUIRE(test::postfix(last.antecedent).size() == 1);
+  CHECK(test::postfix(last.antecedent)[0].proposition.term == fuzzy::no_term);
+  CHECK(same_hedges(test::postfix(last.antecedent)[0].proposition.hedges, {fuzzy::Hedge::any}));
   CHECK(last.consequent.size() == 2);
   const auto tipper = fuzzy::read_fis_file(fuzzylite_dir + "/hybrid/tipper.fis");
   CHECK(tipper.outputs[0].defuzzifier == fuzzy::Defuzzifier::centroid);
@@ -586,7 +587,7 @@ TEST_CASE("fis: written names and numbers are the originals, to the last bit", "
   spec.inputs.push_back({"x", -1.0 / 3.0, 1.0, {{"A", fuzzy::Triangle{-1.0 / 3.0, 0.1 + 0.2, 2.0 / 3.0}}}});
   spec.outputs.push_back({"y", 0.0, 1e-7, {{"B", fuzzy::Gaussian{1e-8, 3e-9}}}});
   fuzzy::Rule r;
-  r.antecedent = {fuzzy::Step::prop({0, 0, {fuzzy::Hedge::power(2.5)}})};
+  r.antecedent = fuzzy::Condition::is(0, 0, {fuzzy::Hedge::power(2.5)});
   r.consequent = {{0, 0, {fuzzy::Hedge::not_, fuzzy::Hedge::somewhat}}};
   r.weight = 1.0 / 7.0;
   spec.rules.push_back(r);
@@ -601,7 +602,7 @@ TEST_CASE("fis: written names and numbers are the originals, to the last bit", "
   CHECK(same_bits(back.inputs[0].min, -1.0 / 3.0));
   CHECK(same_bits(back.outputs[0].max, 1e-7));
   CHECK(same_bits(back.rules[0].weight, 1.0 / 7.0));
-  CHECK(same_hedges(back.rules[0].antecedent[0].proposition.hedges, {fuzzy::Hedge::power(2.5)}));
+  CHECK(same_hedges(test::postfix(back.rules[0].antecedent)[0].proposition.hedges, {fuzzy::Hedge::power(2.5)}));
   CHECK(same_hedges(back.rules[0].consequent[0].hedges, {fuzzy::Hedge::not_, fuzzy::Hedge::somewhat}));
 }
 
@@ -647,8 +648,8 @@ TEST_CASE("fis: the paper's engines as .fis equal their description files", "[fi
     // The same rule table: each (antecedent terms -> consequent term) of one is in the other.
     auto key = [](const fuzzy::Rule& r) {
       std::string k;
-      for (const auto& s : r.antecedent)
-        if (s.kind == fuzzy::Step::Kind::proposition)
+      for (const auto& s : test::postfix(r.antecedent))
+        if (s.kind == test::Step::Kind::proposition)
           k += std::to_string(s.proposition.variable) + ":" + std::to_string(s.proposition.term) + " ";
       for (const auto& c : r.consequent) k += "-> " + std::to_string(c.term);
       return k;
@@ -754,7 +755,7 @@ TEST_CASE("fis: the writer refuses what a .fis cannot express", "[fis]") {
     s.outputs.push_back({"y", 0.0, 1.0, {{"L", fuzzy::Triangle{-1, 0, 1}}, {"H", fuzzy::Triangle{0, 1, 2}}}});
     s.outputs.push_back({"z", 0.0, 1.0, {{"L", fuzzy::Triangle{-1, 0, 1}}, {"H", fuzzy::Triangle{0, 1, 2}}}});
     fuzzy::Rule r;
-    r.antecedent = {fuzzy::Step::prop({0, 0}), fuzzy::Step::prop({1, 1}), fuzzy::Step::op(fuzzy::Connective::and_)};
+    r.antecedent = fuzzy::Condition::is(0, 0) && fuzzy::Condition::is(1, 1);
     r.consequent = {{0, 1}};
     s.rules.push_back(r);
     return s;
@@ -782,27 +783,27 @@ TEST_CASE("fis: the writer refuses what a .fis cannot express", "[fis]") {
   }
   {
     auto s = base();
-    s.rules[0].antecedent[1].proposition = {0, 1, {}, true};
+    test::proposition(s.rules[0].antecedent, 1) = {0, 1, {}, true};
     refused(s, "a condition on an output variable");
   }
   {
     auto s = base();
-    s.rules[0].antecedent[0].proposition.hedges = {fuzzy::Hedge::extremely};
+    test::proposition(s.rules[0].antecedent, 0).hedges = {fuzzy::Hedge::extremely};
     refused(s, "hedge 'extremely'");
   }
   {
     auto s = base();
-    s.rules[0].antecedent[0].proposition.hedges = {fuzzy::Hedge::seldom};
+    test::proposition(s.rules[0].antecedent, 0).hedges = {fuzzy::Hedge::seldom};
     refused(s, "hedge 'seldom'");
   }
   {
     auto s = base();
-    s.rules[0].antecedent[0].proposition.hedges = {fuzzy::Hedge::power(0.25)};
+    test::proposition(s.rules[0].antecedent, 0).hedges = {fuzzy::Hedge::power(0.25)};
     refused(s, "power(0.25)");
   }
   {
     auto s = base();
-    s.rules[0].antecedent[0].proposition.hedges = {fuzzy::Hedge::very, fuzzy::Hedge::not_};
+    test::proposition(s.rules[0].antecedent, 0).hedges = {fuzzy::Hedge::very, fuzzy::Hedge::not_};
     refused(s, "at most one hedge");
   }
   {
@@ -838,20 +839,19 @@ TEST_CASE("fis: the writer refuses what a .fis cannot express", "[fis]") {
   }
   {
     auto s = base();
-    s.rules[0].antecedent = {fuzzy::Step::prop({0, 0}), fuzzy::Step::prop({1, 1}), fuzzy::Step::prop({1, 0}),
-                             fuzzy::Step::op(fuzzy::Connective::or_), fuzzy::Step::op(fuzzy::Connective::and_)};
+    s.rules[0].antecedent = fuzzy::Condition::is(0, 0) && (fuzzy::Condition::is(1, 1) || fuzzy::Condition::is(1, 0));
     refused(s, "nested conditions");
   }
   {
     auto s = base();
-    s.rules[0].antecedent = {fuzzy::Step::prop({0, 0}), fuzzy::Step::prop({0, 1}), fuzzy::Step::op(fuzzy::Connective::or_)};
+    s.rules[0].antecedent = fuzzy::Condition::is(0, 0) || fuzzy::Condition::is(0, 1);
     refused(s, "two conditions on input 'a'");
   }
   {
     auto s = base();
-    s.rules[0].antecedent[0].proposition = {0, fuzzy::no_term, {fuzzy::Hedge::any}};
+    test::proposition(s.rules[0].antecedent, 0) = {0, fuzzy::no_term, {fuzzy::Hedge::any}};
     CHECK_THAT(fuzzy::write_fis(s), Catch::Contains("0.99 2, 2 0 (1) : 1"));  // 'and': fine
-    s.rules[0].antecedent[2] = fuzzy::Step::op(fuzzy::Connective::or_);
+    s.rules[0].antecedent = fuzzy::Condition::or_(s.rules[0].antecedent.left(), s.rules[0].antecedent.right());
     refused(s, "'is any' in an 'or' rule");
   }
   {
@@ -910,8 +910,8 @@ TEST_CASE("fis: the rules read from the Sugeno demos give Octave's outputs by th
         std::vector<std::pair<double, double>> located;  // (location, height) per fired conclusion
         for (const fuzzy::Rule& r : spec.rules) {
           std::vector<double> stack;
-          for (const fuzzy::Step& s : r.antecedent) {
-            if (s.kind == fuzzy::Step::Kind::proposition) {
+          for (const test::Step& s : test::postfix(r.antecedent)) {
+            if (s.kind == test::Step::Kind::proposition) {
               const auto& p = s.proposition;
               double mu = fuzzy::membership(spec.inputs[p.variable].terms[p.term].mf, v[p.variable]);
               for (auto h = p.hedges.rbegin(); h != p.hedges.rend(); ++h) mu = fuzzy::apply(*h, mu);

@@ -23,6 +23,7 @@
 #include "fuzzy/error.hpp"
 #include "fuzzy/io/fll.hpp"
 #include "fuzzy/membership.hpp"
+#include "postfix.hpp"
 
 namespace {
 
@@ -144,14 +145,14 @@ void check_same_spec(const fuzzy::EngineSpec& a, const fuzzy::EngineSpec& b) {
     INFO("rule " << r.text);
     CHECK(same_bits(r.weight, s.weight));
     CHECK(r.block == s.block);
-    REQUIRE(r.antecedent.size() == s.antecedent.size());
-    for (std::size_t k = 0; k < r.antecedent.size(); ++k) {
-      CHECK(r.antecedent[k].kind == s.antecedent[k].kind);
-      CHECK(r.antecedent[k].connective == s.antecedent[k].connective);
-      CHECK(r.antecedent[k].proposition.variable == s.antecedent[k].proposition.variable);
-      CHECK(r.antecedent[k].proposition.term == s.antecedent[k].proposition.term);
-      CHECK(r.antecedent[k].proposition.output == s.antecedent[k].proposition.output);
-      CHECK(r.antecedent[k].proposition.hedges == s.antecedent[k].proposition.hedges);
+    REQUIRE(test::postfix(r.antecedent).size() == test::postfix(s.antecedent).size());
+    for (std::size_t k = 0; k < test::postfix(r.antecedent).size(); ++k) {
+      CHECK(test::postfix(r.antecedent)[k].kind == test::postfix(s.antecedent)[k].kind);
+      CHECK(test::postfix(r.antecedent)[k].connective == test::postfix(s.antecedent)[k].connective);
+      CHECK(test::postfix(r.antecedent)[k].proposition.variable == test::postfix(s.antecedent)[k].proposition.variable);
+      CHECK(test::postfix(r.antecedent)[k].proposition.term == test::postfix(s.antecedent)[k].proposition.term);
+      CHECK(test::postfix(r.antecedent)[k].proposition.output == test::postfix(s.antecedent)[k].proposition.output);
+      CHECK(test::postfix(r.antecedent)[k].proposition.hedges == test::postfix(s.antecedent)[k].proposition.hedges);
     }
     REQUIRE(r.consequent.size() == s.consequent.size());
     for (std::size_t k = 0; k < r.consequent.size(); ++k) {
@@ -478,7 +479,7 @@ TEST_CASE(
   const fuzzy::EngineSpec a = fuzzy::read_fll(text, "mine.fll");
   REQUIRE(a.rules.size() == 4);
   CHECK(a.rules[0].weight == 0.25);
-  CHECK(a.rules[0].antecedent.size() == 5);
+  CHECK(test::postfix(a.rules[0].antecedent).size() == 5);
   CHECK(a.rules[1].consequent[0].hedges.size() == 1);
   CHECK(a.rules[2].consequent.size() == 2);
   // "Linear 0.1" with one input: c1 = 0.1 and no constant (fuzzylite), padded with c0 = 0.
@@ -564,12 +565,12 @@ TEST_CASE("fll: the writer refuses what .fll cannot express", "[fll]") {
   };
   {
     auto s = good;
-    s.rules[0].antecedent[0].proposition.hedges = {fuzzy::Hedge::power(3.0)};
+    test::proposition(s.rules[0].antecedent, 0).hedges = {fuzzy::Hedge::power(3.0)};
     refused(s, "power hedge");
   }
   {
     auto s = good;  // power(2) and power(0.5) are very and somewhat
-    s.rules[0].antecedent[0].proposition.hedges = {fuzzy::Hedge::power(2.0), fuzzy::Hedge::power(0.5)};
+    test::proposition(s.rules[0].antecedent, 0).hedges = {fuzzy::Hedge::power(2.0), fuzzy::Hedge::power(0.5)};
     const std::string w = fuzzy::write_fll(s);
     CHECK(w.find("if x is very somewhat low") != std::string::npos);
   }
@@ -782,7 +783,7 @@ TEST_CASE("fll: a chained rule (an output in a condition) is written as fuzzylit
               "  rule: if x is high then y is big\n  rule: if y is big then z is high\n");
   fuzzy::EngineSpec spec = fuzzy::read_fll(plain, "plain.fll");
   fuzzy::Rule r;
-  r.antecedent = {fuzzy::Step::prop(fuzzy::Proposition{0, 1, {}, true})};  // y is big (output 0)
+  r.antecedent = fuzzy::Condition::output_is(0, 1);  // y is big (output 0)
   r.consequent = {{1, 1, {}}};                                             // z is high
   r.block = 0;
   spec.rules.push_back(r);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "fuzzy/fuzzy.hpp"
+#include "postfix.hpp"
 
 using namespace fuzzy;
 using Catch::Matchers::WithinAbs;
@@ -180,7 +181,7 @@ TEST_CASE("chained conditions read the activation an output's term has received 
   s.outputs[1].defuzzifier = Defuzzifier::weighted_sum;
   s.rules = parse_rules("if a is hi then y is p\nif b is hi then y is p\nif y is p then z is r\n", "<t>",
                         s.inputs, s.outputs);
-  REQUIRE(s.rules[2].antecedent[0].proposition.output);
+  REQUIRE(test::postfix(s.rules[2].antecedent)[0].proposition.output);
   // a = 0.3, b = 0.6: y's p activation = max(0.3, 0.6) = 0.6 -> z = 5 · 0.6 = 3.
   CHECK_THAT(eval(Engine(s), {0.3, 0.6})[1], WithinULP(3.0, 1));
   // Rules run in order: a condition before the conclusions sees nothing, so z fires no rule and

@@ -25,6 +25,7 @@
 #include "fuzzy/io/description.hpp"
 #include "fuzzy/membership.hpp"
 #include "fuzzy/rule_parser.hpp"
+#include "postfix.hpp"
 
 namespace {
 
@@ -188,15 +189,15 @@ std::vector<std::string> compare(const fuzzy::EngineSpec& a, const fuzzy::Engine
     const fuzzy::Rule& s = b.rules[i];
     d.number(w + ".weight", r.weight, s.weight);
     d.value(w + ".block", r.block, s.block);
-    if (r.antecedent.size() != s.antecedent.size()) {
-      d.add(w + ".antecedent", std::to_string(r.antecedent.size()), std::to_string(s.antecedent.size()));
+    if (test::postfix(r.antecedent).size() != test::postfix(s.antecedent).size()) {
+      d.add(w + ".antecedent", std::to_string(test::postfix(r.antecedent).size()), std::to_string(test::postfix(s.antecedent).size()));
     } else {
-      for (std::size_t k = 0; k < r.antecedent.size(); ++k) {
+      for (std::size_t k = 0; k < test::postfix(r.antecedent).size(); ++k) {
         const std::string v = w + ".antecedent[" + std::to_string(k) + "]";
-        const fuzzy::Step& p = r.antecedent[k];
-        const fuzzy::Step& q = s.antecedent[k];
+        const test::Step p = test::postfix(r.antecedent)[k];
+        const test::Step q = test::postfix(s.antecedent)[k];
         d.value(v + ".kind", p.kind, q.kind);
-        if (p.kind == fuzzy::Step::Kind::connective) {
+        if (p.kind == test::Step::Kind::connective) {
           d.value(v + ".connective", p.connective, q.connective);
           continue;
         }
@@ -505,7 +506,7 @@ TEST_CASE("numbers are written so that they read back to the same double", "[fuz
   y.terms.push_back({"q", fuzzy::SigmoidDifference{0.4, 12.5, 7.0 / 3.0, 0.6}, {}});
   s.outputs.push_back(y);
   fuzzy::Rule r;
-  r.antecedent = {fuzzy::Step::prop({0, 1, {}, false})};
+  r.antecedent = fuzzy::Condition::is(0, 1);
   r.consequent = {{0, 1, {}}};
   r.weight = 0.1 + 0.2;
   s.rules.push_back(r);
@@ -581,10 +582,10 @@ rule = if y is big then z is one
     return;
   }
   REQUIRE(s.rules.size() == 3);
-  REQUIRE(s.rules[0].antecedent.size() == 1);
-  CHECK(s.rules[0].antecedent[0].proposition.hedges == std::vector<fuzzy::Hedge>{fuzzy::Hedge::power(2.5)});
+  REQUIRE(test::postfix(s.rules[0].antecedent).size() == 1);
+  CHECK(test::postfix(s.rules[0].antecedent)[0].proposition.hedges == std::vector<fuzzy::Hedge>{fuzzy::Hedge::power(2.5)});
   CHECK(s.rules[0].consequent[0].hedges == std::vector<fuzzy::Hedge>{fuzzy::Hedge::power(0.3)});
-  CHECK(s.rules[2].antecedent[0].proposition.output);
+  CHECK(test::postfix(s.rules[2].antecedent)[0].proposition.output);
   CHECK(s.rules[2].block == 1);
   TempDir dir;
   const RoundTrips r = round_trips(s, dir);

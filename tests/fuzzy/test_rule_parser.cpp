@@ -10,6 +10,7 @@
 #include "fuzzy/error.hpp"
 #include "fuzzy/rule_parser.hpp"
 #include "../malformed_manifest.hpp"
+#include "postfix.hpp"
 
 namespace {
 
@@ -18,7 +19,8 @@ using fuzzy::Hedge;
 using fuzzy::InputVariable;
 using fuzzy::OutputVariable;
 using fuzzy::Rule;
-using fuzzy::Step;
+using fuzzy::Condition;
+using test::Step;
 
 /// The paper's vocabulary: inputs e, de (NB NS Z PS PB), output kp (ZE PS PM PL). Membership
 /// functions do not matter to the parser.
@@ -69,7 +71,7 @@ std::string hedges_text(const std::vector<Hedge>& hedges) {
 std::string postfix(const Rule& r) {
   const auto in = inputs();
   std::string out;
-  for (const Step& s : r.antecedent) {
+  for (const test::Step& s : test::postfix(r.antecedent)) {
     if (!out.empty()) out += ' ';
     if (s.kind == Step::Kind::connective) {
       out += s.connective == Connective::and_ ? "AND" : "OR";
@@ -156,9 +158,9 @@ TEST_CASE("hedges are kept in the order written", "[fuzzy][parser]") {
 
   const Rule any = parse_one("if e is any and de is not any then kp is PM");
   CHECK(postfix(any) == "e.any de.not.any AND");
-  CHECK(any.antecedent[0].proposition.term == fuzzy::no_term);
-  CHECK(any.antecedent[0].proposition.hedges == std::vector<Hedge>{Hedge::any});
-  CHECK(any.antecedent[1].proposition.hedges == std::vector<Hedge>{Hedge::not_, Hedge::any});
+  CHECK(test::postfix(any.antecedent)[0].proposition.term == fuzzy::no_term);
+  CHECK(test::postfix(any.antecedent)[0].proposition.hedges == std::vector<Hedge>{Hedge::any});
+  CHECK(test::postfix(any.antecedent)[1].proposition.hedges == std::vector<Hedge>{Hedge::not_, Hedge::any});
 }
 
 TEST_CASE("keywords are case-insensitive, names case-sensitive", "[fuzzy][parser]") {
@@ -250,15 +252,15 @@ TEST_CASE("a table block gives one rule per cell, row by row", "[fuzzy][parser][
     for (std::size_t c = 0; c < 5; ++c) {
       const Rule& rule = rules[5 * r + c];
       INFO("row " << r << " column " << c);
-      REQUIRE(rule.antecedent.size() == 3);
-      CHECK(rule.antecedent[0].kind == Step::Kind::proposition);
-      CHECK(rule.antecedent[0].proposition.variable == 0);  // e
-      CHECK(rule.antecedent[0].proposition.term == r);
-      CHECK(rule.antecedent[0].proposition.hedges.empty());
-      CHECK(rule.antecedent[1].proposition.variable == 1);  // de
-      CHECK(rule.antecedent[1].proposition.term == c);
-      CHECK(rule.antecedent[2].kind == Step::Kind::connective);
-      CHECK(rule.antecedent[2].connective == Connective::and_);
+      REQUIRE(test::postfix(rule.antecedent).size() == 3);
+      CHECK(test::postfix(rule.antecedent)[0].kind == Step::Kind::proposition);
+      CHECK(test::postfix(rule.antecedent)[0].proposition.variable == 0);  // e
+      CHECK(test::postfix(rule.antecedent)[0].proposition.term == r);
+      CHECK(test::postfix(rule.antecedent)[0].proposition.hedges.empty());
+      CHECK(test::postfix(rule.antecedent)[1].proposition.variable == 1);  // de
+      CHECK(test::postfix(rule.antecedent)[1].proposition.term == c);
+      CHECK(test::postfix(rule.antecedent)[2].kind == Step::Kind::connective);
+      CHECK(test::postfix(rule.antecedent)[2].connective == Connective::and_);
       REQUIRE(rule.consequent.size() == 1);
       CHECK(rule.consequent[0].variable == 0);
       CHECK(rule.consequent[0].term == static_cast<std::size_t>(kp_cells[r][c]));
@@ -282,10 +284,10 @@ TEST_CASE("a table header naming the variables the other way round is the transp
   for (std::size_t r = 0; r < 5; ++r) {
     for (std::size_t c = 0; c < 5; ++c) {
       const Rule& rule = swapped[5 * r + c];
-      CHECK(rule.antecedent[0].proposition.variable == 1);  // de is the row variable now
-      CHECK(rule.antecedent[0].proposition.term == r);
-      CHECK(rule.antecedent[1].proposition.variable == 0);
-      CHECK(rule.antecedent[1].proposition.term == c);
+      CHECK(test::postfix(rule.antecedent)[0].proposition.variable == 1);  // de is the row variable now
+      CHECK(test::postfix(rule.antecedent)[0].proposition.term == r);
+      CHECK(test::postfix(rule.antecedent)[1].proposition.variable == 0);
+      CHECK(test::postfix(rule.antecedent)[1].proposition.term == c);
       // Same cell, read with the variables exchanged: "if de is r and e is c" = cell (r, c).
       CHECK(rule.consequent[0].term == normal[5 * r + c].consequent[0].term);
     }
@@ -307,8 +309,8 @@ TEST_CASE("a table header naming the variables the other way round is the transp
     for (std::size_t c = 0; c < 5; ++c) {
       const Rule& a = normal[5 * r + c];  // if e is r and de is c
       const Rule& b = back[5 * c + r];    // if de is c and e is r
-      CHECK(a.antecedent[0].proposition.term == b.antecedent[1].proposition.term);
-      CHECK(a.antecedent[1].proposition.term == b.antecedent[0].proposition.term);
+      CHECK(test::postfix(a.antecedent)[0].proposition.term == test::postfix(b.antecedent)[1].proposition.term);
+      CHECK(test::postfix(a.antecedent)[1].proposition.term == test::postfix(b.antecedent)[0].proposition.term);
       CHECK(a.consequent[0].term == b.consequent[0].term);
     }
   }
@@ -383,28 +385,22 @@ TEST_CASE("to_string of rules built in code", "[fuzzy][parser][to_string]") {
   const auto out = outputs();
   Rule r;
   // a or (b and c), c and (a or b), (a and b) or (a and b)
-  r.antecedent = {Step::prop({0, 0}), Step::prop({1, 1}), Step::prop({1, 2}), Step::op(Connective::and_),
-                  Step::op(Connective::or_)};
+  r.antecedent = Condition::is(0, 0) || (Condition::is(1, 1) && Condition::is(1, 2));
   r.consequent = {{0, 3}};
   CHECK(fuzzy::to_string(r, in, out) == "if e is NB or de is NS and de is Z then kp is PL");
-  r.antecedent = {Step::prop({1, 2}), Step::prop({0, 0}), Step::prop({1, 1}), Step::op(Connective::or_),
-                  Step::op(Connective::and_)};
+  r.antecedent = Condition::is(1, 2) && (Condition::is(0, 0) || Condition::is(1, 1));
   CHECK(fuzzy::to_string(r, in, out) == "if de is Z and (e is NB or de is NS) then kp is PL");
   CHECK(same_rule(parse_one(fuzzy::to_string(r, in, out)), r));
   r.weight = 0.1;
-  r.antecedent = {Step::prop({0, fuzzy::no_term, {Hedge::any}})};
+  r.antecedent = Condition::is(0, fuzzy::no_term, {Hedge::any});
   CHECK(fuzzy::to_string(r, in, out) == "if e is any then kp is PL with 0.1");
 
-  // What cannot be written is an error, not a crash.
-  r.antecedent = {Step::prop({0, 0}), Step::op(Connective::and_)};
+  // What cannot be written is an error, not a crash. (A malformed antecedent cannot be built.)
+  r.antecedent = Condition::is(7, 0);
   CHECK_THROWS_AS(fuzzy::to_string(r, in, out), fuzzy::Error);
-  r.antecedent = {};
+  r.antecedent = Condition::is(0, 9);
   CHECK_THROWS_AS(fuzzy::to_string(r, in, out), fuzzy::Error);
-  r.antecedent = {Step::prop({7, 0})};
-  CHECK_THROWS_AS(fuzzy::to_string(r, in, out), fuzzy::Error);
-  r.antecedent = {Step::prop({0, 9})};
-  CHECK_THROWS_AS(fuzzy::to_string(r, in, out), fuzzy::Error);
-  r.antecedent = {Step::prop({0, 0})};
+  r.antecedent = Condition::is(0, 0);
   r.consequent = {{0, 9}};
   CHECK_THROWS_AS(fuzzy::to_string(r, in, out), fuzzy::Error);
   r.consequent = {};

@@ -323,12 +323,13 @@ EngineSpec random_engine(std::mt19937_64& rng) {
     auto prop = [&](std::size_t var) {
       Proposition p{var, pick(s.inputs[var].terms.size()), {}};
       if (u(rng) < 0.4) p.hedges.push_back(hedges[pick(hedges.size())]);
-      return Step::prop(p);
+      return fuzzy::Condition(p);
     };
-    rule.antecedent.push_back(prop(0));
+    rule.antecedent = prop(0);
     if (u(rng) < 0.8) {
-      rule.antecedent.push_back(prop(1));
-      rule.antecedent.push_back(Step::op(u(rng) < 0.6 ? Connective::and_ : Connective::or_));
+      fuzzy::Condition second = prop(1);
+      const Connective c = u(rng) < 0.6 ? Connective::and_ : Connective::or_;
+      rule.antecedent = fuzzy::Condition::join(c, std::move(rule.antecedent), std::move(second));
     }
     rule.consequent.push_back({0, pick(m), {}});
     rule.weight = u(rng) < 0.3 ? in(0.2, 1.0) : 1.0;

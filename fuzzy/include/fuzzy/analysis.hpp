@@ -15,6 +15,7 @@
 
 #include "fuzzy/engine.hpp"
 #include "fuzzy/error.hpp"
+#include "fuzzy/number.hpp"
 #include "fuzzy/variable.hpp"
 
 namespace fuzzy {
@@ -70,9 +71,6 @@ struct Surface {
 /// included): a curve for one input, grid × grid points for two (the second input varies fastest).
 /// @throws fuzzy::Error when the engine has more than two inputs or grid < 2.
 Surface sample_surface(const Engine& engine, int grid = 41);
-
-/// Shortest text that reads back to the same double (std::to_chars): "0.6666666666666666", "nan".
-std::string format_number(double v);
 
 /// The summary `fuzzy check` prints: variables with ranges and terms, operators, defuzzifiers,
 /// rule count.

@@ -22,6 +22,8 @@ struct SourceLocation {
   int line = 0;           ///< 1-based line, 0 if unknown
   int column = 0;         ///< 1-based column, 0 if unknown
   std::string line_text;  ///< the whole offending line, for the caret display (may be empty)
+
+  bool operator==(const SourceLocation&) const = default;
 };
 
 /// Thrown by every setup call of the library (parsers, loaders, Engine construction).

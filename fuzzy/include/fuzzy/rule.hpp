@@ -1,17 +1,20 @@
 #pragma once
 /// \file rule.hpp
-/// A rule: an antecedent (propositions joined by and/or, in postfix form), a consequent (one or
+/// A rule: an antecedent (a condition tree of propositions joined by and/or), a consequent (one or
 /// more conclusions "output is term") and a weight. Rules are built by the rule parser
 /// (fuzzy/rule_parser.hpp) or in code, and resolved against the engine's variables by index.
 ///
 ///     // if e is NB and de is not Z then kp is PM with 0.8
 ///     Rule r;
-///     r.antecedent = {Step::prop({0, 0}), Step::prop({1, 2, {Hedge::not_}}), Step::op(Connective::and_)};
+///     r.antecedent = Condition::is(0, 0) && Condition::is(1, 2, {Hedge::not_});
 ///     r.consequent = {{0, 2}};
 ///     r.weight = 0.8;
+///
+/// A condition is well formed by construction: a proposition, or a connective with two operands.
 #include <cstddef>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "fuzzy/error.hpp"
@@ -32,18 +35,88 @@ struct Proposition {
   std::size_t term = 0;         ///< index into that variable's terms, or no_term for "any"
   std::vector<Hedge> hedges{};  ///< as written, left to right; applied right to left
   bool output = false;          ///< `variable` indexes the outputs
+
+  bool operator==(const Proposition&) const = default;
 };
 
 enum class Connective { and_, or_ };
 
-/// One step of a postfix antecedent program: push a proposition's degree, or pop two and combine.
-struct Step {
-  enum class Kind { proposition, connective } kind = Kind::proposition;
-  Proposition proposition{};
-  Connective connective = Connective::and_;
+/// An antecedent: a proposition, or a connective joining two conditions. "a and b and c" is
+/// (a and b) and c, as the rule parser reads it.
+class Condition {
+ public:
+  Condition() = default;  ///< "input 0 is term 0"
+  Condition(Proposition p) : proposition_(std::move(p)) {}  // NOLINT(google-explicit-constructor)
 
-  static Step prop(Proposition p) { return Step{Kind::proposition, std::move(p), Connective::and_}; }
-  static Step op(Connective c) { return Step{Kind::connective, {}, c}; }
+  /// "input `variable` is [hedges] `term`" (term = no_term with a last hedge `any`).
+  static Condition is(std::size_t variable, std::size_t term, std::vector<Hedge> hedges = {}) {
+    return Condition(Proposition{variable, term, std::move(hedges), false});
+  }
+  /// "output `variable` is [hedges] `term`": the activation the output's term has received so far.
+  static Condition output_is(std::size_t variable, std::size_t term, std::vector<Hedge> hedges = {}) {
+    return Condition(Proposition{variable, term, std::move(hedges), true});
+  }
+  static Condition join(Connective c, Condition left, Condition right) {
+    Condition out;
+    out.connective_ = c;
+    out.operands_.reserve(2);
+    out.operands_.push_back(std::move(left));
+    out.operands_.push_back(std::move(right));
+    return out;
+  }
+  static Condition and_(Condition left, Condition right) {
+    return join(Connective::and_, std::move(left), std::move(right));
+  }
+  static Condition or_(Condition left, Condition right) {
+    return join(Connective::or_, std::move(left), std::move(right));
+  }
+  friend Condition operator&&(Condition left, Condition right) {
+    return join(Connective::and_, std::move(left), std::move(right));
+  }
+  friend Condition operator||(Condition left, Condition right) {
+    return join(Connective::or_, std::move(left), std::move(right));
+  }
+
+  bool is_proposition() const noexcept { return operands_.empty(); }
+  /// The proposition (meaningful when is_proposition()).
+  const Proposition& proposition() const noexcept { return proposition_; }
+  Proposition& proposition() noexcept { return proposition_; }
+  /// The connective (meaningful when !is_proposition()).
+  Connective connective() const noexcept { return connective_; }
+  const Condition& left() const noexcept { return operands_[0]; }
+  const Condition& right() const noexcept { return operands_[1]; }
+
+  /// Calls f(proposition) for each proposition, left to right.
+  template <class F>
+  void for_each(F&& f) const {
+    if (is_proposition()) {
+      f(proposition_);
+      return;
+    }
+    for (const Condition& c : operands_) c.for_each(f);
+  }
+  template <class F>
+  void for_each(F&& f) {
+    if (is_proposition()) {
+      f(proposition_);
+      return;
+    }
+    for (Condition& c : operands_) c.for_each(f);
+  }
+  /// True when the connective `c` joins some of the condition's operands.
+  bool uses(Connective c) const noexcept {
+    if (is_proposition()) return false;
+    return connective_ == c || operands_[0].uses(c) || operands_[1].uses(c);
+  }
+  /// The number of propositions.
+  std::size_t size() const noexcept { return is_proposition() ? 1 : operands_[0].size() + operands_[1].size(); }
+
+  bool operator==(const Condition&) const = default;
+
+ private:
+  Proposition proposition_{};
+  Connective connective_ = Connective::and_;
+  std::vector<Condition> operands_{};  ///< empty (a proposition) or two
 };
 
 /// "output is [hedge...] term". Hedges reshape the output term (Zadeh's reading, as Octave's
@@ -52,15 +125,19 @@ struct Conclusion {
   std::size_t variable = 0;  ///< index into the engine's outputs
   std::size_t term = 0;      ///< index into that output's terms
   std::vector<Hedge> hedges{};
+
+  bool operator==(const Conclusion&) const = default;
 };
 
 struct Rule {
-  std::vector<Step> antecedent;  ///< postfix; non-empty and well formed (validated by Engine)
+  Condition antecedent{};
   std::vector<Conclusion> consequent;
   double weight = 1.0;           ///< in [0, 1]; multiplies the antecedent's degree
   std::size_t block = 0;         ///< index of its rule block (EngineSpec::blocks; 0 if there are none)
   SourceLocation where{};        ///< the rule's position in its file (for diagnostics)
   std::string text{};            ///< the rule as written (for explain and check)
+
+  bool operator==(const Rule&) const = default;
 };
 
 }  // namespace fuzzy

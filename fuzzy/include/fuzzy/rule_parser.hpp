@@ -41,6 +41,8 @@
 /// names, e.g.
 ///
 ///     kp.rules:3:36: error: unknown term 'PX' of output 'kp' (did you mean 'PS'?)
+#include <cstddef>
+#include <functional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -50,6 +52,33 @@
 #include "fuzzy/variable.hpp"
 
 namespace fuzzy {
+
+/// Where a rule text lies in the user's file, so that errors (and Rule::where) point into it.
+struct RulePlacement {
+  /// The file position of the text's first character (line_text: that line). The text's later
+  /// lines are the file's next lines, from column 1.
+  SourceLocation start{"<string>", 1, 1, {}};
+  /// For a text assembled from several places of the file: where its pieces come from. A position
+  /// inside a piece maps into it (to its first character when the piece is not `verbatim`); one
+  /// between pieces, to the next piece; one after the last piece, to `end`.
+  struct Piece {
+    std::size_t begin = 0, end = 0;  ///< [begin, end): offsets in the text
+    int line = 0, column = 0;        ///< the file position of its first character
+    bool verbatim = true;            ///< the piece is the file's text, character for character
+  };
+  std::vector<Piece> pieces{};
+  SourceLocation end{};  ///< with pieces: the position just after the text in the file
+  /// With pieces: the text of the file's line n (for the caret display).
+  std::function<std::string(int)> line_text{};
+  std::string_view line_end = "the end of the line";  ///< how errors name a line's end
+  std::string_view text_end = "the end of the file";  ///< and the text's end
+};
+
+/// Parses rule text that lies in a file at `placement`: errors carry the file's positions.
+/// @throws fuzzy::Error at the first error, with its position.
+std::vector<Rule> parse_rules(std::string_view text, const RulePlacement& placement,
+                              std::span<const InputVariable> inputs,
+                              std::span<const OutputVariable> outputs);
 
 /// Parses rule text. `file` names the source in diagnostics. Names are resolved against `inputs`
 /// and `outputs`: consequents use outputs; a condition names an input, or an output (chained

@@ -9,12 +9,7 @@
 
 namespace fuzzy::ini {
 
-SourceLocation Document::at(int line, int column) const {
-  SourceLocation where{file, line, column, {}};
-  if (line > 0 && static_cast<std::size_t>(line) <= lines.size())
-    where.line_text = lines[static_cast<std::size_t>(line - 1)];
-  return where;
-}
+SourceLocation Document::at(int line, int column) const { return lex::at(file, lines, line, column); }
 
 const Section* Document::find(std::string_view name) const noexcept {
   for (const Section& s : sections)

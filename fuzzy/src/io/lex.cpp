@@ -1,5 +1,11 @@
 #include "lex.hpp"
 
+#include <charconv>
+#include <cmath>
+#include <system_error>
+
+#include "../text.hpp"
+
 namespace fuzzy::lex {
 
 std::vector<Word> split_words(std::string_view s) {
@@ -58,6 +64,34 @@ std::size_t comment_start(std::string_view line, std::size_t from) noexcept {
     if ((line[j] == ';' || line[j] == '#') && (j == from || is_space(line[j - 1]))) return j;
   }
   return line.size();
+}
+
+Number decimal(std::string_view s, double& out) noexcept {
+  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  if (s.empty() || s.front() == '+') return Number::invalid;
+  const char* last = s.data() + s.size();
+  const auto [ptr, ec] = std::from_chars(s.data(), last, out, std::chars_format::general);
+  if (ptr != last) return Number::invalid;
+  if (ec == std::errc::result_out_of_range) return Number::out_of_range;
+  return ec == std::errc() && std::isfinite(out) ? Number::ok : Number::invalid;
+}
+
+bool special_number(std::string_view s, double& out) noexcept {
+  if (s.size() > 9) return false;
+  char low[10] = {};
+  for (std::size_t i = 0; i < s.size(); ++i) low[i] = detail::lower(s[i]);
+  const std::string_view w(low, s.size());
+  const bool negative = !w.empty() && w.front() == '-';
+  const std::string_view body = !w.empty() && (w.front() == '-' || w.front() == '+') ? w.substr(1) : w;
+  if (body == "nan") {
+    out = std::numeric_limits<double>::quiet_NaN();
+    return true;
+  }
+  if (body == "inf" || body == "infinity") {
+    out = negative ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
+    return true;
+  }
+  return false;
 }
 
 }  // namespace fuzzy::lex

@@ -1,12 +1,14 @@
 #pragma once
 // Private to fuzzy/src/io: the lexing pieces every reader shares (white space, words, lines,
-// inline comments). Positions are 0-based offsets here; readers turn them into 1-based columns.
+// inline comments, numbers, positions). Offsets are 0-based; SourceLocation columns 1-based.
 #include <cstddef>
 #include <limits>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
+
+#include "fuzzy/error.hpp"
 
 namespace fuzzy::lex {
 
@@ -44,5 +46,32 @@ std::vector<std::string> split_lines(std::string_view text);
 /// Where an inline comment starts in `line` at or after `from`: ';' or '#' at `from` or after
 /// white space; line.size() when there is none.
 std::size_t comment_start(std::string_view line, std::size_t from) noexcept;
+
+inline bool is_digit(char c) noexcept { return c >= '0' && c <= '9'; }
+inline bool is_letter(char c) noexcept { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_'; }
+
+/// What reading a number gave.
+enum class Number { ok, invalid, out_of_range };
+
+/// A finite decimal ("1", "-0.5", ".5", "1e-3", "+2"); out_of_range when it overflows a double.
+Number decimal(std::string_view s, double& out) noexcept;
+
+/// nan, inf or infinity, with an optional sign, in any case.
+bool special_number(std::string_view s, double& out) noexcept;
+
+/// A decimal or a special number (nan, inf, ...).
+inline Number number(std::string_view s, double& out) noexcept {
+  return special_number(s, out) ? Number::ok : decimal(s, out);
+}
+
+/// Line `line`, column `column` (1-based) of a file split into `lines`, with the line's text
+/// (empty when the line is outside the file).
+template <class Lines>
+SourceLocation at(const std::string& file, const Lines& lines, int line, int column) {
+  SourceLocation where{file, line, column, {}};
+  if (line > 0 && static_cast<std::size_t>(line) <= lines.size())
+    where.line_text = std::string(lines[static_cast<std::size_t>(line - 1)]);
+  return where;
+}
 
 }  // namespace fuzzy::lex

@@ -99,17 +99,17 @@ std::vector<std::string> write_native(const EngineSpec& spec, const std::string&
 // ------------------------------------------------------------------------------------------------
 // Any format, by the file's extension (case-insensitive)
 
-/// .ini, .json, .xml: read_engine_spec. (.fis, .fll, .fcl: wired at merge, see description.cpp.)
+/// .ini, .json, .xml: read_engine_spec; .fis: read_fis_file; .fll: read_fll_file; .fcl: read_fcl_file.
 /// @throws fuzzy::Error naming the path and the known extensions for any other extension.
 EngineSpec read_any_engine(const std::string& path);
 
 /// .ini: write_native (the description and its rule files); .json, .xml: one self-contained file
-/// (write_json, write_xml). Returns the paths written. @throws fuzzy::Error for another extension
+/// (write_json, write_xml); .fis, .fll, .fcl: write_fis, write_fll, write_fcl. Returns the paths written. @throws fuzzy::Error for another extension
 /// (naming the path and the known extensions), for what the format cannot express, and when a
 /// file cannot be written.
 std::vector<std::string> write_any_engine(const EngineSpec& spec, const std::string& path);
 
-/// The extensions read_any_engine and write_any_engine know, e.g. {".ini", ".json", ".xml"}.
+/// The extensions read_any_engine and write_any_engine know: .ini, .json, .xml, .fis, .fll, .fcl.
 std::vector<std::string> engine_file_extensions();
 
 }  // namespace fuzzy

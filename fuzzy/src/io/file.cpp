@@ -1,4 +1,4 @@
-#include "read_file.hpp"
+#include "file.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -21,6 +21,16 @@ std::string read_text_file(const std::string& path, std::string_view what) {
   content << in.rdbuf();
   if (in.bad()) throw fail("");
   return content.str();
+}
+
+void write_text_file(const std::string& path, const std::string& text) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw Error("cannot write '" + path + "': it is a directory");
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) throw Error("cannot write '" + path + "'");
+  out << text;
+  out.close();
+  if (!out) throw Error("cannot write '" + path + "'");
 }
 
 }  // namespace fuzzy::detail

@@ -1,4 +1,4 @@
-/// \file io/fll.cpp
+/// \file io/fll/reader.cpp
 /// The fuzzylite Language (fuzzy/io/fll.hpp, docs/formats.md). Lines are `key: value`, the
 /// sections start at `InputVariable:`, `OutputVariable:` and `RuleBlock:`, `#` starts a comment
 /// (as fuzzylite 6.0's FllImporter). The reader records where every key and value starts so that
@@ -8,209 +8,12 @@
 /// whole (Linear arity, Function formulas, term kinds against the defuzzifier, validate()), then
 /// the rules of each block (parsed with the native rule grammar, which is fuzzylite's), then the
 /// operators the rules need.
-#include "fuzzy/io/fll.hpp"
-
-#include "read_file.hpp"
-#include "semantics_pragma.hpp"
-
-#include <algorithm>
-#include <charconv>
-#include <cmath>
-#include <cstddef>
-#include <fstream>
-#include <limits>
-#include <optional>
-#include <sstream>
-#include <string>
-#include <string_view>
-#include <system_error>
-#include <utility>
-#include <variant>
-#include <vector>
-
-#include "fuzzy/analysis.hpp"
-#include "fuzzy/error.hpp"
-#include "fuzzy/expression.hpp"
-#include "fuzzy/membership.hpp"
-#include "fuzzy/rule_parser.hpp"
-#include "fuzzy/variable.hpp"
+#include "common.hpp"
 
 namespace fuzzy {
 namespace {
 
-// ------------------------------------------------------------------------------------------------
-// fuzzylite's class names
-
-struct TNormName {
-  std::string_view fll;
-  TNorm norm;
-};
-struct SNormName {
-  std::string_view fll;
-  SNorm norm;
-};
-
-constexpr TNormName tnorm_names[] = {
-    {"Minimum", TNorm::minimum},
-    {"AlgebraicProduct", TNorm::product},
-    {"BoundedDifference", TNorm::bounded_difference},
-    {"DrasticProduct", TNorm::drastic},
-    {"EinsteinProduct", TNorm::einstein},
-    {"HamacherProduct", TNorm::hamacher},
-    {"NilpotentMinimum", TNorm::nilpotent_minimum},
-};
-
-constexpr SNormName snorm_names[] = {
-    {"Maximum", SNorm::maximum},
-    {"AlgebraicSum", SNorm::probabilistic_sum},
-    {"BoundedSum", SNorm::bounded_sum},
-    {"DrasticSum", SNorm::drastic},
-    {"EinsteinSum", SNorm::einstein},
-    {"HamacherSum", SNorm::hamacher},
-    {"NilpotentMaximum", SNorm::nilpotent_maximum},
-    {"NormalizedSum", SNorm::normalized_sum},
-    {"UnboundedSum", SNorm::unbounded_sum},
-};
-
-std::string_view fll_name(TNorm t) noexcept {
-  for (const auto& n : tnorm_names)
-    if (n.norm == t) return n.fll;
-  return "Minimum";
-}
-
-std::string_view fll_name(SNorm s) noexcept {
-  for (const auto& n : snorm_names)
-    if (n.norm == s) return n.fll;
-  return "Maximum";
-}
-
-struct DefuzzifierName {
-  std::string_view fll;
-  Defuzzifier d;
-};
-
-constexpr DefuzzifierName defuzzifier_names[] = {
-    {"Centroid", Defuzzifier::centroid},
-    {"Bisector", Defuzzifier::bisector},
-    {"MeanOfMaximum", Defuzzifier::mean_of_maximum},
-    {"SmallestOfMaximum", Defuzzifier::smallest_of_maximum},
-    {"LargestOfMaximum", Defuzzifier::largest_of_maximum},
-    {"WeightedAverage", Defuzzifier::weighted_average},
-    {"WeightedSum", Defuzzifier::weighted_sum},
-};
-
-bool is_weighted(Defuzzifier d) noexcept {
-  return d == Defuzzifier::weighted_average || d == Defuzzifier::weighted_sum;
-}
-
-std::string_view fll_name(Defuzzifier d) noexcept {
-  for (const auto& n : defuzzifier_names)
-    if (n.d == d) return n.fll;
-  return "Centroid";
-}
-
-/// A fuzzylite term class: its name, our long type name and its parameter count (-1: any).
-struct TermClass {  // NOLINT(clang-analyzer-optin.performance.Padding): a constexpr table of 20 rows
-  std::string_view fll;
-  std::string_view type;  // make_membership name; "" for Function
-  int params;
-  std::string_view meaning;
-  bool height;  // takes an optional trailing height
-};
-
-constexpr TermClass term_classes[] = {
-    {"Triangle", "triangle", 3, "vertexA vertexB vertexC", true},
-    {"Trapezoid", "trapezoid", 4, "vertexA vertexB vertexC vertexD", true},
-    {"Rectangle", "rectangle", 2, "start end", true},
-    {"Discrete", "points", -1, "x1 y1 x2 y2 ...", true},
-    {"Gaussian", "gaussian", 2, "mean standardDeviation", true},
-    {"GaussianProduct", "gaussian2", 4, "meanA standardDeviationA meanB standardDeviationB", true},
-    {"Bell", "bell", 3, "center width slope", true},
-    {"Sigmoid", "sigmoid", 2, "inflection slope", true},
-    {"SigmoidDifference", "dsigmoid", 4, "left rising falling right", true},
-    {"SigmoidProduct", "psigmoid", 4, "left rising falling right", true},
-    {"SShape", "sshape", 2, "start end", true},
-    {"ZShape", "zshape", 2, "start end", true},
-    {"PiShape", "pishape", 4, "bottomLeft topLeft topRight bottomRight", true},
-    {"Ramp", "ramp", 2, "start end", true},
-    {"Cosine", "cosine", 2, "center width", true},
-    {"Concave", "concave", 2, "inflection end", true},
-    {"Spike", "spike", 2, "center width", true},
-    {"Binary", "binary", 2, "start direction", true},
-    {"Constant", "singleton", 1, "value", false},
-    {"Linear", "linear", -1, "c1 ... cn c0", false},
-    {"Function", "", -1, "formula", false},
-};
-
-const TermClass* find_term_class(std::string_view name) noexcept {
-  for (const auto& c : term_classes)
-    if (c.fll == name) return &c;
-  return nullptr;
-}
-
-template <class T, std::size_t N>
-std::vector<std::string> names_of_table(const T (&table)[N]) {
-  std::vector<std::string> out;
-  for (const auto& e : table) out.emplace_back(e.fll);
-  return out;
-}
-
-/// Terms whose value a weighted (Sugeno) output uses directly: Constant, Linear, Function.
-bool is_sugeno_term(const Membership& mf) noexcept {
-  return std::holds_alternative<Singleton>(mf) || std::holds_alternative<Linear>(mf) ||
-         std::holds_alternative<Function>(mf);
-}
-
-/// Terms Tsukamoto inference inverts (fuzzylite's monotonic terms).
-bool tsukamoto_term(const Membership& mf) noexcept { return is_monotonic(mf); }
-
-// ------------------------------------------------------------------------------------------------
-// Text helpers
-
-bool is_space(char c) noexcept {
-  return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
-}
-
-struct Word {
-  std::string_view text;
-  std::size_t offset = 0;  // in the value, 0-based
-};
-
-std::vector<Word> split_words(std::string_view s) {
-  std::vector<Word> out;
-  std::size_t i = 0;
-  while (i < s.size()) {
-    while (i < s.size() && is_space(s[i])) ++i;
-    if (i >= s.size()) break;
-    const std::size_t start = i;
-    while (i < s.size() && !is_space(s[i])) ++i;
-    out.push_back({s.substr(start, i - start), start});
-  }
-  return out;
-}
-
-/// A number as fuzzylite's Op::toScalar reads it: decimal or scientific, and "nan", "inf", "-inf".
-/// Sets `out_of_range` when the numeral overflows a double.
-std::optional<double> to_double(std::string_view s, bool& out_of_range) {
-  out_of_range = false;
-  if (s == "nan") return std::numeric_limits<double>::quiet_NaN();
-  if (s == "inf") return std::numeric_limits<double>::infinity();
-  if (s == "-inf") return -std::numeric_limits<double>::infinity();
-  if (!s.empty() && s[0] == '+') s.remove_prefix(1);
-  if (s.empty()) return std::nullopt;
-  for (char c : s) {  // no "infinity", "NaN" or hex: fuzzylite refuses them
-    const bool ok = (c >= '0' && c <= '9') || c == '.' || c == 'e' || c == 'E' || c == '-' || c == '+';
-    if (!ok) return std::nullopt;
-  }
-  double v = 0.0;
-  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec == std::errc::result_out_of_range) {
-    out_of_range = true;
-    return std::nullopt;
-  }
-  if (ec != std::errc() || ptr != s.data() + s.size()) return std::nullopt;
-  return v;
-}
+using namespace fll_format;  // NOLINT(google-build-using-namespace)
 
 // ------------------------------------------------------------------------------------------------
 // Reader
@@ -620,17 +423,15 @@ class Reader {
   }
 
   SNorm snorm(const Line& l) const {
-    for (const auto& n : snorm_names)
-      if (n.fll == l.value) return n.norm;
-    auto known = names_of_table(snorm_names);
+    if (const auto s = names::find(names::snorms, &names::Row<SNorm>::fll, l.value)) return *s;
+    auto known = names::list(names::snorms, &names::Row<SNorm>::fll);
     known.push_back("none");
     fail_value(l, "unknown SNorm '" + std::string(l.value) + "'" + suggest(l.value, known));
   }
 
   TNorm tnorm(const Line& l) const {
-    for (const auto& n : tnorm_names)
-      if (n.fll == l.value) return n.norm;
-    auto known = names_of_table(tnorm_names);
+    if (const auto t = names::find(names::tnorms, &names::Row<TNorm>::fll, l.value)) return *t;
+    auto known = names::list(names::tnorms, &names::Row<TNorm>::fll);
     known.push_back("none");
     fail_value(l, "unknown TNorm '" + std::string(l.value) + "'" + suggest(l.value, known));
   }
@@ -643,19 +444,17 @@ class Reader {
     if (cls == "WeightedAverageCustom" || cls == "WeightedSumCustom")
       fail_value(
           l, "defuzzifier '" + std::string(cls) + "' is not supported (use WeightedAverage or WeightedSum)");
-    const DefuzzifierName* found = nullptr;
-    for (const auto& n : defuzzifier_names)
-      if (n.fll == cls) found = &n;
-    if (found == nullptr)
+    const auto found = names::find(names::defuzzifiers, &names::Row<Defuzzifier>::fll, cls);
+    if (!found)
       fail_value(l, "unknown defuzzifier '" + std::string(cls) + "'" +
-                        suggest(cls, names_of_table(defuzzifier_names)));
-    v.defuzzifier = found->d;
+                        suggest(cls, names::list(names::defuzzifiers, &names::Row<Defuzzifier>::fll)));
+    v.defuzzifier = *found;
     info.has_defuzzifier = true;
     info.defuzzifier_line = l;
     if (words.size() > 2)
       fail(l, l.value_col + words[2].offset,
            "unexpected '" + std::string(words[2].text) + "' after the defuzzifier's parameter");
-    if (is_weighted(found->d)) {
+    if (is_weighted(*found)) {
       info.weighted_type = "Automatic";  // fuzzylite's default type
       if (words.size() == 2) {
         const std::string_view type = words[1].text;
@@ -701,14 +500,14 @@ class Reader {
       if (l.value != "none") b.implication = tnorm(l);
     } else if (l.key == "activation") {
       // fuzzylite 6.0 reads a TNorm here as the implication (the 5.x meaning), with a warning.
-      for (const auto& n : tnorm_names) {
+      for (const auto& n : names::tnorms) {
         if (n.fll == l.value) {
           if (info.has_implication)
             fail(l, l.key_col,
                  "both 'implication' and 'activation: TNorm' (its obsolete form) in this block");
           info.has_implication = true;
           info.implication_line = l;
-          b.implication = n.norm;
+          b.implication = n.value;
           return;
         }
       }
@@ -850,15 +649,9 @@ class Reader {
   void finish_rules() {
     for (const PendingRule& pr : rules_) {
       const Line& l = pr.line;
-      std::vector<Rule> parsed;
-      try {
-        parsed = parse_rules(l.value, file_, spec_.inputs, spec_.outputs);
-      } catch (const Error& e) {
-        std::size_t col = l.value_col;
-        if (e.location() && e.location()->line == 1 && e.location()->column > 0)
-          col = l.value_col + static_cast<std::size_t>(e.location()->column) - 1;
-        fail(l, col, e.message());
-      }
+      RulePlacement placement;
+      placement.start = at(l, l.value_col);
+      std::vector<Rule> parsed = parse_rules(l.value, placement, spec_.inputs, spec_.outputs);
       if (parsed.size() != 1)
         fail(l, l.value_col,
              "expected one rule 'if ... then ...' on a 'rule:' line, found " + std::to_string(parsed.size()));
@@ -903,7 +696,7 @@ class Reader {
       const Rule& r = spec_.rules[i];
       const RuleBlock& b = spec_.blocks[r.block];
       const Line& l = rule_lines_[i];
-      for (const Step& s : r.antecedent) {
+      for (const Step& s : lower(r.antecedent)) {
         if (s.kind != Step::Kind::connective) continue;
         if (s.connective == Connective::and_ && !b.conjunction)
           fail(l, l.value_col,
@@ -946,122 +739,6 @@ class Reader {
   std::vector<Site> linears_, functions_;
 };
 
-// ------------------------------------------------------------------------------------------------
-// Writer
-
-[[noreturn]] void refuse(const std::string& what) {
-  throw Error("cannot write .fll: " + what);
-}
-
-void check_text(std::string_view text, const std::string& what) {
-  if (text.find_first_of("#\n\r") != std::string_view::npos)
-    refuse(what + " contains '#' or a line break, which .fll cannot hold");
-}
-
-std::string hedge_word(Hedge h, const std::string& rule) {
-  if (h.kind() == Hedge::pow_) {
-    if (h.exponent() == 2.0) return "very";
-    if (h.exponent() == 0.5) return "somewhat";
-    refuse("the power hedge " + to_string(h) + " in rule '" + rule +
-           "' (fuzzylite knows μ² = very and √μ = somewhat, not other powers)");
-  }
-  return std::string(name(h));
-}
-
-std::string rule_text(const Rule& r, const EngineSpec& spec, std::size_t index) {
-  const std::string label = r.text.empty() ? "#" + std::to_string(index + 1) : r.text;
-  // Postfix to infix. "and" binds tighter than "or" in both grammars; groups that the postfix
-  // order makes explicit are kept with parentheses, so the rule reads back to the same program.
-  struct Part {
-    std::string text;
-    int level;  // 0 = proposition, 1 = and, 2 = or
-  };
-  std::vector<Part> stack;
-  for (const Step& s : r.antecedent) {
-    if (s.kind == Step::Kind::proposition) {
-      const Proposition& p = s.proposition;
-      std::string text;
-      if (p.output) {
-        if (p.variable >= spec.outputs.size())
-          refuse("rule '" + label + "' names output " + std::to_string(p.variable) +
-                 ", which does not exist");
-        text = spec.outputs[p.variable].name + " is";
-      } else {
-        if (p.variable >= spec.inputs.size())
-          refuse("rule '" + label + "' names input " + std::to_string(p.variable) + ", which does not exist");
-        text = spec.inputs[p.variable].name + " is";
-      }
-      for (const Hedge& h : p.hedges) text += " " + hedge_word(h, label);
-      if (p.term != no_term) {
-        const auto& terms = p.output ? spec.outputs[p.variable].terms : spec.inputs[p.variable].terms;
-        if (p.term >= terms.size()) refuse("rule '" + label + "' names a term that does not exist");
-        text += " " + terms[p.term].name;
-      } else if (p.hedges.empty() || p.hedges.back().kind() != Hedge::any) {
-        refuse("rule '" + label + "' has a proposition without a term");
-      }
-      stack.push_back({std::move(text), 0});
-      continue;
-    }
-    if (stack.size() < 2) refuse("rule '" + label + "' has a malformed antecedent");
-    Part b = std::move(stack.back());
-    stack.pop_back();
-    Part a = std::move(stack.back());
-    stack.pop_back();
-    const int level = s.connective == Connective::and_ ? 1 : 2;
-    if (a.level > level) a.text = "(" + a.text + ")";                   // (x or y) and z
-    if (b.level != 0 && b.level >= level) b.text = "(" + b.text + ")";  // x and (y and z)
-    stack.push_back({a.text + (level == 1 ? " and " : " or ") + b.text, level});
-  }
-  if (stack.size() != 1) refuse("rule '" + label + "' has a malformed antecedent");
-  std::string out = "if " + stack.front().text + " then ";
-  if (r.consequent.empty()) refuse("rule '" + label + "' has no conclusion");
-  for (std::size_t i = 0; i < r.consequent.size(); ++i) {
-    const Conclusion& c = r.consequent[i];
-    if (c.variable >= spec.outputs.size() || c.term >= spec.outputs[c.variable].terms.size())
-      refuse("rule '" + label + "' concludes on a variable or term that does not exist");
-    if (i > 0) out += " and ";
-    out += spec.outputs[c.variable].name + " is";
-    for (const Hedge& h : c.hedges) out += " " + hedge_word(h, label);
-    out += " " + spec.outputs[c.variable].terms[c.term].name;
-  }
-  if (r.weight != 1.0) out += " with " + format_number(r.weight);
-  return out;
-}
-
-std::string term_line(const Term& t, const std::string& owner, std::size_t inputs) {
-  check_text(t.name, "the name of term '" + t.name + "' of " + owner);
-  std::string out = "  term: " + t.name + " ";
-  if (const auto* f = std::get_if<Function>(&t.mf)) {
-    check_text(f->formula, "the formula of Function term '" + t.name + "' of " + owner);
-    if (f->formula.empty()) refuse("the Function term '" + t.name + "' of " + owner + " has no formula");
-    return out + "Function " + f->formula + "\n";
-  }
-  std::string_view cls;
-  if (std::holds_alternative<Singleton>(t.mf))
-    cls = "Constant";
-  else if (std::holds_alternative<Linear>(t.mf))
-    cls = "Linear";
-  else if (std::holds_alternative<PiecewiseLinear>(t.mf))
-    cls = "Discrete";
-  else if (std::holds_alternative<Gaussian2>(t.mf))
-    cls = "GaussianProduct";
-  else {
-    const std::string_view type = type_name(t.mf);
-    for (const auto& c : term_classes)
-      if (c.type == type) cls = c.fll;
-  }
-  if (cls.empty()) refuse("term '" + t.name + "' of " + owner + " has a type .fll does not know");
-  if (const auto* lin = std::get_if<Linear>(&t.mf)) {
-    if (lin->coefficients.size() != inputs + 1)
-      refuse("Linear term '" + t.name + "' of " + owner + " has " + std::to_string(lin->coefficients.size()) +
-             " coefficients; the engine has " + std::to_string(inputs) + " inputs, so " +
-             std::to_string(inputs + 1) + " are expected");
-  }
-  out += cls;
-  for (double p : parameters(t.mf)) out += " " + format_number(p);
-  return out + "\n";
-}
-
 }  // namespace
 
 EngineSpec read_fll(std::string_view text, const std::string& file) {
@@ -1078,121 +755,6 @@ EngineSpec read_fll_file(const std::string& path) {
     throw e.at(SourceLocation{path, 0, 0, ""});
   }
   return read_fll(text, path);
-}
-
-std::string write_fll(const EngineSpec& spec) {
-  check_text(spec.name, "the engine's name");
-  const std::size_t n = spec.inputs.size();
-  // The settings .fll has no key for (fuzzylite ignores the comment; our reader applies it).
-  std::string out = "# " + detail::semantics_pragma(spec) + "\nEngine: " + spec.name + "\n";
-
-  for (const auto& v : spec.inputs) {
-    const std::string owner = "input '" + v.name + "'";
-    check_text(v.name, "the name of " + owner);
-    const OutOfRange oor = v.out_of_range.value_or(spec.out_of_range);
-    out += "InputVariable: " + v.name + "\n";
-    out += "  enabled: true\n";
-    out += "  range: " + format_number(v.min) + " " + format_number(v.max) + "\n";
-    out += std::string("  lock-range: ") + (oor == OutOfRange::clamp ? "true" : "false") + "\n";
-    for (const auto& t : v.terms) {
-      if (is_sugeno_term(t.mf))
-        refuse("term '" + t.name + "' of " + owner + " is a " + std::string(type_name(t.mf)) +
-               ", which fuzzylite evaluates as a constant degree in an input");
-      out += term_line(t, owner, n);
-    }
-  }
-
-
-  for (const auto& v : spec.outputs) {
-    const std::string owner = "output '" + v.name + "'";
-    check_text(v.name, "the name of " + owner);
-    out += "OutputVariable: " + v.name + "\n";
-    out += "  enabled: true\n";
-    out += "  range: " + format_number(v.min) + " " + format_number(v.max) + "\n";
-    out += std::string("  lock-range: ") + (v.lock_range ? "true" : "false") + "\n";
-    const bool weighted = is_weighted(v.defuzzifier);
-    if (v.aggregation)
-      out += "  aggregation: " + std::string(fll_name(*v.aggregation)) + "\n";
-    else if (weighted)
-      out += "  aggregation: none\n";  // a weighted output does not aggregate (sugeno = rules)
-    else
-      out += "  aggregation: " + std::string(fll_name(spec.aggregation)) + "\n";
-    out += "  defuzzifier: " + std::string(fll_name(v.defuzzifier));
-    if (weighted) {
-      out += " Automatic";  // fuzzylite picks Takagi-Sugeno or Tsukamoto per term, as we do
-    } else {
-      const int resolution = v.resolution > 0 ? v.resolution : spec.resolution > 0 ? spec.resolution : 100;
-      out += " " + std::to_string(resolution);
-    }
-    out += "\n";
-    out += "  default: " + format_number(v.fallback()) + "\n";
-    out += std::string("  lock-previous: ") + (v.lock_previous ? "true" : "false") + "\n";
-    for (const auto& t : v.terms) {
-      if (!weighted && is_sugeno_term(t.mf))
-        refuse("term '" + t.name + "' of " + owner + " is a " + std::string(type_name(t.mf)) +
-               " in an output defuzzified with " + std::string(fll_name(v.defuzzifier)) +
-               " (fuzzylite would read it as a constant membership)");
-      if (weighted && !is_sugeno_term(t.mf) && !tsukamoto_term(t.mf))
-        refuse("term '" + t.name + "' of " + owner + " (" + std::string(type_name(t.mf)) +
-               ") in a weighted output: fuzzylite would evaluate it at the rule's degree");
-      out += term_line(t, owner, n);
-    }
-  }
-
-  // Rule blocks. Without blocks, one block carries the engine's operators. An unset operator is
-  // written as the engine's when a rule of the block needs it, else as "none".
-  std::vector<RuleBlock> blocks = spec.blocks;
-  if (blocks.empty()) {
-    RuleBlock b;
-    b.conjunction = spec.conjunction;
-    b.disjunction = spec.disjunction;
-    b.implication = spec.implication;
-    blocks.push_back(b);
-  }
-  for (std::size_t i = 0; i < spec.rules.size(); ++i) {
-    const std::size_t block = spec.blocks.empty() ? 0 : spec.rules[i].block;
-    if (block >= blocks.size())
-      refuse("rule " + std::to_string(i + 1) + " names rule block " + std::to_string(block) +
-             " but the engine has " + std::to_string(blocks.size()));
-  }
-  for (std::size_t bi = 0; bi < blocks.size(); ++bi) {
-    const RuleBlock& b = blocks[bi];
-    check_text(b.name, "the name of rule block " + std::to_string(bi + 1));
-    bool need_and = false, need_or = false, need_implication = false;
-    std::string rules;
-    for (std::size_t i = 0; i < spec.rules.size(); ++i) {
-      const Rule& r = spec.rules[i];
-      const std::size_t block = spec.blocks.empty() ? 0 : r.block;
-      if (block != bi) continue;
-      for (const Step& s : r.antecedent) {
-        if (s.kind != Step::Kind::connective) continue;
-        if (s.connective == Connective::and_)
-          need_and = true;
-        else
-          need_or = true;
-      }
-      for (const Conclusion& c : r.consequent)
-        if (c.variable < spec.outputs.size() && !is_weighted(spec.outputs[c.variable].defuzzifier))
-          need_implication = true;
-      rules += "  rule: " + rule_text(r, spec, i) + "\n";
-    }
-    out += "RuleBlock: " + b.name + "\n";
-    out += "  enabled: true\n";
-    const auto tn = [](const std::optional<TNorm>& t, TNorm engine, bool needed) -> std::string {
-      if (t) return std::string(fll_name(*t));
-      return needed ? std::string(fll_name(engine)) : "none";
-    };
-    out += "  conjunction: " + tn(b.conjunction, spec.conjunction, need_and) + "\n";
-    out += "  disjunction: " +
-           (b.disjunction ? std::string(fll_name(*b.disjunction))
-            : need_or     ? std::string(fll_name(spec.disjunction))
-                          : std::string("none")) +
-           "\n";
-    out += "  implication: " + tn(b.implication, spec.implication, need_implication) + "\n";
-    out += "  activation: General\n";
-    out += rules;
-  }
-  return out;
 }
 
 }  // namespace fuzzy
