@@ -71,13 +71,13 @@ constexpr TermClass term_classes[] = {
     {"Function", "function", -1, "formula"},
 };
 
-const TermClass* find_term_class(std::string_view word) noexcept {
+inline const TermClass* find_term_class(std::string_view word) noexcept {
   for (const TermClass& c : term_classes)
     if (iequal(c.fcl, word)) return &c;
   return nullptr;
 }
 
-const TermClass* term_class_of(std::string_view ours) noexcept {
+inline const TermClass* term_class_of(std::string_view ours) noexcept {
   for (const TermClass& c : term_classes)
     if (c.ours == ours) return &c;
   return nullptr;

@@ -118,9 +118,11 @@ class Reader {
   double expect_number(std::string_view what, bool nan_allowed = false) {
     const Token t = lex_.next();
     double v = 0.0;
-    if ((t.kind != Token::Kind::number && t.kind != Token::Kind::word) || !parse_number(t.text, v)) {
-      lex_.fail(t, "expected " + std::string(what) + " (a number), found " + describe(t));
-    }
+    const lex::Number n = t.kind == Token::Kind::number || t.kind == Token::Kind::word ? lex::number(t.text, v)
+                                                                                      : lex::Number::invalid;
+    if (n == lex::Number::out_of_range)
+      lex_.fail(t, std::string(what) + ": '" + std::string(t.text) + "' is out of the range of a double");
+    if (n != lex::Number::ok) lex_.fail(t, "expected " + std::string(what) + " (a number), found " + describe(t));
     if (std::isnan(v) && !nan_allowed) lex_.fail(t, "NaN is not allowed as " + std::string(what));
     return v;
   }

@@ -38,9 +38,9 @@ using lex::is_digit;
 using lex::is_space;
 using lex::split_lines;
 using lex::to_int;
-bool is_alnum(char c) noexcept { return is_digit(c) || (lex::is_letter(c) && c != '_'); }
+inline bool is_alnum(char c) noexcept { return is_digit(c) || (lex::is_letter(c) && c != '_'); }
 
-bool is_rule_keyword(std::string_view s) {
+inline bool is_rule_keyword(std::string_view s) {
   const std::string low = lowercase(s);
   for (const char* k : {"if", "then", "and", "or", "is", "with", "table", "end", "not", "very",
                         "somewhat", "extremely", "seldom", "any"}) {

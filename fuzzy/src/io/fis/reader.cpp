@@ -106,7 +106,10 @@ class Reader {
   double number_at(std::string_view token, int line, int column, bool allow_infinite,
                    const std::string& what) const {
     double v = 0.0;
-    if (lex::decimal(token, v) == lex::Number::ok) return v;
+    const lex::Number n = lex::decimal(token, v);
+    if (n == lex::Number::ok) return v;
+    if (n == lex::Number::out_of_range)
+      throw error(line, column, what + ": '" + std::string(token) + "' is out of the range of a double");
     if (lex::special_number(token, v) && std::isnan(v)) throw error(line, column, "NaN is not allowed as " + what);
     if (lex::special_number(token, v)) {
       if (allow_infinite) return v;

@@ -79,7 +79,7 @@ constexpr TermClass term_classes[] = {
     {"Function", "", -1, "formula", false},
 };
 
-const TermClass* find_term_class(std::string_view name) noexcept {
+inline const TermClass* find_term_class(std::string_view name) noexcept {
   for (const auto& c : term_classes)
     if (c.fll == name) return &c;
   return nullptr;
