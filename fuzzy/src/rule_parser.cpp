@@ -6,8 +6,6 @@
 #include "fuzzy/number.hpp"
 
 #include <algorithm>
-#include <charconv>
-#include <cmath>
 #include <cstddef>
 #include <filesystem>
 #include <fstream>
@@ -15,7 +13,6 @@
 #include <optional>
 #include <sstream>
 #include <string>
-#include <system_error>
 #include <utility>
 #include <vector>
 #include "io/lex.hpp"
@@ -53,13 +50,6 @@ std::optional<Hedge> hedge_keyword(std::string_view word) noexcept {
 }
 
 
-/// Reserved words (case-insensitive): they cannot be variable or term names.
-bool is_keyword(std::string_view word) noexcept {
-  static constexpr std::string_view words[] = {"if", "then", "and", "or", "is", "with", "table", "end"};
-  for (std::string_view w : words)
-    if (iequal(word, w)) return true;
-  return hedge_keyword(word).has_value();
-}
 
 
 template <class Variable>
@@ -317,7 +307,7 @@ class Parser {
   }
 
   static bool is_name(const Token& t) noexcept {
-    return t.kind == Kind::identifier && !is_keyword(t.text);
+    return t.kind == Kind::identifier && !is_rule_keyword(t.text);
   }
 
   std::string describe(const Token& t) const {
@@ -581,11 +571,8 @@ class Parser {
     const Token& open = take(true);
     const Token& t = peek(true);
     if (t.kind != Kind::number) fail(t, "expected the exponent of 'power(...)', found " + describe(t));
-    std::string_view s = t.text;
-    if (s.front() == '+') s.remove_prefix(1);
     double e = 0.0;
-    const auto r = std::from_chars(s.data(), s.data() + s.size(), e);
-    if (r.ec != std::errc() || r.ptr != s.data() + s.size() || !std::isfinite(e) || !(e > 0.0))
+    if (lex::decimal(t.text, e) != lex::Number::ok || !(e > 0.0))
       fail(t, "the exponent of 'power(...)' must be a finite number > 0, found '" + std::string(t.text) + "'");
     take(true);
     const Token& close = peek(true);
@@ -598,13 +585,10 @@ class Parser {
   double parse_weight() {
     const Token& t = peek(true);
     if (t.kind != Kind::number) fail(t, "weight must be a number in [0, 1], found " + describe(t));
-    std::string_view s = t.text;
-    if (s.front() == '+') s.remove_prefix(1);  // from_chars takes no '+'; the lexer allows one
     double w = 0.0;
-    const auto r = std::from_chars(s.data(), s.data() + s.size(), w);
-    if (r.ec == std::errc::invalid_argument || r.ptr != s.data() + s.size())
-      fail(t, "weight must be a number in [0, 1], found '" + std::string(t.text) + "'");
-    if (r.ec == std::errc::result_out_of_range || !(w >= 0.0 && w <= 1.0))
+    const lex::Number n = lex::decimal(t.text, w);
+    if (n == lex::Number::invalid) fail(t, "weight must be a number in [0, 1], found '" + std::string(t.text) + "'");
+    if (n == lex::Number::out_of_range || !(w >= 0.0 && w <= 1.0))
       fail(t, "weight " + std::string(t.text) + " is outside [0, 1]");
     w += 0.0;  // -0 reads as 0
     take(true);
@@ -754,6 +738,13 @@ class Parser {
 };
 
 }  // namespace
+
+bool is_rule_keyword(std::string_view word) noexcept {
+  static constexpr std::string_view words[] = {"if", "then", "and", "or", "is", "with", "table", "end"};
+  for (std::string_view w : words)
+    if (iequal(word, w)) return true;
+  return hedge_keyword(word).has_value();
+}
 
 std::vector<Rule> parse_rules(std::string_view text, const RulePlacement& placement,
                               std::span<const InputVariable> inputs,

@@ -93,6 +93,10 @@ std::vector<Rule> parse_rules(std::string_view text, std::string_view file,
 std::vector<Rule> read_rules(const std::string& path, std::span<const InputVariable> inputs,
                              std::span<const OutputVariable> outputs);
 
+/// True for the rule language's reserved words (case-insensitive: if, then, and, or, is, with,
+/// table, end and the hedges): they cannot name variables or terms.
+bool is_rule_keyword(std::string_view word) noexcept;
+
 /// The rule written back in the language, e.g. "if e is NB and de is not Z then kp is PM with 0.8".
 std::string to_string(const Rule& rule, std::span<const InputVariable> inputs,
                       std::span<const OutputVariable> outputs);

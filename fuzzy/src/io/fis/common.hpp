@@ -40,14 +40,6 @@ using lex::split_lines;
 using lex::to_int;
 inline bool is_alnum(char c) noexcept { return is_digit(c) || (lex::is_letter(c) && c != '_'); }
 
-inline bool is_rule_keyword(std::string_view s) {
-  const std::string low = lowercase(s);
-  for (const char* k : {"if", "then", "and", "or", "is", "with", "table", "end", "not", "very",
-                        "somewhat", "extremely", "seldom", "any"}) {
-    if (low == k) return true;
-  }
-  return false;
-}
 
 // ------------------------------------------------------------------------------------------------
 // Operator and membership names of the format
