@@ -676,6 +676,9 @@ TEST_CASE("fll: malformed files give file:line:column", "[fll]") {
   expect_error(replace(base, "if x is high then y is big", "if xx is high then y is big"), 25, 12, "unknown");
   // unknown term in a rule
   expect_error(replace(base, "if x is high then y is big", "if x is high then y is bigg"), 25, 32, "bigg");
+  // a position quoted in a rule's message is the .fll's: the '(' is at line 25, column 12
+  expect_error(replace(base, "if x is high then y is big", "if (x is high then y is big"), 25, 23,
+               "missing ')' before 'then' to close the '(' at line 25, column 12");
   // bad number
   expect_error(replace(base, "range: 0.000 10.000", "range: 0.000 1o.000"), 4, 16, "expected a number");
   // NaN where not allowed (a range; "default: nan" is fine)

@@ -590,3 +590,48 @@ TEST_CASE("CRLF line ends and a UTF-8 byte order mark give the same rules as LF"
     }
   }
 }
+
+TEST_CASE("rules built as condition trees equal the parsed rules", "[fuzzy][parser][condition]") {
+  // e, de: NB NS Z PS PB (0..4); kp: ZE PS PM PL (0..3).
+  const Rule r = parse_one("if e is NB and (de is not PS or de is very Z) then kp is PM");
+  const Condition built =
+      Condition::is(0, 0) && (Condition::is(1, 3, {Hedge::not_}) || Condition::is(1, 2, {Hedge::very}));
+  CHECK(r.antecedent == built);
+  CHECK(r.antecedent == Condition::and_(Condition::is(0, 0), Condition::or_(Condition::is(1, 3, {Hedge::not_}),
+                                                                            Condition::is(1, 2, {Hedge::very}))));
+  // Other grouping, other hedge, other term: not equal.
+  CHECK_FALSE(r.antecedent == ((Condition::is(0, 0) && Condition::is(1, 3, {Hedge::not_})) ||
+                               Condition::is(1, 2, {Hedge::very})));
+  CHECK_FALSE(r.antecedent == (Condition::is(0, 0) && (Condition::is(1, 3) || Condition::is(1, 2, {Hedge::very}))));
+  CHECK_FALSE(r.antecedent == (Condition::is(0, 1) && (Condition::is(1, 3, {Hedge::not_}) ||
+                                                       Condition::is(1, 2, {Hedge::very}))));
+  // "and" is left-associative: a and b and c is (a and b) and c.
+  CHECK(parse_one("if e is NB and de is Z and e is PS then kp is ZE").antecedent ==
+        ((Condition::is(0, 0) && Condition::is(1, 2)) && Condition::is(0, 3)));
+  CHECK(r.antecedent.size() == 3);
+  CHECK(r.antecedent.uses(fuzzy::Connective::or_));
+  CHECK_FALSE(Condition::is(0, 0).uses(fuzzy::Connective::and_));
+  // A whole rule compares field by field.
+  Rule same = r;
+  CHECK(same == r);
+  same.consequent[0].term = 3;
+  CHECK_FALSE(same == r);
+}
+
+TEST_CASE("a rule text placed in a file reports the file's positions", "[fuzzy][parser][placement]") {
+  const auto in = inputs();
+  const auto out = outputs();
+  fuzzy::RulePlacement at;
+  at.start = fuzzy::SourceLocation{"engine.ini", 12, 8, "rule = if (e is NB then kp is PM"};
+  try {
+    (void)fuzzy::parse_rules("if (e is NB then kp is PM", at, in, out);
+    FAIL("expected an error");
+  } catch (const fuzzy::Error& e) {
+    REQUIRE(e.location().has_value());
+    CHECK(e.location()->file == "engine.ini");
+    CHECK(e.location()->line == 12);
+    CHECK(e.location()->column == 8 + 12);  // 'then' is the 13th character of the text
+    CHECK(e.location()->line_text == "rule = if (e is NB then kp is PM");
+    CHECK(e.message() == "unbalanced parentheses: missing ')' before 'then' to close the '(' at line 12, column 11");
+  }
+}
