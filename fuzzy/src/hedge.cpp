@@ -2,7 +2,6 @@
 
 #include "fuzzy/number.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <string>
 
@@ -10,29 +9,34 @@
 
 namespace fuzzy {
 
+namespace {
+
+/// The hedge keywords of the rule language (and the .fll, .fcl and description files).
+struct Keyword {
+  Hedge hedge;
+  std::string_view name;
+};
+constexpr Keyword keywords[] = {
+    {Hedge::not_, "not"},           {Hedge::very, "very"},     {Hedge::somewhat, "somewhat"},
+    {Hedge::extremely, "extremely"}, {Hedge::seldom, "seldom"}, {Hedge::any, "any"},
+};
+
+}  // namespace
+
 bool parse_hedge(std::string_view word, Hedge& out) noexcept {
-  const std::string w = detail::lowercase(word);
-  if (w == "not") out = Hedge::not_;
-  else if (w == "very") out = Hedge::very;
-  else if (w == "somewhat") out = Hedge::somewhat;
-  else if (w == "extremely") out = Hedge::extremely;
-  else if (w == "seldom") out = Hedge::seldom;
-  else if (w == "any") out = Hedge::any;
-  else return false;
-  return true;
+  for (const Keyword& k : keywords) {
+    if (detail::iequal(word, k.name)) {
+      out = k.hedge;
+      return true;
+    }
+  }
+  return false;
 }
 
 std::string_view name(Hedge h) noexcept {
-  switch (h.kind()) {
-    case Hedge::not_: return "not";
-    case Hedge::very: return "very";
-    case Hedge::somewhat: return "somewhat";
-    case Hedge::extremely: return "extremely";
-    case Hedge::seldom: return "seldom";
-    case Hedge::any: return "any";
-    case Hedge::pow_: return "power";
-  }
-  return "not";
+  for (const Keyword& k : keywords)
+    if (k.hedge.kind() == h.kind()) return k.name;
+  return "power";
 }
 
 std::string to_string(Hedge h) {

@@ -33,19 +33,9 @@ using lex::is_letter;
 using lex::is_space;
 using lex::to_int;
 
-/// Hedge keywords, in the order of fuzzy::Hedge.
-struct HedgeName {
-  Hedge hedge;
-  std::string_view name;
-};
-constexpr HedgeName hedge_names[] = {
-    {Hedge::not_, "not"},           {Hedge::very, "very"},     {Hedge::somewhat, "somewhat"},
-    {Hedge::extremely, "extremely"}, {Hedge::seldom, "seldom"}, {Hedge::any, "any"},
-};
-
 std::optional<Hedge> hedge_keyword(std::string_view word) noexcept {
-  for (const HedgeName& h : hedge_names)
-    if (iequal(word, h.name)) return h.hedge;
+  Hedge h;
+  if (parse_hedge(word, h)) return h;
   return std::nullopt;
 }
 

@@ -6,8 +6,9 @@
 /// comments `//`, `#`, `(* ... *)` and fuzzylite's `%` lines), one recursive-descent pass over the
 /// blocks recording every position, then the rules. Each rule is translated token by token into
 /// the native rule language (`NOT (a IS b)` and `NOT a IS b` become `a is not b`, `,` between
-/// conclusions becomes `and`) and parsed with fuzzy::parse_rules; a map from each native column
-/// back to the FCL token it came from moves the parser's errors to the .fcl line and column.
+/// conclusions becomes `and`) and parsed with fuzzy::parse_rules, given a fuzzy::RulePlacement that
+/// maps each piece of the translation to the FCL token it came from (rules.cpp), so that the
+/// parser's errors carry the .fcl line and column.
 ///
 /// Writing: standard FCL where the standard has the construct, fuzzylite's dialect otherwise;
 /// numbers shortest round-trip; a fuzzy::Error for what neither can express.

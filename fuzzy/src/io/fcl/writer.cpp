@@ -1,4 +1,6 @@
 /// \file io/fcl/writer.cpp
+/// FCL written (docs/formats-fcl.md): standard FCL where the standard has the construct,
+/// fuzzylite's dialect otherwise; a fuzzy::Error for what neither can express.
 #include "common.hpp"
 
 namespace fuzzy {

@@ -1,4 +1,6 @@
 /// \file io/fis/writer.cpp
+/// MATLAB / Octave .fis files written (docs/formats-fis.md), and the mapping between .fis names and
+/// rule-language identifiers; a fuzzy::Error for what a .fis cannot express, before anything is written.
 #include "common.hpp"
 
 namespace fuzzy {

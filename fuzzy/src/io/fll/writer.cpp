@@ -1,4 +1,6 @@
 /// \file io/fll/writer.cpp
+/// The fuzzylite Language written (docs/formats.md): what fuzzylite 6.0's FllExporter writes,
+/// numbers shortest round-trip, a fuzzy::Error for what .fll cannot express.
 #include "common.hpp"
 
 namespace fuzzy {
