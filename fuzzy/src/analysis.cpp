@@ -171,14 +171,18 @@ class FireCheck {
   /// The condition's nonzero set, or nullopt when it is too complex to tell.
   std::optional<Boxes> nonzero(const Condition& c) const {
     if (c.is_proposition()) return proposition(c.proposition());
-    std::optional<Boxes> a = nonzero(c.left());
-    std::optional<Boxes> b = nonzero(c.right());
-    if (!a || !b) return std::nullopt;
-    if (c.connective() == Connective::and_) return conjunction(*a, *b);
-    Boxes u = std::move(*a);
-    for (Box& x : *b) u.push_back(std::move(x));
-    if (u.size() > max_boxes) return std::nullopt;
-    return u;
+    std::optional<Boxes> a = nonzero(c.operands()[0]);
+    for (std::size_t i = 1; a && i < c.operands().size(); ++i) {
+      std::optional<Boxes> b = nonzero(c.operands()[i]);
+      if (!b) return std::nullopt;
+      if (c.connective() == Connective::and_) {
+        a = conjunction(*a, *b);
+      } else {
+        for (Box& x : *b) a->push_back(std::move(x));
+        if (a->size() > max_boxes) return std::nullopt;
+      }
+    }
+    return a;
   }
 
  private:
@@ -222,8 +226,8 @@ Expr expression(const Condition& c) {
   }
   n.leaf = false;
   n.connective = c.connective();
-  for (const Condition* operand : {&c.left(), &c.right()}) {
-    Expr x = expression(*operand);
+  for (const Condition& operand : c.operands()) {
+    Expr x = expression(operand);
     if (!x.leaf && x.connective == n.connective) {
       for (Expr& k : x.kids) n.kids.push_back(std::move(k));
     } else {
@@ -360,11 +364,11 @@ void check_table(const EngineSpec& spec, std::vector<Diagnostic>& out) {
   if (spec.inputs.size() != 2 || spec.rules.empty()) return;
   for (const Rule& r : spec.rules) {
     const Condition& a = r.antecedent;
-    if (a.is_proposition() || a.connective() != Connective::and_ || !a.left().is_proposition() ||
-        !a.right().is_proposition())
+    if (a.is_proposition() || a.connective() != Connective::and_ || a.operands().size() != 2 ||
+        !a.operands()[0].is_proposition() || !a.operands()[1].is_proposition())
       return;
-    const Proposition& p = a.left().proposition();
-    const Proposition& q = a.right().proposition();
+    const Proposition& p = a.operands()[0].proposition();
+    const Proposition& q = a.operands()[1].proposition();
     if (p.variable == q.variable || !p.hedges.empty() || !q.hedges.empty() || p.term == no_term ||
         q.term == no_term)
       return;
@@ -380,8 +384,8 @@ void check_table(const EngineSpec& spec, std::vector<Diagnostic>& out) {
                                          [&](const Conclusion& c) { return c.variable == o; });
       if (!concludes) continue;
       concluded = true;
-      const Proposition& p = r.antecedent.left().proposition();
-      const Proposition& q = r.antecedent.right().proposition();
+      const Proposition& p = r.antecedent.operands()[0].proposition();
+      const Proposition& q = r.antecedent.operands()[1].proposition();
       const std::size_t i = p.variable == 0 ? p.term : q.term;
       const std::size_t j = p.variable == 0 ? q.term : p.term;
       if (i < covered.size() && j < covered[i].size()) covered[i][j] = true;

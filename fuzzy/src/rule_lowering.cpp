@@ -1,5 +1,7 @@
 #include "rule_lowering.hpp"
 
+#include <cstddef>
+
 namespace fuzzy {
 
 namespace {
@@ -9,9 +11,13 @@ void emit(const Condition& c, std::vector<Step>& out) {
     out.push_back(Step{Step::Kind::proposition, c.proposition(), Connective::and_});
     return;
   }
-  emit(c.left(), out);
-  emit(c.right(), out);
-  out.push_back(Step{Step::Kind::connective, {}, c.connective()});
+  // ((o0 c o1) c o2) ...: o0 o1 c o2 c ...
+  const std::vector<Condition>& o = c.operands();
+  emit(o[0], out);
+  for (std::size_t i = 1; i < o.size(); ++i) {
+    emit(o[i], out);
+    out.push_back(Step{Step::Kind::connective, {}, c.connective()});
+  }
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #pragma once
 // Private to the library: a rule's condition tree lowered to the postfix program the engine runs.
+#include <cstddef>
 #include <string>
 #include <utility>
 #include <vector>
@@ -27,12 +28,18 @@ struct Infix {
 template <class F>
 Infix infix(const Condition& c, F& proposition) {
   if (c.is_proposition()) return {proposition(c.proposition()), 3};
-  Infix left = infix(c.left(), proposition);
-  Infix right = infix(c.right(), proposition);
   const int precedence = c.connective() == Connective::and_ ? 2 : 1;
-  if (left.precedence < precedence) left.text = "(" + left.text + ")";
-  if (right.precedence <= precedence) right.text = "(" + right.text + ")";
-  return {std::move(left.text) + (precedence == 2 ? " and " : " or ") + right.text, precedence};
+  const std::vector<Condition>& operands = c.operands();
+  Infix out = infix(operands[0], proposition);
+  if (out.precedence < precedence) out.text = "(" + out.text + ")";
+  for (std::size_t i = 1; i < operands.size(); ++i) {
+    Infix right = infix(operands[i], proposition);
+    if (right.precedence <= precedence) right.text = "(" + right.text + ")";
+    out.text += precedence == 2 ? " and " : " or ";
+    out.text += right.text;
+  }
+  out.precedence = precedence;
+  return out;
 }
 }  // namespace detail
 

@@ -19,9 +19,11 @@ inline void postfix(const fuzzy::Condition& c, std::vector<Step>& out) {
     out.push_back({Step::Kind::proposition, c.proposition(), fuzzy::Connective::and_});
     return;
   }
-  postfix(c.left(), out);
-  postfix(c.right(), out);
-  out.push_back({Step::Kind::connective, {}, c.connective()});
+  postfix(c.operands()[0], out);
+  for (std::size_t i = 1; i < c.operands().size(); ++i) {
+    postfix(c.operands()[i], out);
+    out.push_back({Step::Kind::connective, {}, c.connective()});
+  }
 }
 
 inline std::vector<Step> postfix(const fuzzy::Condition& c) {

@@ -851,7 +851,7 @@ TEST_CASE("fis: the writer refuses what a .fis cannot express", "[fis]") {
     auto s = base();
     test::proposition(s.rules[0].antecedent, 0) = {0, fuzzy::no_term, {fuzzy::Hedge::any}};
     CHECK_THAT(fuzzy::write_fis(s), Catch::Contains("0.99 2, 2 0 (1) : 1"));  // 'and': fine
-    s.rules[0].antecedent = fuzzy::Condition::or_(s.rules[0].antecedent.left(), s.rules[0].antecedent.right());
+    s.rules[0].antecedent = fuzzy::Condition::or_(s.rules[0].antecedent.operands()[0], s.rules[0].antecedent.operands()[1]);
     refused(s, "'is any' in an 'or' rule");
   }
   {

@@ -635,3 +635,23 @@ TEST_CASE("a rule text placed in a file reports the file's positions", "[fuzzy][
     CHECK(e.message() == "unbalanced parentheses: missing ')' before 'then' to close the '(' at line 12, column 11");
   }
 }
+
+TEST_CASE("a chain of 100000 conditions stays a flat node: parsed, written and compared without deep recursion",
+          "[fuzzy][parser][condition]") {
+  // As a binary tree this chain would be 100000 levels deep (its destructor and printer overflow
+  // the stack); joined left to right it is one node of 100000 operands.
+  const auto in = inputs();
+  const auto out = outputs();
+  std::string text = "if e is NB";
+  for (int i = 1; i < 100000; ++i) text += " and de is Z";
+  text += " then kp is PM\n";
+  const std::vector<Rule> rules = fuzzy::parse_rules(text, "chain.rules", in, out);
+  REQUIRE(rules.size() == 1);
+  const Condition& c = rules[0].antecedent;
+  CHECK(c.size() == 100000);
+  CHECK(c.operands().size() == 100000);
+  CHECK(fuzzy::to_string(rules[0], in, out) == text.substr(0, text.size() - 1));
+  Condition built = Condition::is(0, 0);
+  for (int i = 1; i < 100000; ++i) built = std::move(built) && Condition::is(1, 2);
+  CHECK(c == built);
+}

@@ -10,7 +10,8 @@
 ///     r.consequent = {{0, 2}};
 ///     r.weight = 0.8;
 ///
-/// A condition is well formed by construction: a proposition, or a connective with two operands.
+/// A condition is well formed by construction: a proposition, or a connective with two or more
+/// operands.
 #include <cstddef>
 #include <limits>
 #include <string>
@@ -41,8 +42,10 @@ struct Proposition {
 
 enum class Connective { and_, or_ };
 
-/// An antecedent: a proposition, or a connective joining two conditions. "a and b and c" is
-/// (a and b) and c, as the rule parser reads it.
+/// An antecedent: a proposition, or a connective joining two or more conditions, left to right:
+/// "a and b and c" is one `and` of three operands, the same as (a and b) and c (the connectives
+/// are left-associative); "a and (b and c)" keeps its group as the second operand. Joining onto a
+/// condition of the same connective appends to it, so long chains stay flat.
 class Condition {
  public:
   Condition() = default;  ///< "input 0 is term 0"
@@ -57,6 +60,10 @@ class Condition {
     return Condition(Proposition{variable, term, std::move(hedges), true});
   }
   static Condition join(Connective c, Condition left, Condition right) {
+    if (!left.is_proposition() && left.connective_ == c) {
+      left.operands_.push_back(std::move(right));
+      return left;
+    }
     Condition out;
     out.connective_ = c;
     out.operands_.reserve(2);
@@ -83,8 +90,8 @@ class Condition {
   Proposition& proposition() noexcept { return proposition_; }
   /// The connective (meaningful when !is_proposition()).
   Connective connective() const noexcept { return connective_; }
-  const Condition& left() const noexcept { return operands_[0]; }
-  const Condition& right() const noexcept { return operands_[1]; }
+  /// The operands, joined left to right by connective() (two or more; none for a proposition).
+  const std::vector<Condition>& operands() const noexcept { return operands_; }
 
   /// Calls f(proposition) for each proposition, left to right.
   template <class F>
@@ -106,17 +113,25 @@ class Condition {
   /// True when the connective `c` joins some of the condition's operands.
   bool uses(Connective c) const noexcept {
     if (is_proposition()) return false;
-    return connective_ == c || operands_[0].uses(c) || operands_[1].uses(c);
+    if (connective_ == c) return true;
+    for (const Condition& o : operands_)
+      if (o.uses(c)) return true;
+    return false;
   }
   /// The number of propositions.
-  std::size_t size() const noexcept { return is_proposition() ? 1 : operands_[0].size() + operands_[1].size(); }
+  std::size_t size() const noexcept {
+    if (is_proposition()) return 1;
+    std::size_t n = 0;
+    for (const Condition& o : operands_) n += o.size();
+    return n;
+  }
 
   bool operator==(const Condition&) const = default;
 
  private:
   Proposition proposition_{};
   Connective connective_ = Connective::and_;
-  std::vector<Condition> operands_{};  ///< empty (a proposition) or two
+  std::vector<Condition> operands_{};  ///< empty (a proposition), or two or more
 };
 
 /// "output is [hedge...] term". Hedges reshape the output term (Zadeh's reading, as Octave's
