@@ -9,6 +9,7 @@
 #include "plan.hpp"
 #include "fuzzy/error.hpp"
 #include "fuzzy/rule_parser.hpp"
+#include "../rule_lowering.hpp"
 
 namespace fuzzy::detail {
 namespace {
@@ -223,13 +224,13 @@ void plan_inputs(const EngineSpec& spec, Plan& m) {
 
 // --- rules ------------------------------------------------------------------------------------
 
-// The rule's antecedent as a postfix program: the one place that reads Rule::antecedent.
-std::vector<Step> lower_antecedent(const Rule& r) { return r.antecedent; }
+// The rule's antecedent as a postfix program: the one place that reads Rule::antecedent. A
+// Condition is well formed by construction (a connective joins two or more operands).
+std::vector<Step> lower_antecedent(const Rule& r) { return lower(r.antecedent); }
 
 // Appends the rule's program to the plan, validating its propositions.
 void lower_condition(const EngineSpec& spec, const Rule& r, Plan& m) {
   const std::vector<Step> steps = lower_antecedent(r);
-  if (steps.empty()) throw rule_error(r, "rule has no antecedent");
   std::size_t depth = 0;
   for (const Step& s : steps) {
     Instr ins{s.kind, s.connective};
@@ -265,12 +266,10 @@ void lower_condition(const EngineSpec& spec, const Rule& r, Plan& m) {
       ++depth;
       m.max_stack = std::max(m.max_stack, depth);
     } else {
-      if (depth < 2) throw rule_error(r, "malformed antecedent: a connective needs two operands");
       --depth;
     }
     m.program.push_back(ins);
   }
-  if (depth != 1) throw rule_error(r, "malformed antecedent: operands left without a connective");
 }
 
 // Marks a rule that is a plain conjunction of hedge-free input propositions (`simple`).

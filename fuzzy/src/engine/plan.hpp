@@ -11,6 +11,7 @@
 
 #include "fuzzy/engine.hpp"
 #include "fuzzy/expression.hpp"
+#include "../rule_lowering.hpp"
 
 namespace fuzzy::detail {
 
