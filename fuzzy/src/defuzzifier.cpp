@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "fuzzy/error.hpp"
+#include "io/names.hpp"
 #include "text.hpp"
 
 namespace fuzzy {
@@ -46,18 +47,7 @@ Defuzzifier parse_defuzzifier(std::string_view n) {
 }
 
 std::string_view name(Defuzzifier d) noexcept {
-  switch (d) {
-    case Defuzzifier::centroid: return "centroid";
-    case Defuzzifier::bisector: return "bisector";
-    case Defuzzifier::mean_of_maximum: return "mean_of_maximum";
-    case Defuzzifier::smallest_of_maximum: return "smallest_of_maximum";
-    case Defuzzifier::largest_of_maximum: return "largest_of_maximum";
-    case Defuzzifier::weighted_average: return "weighted_average";
-    case Defuzzifier::weighted_sum: return "weighted_sum";
-    case Defuzzifier::weighted_average_custom: return "weighted_average_custom";
-    case Defuzzifier::weighted_sum_custom: return "weighted_sum_custom";
-  }
-  return "centroid";
+  return names::name_of(names::defuzzifiers, &names::Row<Defuzzifier>::ours, d);
 }
 
 Integration parse_integration(std::string_view n) {

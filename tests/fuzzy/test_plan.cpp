@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -134,5 +135,25 @@ TEST_CASE("weighted_average_custom and weighted_sum_custom give fuzzylite 6.0's 
     (void)avg.evaluate(std::vector<double>{a, 0.1}, std::span<double>(&za, 1), wa);
     (void)custom.evaluate(std::vector<double>{a, 0.1}, std::span<double>(&zc, 1), wc);
     CHECK(zc == Approx(za).epsilon(1e-15));
+  }
+}
+
+TEST_CASE("the custom weighted defuzzifiers in the formats: fuzzylite's names, refused where none exists",
+          "[fuzzy][plan][defuzzifier][io]") {
+  for (const Defuzzifier d : {Defuzzifier::weighted_average_custom, Defuzzifier::weighted_sum_custom}) {
+    const EngineSpec s = custom_engine(d, TNorm::minimum, SNorm::maximum);
+    const std::string fll = write_fll(s);
+    CHECK(fll.find(d == Defuzzifier::weighted_average_custom ? "defuzzifier: WeightedAverageCustom"
+                                                               : "defuzzifier: WeightedSumCustom") != std::string::npos);
+    const EngineSpec back = read_fll(fll, "<fll>");
+    REQUIRE(back.outputs.size() == 1);
+    CHECK(back.outputs[0].defuzzifier == d);
+    const Engine a(s), b(back);
+    for (double x : {0.05, 0.37, 0.81}) {
+      const std::map<std::string, double> in{{"a", x}, {"b", 0.1}};
+      CHECK(a.evaluate(in).at("z") == b.evaluate(in).at("z"));
+    }
+    CHECK_THROWS_WITH(write_fis(s), Catch::Contains("has no MATLAB/Octave equivalent"));
+    CHECK_THROWS_WITH(write_fcl(s), Catch::Contains("has no FCL method"));
   }
 }

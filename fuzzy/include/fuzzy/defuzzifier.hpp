@@ -27,6 +27,13 @@ enum class Defuzzifier {
 };
 
 
+/// True for the defuzzifiers of rule outputs (weighted_average, weighted_sum and their custom forms),
+/// false for those that integrate an aggregated set.
+constexpr bool is_weighted(Defuzzifier d) noexcept {
+  return d == Defuzzifier::weighted_average || d == Defuzzifier::weighted_sum ||
+         d == Defuzzifier::weighted_average_custom || d == Defuzzifier::weighted_sum_custom;
+}
+
 /// How the aggregated set is integrated for centroid, bisector and the maxima.
 enum class Integration {
   exact,       ///< closed form (piecewise polynomial) or adaptive to 1e-12 relative

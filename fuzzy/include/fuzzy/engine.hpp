@@ -128,7 +128,7 @@ struct Trace {
 class Engine {
  public:
   /// Validates and builds. @throws fuzzy::Error (unknown indices, empty ranges, duplicate terms,
-  /// malformed antecedents, weights outside [0, 1], ...), pointing into the rule files when known.
+  /// weights outside [0, 1], ...), pointing into the rule files when known.
   explicit Engine(EngineSpec spec);
 
   const EngineSpec& spec() const noexcept;

@@ -24,13 +24,6 @@ Error term_error(const Term& t, const std::string& msg) {
   return t.where.line > 0 ? e.at(t.where) : e;
 }
 
-// weighted_average, weighted_sum and their custom forms: the rule outputs are values (Takagi-
-// Sugeno) or inverted monotonic terms (Tsukamoto), not areas.
-bool is_weighted(Defuzzifier d) {
-  return d == Defuzzifier::weighted_average || d == Defuzzifier::weighted_sum ||
-         d == Defuzzifier::weighted_average_custom || d == Defuzzifier::weighted_sum_custom;
-}
-
 bool is_sugeno(const Membership& mf) {
   return std::holds_alternative<Singleton>(mf) || std::holds_alternative<Linear>(mf) ||
          std::holds_alternative<Function>(mf);

@@ -2,7 +2,8 @@
 // Private to the library: the names of the norms and defuzzifiers in each format, one row per
 // operator (adding an operator is one row here). Columns: our name (fuzzy::name, the description
 // files), fuzzylite's class name (.fll, and read in .fcl), the .fis name (MATLAB/Octave) and the
-// FCL code (IEC 61131-7; a fuzzylite class name where the standard has none).
+// FCL code (IEC 61131-7; a fuzzylite class name where the standard has none). An empty name: the
+// format has none (never matched when reading; the writer refuses).
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -53,6 +54,8 @@ inline constexpr Row<Defuzzifier> defuzzifiers[] = {
     {Defuzzifier::largest_of_maximum, "largest_of_maximum", "LargestOfMaximum", "lom", "RM"},
     {Defuzzifier::weighted_average, "weighted_average", "WeightedAverage", "wtaver", "COGS"},
     {Defuzzifier::weighted_sum, "weighted_sum", "WeightedSum", "wtsum", "COGSS"},
+    {Defuzzifier::weighted_average_custom, "weighted_average_custom", "WeightedAverageCustom", "", ""},
+    {Defuzzifier::weighted_sum_custom, "weighted_sum_custom", "WeightedSumCustom", "", ""},
 };
 
 /// The .fis names Octave's toolkit adds for the same norms (read, never written).
@@ -71,7 +74,7 @@ constexpr std::string_view name_of(const Row<E> (&table)[N], Column<E> column, E
 template <class E, std::size_t N, class Equal>
 std::optional<E> find(const Row<E> (&table)[N], Column<E> column, std::string_view name, Equal equal) {
   for (const Row<E>& r : table)
-    if (equal(r.*column, name)) return r.value;
+    if (!(r.*column).empty() && equal(r.*column, name)) return r.value;
   return std::nullopt;
 }
 template <class E, std::size_t N>
@@ -85,6 +88,7 @@ std::vector<std::string> list(const Row<E> (&table)[N], Column<E> column) {
   std::vector<std::string> out;
   for (const Row<E>& r : table) {
     const std::string n(r.*column);
+    if (n.empty()) continue;
     bool seen = false;
     for (const std::string& o : out) seen = seen || o == n;
     if (!seen) out.push_back(n);

@@ -151,7 +151,9 @@ std::string write_fcl(const EngineSpec& spec) {
     out << "DEFUZZIFY " << v.name << "\n";
     range(v.min, v.max);
     for (const Term& t : v.terms) out << write_term(t, who, spec.inputs.size());
-    out << "  METHOD : " << code_of(names::defuzzifiers, v.defuzzifier) << ";\n";
+    const std::string_view method = code_of(names::defuzzifiers, v.defuzzifier);
+    if (method.empty()) refuse("output '" + v.name + "': defuzzifier '" + std::string(name(v.defuzzifier)) + "' has no FCL method");
+    out << "  METHOD : " << method << ";\n";
     if (is_integral(v.defuzzifier) && v.resolution != 0 && v.resolution != fuzzylite_resolution) {
       refuse(who + ": resolution " + std::to_string(v.resolution) +
              " has no FCL form (fuzzylite's FCL reader samples at 100)");

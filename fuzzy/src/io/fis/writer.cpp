@@ -18,7 +18,9 @@ using namespace fis_format;  // NOLINT(google-build-using-namespace)
 std::string fis_tnorm(TNorm t) { return std::string(names::name_of(names::tnorms, &names::Row<TNorm>::fis, t)); }
 std::string fis_snorm(SNorm s) { return std::string(names::name_of(names::snorms, &names::Row<SNorm>::fis, s)); }
 std::string fis_defuzzifier(Defuzzifier d) {
-  return std::string(names::name_of(names::defuzzifiers, &names::Row<Defuzzifier>::fis, d));
+  const std::string_view n = names::name_of(names::defuzzifiers, &names::Row<Defuzzifier>::fis, d);
+  if (n.empty()) refuse("defuzzifier '" + std::string(name(d)) + "' has no MATLAB/Octave equivalent", "an output");
+  return std::string(n);
 }
 
 std::string numbers(const std::vector<double>& v) {
@@ -133,7 +135,7 @@ std::string fis_code(std::size_t term, const std::vector<Hedge>& hedges, const s
   return negate ? "-" + code : code;
 }
 
-bool weighted(Defuzzifier d) { return d == Defuzzifier::weighted_average || d == Defuzzifier::weighted_sum; }
+bool weighted(Defuzzifier d) { return is_weighted(d); }
 
 std::string fis_string(const std::string& s, const std::string& who) {
   for (char c : s) {

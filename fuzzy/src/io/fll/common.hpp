@@ -41,9 +41,7 @@ inline std::string_view fll_name(Defuzzifier d) noexcept {
   return names::name_of(names::defuzzifiers, &names::Row<Defuzzifier>::fll, d);
 }
 
-inline bool is_weighted(Defuzzifier d) noexcept {
-  return d == Defuzzifier::weighted_average || d == Defuzzifier::weighted_sum;
-}
+using fuzzy::is_weighted;
 
 
 /// A fuzzylite term class: its name, our long type name and its parameter count (-1: any).
