@@ -257,8 +257,10 @@ TEST_CASE("sampled modes: a fired set that no sample sees gives the output's def
     const Engine exact(s);
     CHECK_THAT(eval1(exact, 0.3), WithinAbs(0.5002, 1e-12));  // symmetric set: centroid = bisector = apex
     CHECK(eval1(exact.with_integration(Integration::fuzzylite), 0.3) == 0.25);
-    CHECK(eval1(exact.with_integration(Integration::octave), 0.3) == 0.25);
   }
+  // Octave's centroid too (its bisector walks sample indices and ends at the range's end instead).
+  s.outputs[0].defuzzifier = Defuzzifier::centroid;
+  CHECK(eval1(Engine(s).with_integration(Integration::octave), 0.3) == 0.25);
 }
 
 TEST_CASE("validation errors at build time", "[fuzzy][engine][validation]") {

@@ -441,9 +441,6 @@ class Reader {
     if (words.empty()) fail_value(l, "expected a defuzzifier class after 'defuzzifier:'");
     const std::string_view cls = words[0].text;
     if (cls == "none") fail_value(l, "'defuzzifier: none' is not supported: an output needs a defuzzifier");
-    if (cls == "WeightedAverageCustom" || cls == "WeightedSumCustom")
-      fail_value(
-          l, "defuzzifier '" + std::string(cls) + "' is not supported (use WeightedAverage or WeightedSum)");
     const auto found = names::find(names::defuzzifiers, &names::Row<Defuzzifier>::fll, cls);
     if (!found)
       fail_value(l, "unknown defuzzifier '" + std::string(cls) + "'" +
