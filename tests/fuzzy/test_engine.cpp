@@ -95,7 +95,7 @@ TEST_CASE("paper engines: closed forms of the tracking spec", "[fuzzy][engine]")
   CHECK_THAT(at(ki, -1, -1), WithinAbs(1.0 / 6.0, 1e-15));
   CHECK_THAT(at(ki, 0, 0), WithinAbs(0.5, 1e-15));
   CHECK_THAT(at(kd, 0, 0), WithinAbs(0.5, 1e-15));
-  // The truncated end terms bound the output: F in [1/9, 8/9] for K_P (spec Sec. 6).
+  // The truncated end terms bound the output: F in [1/9, 8/9] for K_P (docs/tracking.md).
   CHECK_THAT(at(kp, 1, 1), WithinAbs(8.0 / 9.0, 1e-15));
 }
 

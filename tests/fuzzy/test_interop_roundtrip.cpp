@@ -1,4 +1,4 @@
-// Round trips between every pair of formats (issue 4): each peer example engine, read from its
+// Round trips between every pair of formats: each peer example engine, read from its
 // own format A (fuzzylite's .fll examples, the Octave toolkit's .fis demos, read from their
 // installed packages), written to every format B, read back, written to A again and read back,
 // gives bit-identical outputs at every point of a grid, or B refuses with a clear error naming
