@@ -1,5 +1,6 @@
 #include "fuzzy/defuzzifier.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <string>
@@ -16,7 +17,7 @@ using detail::lowercase;
 }  // namespace
 
 Defuzzifier parse_defuzzifier(std::string_view n) {
-  static const std::array<std::pair<std::string_view, Defuzzifier>, 18> table{{
+  static const std::array<std::pair<std::string_view, Defuzzifier>, 14> table{{
       {"centroid", Defuzzifier::centroid},
       {"bisector", Defuzzifier::bisector},
       {"mean_of_maximum", Defuzzifier::mean_of_maximum},
@@ -31,18 +32,22 @@ Defuzzifier parse_defuzzifier(std::string_view n) {
       {"weighted_sum", Defuzzifier::weighted_sum},
       {"wtsum", Defuzzifier::weighted_sum},
       {"weightedsum", Defuzzifier::weighted_sum},
-      {"weighted_average_custom", Defuzzifier::weighted_average_custom},
-      {"weightedaveragecustom", Defuzzifier::weighted_average_custom},
-      {"weighted_sum_custom", Defuzzifier::weighted_sum_custom},
-      {"weightedsumcustom", Defuzzifier::weighted_sum_custom},
   }};
   const std::string low = lowercase(n);
   for (const auto& [k, v] : table) {
     if (k == low) return v;
   }
+  // Any name of io/names.hpp (ours, fuzzylite's class name, the .fis name): a defuzzifier with a
+  // row there needs no alias here.
+  for (const names::Row<Defuzzifier>& r : names::defuzzifiers) {
+    if (low == r.ours || detail::iequal(n, r.fll) || (!r.fis.empty() && low == r.fis)) return r.value;
+  }
   std::vector<std::string> known;
   known.reserve(table.size());
   for (const auto& [k, v] : table) known.emplace_back(k);
+  for (const names::Row<Defuzzifier>& r : names::defuzzifiers) {
+    if (std::find(known.begin(), known.end(), r.ours) == known.end()) known.emplace_back(r.ours);
+  }
   throw Error("unknown defuzzifier '" + std::string(n) + "'" + suggest(n, known));
 }
 
