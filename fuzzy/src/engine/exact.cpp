@@ -213,6 +213,7 @@ double Engine::Impl::integral(std::size_t o, Ws& ws, std::size_t n) const noexce
     case Defuzzifier::smallest_of_maximum:
     case Defuzzifier::largest_of_maximum: {
       MaxVisitor m;
+      m.scale = MaxVisitor::scale_for(ov.min, ov.max);
       walk(m);
       if (!(m.height > 0.0)) return fallback(o, ws);
       if (ov.defuzzifier == Defuzzifier::smallest_of_maximum) return m.smallest;

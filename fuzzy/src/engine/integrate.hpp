@@ -195,6 +195,9 @@ struct MaxVisitor {  // the set where μ is maximal; values compared with a rela
   double height = -1.0, smallest = nan, largest = nan;
   double length = 0.0, moment = 0.0;    // of the flat pieces at the height (its measure)
   double points = 0.0, point_sum = 0.0; // of the isolated maximisers (when it has no length)
+  /// A power of two multiplying the abscissae in `moment` and `point_sum`: 1 unless the output's
+  /// range is so wide (beyond 2^500) that z·dz would overflow (scaling by 2^k is exact).
+  double scale = 1.0;
   bool at(double v) const noexcept { return v >= height - 1e-12 * std::max(1.0, std::fabs(height)); }
   void raise(double v) noexcept {
     if (v > height + 1e-12 * std::max(1.0, std::fabs(height))) {
@@ -215,11 +218,11 @@ struct MaxVisitor {  // the set where μ is maximal; values compared with a rela
     if (z == last) return;
     last = z;
     points += 1.0;
-    point_sum += z;
+    point_sum += z * scale;
   }
   void flat(double a, double b) noexcept {  // [a, b] lies at the height
     length += b - a;
-    moment += 0.5 * (a + b) * (b - a);
+    moment += 0.5 * (a * scale + b * scale) * (b - a);
   }
   void linear(double a, double b, double fa, double fb) noexcept {
     point(a, fa);
@@ -247,7 +250,12 @@ struct MaxVisitor {  // the set where μ is maximal; values compared with a rela
     if (b > a && at(fa) && at(fm) && at(fb)) flat(a, b);
   }
   /// The mean of the maximising set: of its length where it has some, else of its points.
-  double mean() const noexcept { return length > 0.0 ? moment / length : point_sum / points; }
+  double mean() const noexcept { return (length > 0.0 ? moment / length : point_sum / points) / scale; }
+  /// The scale for an output on [lo, hi].
+  static double scale_for(double lo, double hi) noexcept {
+    const double m = std::max(std::fabs(lo), std::fabs(hi));
+    return m < 0x1p500 ? 1.0 : std::ldexp(1.0, -(std::ilogb(m) + 1));
+  }
 };
 
 }  // namespace fuzzy::detail
