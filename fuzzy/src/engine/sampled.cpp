@@ -29,7 +29,7 @@ double Engine::Impl::sampled_fuzzylite(std::size_t o, const Ws& ws, std::size_t 
         area += y;
       }
       if (!(area > 0.0)) return fallback(o, ws);  // no sample saw the set
-      return xc / area;
+      return std::clamp(xc / area, lo, hi);  // a mean of samples in [lo, hi], up to rounding
     }
     case Defuzzifier::bisector: {
       int counter = N, left = 0, right = 0;
@@ -115,7 +115,7 @@ double Engine::Impl::sampled_octave(std::size_t o, const Ws& ws, std::size_t n) 
         yp = y;
       }
       if (!(den > 0.0)) return fallback(o, ws);  // no sample saw the set
-      return num / den;
+      return std::clamp(num / den, lo, hi);  // a weighted mean of samples in [lo, hi], up to rounding
     }
     case Defuzzifier::bisector: {
       // The toolkit's bisection over sample indices; it returns the index itself (a bug in 0.4.6),
