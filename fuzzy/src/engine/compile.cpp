@@ -136,6 +136,14 @@ void validate_terms(const EngineSpec& spec) {
                                 "monotonic ones (Tsukamoto: ramp, sigmoid, sshape, zshape, concave); "
                                 "term '" + t.name + "' is a " + std::string(type_name(t.mf)));
       }
+      if (weighted && !sugeno) {  // Tsukamoto: the term is inverted, which needs a finite shape
+        for (const double p : parameters(t.mf)) {
+          if (!std::isfinite(p)) {
+            throw term_error(t, "Tsukamoto term '" + t.name + "' of output '" + o.name +
+                                    "' needs finite parameters (it is inverted at each rule's degree)");
+          }
+        }
+      }
       if (!weighted && sugeno) {
         throw term_error(t, std::string(type_name(t.mf)) + " term '" + t.name + "' of output '" +
                                 o.name + "' has no area: use defuzzifier = weighted_average or weighted_sum");
