@@ -154,6 +154,7 @@ double Engine::Impl::sampled_octave(std::size_t o, const Ws& ws, std::size_t n) 
           largest = x;
         }
       }
+      if (count == 0.0) return fallback(o, ws);  // no sample has a value (NaN memberships)
       if (ov.defuzzifier == Defuzzifier::smallest_of_maximum) return smallest;
       if (ov.defuzzifier == Defuzzifier::largest_of_maximum) return largest;
       return sum / count;
