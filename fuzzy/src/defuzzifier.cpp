@@ -33,22 +33,7 @@ Defuzzifier parse_defuzzifier(std::string_view n) {
       {"wtsum", Defuzzifier::weighted_sum},
       {"weightedsum", Defuzzifier::weighted_sum},
   }};
-  const std::string low = lowercase(n);
-  for (const auto& [k, v] : table) {
-    if (k == low) return v;
-  }
-  // Any name of io/names.hpp (ours, fuzzylite's class name, the .fis name): a defuzzifier with a
-  // row there needs no alias here.
-  for (const names::Row<Defuzzifier>& r : names::defuzzifiers) {
-    if (low == r.ours || detail::iequal(n, r.fll) || (!r.fis.empty() && low == r.fis)) return r.value;
-  }
-  std::vector<std::string> known;
-  known.reserve(table.size());
-  for (const auto& [k, v] : table) known.emplace_back(k);
-  for (const names::Row<Defuzzifier>& r : names::defuzzifiers) {
-    if (std::find(known.begin(), known.end(), r.ours) == known.end()) known.emplace_back(r.ours);
-  }
-  throw Error("unknown defuzzifier '" + std::string(n) + "'" + suggest(n, known));
+  return names::parse("defuzzifier", n, table, names::defuzzifiers);
 }
 
 std::string_view name(Defuzzifier d) noexcept {

@@ -14,27 +14,7 @@
 namespace fuzzy {
 namespace {
 
-// A name in the table of aliases below or in io/names.hpp (ours, fuzzylite's class name, the .fis
-// name; case-insensitive), so an operator with a row there needs no alias here.
-template <class E, std::size_t N, std::size_t M>
-E parse_name(std::string_view what, std::string_view name,
-             const std::array<std::pair<std::string_view, E>, N>& table, const names::Row<E> (&rows)[M]) {
-  const std::string low = detail::lowercase(name);
-  for (const auto& [n, e] : table) {
-    if (n == low) return e;
-  }
-  for (const names::Row<E>& r : rows) {
-    if (low == r.ours || detail::iequal(name, r.fll) || (!r.fis.empty() && low == r.fis)) return r.value;
-  }
-  std::vector<std::string> known;
-  known.reserve(N);
-  for (const auto& [n, e] : table) known.emplace_back(n);
-  for (const names::Row<E>& r : rows) {
-    if (std::find(known.begin(), known.end(), r.ours) == known.end()) known.emplace_back(r.ours);
-  }
-  throw Error("unknown " + std::string(what) + " '" + std::string(name) + "'" + suggest(name, known));
-}
-
+// Spellings beyond the names of io/names.hpp (parsed by names::parse); also the suggestion lists.
 constexpr std::array<std::pair<std::string_view, TNorm>, 20> tnorm_names{{
     {"minimum", TNorm::minimum},
     {"min", TNorm::minimum},
@@ -89,8 +69,8 @@ constexpr std::array<std::pair<std::string_view, SNorm>, 26> snorm_names{{
 
 }  // namespace
 
-TNorm parse_tnorm(std::string_view n) { return parse_name("t-norm", n, tnorm_names, names::tnorms); }
-SNorm parse_snorm(std::string_view n) { return parse_name("s-norm", n, snorm_names, names::snorms); }
+TNorm parse_tnorm(std::string_view n) { return names::parse("t-norm", n, tnorm_names, names::tnorms); }
+SNorm parse_snorm(std::string_view n) { return names::parse("s-norm", n, snorm_names, names::snorms); }
 
 std::string_view name(TNorm t) noexcept { return names::name_of(names::tnorms, &names::Row<TNorm>::ours, t); }
 std::string_view name(SNorm s) noexcept { return names::name_of(names::snorms, &names::Row<SNorm>::ours, s); }

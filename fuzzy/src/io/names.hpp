@@ -4,6 +4,8 @@
 // files), fuzzylite's class name (.fll, and read in .fcl), the .fis name (MATLAB/Octave) and the
 // FCL code (IEC 61131-7; a fuzzylite class name where the standard has none). An empty name: the
 // format has none (never matched when reading; the writer refuses).
+#include <algorithm>
+#include <array>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -12,7 +14,9 @@
 #include <vector>
 
 #include "fuzzy/defuzzifier.hpp"
+#include "fuzzy/error.hpp"
 #include "fuzzy/norms.hpp"
+#include "../text.hpp"
 
 namespace fuzzy::names {
 
@@ -94,6 +98,28 @@ std::vector<std::string> list(const Row<E> (&table)[N], Column<E> column) {
     if (!seen) out.push_back(n);
   }
   return out;
+}
+
+/// The operator called `name` (case-insensitive) in `aliases` or in `rows` (ours, fuzzylite's class
+/// name, the .fis name), so an operator with a row needs no alias. @throws fuzzy::Error "unknown
+/// WHAT 'name'" with a suggestion from the aliases and our names.
+template <class E, std::size_t N, std::size_t M>
+E parse(std::string_view what, std::string_view name, const std::array<std::pair<std::string_view, E>, N>& aliases,
+        const Row<E> (&rows)[M]) {
+  const std::string low = detail::lowercase(name);
+  for (const auto& [n, e] : aliases) {
+    if (n == low) return e;
+  }
+  for (const Row<E>& r : rows) {
+    if (low == r.ours || detail::iequal(name, r.fll) || (!r.fis.empty() && low == r.fis)) return r.value;
+  }
+  std::vector<std::string> known;
+  known.reserve(N + M);
+  for (const auto& [n, e] : aliases) known.emplace_back(n);
+  for (const Row<E>& r : rows) {
+    if (std::find(known.begin(), known.end(), r.ours) == known.end()) known.emplace_back(r.ours);
+  }
+  throw Error("unknown " + std::string(what) + " '" + std::string(name) + "'" + suggest(name, known));
 }
 
 }  // namespace fuzzy::names

@@ -135,7 +135,6 @@ std::string fis_code(std::size_t term, const std::vector<Hedge>& hedges, const s
   return negate ? "-" + code : code;
 }
 
-bool weighted(Defuzzifier d) { return is_weighted(d); }
 
 std::string fis_string(const std::string& s, const std::string& who) {
   for (char c : s) {
@@ -202,7 +201,7 @@ std::string write_fis(const EngineSpec& spec) {
   std::optional<Defuzzifier> mamdani, sugeno;
   for (const OutputVariable& v : spec.outputs) {
     const std::string who = "output '" + v.name + "'";
-    std::optional<Defuzzifier>& slot = weighted(v.defuzzifier) ? sugeno : mamdani;
+    std::optional<Defuzzifier>& slot = is_weighted(v.defuzzifier) ? sugeno : mamdani;
     if (slot && *slot != v.defuzzifier) {
       refuse("outputs with different defuzzifiers (" + std::string(name(*slot)) + ", " +
                  std::string(name(v.defuzzifier)) + "): a .fis has one DefuzzMethod",
@@ -229,8 +228,8 @@ std::string write_fis(const EngineSpec& spec) {
         return std::holds_alternative<Singleton>(t.mf) || std::holds_alternative<Linear>(t.mf) ||
                std::holds_alternative<Function>(t.mf);
       });
-      if (weighted(v.defuzzifier) != only_sugeno_terms) {
-        refuse(weighted(v.defuzzifier)
+      if (is_weighted(v.defuzzifier) != only_sugeno_terms) {
+        refuse(is_weighted(v.defuzzifier)
                    ? "in a system mixing Mamdani and Takagi-Sugeno outputs, a weighted-average output needs "
                      "constant or linear terms only"
                    : "in a system mixing Mamdani and Takagi-Sugeno outputs, a Mamdani output cannot have "
