@@ -41,8 +41,6 @@ inline std::string_view fll_name(Defuzzifier d) noexcept {
   return names::name_of(names::defuzzifiers, &names::Row<Defuzzifier>::fll, d);
 }
 
-using fuzzy::is_weighted;
-
 
 /// A fuzzylite term class: its name, our long type name and its parameter count (-1: any).
 struct TermClass {  // NOLINT(clang-analyzer-optin.performance.Padding): a constexpr table of 20 rows
