@@ -84,11 +84,8 @@ int run_eval(const std::string& engine_path, const std::string& csv_path, const 
              int resolution) {
   const fuzzy::Engine engine = with_mode(load_any(engine_path), compat, resolution);
   const std::string file = csv_path.empty() || csv_path == "-" ? "<stdin>" : csv_path;
-  std::ifstream in_file;
-  if (file != "<stdin>") {
-    in_file.open(csv_path, std::ios::binary);
-    if (!in_file || fs::is_directory(csv_path)) throw fuzzy::Error("cannot read CSV file '" + csv_path + "'");
-  }
+  std::istringstream in_file;
+  if (file != "<stdin>") in_file.str(fuzzy::read_text_file(csv_path, "CSV file"));
   std::istream& in = file == "<stdin>" ? std::cin : in_file;
 
   return fuzzy_cli::eval_csv(engine, in, file, std::cout, std::cerr);

@@ -3,12 +3,11 @@
 /// a lexer that keeps positions, and a recursive-descent parser emitting postfix antecedents.
 #include "fuzzy/rule_parser.hpp"
 
+#include "fuzzy/io/file.hpp"
 #include "fuzzy/number.hpp"
 
 #include <algorithm>
 #include <cstddef>
-#include <filesystem>
-#include <fstream>
 #include <limits>
 #include <optional>
 #include <sstream>
@@ -753,14 +752,7 @@ std::vector<Rule> parse_rules(std::string_view text, std::string_view file,
 
 std::vector<Rule> read_rules(const std::string& path, std::span<const InputVariable> inputs,
                              std::span<const OutputVariable> outputs) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw Error("cannot read file '" + path + "': it is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot read file '" + path + "'");
-  std::ostringstream content;
-  content << in.rdbuf();
-  if (in.bad()) throw Error("cannot read file '" + path + "'");
-  return parse_rules(content.str(), path, inputs, outputs);
+  return parse_rules(read_text_file(path, "rule file"), path, inputs, outputs);
 }
 
 }  // namespace fuzzy

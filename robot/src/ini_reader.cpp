@@ -1,9 +1,10 @@
 #include "robot/detail/ini_reader.hpp"
 
+#include <fuzzy/io/file.hpp>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 #include <utility>
 
@@ -19,11 +20,7 @@ std::string trim(std::string_view s) {
 }
 
 std::string read_text(const fs::path& file, std::string_view what) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw ConfigError("cannot open the " + std::string(what) + " file", {file.string(), 0, 0, {}});
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return as_config_error([&] { return fuzzy::read_text_file(file, std::string(what) + " file"); });
 }
 
 namespace {

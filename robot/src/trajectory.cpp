@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <fuzzy/error.hpp>
+#include <fuzzy/io/file.hpp>
+#include <sstream>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -120,8 +121,7 @@ PathPoint WaypointSpline::path(double t) const noexcept {
 }
 
 WaypointSpline WaypointSpline::from_csv(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw ConfigError("cannot open the waypoint file", {file.string(), 0, 0, {}});
+  std::istringstream in(as_config_error([&] { return fuzzy::read_text_file(file, "waypoint file"); }));
   std::vector<double> t, x, y;
   std::string line;
   int number = 0;

@@ -8,6 +8,7 @@
 #include "fuzzy/hedge.hpp"
 #include "fuzzy/io/description.hpp"
 #include "fuzzy/io/fcl.hpp"
+#include "fuzzy/io/file.hpp"
 #include "fuzzy/io/fis.hpp"
 #include "fuzzy/io/fll.hpp"
 #include "fuzzy/io/ini.hpp"

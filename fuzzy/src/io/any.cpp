@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "../text.hpp"
-#include "file.hpp"
+#include "fuzzy/io/file.hpp"
 #include "fuzzy/error.hpp"
 #include "fuzzy/io/description.hpp"
 #include "fuzzy/io/fcl.hpp"
@@ -18,7 +18,6 @@ namespace fuzzy {
 namespace {
 
 using detail::lowercase;
-using detail::write_text_file;
 
 /// "cannot read 'x.txt': unsupported extension '.txt' (known: .ini, .json, .xml)".
 std::string unsupported_extension(const std::string& path, const std::string& verb) {

@@ -35,7 +35,7 @@
 #include <vector>
 
 #include "../../text.hpp"
-#include "../file.hpp"
+#include "fuzzy/io/file.hpp"
 #include "../lex.hpp"
 #include "document.hpp"
 #include "fuzzy/error.hpp"
@@ -93,7 +93,7 @@ bool parse_number(std::string_view s, double& out, std::string& why) {
   return true;
 }
 
-std::string read_file(const std::string& path) { return detail::read_text_file(path, "engine description"); }
+std::string read_file(const std::string& path) { return read_text_file(path, "engine description"); }
 
 // ------------------------------------------------------------------------------------------------
 // From the tree to an EngineSpec

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "../../text.hpp"
-#include "../file.hpp"
+#include "fuzzy/io/file.hpp"
 #include "../lex.hpp"
 #include "document.hpp"
 #include "fuzzy/error.hpp"
@@ -21,7 +21,6 @@ namespace fuzzy {
 namespace {
 
 using description::Format;
-using detail::write_text_file;
 using lex::is_space;
 using lex::join_words;
 using lex::split_words;

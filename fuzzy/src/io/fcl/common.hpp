@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "fuzzy/io/fcl.hpp"
-#include "../file.hpp"
+#include "fuzzy/io/file.hpp"
 #include "../semantics_pragma.hpp"
 #include "../../text.hpp"
 #include "../lex.hpp"

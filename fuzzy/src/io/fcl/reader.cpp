@@ -755,7 +755,7 @@ EngineSpec read_fcl(std::string_view text, const std::string& file) {
 }
 
 EngineSpec read_fcl_file(const std::string& path) {
-  return read_fcl(detail::read_text_file(path, "FCL file"), path);
+  return read_fcl(read_text_file(path, "FCL file"), path);
 }
 
 }  // namespace fuzzy

@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "fuzzy/io/fis.hpp"
-#include "../file.hpp"
+#include "fuzzy/io/file.hpp"
 #include "../semantics_pragma.hpp"
 #include "fuzzy/number.hpp"
 #include "fuzzy/error.hpp"

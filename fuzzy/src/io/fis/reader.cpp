@@ -773,6 +773,6 @@ EngineSpec read_fis(std::string_view text, const std::string& file) {
   return spec;
 }
 
-EngineSpec read_fis_file(const std::string& path) { return read_fis(detail::read_text_file(path, ".fis file"), path); }
+EngineSpec read_fis_file(const std::string& path) { return read_fis(read_text_file(path, ".fis file"), path); }
 
 }  // namespace fuzzy

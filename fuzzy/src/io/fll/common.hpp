@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "fuzzy/io/fll.hpp"
-#include "../file.hpp"
+#include "fuzzy/io/file.hpp"
 #include "../semantics_pragma.hpp"
 #include "fuzzy/number.hpp"
 #include "fuzzy/error.hpp"

@@ -747,7 +747,7 @@ EngineSpec read_fll(std::string_view text, const std::string& file) {
 EngineSpec read_fll_file(const std::string& path) {
   std::string text;
   try {
-    text = detail::read_text_file(path, ".fll file");
+    text = read_text_file(path, ".fll file");
   } catch (const Error& e) {
     throw e.at(SourceLocation{path, 0, 0, ""});
   }

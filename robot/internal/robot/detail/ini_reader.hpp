@@ -21,7 +21,7 @@ namespace robot::detail {
 /// `s` without surrounding blanks.
 std::string trim(std::string_view s);
 
-/// The text of a file. @throws ConfigError "cannot open the <what> file" naming it.
+/// The text of a file. @throws ConfigError "cannot read the <what> file 'F': REASON" (fuzzy::read_text_file).
 std::string read_text(const std::filesystem::path& file, std::string_view what);
 
 /// fuzzy::ini::parse, with the scenario files' wording for their syntax errors and repeated
