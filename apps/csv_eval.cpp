@@ -6,9 +6,9 @@
 #include <charconv>
 #include <cmath>
 #include <istream>
-#include <map>
 #include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "fuzzy/analysis.hpp"
@@ -26,8 +26,79 @@ std::string join(const std::vector<std::string>& v, const char* sep) {
 std::vector<std::string> input_names(const fuzzy::Engine& engine) {
   std::vector<std::string> names;
   names.reserve(engine.spec().inputs.size());
-  for (const auto& v : engine.spec().inputs) names.push_back(v.name);
+  for (const auto& v : engine.spec().inputs) names.push_back(v.display_name());
   return names;
+}
+
+std::size_t find_input(const fuzzy::Engine& engine, std::string_view name) {
+  const auto& inputs = engine.spec().inputs;
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    if (inputs[i].is_called(name)) return i;
+  }
+  return std::string_view::npos;
+}
+
+Number read_value(std::string_view s, double& out) {
+  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  if (s.empty() || s.front() == '+') return Number::invalid;
+  const char* last = s.data() + s.size();
+  const auto [ptr, ec] = std::from_chars(s.data(), last, out, std::chars_format::general);
+  if (ptr != last) return Number::invalid;
+  if (ec == std::errc::result_out_of_range) return Number::out_of_range;
+  return ec == std::errc() ? Number::ok : Number::invalid;
+}
+
+std::string number_error(const std::string& what, std::string_view text, Number why) {
+  if (why == Number::out_of_range) {
+    return "'" + printable(text) + "' for " + what +
+           " is out of range for a double (magnitudes from 4.9e-324 to 1.8e308, or 0)";
+  }
+  return "expected a number for " + what + ", found '" + printable(text) + "'";
+}
+
+namespace {
+
+/// Length of the UTF-8 sequence of a printable character at s[i], 0 for a control byte
+/// (C0, DEL, C1) or a byte that does not start a valid sequence.
+std::size_t printable_length(std::string_view s, std::size_t i) {
+  const auto at = [&](std::size_t k) { return k < s.size() ? static_cast<unsigned char>(s[k]) : 0U; };
+  const auto cont = [&](std::size_t k, unsigned lo = 0x80, unsigned hi = 0xBF) {
+    return at(k) >= lo && at(k) <= hi;
+  };
+  const unsigned c = at(i);
+  if (c < 0x80) return c >= 0x20 && c != 0x7F ? 1 : 0;
+  if (c == 0xC2) return cont(i + 1, 0xA0) ? 2 : 0;  // U+0080..U+009F are control characters
+  if (c >= 0xC3 && c <= 0xDF) return cont(i + 1) ? 2 : 0;
+  if (c >= 0xE0 && c <= 0xEF) {
+    const bool second = c == 0xE0 ? cont(i + 1, 0xA0) : c == 0xED ? cont(i + 1, 0x80, 0x9F) : cont(i + 1);
+    return second && cont(i + 2) ? 3 : 0;
+  }
+  if (c >= 0xF0 && c <= 0xF4) {
+    const bool second = c == 0xF0 ? cont(i + 1, 0x90) : c == 0xF4 ? cont(i + 1, 0x80, 0x8F) : cont(i + 1);
+    return second && cont(i + 2) && cont(i + 3) ? 4 : 0;
+  }
+  return 0;
+}
+
+}  // namespace
+
+std::string printable(std::string_view s, std::size_t limit) {
+  static const char hex[] = "0123456789ABCDEF";
+  std::string out;
+  std::size_t shown = 0;
+  for (std::size_t i = 0; i < s.size(); ++shown) {
+    if (shown == limit) return out + "…";
+    if (const std::size_t n = printable_length(s, i); n > 0) {
+      out.append(s, i, n);
+      i += n;
+      continue;
+    }
+    const auto c = static_cast<unsigned char>(s[i++]);
+    out += "\\x";
+    out += hex[c >> 4];
+    out += hex[c & 0xF];
+  }
+  return out;
 }
 
 namespace {
@@ -59,35 +130,46 @@ std::vector<Field> split_csv(const std::string& line) {
   return out;
 }
 
-/// `s` with control bytes written as \xNN, so that a binary file's header prints readably.
-std::string printable(const std::string& s) {
-  static const char hex[] = "0123456789ABCDEF";
-  std::string out;
-  for (const char ch : s) {
-    const auto c = static_cast<unsigned char>(ch);
-    if (c < 0x20 || c == 0x7F) {
-      out += "\\x";
-      out += hex[c >> 4];
-      out += hex[c & 0xF];
-    } else {
-      out += ch;
+/// When `line` has no ',' but another usual separator, what was found: "has no ',' but 3 ';'";
+/// else "".
+std::string other_separator(std::string_view line) {
+  if (line.find(',') != std::string_view::npos) return "";
+  std::string_view trimmed = line;
+  while (!trimmed.empty() && trimmed.front() == ' ') trimmed.remove_prefix(1);
+  while (!trimmed.empty() && trimmed.back() == ' ') trimmed.remove_suffix(1);
+  const std::pair<char, const char*> separators[] = {{';', "';'"}, {'\t', "tabs"}, {'|', "'|'"}, {' ', "spaces"}};
+  std::size_t best = 0;
+  const char* name = nullptr;
+  for (const auto& [c, label] : separators) {
+    const auto n = static_cast<std::size_t>(std::count(trimmed.begin(), trimmed.end(), c));
+    if (n > best) {
+      best = n;
+      name = label;
     }
   }
-  return out;
+  if (name == nullptr) return "";
+  return "has no ',' but " + std::to_string(best) + " " + name;
 }
 
+/// file:line:column with the line for the caret display: its printable part (up to the first
+/// control or non-UTF-8 byte), cut 40 bytes after the column (at least 100 bytes) with "…"; no
+/// line when the column is beyond that part.
 fuzzy::SourceLocation csv_at(const std::string& file, int line, int column, const std::string& text) {
-  return fuzzy::SourceLocation{file, line, column, text};
+  std::size_t clean = 0;
+  while (clean < text.size()) {
+    const std::size_t n = printable_length(text, clean);
+    if (n == 0) break;
+    clean += n;
+  }
+  const std::size_t col = column > 0 ? static_cast<std::size_t>(column - 1) : 0;
+  std::size_t keep = std::min(clean, std::max<std::size_t>(col + 40, 100));
+  while (keep > 0 && keep < text.size() && (static_cast<unsigned char>(text[keep]) & 0xC0U) == 0x80U) --keep;
+  fuzzy::SourceLocation where{file, line, column, {}};
+  if (col <= keep) where.line_text = text.substr(0, keep) + (keep < text.size() ? "…" : "");
+  return where;
 }
 
 }  // namespace
-
-bool parse_value(std::string_view s, double& out) {
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  if (s.empty() || s.front() == '+') return false;
-  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), out, std::chars_format::general);
-  return ec == std::errc() && ptr == s.data() + s.size();
-}
 
 int eval_csv(const fuzzy::Engine& engine, std::istream& in, const std::string& file, std::ostream& out,
              std::ostream& err) {
@@ -104,35 +186,44 @@ int eval_csv(const fuzzy::Engine& engine, std::istream& in, const std::string& f
   const std::vector<std::string> known = input_names(engine);
   const std::vector<Field> columns = split_csv(header);
   std::vector<std::size_t> index;  // column -> engine input
-  std::map<std::string, int> seen;
+  std::vector<int> seen(known.size(), 0);  // input -> its column, 0 when none
   for (const Field& f : columns) {
-    const auto it = std::find(known.begin(), known.end(), f.text);
     if (f.text.empty()) {
       throw fuzzy::Error("empty column name (the first line names the inputs: " + join(known, ",") + ")",
                          csv_at(file, 1, f.column, header));
     }
-    if (it == known.end()) {
+    const std::size_t i = find_input(engine, f.text);
+    if (i == std::string_view::npos) {
+      if (const std::string other = other_separator(header); !other.empty() && columns.size() == 1) {
+        throw fuzzy::Error("the header " + other + ": this reader expects ',' between the columns (" +
+                               join(known, ",") + ")",
+                           csv_at(file, 1, f.column, header));
+      }
       throw fuzzy::Error("unknown column '" + printable(f.text) + "': not an input of engine '" + engine.spec().name +
                              "'" + fuzzy::suggest(f.text, known),
                          csv_at(file, 1, f.column, header));
     }
-    if (seen.count(f.text))
-      throw fuzzy::Error("duplicate column '" + printable(f.text) + "'", csv_at(file, 1, f.column, header));
-    seen[f.text] = f.column;
-    index.push_back(static_cast<std::size_t>(it - known.begin()));
+    if (seen[i] != 0) {
+      throw fuzzy::Error("duplicate column '" + printable(f.text) + "' (input '" + known[i] + "' is column " +
+                             std::to_string(seen[i]) + ")",
+                         csv_at(file, 1, f.column, header));
+    }
+    seen[i] = static_cast<int>(index.size()) + 1;
+    index.push_back(i);
   }
-  for (const std::string& name : known) {
-    if (!seen.count(name)) {
-      throw fuzzy::Error("missing column for input '" + name +
+  for (std::size_t i = 0; i < known.size(); ++i) {
+    if (seen[i] == 0) {
+      throw fuzzy::Error("missing column for input '" + known[i] +
                              "' (the first line must name every input: " + join(known, ",") + ")",
                          csv_at(file, 1, static_cast<int>(header.size()) + 1, header));
     }
   }
 
+  // The columns in the header's order, the variables named as the engine's file names them.
   std::string line_out;
-  for (const Field& f : columns) line_out += f.text + ",";
+  for (const std::size_t i : index) line_out += known[i] + ",";
   for (std::size_t o = 0; o < engine.output_count(); ++o)
-    line_out += engine.spec().outputs[o].name + (o + 1 < engine.output_count() ? "," : "\n");
+    line_out += engine.spec().outputs[o].display_name() + (o + 1 < engine.output_count() ? "," : "\n");
   out << line_out;
 
   fuzzy::Workspace ws = engine.make_workspace();
@@ -147,13 +238,15 @@ int eval_csv(const fuzzy::Engine& engine, std::istream& in, const std::string& f
     if (line.find_first_not_of(" \t") == std::string::npos) continue;
     const std::vector<Field> fields = split_csv(line);
     if (fields.size() != columns.size()) {
-      throw fuzzy::Error("expected " + std::to_string(columns.size()) + " fields as in the header, found " +
-                             std::to_string(fields.size()),
-                         csv_at(file, line_no, 1, line));
+      std::string msg = "expected " + std::to_string(columns.size()) + " fields as in the header, found " +
+                        std::to_string(fields.size());
+      if (const std::string other = other_separator(line); !other.empty() && fields.size() == 1)
+        msg += ": the line " + other + " (this reader expects ',')";
+      throw fuzzy::Error(msg, csv_at(file, line_no, 1, line));
     }
     for (std::size_t c = 0; c < fields.size(); ++c) {
-      if (!parse_value(fields[c].text, read[c])) {
-        throw fuzzy::Error("expected a number for '" + columns[c].text + "', found '" + printable(fields[c].text) + "'",
+      if (const Number n = read_value(fields[c].text, read[c]); n != Number::ok) {
+        throw fuzzy::Error(number_error("'" + known[index[c]] + "'", fields[c].text, n),
                            csv_at(file, line_no, fields[c].column, line));
       }
       inputs[index[c]] = read[c];
@@ -170,8 +263,8 @@ int eval_csv(const fuzzy::Engine& engine, std::istream& in, const std::string& f
         ++c;
       }
       const std::string what = status == fuzzy::Status::nan_input
-                                   ? "input '" + columns[c].text + "' is nan: the outputs are nan"
-                                   : "input '" + columns[c].text +
+                                   ? "input '" + known[index[c]] + "' is nan: the outputs are nan"
+                                   : "input '" + known[index[c]] +
                                          "' is outside its range (out_of_range = error): the outputs are nan";
       err << fuzzy::Error(what, csv_at(file, line_no, fields[c].column, line)).what() << "\n";
     }

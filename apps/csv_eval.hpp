@@ -6,6 +6,7 @@
 ///     std::istringstream in("e,de\n0,0\n");
 ///     std::ostringstream out, err;
 ///     int rc = fuzzy_cli::eval_csv(engine, in, "points.csv", out, err);   // out: "e,de,kp\n0,0,0.666...\n"
+#include <cstddef>
 #include <iosfwd>
 #include <string>
 #include <string_view>
@@ -15,18 +16,35 @@
 
 namespace fuzzy_cli {
 
-/// A decimal number, nan or inf ("+" allowed), as in CSV cells and NAME=VALUE arguments.
-bool parse_value(std::string_view s, double& out);
+/// What reading a number gave.
+enum class Number { ok, invalid, out_of_range };
+
+/// A decimal number, nan or inf ("+" allowed), as in CSV cells and NAME=VALUE arguments;
+/// out_of_range for a decimal beyond a double (1e400) or below its smallest magnitude (1e-400).
+Number read_value(std::string_view s, double& out);
+
+/// The message for a value `text` of `what` (e.g. "'de'") that read_value refused: "expected a
+/// number for 'de', found '0.2x'", or "'1e-400' for 'de' is out of range for a double (...)".
+std::string number_error(const std::string& what, std::string_view text, Number why);
+
+/// User text for a message: control bytes and bytes that are not UTF-8 written as \xNN, and
+/// cut after `limit` characters with "…".
+std::string printable(std::string_view s, std::size_t limit = 40);
 
 /// The strings joined with `sep` between them.
 std::string join(const std::vector<std::string>& v, const char* sep);
 
-/// The engine's input names, in order.
+/// The engine's input names as users see them (display_name()), in order.
 std::vector<std::string> input_names(const fuzzy::Engine& engine);
 
+/// The input that `name` names (its identifier or its file's spelling), or npos.
+std::size_t find_input(const fuzzy::Engine& engine, std::string_view name);
+
 /// Reads the header and rows of `in`, writes the header plus the outputs' names, then one line per
-/// row (inputs, outputs) to `out`. A row whose input is NaN or rejected as out of range is written
-/// with NaN outputs and reported on `err` (file:line:column); the result is then 1, else 0.
+/// row (inputs, outputs) to `out`. Columns are named as the engine's file names the variables
+/// (either spelling is accepted in the header, display_name() is written). A row whose input is NaN
+/// or rejected as out of range is written with NaN outputs and reported on `err`
+/// (file:line:column); the result is then 1, else 0.
 /// @throws fuzzy::Error naming file:line:column at the first malformed line (header, field count,
 ///         number); nothing is written for that line, the lines before it are written.
 int eval_csv(const fuzzy::Engine& engine, std::istream& in, const std::string& file, std::ostream& out,

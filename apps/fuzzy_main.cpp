@@ -48,7 +48,42 @@ struct UsageError : std::runtime_error {
 
 using fuzzy_cli::input_names;
 using fuzzy_cli::join;
-using fuzzy_cli::parse_value;
+
+/// "" when `s` is an integer in [lo, hi] (stored in `v`), else why not: "'2x' is not a number",
+/// "-5 is not in [0, 100000]".
+std::string integer_in(const std::string& s, long long lo, long long hi, long long& v) {
+  const char* last = s.data() + s.size();
+  const auto [p, ec] = std::from_chars(s.data(), last, v);
+  if (s.empty() || p != last || (ec != std::errc() && ec != std::errc::result_out_of_range))
+    return "'" + fuzzy_cli::printable(s) + "' is not a number";
+  if (ec == std::errc::result_out_of_range || v < lo || v > hi) {
+    return fuzzy_cli::printable(s) + " is not in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  }
+  return "";
+}
+
+/// A CLI11 check of an integer option: integer_in's words.
+CLI::Validator integer_range(long long lo, long long hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& s) {
+        long long v = 0;
+        return integer_in(s, lo, hi, v);
+      },
+      "INT in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+}
+
+/// A CLI11 check of a number option >= 0.
+CLI::Validator non_negative_number() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        double v = 0.0;
+        const fuzzy_cli::Number r = fuzzy_cli::read_value(s, v);
+        if (r != fuzzy_cli::Number::ok) return fuzzy_cli::number_error("the option", s, r);
+        if (!(v >= 0.0) || std::isinf(v)) return fuzzy_cli::printable(s) + " is not a finite number >= 0";
+        return "";
+      },
+      "NUMBER >= 0");
+}
 
 /// Reads an engine file of any known format (by extension) and builds it.
 fuzzy::Engine load_any(const std::string& path) {
@@ -117,19 +152,24 @@ int run_explain(const std::string& engine_path, const std::vector<std::string>& 
   const fuzzy::Engine engine = with_mode(load_any(engine_path), compat, resolution);
   const std::vector<std::string> known = input_names(engine);
   std::vector<std::optional<double>> values(known.size());
-  for (const std::string& a : assignments) {
+  std::vector<std::size_t> argument(known.size());  // input -> its argument (1-based)
+  for (std::size_t n = 0; n < assignments.size(); ++n) {
+    const std::string& a = assignments[n];
     const std::size_t eq = a.find('=');
-    if (eq == std::string::npos)
-      throw UsageError("expected NAME=VALUE, found '" + a + "' (inputs: " + join(known, ", ") + ")");
+    if (eq == std::string::npos) {
+      throw UsageError("expected NAME=VALUE, found '" + fuzzy_cli::printable(a) + "' (inputs: " + join(known, ", ") +
+                       ")");
+    }
     const std::string name = a.substr(0, eq);
-    const auto it = std::find(known.begin(), known.end(), name);
-    if (it == known.end()) throw UsageError("unknown input '" + name + "'" + fuzzy::suggest(name, known));
+    const std::size_t i = fuzzy_cli::find_input(engine, name);
+    if (i == std::string::npos)
+      throw UsageError("unknown input '" + fuzzy_cli::printable(name) + "'" + fuzzy::suggest(name, known));
     double v = 0.0;
-    if (!parse_value(a.substr(eq + 1), v))
-      throw UsageError("expected a number for input '" + name + "', found '" + a.substr(eq + 1) + "'");
-    auto& slot = values[static_cast<std::size_t>(it - known.begin())];
-    if (slot) throw UsageError("input '" + name + "' given twice");
-    slot = v;
+    if (const fuzzy_cli::Number r = fuzzy_cli::read_value(a.substr(eq + 1), v); r != fuzzy_cli::Number::ok)
+      throw UsageError(fuzzy_cli::number_error("input '" + known[i] + "'", a.substr(eq + 1), r));
+    if (values[i]) throw UsageError("input '" + known[i] + "' given twice");
+    values[i] = v;
+    argument[i] = n + 1;
   }
   std::vector<double> inputs;
   for (std::size_t i = 0; i < known.size(); ++i) {
@@ -137,8 +177,25 @@ int run_explain(const std::string& engine_path, const std::vector<std::string>& 
       throw UsageError("missing value for input '" + known[i] + "' (give " + known[i] + "=VALUE)");
     inputs.push_back(*values[i]);
   }
-  std::cout << fuzzy::explain(engine, inputs, width, height);
-  return 0;
+  std::cout << fuzzy::explain(engine, inputs, width, height) << std::flush;
+  // As in eval: an input the engine refuses (NaN, or outside its range with out_of_range = error)
+  // is an error of that argument once the explanation (with its NaN outputs) is written.
+  fuzzy::Workspace ws = engine.make_workspace();
+  std::vector<double> outputs(engine.output_count());
+  const fuzzy::Status status = engine.evaluate(inputs, outputs, ws);
+  if (status == fuzzy::Status::ok) return 0;
+  for (std::size_t i = 0; i < known.size(); ++i) {
+    const fuzzy::InputVariable& v = engine.spec().inputs[i];
+    const bool refused = status == fuzzy::Status::nan_input ? std::isnan(inputs[i]) : inputs[i] < v.min || inputs[i] > v.max;
+    if (!refused) continue;
+    std::cerr << "fuzzy: error: argument " << argument[i] << " ('" << fuzzy_cli::printable(assignments[argument[i] - 1])
+              << "'): input '" << known[i] << "' is "
+              << (status == fuzzy::Status::nan_input ? "nan" : "outside its range (out_of_range = error)")
+              << ": the outputs are nan\n";
+    return 1;
+  }
+  std::cerr << "fuzzy: error: the engine refused the inputs: the outputs are nan\n";
+  return 1;
 }
 
 // ------------------------------------------------------------------------------------------------
@@ -236,15 +293,15 @@ int run_surface(const std::string& engine_path, int grid, const std::string& out
   const fuzzy::EngineSpec& spec = engine.spec();
   std::vector<std::pair<std::string, std::string>> scripts;  // stem, text
   for (std::size_t o = 0; o < spec.outputs.size(); ++o) {
-    const std::string stem = spec.outputs.size() == 1 ? "surface" : "surface_" + spec.outputs[o].name;
+    const std::string stem = spec.outputs.size() == 1 ? "surface" : "surface_" + spec.outputs[o].display_name();
     scripts.emplace_back(stem, fuzzy::gnuplot_surface_script(s, o, stem, terminals));
   }
-  for (const auto& v : spec.inputs)
-    scripts.emplace_back("terms_" + v.name, fuzzy::gnuplot_terms_script(v.name, v.min, v.max, v.terms,
-                                                                        "terms_" + v.name, terminals));
-  for (const auto& v : spec.outputs)
-    scripts.emplace_back("terms_" + v.name, fuzzy::gnuplot_terms_script(v.name, v.min, v.max, v.terms,
-                                                                        "terms_" + v.name, terminals));
+  auto add_terms = [&](const auto& v) {
+    const std::string stem = "terms_" + v.display_name();
+    scripts.emplace_back(stem, fuzzy::gnuplot_terms_script(v.display_name(), v.min, v.max, v.terms, stem, terminals));
+  };
+  for (const auto& v : spec.inputs) add_terms(v);
+  for (const auto& v : spec.outputs) add_terms(v);
   int failures = 0;
   for (const auto& [stem, text] : scripts) {
     write_file(dir / (stem + ".gp"), text);
@@ -286,12 +343,10 @@ int run_convert(const std::string& in, const std::string& out) {
 std::pair<std::size_t, std::size_t> parse_grid(const std::string& g) {
   const std::size_t x = g.find_first_of("xX");
   auto one = [&](const std::string& s) {
-    std::size_t v = 0;
-    const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (ec != std::errc() || p != s.data() + s.size() || v < 2 || v > 100000) {
-      throw UsageError("--grid: '" + g + "' is not N or NXxNY with 2 <= N <= 100000");
-    }
-    return v;
+    long long v = 0;
+    const std::string why = integer_in(s, 2, 100000, v);
+    if (!why.empty()) throw UsageError("--grid: '" + fuzzy_cli::printable(g) + "' is not N or NXxNY: " + why);
+    return static_cast<std::size_t>(v);
   };
   if (x == std::string::npos) return {one(g), one(g)};
   return {one(g.substr(0, x)), one(g.substr(x + 1))};
@@ -301,7 +356,11 @@ int run_compile(const std::string& engine_path, const std::string& output, const
                 const std::string& placement, double tolerance, std::string name, const std::string& out) {
   const fuzzy::Engine engine = load_any(engine_path);
   fuzzy::SurfaceTable::Options o;
-  if (!output.empty()) o.output = engine.output_index(output);
+  if (!output.empty()) {
+    const auto& outputs = engine.spec().outputs;
+    const auto it = std::find_if(outputs.begin(), outputs.end(), [&](const auto& v) { return v.is_called(output); });
+    o.output = it != outputs.end() ? static_cast<std::size_t>(it - outputs.begin()) : engine.output_index(output);
+  }
   std::tie(o.grid_x, o.grid_y) = parse_grid(grid);
   using Placement = fuzzy::SurfaceTable::Placement;
   o.placement = placement == "uniform" ? Placement::uniform : placement == "graded" ? Placement::graded : Placement::automatic;
@@ -341,6 +400,10 @@ static int run(int argc, char** argv) {  // main without its last catch
       "fuzzy"};
   app.set_version_flag("--version", version);
   app.require_subcommand(1);
+  // The parser's messages read like the others: "fuzzy: error: ..." (exit code 2).
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    return "fuzzy: error: " + std::string(e.what()) + "\nRun with --help for more information.\n";
+  });
 
   std::string engine_path;
   std::string compat;
@@ -351,7 +414,7 @@ static int run(int argc, char** argv) {  // main without its last catch
                     "(trapezoid rule, 101 samples); exact by default")
         ->check(CLI::IsMember({"fuzzylite", "octave", "exact"}));
     sub->add_option("--resolution", resolution, "samples of the --compat mode (0 = its default)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(integer_range(0, 100000000));
   };
 
   CLI::App* eval = app.add_subcommand("eval", "evaluate the engine on CSV rows (first line: input names)");
@@ -372,9 +435,9 @@ static int run(int argc, char** argv) {  // main without its last catch
   explain->add_option("ENGINE", engine_path, "engine description (.ini, .json, .xml)")->required();
   explain->add_option("INPUTS", assignments, "one NAME=VALUE per input, e.g. e=0.3 de=-0.7")->required();
   explain->add_option("--width", width, "columns of the plot of the aggregated set")
-      ->check(CLI::Range(10, 400));
+      ->check(integer_range(10, 400));
   explain->add_option("--height", height, "rows of the plot of the aggregated set")
-      ->check(CLI::Range(2, 100));
+      ->check(integer_range(2, 100));
   add_mode_options(explain);
 
   CLI::App* surface = app.add_subcommand("surface",
@@ -383,7 +446,7 @@ static int run(int argc, char** argv) {  // main without its last catch
   int grid = 41;
   std::string out_dir;
   surface->add_option("ENGINE", engine_path, "engine description (.ini, .json, .xml)")->required();
-  surface->add_option("--grid", grid, "points per input (default 41)")->check(CLI::Range(2, 10000));
+  surface->add_option("--grid", grid, "points per input (default 41)")->check(integer_range(2, 10000));
   surface->add_option("--out", out_dir,
                       "directory for surface.csv, gnuplot scripts and plots "
                       "(default: CSV to standard output)");
@@ -413,7 +476,7 @@ static int run(int argc, char** argv) {  // main without its last catch
   compile->add_option("--tolerance", compile_tolerance,
                       "refine the certificate until it is within this relative distance of an attained "
                       "error (default 0.01)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_number());
   compile->add_option("--name", compile_name, "C name of the function (default OUTPUT_table)");
   compile->add_option("--out", compile_out, "header file to write (default: standard output)");
 

@@ -82,12 +82,12 @@ std::string hedge_words(const std::vector<Hedge>& hedges) {
 
 std::string proposition_text(const Proposition& p, const EngineSpec& spec) {
   const InputVariable& v = spec.inputs[p.variable];
-  return v.name + " is " + hedge_words(p.hedges) + (p.term == no_term ? "any" : v.terms[p.term].name);
+  return v.display_name() + " is " + hedge_words(p.hedges) + (p.term == no_term ? "any" : v.terms[p.term].name);
 }
 
 std::string conclusion_text(const Conclusion& c, const EngineSpec& spec) {
   const OutputVariable& v = spec.outputs[c.variable];
-  return v.name + " is " + hedge_words(c.hedges) + v.terms[c.term].name;
+  return v.display_name() + " is " + hedge_words(c.hedges) + v.terms[c.term].name;
 }
 
 std::string rule_text(const Rule& r, const EngineSpec& spec) {
@@ -264,9 +264,9 @@ void check_coverage(const EngineSpec& spec, std::vector<Diagnostic>& out) {
   for (const InputVariable& v : spec.inputs) {
     for (const auto& [a, b] : uncovered_regions(v)) {
       const std::string where =
-          a == b ? "at " + v.name + " = " + short_number(a, 10) : "on " + interval_text(a, b);
+          a == b ? "at " + v.display_name() + " = " + short_number(a, 10) : "on " + interval_text(a, b);
       out.push_back({Diagnostic::Kind::uncovered_input,
-                     "input '" + v.name + "' is not covered " + where + ": every term is 0 there", v.where});
+                     "input '" + v.display_name() + "' is not covered " + where + ": every term is 0 there", v.where});
     }
   }
 }
@@ -284,7 +284,7 @@ void check_unused_input_terms(const EngineSpec& spec, std::vector<Diagnostic>& o
       if (used[i][t]) continue;
       const Term& term = spec.inputs[i].terms[t];
       out.push_back({Diagnostic::Kind::unused_input_term,
-                     "term '" + term.name + "' of input '" + spec.inputs[i].name + "' is used by no rule",
+                     "term '" + term.name + "' of input '" + spec.inputs[i].display_name() + "' is used by no rule",
                      term.where});
     }
   }
@@ -297,12 +297,20 @@ void check_unused_output_terms(const EngineSpec& spec, std::vector<Diagnostic>& 
     for (const Conclusion& c : r.consequent)
       if (c.variable < used.size() && c.term < used[c.variable].size()) used[c.variable][c.term] = true;
   for (std::size_t o = 0; o < spec.outputs.size(); ++o) {
-    for (std::size_t t = 0; t < spec.outputs[o].terms.size(); ++t) {
+    const OutputVariable& v = spec.outputs[o];
+    if (std::none_of(used[o].begin(), used[o].end(), [](bool u) { return u; })) {
+      out.push_back({Diagnostic::Kind::unconcluded_output,
+                     "output '" + v.display_name() + "' is concluded by no rule: it is always its default (" +
+                         short_number(v.fallback()) + ")",
+                     v.where});
+      continue;
+    }
+    for (std::size_t t = 0; t < v.terms.size(); ++t) {
       if (used[o][t]) continue;
       const Term& term = spec.outputs[o].terms[t];
       out.push_back(
           {Diagnostic::Kind::unused_output_term,
-           "term '" + term.name + "' of output '" + spec.outputs[o].name + "' is concluded by no rule",
+           "term '" + term.name + "' of output '" + spec.outputs[o].display_name() + "' is concluded by no rule",
            term.where});
     }
   }
@@ -325,7 +333,7 @@ void check_rules(const EngineSpec& spec, std::vector<Diagnostic>& out) {
         found = true;
         const InputVariable& v = spec.inputs[p.variable];
         why = "'" + proposition_text(p, spec) + "' is 0 over the whole range [" + short_number(v.min) +
-              ", " + short_number(v.max) + "] of " + v.name;
+              ", " + short_number(v.max) + "] of " + v.display_name();
       });
       out.push_back({Diagnostic::Kind::rule_never_fires, "rule can never fire: " + why, r.where});
     }
@@ -395,9 +403,9 @@ void check_table(const EngineSpec& spec, std::vector<Diagnostic>& out) {
     for (std::size_t i = 0; i < row.terms.size(); ++i) {
       for (std::size_t j = 0; j < col.terms.size(); ++j) {
         if (covered[i][j]) continue;
-        std::string msg = "missing combination: no rule for '" + row.name + " is " + row.terms[i].name +
-                          " and " + col.name + " is " + col.terms[j].name + "'";
-        if (spec.outputs.size() > 1) msg += " concluding output '" + spec.outputs[o].name + "'";
+        std::string msg = "missing combination: no rule for '" + row.display_name() + " is " + row.terms[i].name +
+                          " and " + col.display_name() + " is " + col.terms[j].name + "'";
+        if (spec.outputs.size() > 1) msg += " concluding output '" + spec.outputs[o].display_name() + "'";
         out.push_back({Diagnostic::Kind::missing_combination, msg, where});
       }
     }
@@ -460,6 +468,10 @@ std::string_view name(Diagnostic::Kind kind) noexcept {
       return "unused-output-term";
     case Diagnostic::Kind::missing_combination:
       return "missing-combination";
+    case Diagnostic::Kind::no_rules:
+      return "no-rules";
+    case Diagnostic::Kind::unconcluded_output:
+      return "unconcluded-output";
   }
   return "warning";
 }
@@ -467,6 +479,12 @@ std::string_view name(Diagnostic::Kind kind) noexcept {
 std::vector<Diagnostic> check_engine(const EngineSpec& spec) {
   std::vector<Diagnostic> out;
   check_coverage(spec, out);
+  if (spec.rules.empty()) {
+    const SourceLocation where{spec.sources.empty() ? std::string{} : spec.sources.front(), 0, 0, {}};
+    out.push_back({Diagnostic::Kind::no_rules,
+                   "engine '" + spec.name + "' has no rules: every output is always its default", where});
+    return out;
+  }
   check_unused_input_terms(spec, out);
   check_rules(spec, out);
   check_table(spec, out);
@@ -534,8 +552,8 @@ Surface sample_surface(const Engine& engine, int grid) {
   Surface s;
   s.inputs = n;
   s.grid = grid;
-  for (const InputVariable& v : spec.inputs) s.columns.push_back(v.name);
-  for (const OutputVariable& v : spec.outputs) s.columns.push_back(v.name);
+  for (const InputVariable& v : spec.inputs) s.columns.push_back(v.display_name());
+  for (const OutputVariable& v : spec.outputs) s.columns.push_back(v.display_name());
   auto axis = [&](const InputVariable& v) {
     std::vector<double> xs;
     xs.reserve(static_cast<std::size_t>(grid));
@@ -578,12 +596,12 @@ std::string summary(const EngineSpec& spec) {
     }
   };
   for (const InputVariable& v : spec.inputs) {
-    out << "  input  " << v.name << " on [" << short_number(v.min) << ", " << short_number(v.max) << "], "
+    out << "  input  " << v.display_name() << " on [" << short_number(v.min) << ", " << short_number(v.max) << "], "
         << terms_count(v.terms.size()) << "\n";
     terms(v);
   }
   for (const OutputVariable& v : spec.outputs) {
-    out << "  output " << v.name << " on [" << short_number(v.min) << ", " << short_number(v.max) << "], "
+    out << "  output " << v.display_name() << " on [" << short_number(v.min) << ", " << short_number(v.max) << "], "
         << terms_count(v.terms.size()) << ", defuzzifier " << name(v.defuzzifier) << ", default "
         << (v.default_value ? format_number(*v.default_value) : short_number(v.fallback()) + " (midpoint)")
         << "\n";
@@ -635,7 +653,7 @@ std::string plot_aggregated(const Engine& engine, std::span<const double> inputs
   if (std::isfinite(result) && result >= lo && result <= hi) {
     int col = static_cast<int>(std::floor((result - lo) / (hi - lo) * width));
     col = std::clamp(col, 0, width - 1);
-    out << "       " << std::string(static_cast<std::size_t>(col), ' ') << "^ " << v.name << " = "
+    out << "       " << std::string(static_cast<std::size_t>(col), ' ') << "^ " << v.display_name() << " = "
         << short_number(result) << "\n";
   }
   return out.str();
@@ -656,7 +674,7 @@ std::string explain(const Engine& engine, std::span<const double> inputs, int wi
   for (std::size_t i = 0; i < spec.inputs.size(); ++i) {
     const InputVariable& v = spec.inputs[i];
     const double x = inputs[i];
-    out << "\ninput " << v.name << " = " << format_number(x);
+    out << "\ninput " << v.display_name() << " = " << format_number(x);
     if (x < v.min || x > v.max) {
       out << "  (outside [" << short_number(v.min) << ", " << short_number(v.max) << "]";
       if (spec.out_of_range == OutOfRange::clamp)
@@ -679,7 +697,7 @@ std::string explain(const Engine& engine, std::span<const double> inputs, int wi
     out << "\nan input is outside its range and out_of_range = error: every output is NaN\n";
   }
   if (t.status != Status::ok) {
-    for (std::size_t o = 0; o < spec.outputs.size(); ++o) out << spec.outputs[o].name << " = nan\n";
+    for (std::size_t o = 0; o < spec.outputs.size(); ++o) out << spec.outputs[o].display_name() << " = nan\n";
     return out.str();
   }
 
@@ -697,7 +715,7 @@ std::string explain(const Engine& engine, std::span<const double> inputs, int wi
 
   for (std::size_t o = 0; o < spec.outputs.size(); ++o) {
     const OutputVariable& v = spec.outputs[o];
-    out << "\noutput " << v.name << ": activation of its terms\n";
+    out << "\noutput " << v.display_name() << ": activation of its terms\n";
     const std::size_t w = name_width(v);
     bool any = false;
     for (std::size_t k = 0; k < v.terms.size(); ++k) {
@@ -709,8 +727,8 @@ std::string explain(const Engine& engine, std::span<const double> inputs, int wi
     out << "aggregated set over [" << short_number(v.min) << ", " << short_number(v.max) << "] ("
         << name(v.defuzzifier) << ")\n";
     out << plot_aggregated(engine, inputs, o, t.outputs[o], width, height);
-    if (!any) out << "no rule fired for " << v.name << ": the output's default\n";
-    out << v.name << " = " << format_number(t.outputs[o]) << "\n";
+    if (!any) out << "no rule fired for " << v.display_name() << ": the output's default\n";
+    out << v.display_name() << " = " << format_number(t.outputs[o]) << "\n";
   }
   return out.str();
 }

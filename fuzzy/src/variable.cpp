@@ -32,7 +32,7 @@ bool is_keyword(std::string_view s) noexcept {
 
 template <class V>
 void validate_common(const V& v, std::string_view kind) {
-  const std::string who = std::string(kind) + " '" + v.name + "'";
+  const std::string who = std::string(kind) + " '" + v.display_name() + "'";
   if (!is_identifier(v.name)) {
     throw located(std::string(kind) + " name '" + v.name +
                       "' is not an identifier (a letter or '_', then letters, digits or '_')",
@@ -84,7 +84,7 @@ void validate(const InputVariable& v) { validate_common(v, "input"); }
 void validate(const OutputVariable& v) {
   validate_common(v, "output");
   if (v.default_value && std::isinf(*v.default_value)) {
-    throw located("default of output '" + v.name + "' must be finite or nan", v.where);
+    throw located("default of output '" + v.display_name() + "' must be finite or nan", v.where);
   }
 }
 

@@ -30,6 +30,8 @@ struct Diagnostic {
     unused_input_term,    ///< an input term no rule mentions
     unused_output_term,   ///< an output term no rule concludes
     missing_combination,  ///< two-input engine of and-rules: a (row, column) cell with no rule
+    no_rules,             ///< an engine without rules: every output is always its default
+    unconcluded_output,   ///< an output no rule concludes: it is always its default
   };
   Kind kind = Kind::uncovered_input;
   std::string message;
@@ -38,13 +40,15 @@ struct Diagnostic {
 
 /// Stable names of the kinds, as printed after a warning: "uncovered-input", "rule-never-fires",
 /// "duplicate-rule", "contradicting-rules", "unused-input-term", "unused-output-term",
-/// "missing-combination".
+/// "missing-combination", "no-rules", "unconcluded-output".
 std::string_view name(Diagnostic::Kind kind) noexcept;
 
 /// Checks what users get wrong in an engine that is otherwise valid (variables validated and rules
 /// resolved, as read_engine_spec returns them). Input regions are scanned on a fine grid of each
 /// range plus every term's vertices and the midpoints between them, so gaps between piecewise-linear
-/// terms are found exactly; a rule "never fires" only when that is certain for any t-norm.
+/// terms are found exactly; a rule "never fires" only when that is certain for any t-norm. An engine
+/// without rules gets the one warning no_rules (not one per unused term), an output no rule
+/// concludes the one warning unconcluded_output.
 std::vector<Diagnostic> check_engine(const EngineSpec& spec);
 
 /// "file:line:col: warning: message [-Wkind]" with the line and a caret, like a compiler; without

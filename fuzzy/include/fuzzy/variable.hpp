@@ -43,9 +43,16 @@ struct InputVariable {
   SourceLocation where{};
   /// Overrides the engine's out_of_range for this input (unset: the engine's).
   std::optional<OutOfRange> out_of_range{};
+  /// The name as the source file spells it when that is not an identifier (a .fis `LDL-Level` is
+  /// `name` LDL__Level); empty when it is `name`. Users see display_name() (docs/cli.md).
+  std::string label{};
 
   /// Index of the term called `term`, or nullopt.
   std::optional<std::size_t> find_term(std::string_view term) const noexcept;
+  /// The name users see: `label`, or `name` when there is none.
+  const std::string& display_name() const noexcept { return label.empty() ? name : label; }
+  /// Whether `s` names this variable: its name or its label.
+  bool is_called(std::string_view s) const noexcept { return s == name || (!label.empty() && s == label); }
   bool operator==(const InputVariable&) const = default;
 };
 
@@ -68,8 +75,11 @@ struct OutputVariable {
   bool lock_previous = false;
   /// Clamp the defuzzified value to [min, max] (fuzzylite's `lock-range`).
   bool lock_range = false;
+  std::string label{};  ///< as InputVariable::label
 
   std::optional<std::size_t> find_term(std::string_view term) const noexcept;
+  const std::string& display_name() const noexcept { return label.empty() ? name : label; }
+  bool is_called(std::string_view s) const noexcept { return s == name || (!label.empty() && s == label); }
   /// The value returned when no rule fires.
   double fallback() const noexcept {
     return default_value ? *default_value : 0.5 * (min + max);

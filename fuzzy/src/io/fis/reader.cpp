@@ -386,6 +386,7 @@ class Reader {
     const std::string what = (output ? "output " : "input ") + std::string("'") + fis_name + "'";
     v.name = identifier(fis_name, k[0]->line, k[0]->value_column + (k[0]->value.front() == '\'' ? 1 : 0),
                         "name of " + what);
+    if (v.name != fis_name) v.label = fis_name;  // CSV columns, explain and messages say fis_name
     v.where = at(k[0]->line, k[0]->value_column);
     if (k[1] == nullptr) throw error(s.line, s.column, "[" + section + "] has no Range");
     {

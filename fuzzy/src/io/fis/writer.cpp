@@ -182,6 +182,23 @@ std::string identifier_to_fis_name(std::string_view identifier) {
   return out;
 }
 
+namespace {
+
+/// A variable's .fis name: as its file spelt it (the label) when that still reads back as its
+/// identifier, else the identifier's .fis spelling.
+template <class Var>
+std::string fis_name(const Var& v) {
+  if (!v.label.empty()) {
+    try {
+      if (fis_name_to_identifier(v.label) == v.name) return v.label;
+    } catch (const Error&) {  // a label no .fis name can spell
+    }
+  }
+  return identifier_to_fis_name(v.name);
+}
+
+}  // namespace
+
 std::string write_fis(const EngineSpec& spec) {
   const std::string engine = "engine '" + spec.name + "'";
   if (spec.inputs.empty()) refuse("a .fis needs at least one input", engine);
@@ -200,7 +217,7 @@ std::string write_fis(const EngineSpec& spec) {
   // Type and DefuzzMethod: one defuzzifier for the Mamdani outputs, one for the Sugeno ones.
   std::optional<Defuzzifier> mamdani, sugeno;
   for (const OutputVariable& v : spec.outputs) {
-    const std::string who = "output '" + v.name + "'";
+    const std::string who = "output '" + v.display_name() + "'";
     std::optional<Defuzzifier>& slot = is_weighted(v.defuzzifier) ? sugeno : mamdani;
     if (slot && *slot != v.defuzzifier) {
       refuse("outputs with different defuzzifiers (" + std::string(name(*slot)) + ", " +
@@ -327,9 +344,9 @@ std::string write_fis(const EngineSpec& spec) {
   os << "DefuzzMethod='" << fis_defuzzifier(defuzz) << "'\n";
   for (std::size_t i = 0; i < spec.inputs.size(); ++i) {
     const InputVariable& v = spec.inputs[i];
-    const std::string who = "input '" + v.name + "'";
+    const std::string who = "input '" + v.display_name() + "'";
     os << "\n[Input" << i + 1 << "]\n";
-    os << "Name=" << fis_string(identifier_to_fis_name(v.name), who) << "\n";
+    os << "Name=" << fis_string(fis_name(v), who) << "\n";
     os << "Range=" << numbers({v.min, v.max}) << "\n";
     if (v.out_of_range) {
       // fuzzylite's lock-range: 1 = clamp, 0 = evaluate where the input is.
@@ -344,9 +361,9 @@ std::string write_fis(const EngineSpec& spec) {
   }
   for (std::size_t j = 0; j < spec.outputs.size(); ++j) {
     const OutputVariable& v = spec.outputs[j];
-    const std::string who = "output '" + v.name + "'";
+    const std::string who = "output '" + v.display_name() + "'";
     os << "\n[Output" << j + 1 << "]\n";
-    os << "Name=" << fis_string(identifier_to_fis_name(v.name), who) << "\n";
+    os << "Name=" << fis_string(fis_name(v), who) << "\n";
     os << "Range=" << numbers({v.min, v.max}) << "\n";
     // fuzzylite's keys, only where they change what the file means.
     if (v.default_value && !std::isnan(*v.default_value)) os << "Default=" << format_number(*v.default_value) << "\n";
