@@ -3,7 +3,6 @@
 #include "csv_eval.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <istream>
 #include <ostream>
@@ -36,16 +35,6 @@ std::size_t find_input(const fuzzy::Engine& engine, std::string_view name) {
     if (inputs[i].is_called(name)) return i;
   }
   return std::string_view::npos;
-}
-
-Number read_value(std::string_view s, double& out) {
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  if (s.empty() || s.front() == '+') return Number::invalid;
-  const char* last = s.data() + s.size();
-  const auto [ptr, ec] = std::from_chars(s.data(), last, out, std::chars_format::general);
-  if (ptr != last) return Number::invalid;
-  if (ec == std::errc::result_out_of_range) return Number::out_of_range;
-  return ec == std::errc() ? Number::ok : Number::invalid;
 }
 
 std::string number_error(const std::string& what, std::string_view text, Number why) {
@@ -130,6 +119,20 @@ std::vector<Field> split_csv(const std::string& line) {
   return out;
 }
 
+/// The bytes of `s` before its first byte that is neither printable UTF-8 nor a tab.
+std::size_t text_prefix(std::string_view s) {
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const std::size_t n = s[i] == '\t' ? 1 : printable_length(s, i);
+    if (n == 0) break;
+    i += n;
+  }
+  return i;
+}
+
+/// Whether `s` is text (printable UTF-8 and tabs), not the bytes of a binary file.
+bool is_text(std::string_view s) { return text_prefix(s) == s.size(); }
+
 /// When `line` has no ',' but another usual separator, what was found: "has no ',' but 3 ';'";
 /// else "".
 std::string other_separator(std::string_view line) {
@@ -151,16 +154,11 @@ std::string other_separator(std::string_view line) {
   return "has no ',' but " + std::to_string(best) + " " + name;
 }
 
-/// file:line:column with the line for the caret display: its printable part (up to the first
-/// control or non-UTF-8 byte), cut 40 bytes after the column (at least 100 bytes) with "…"; no
-/// line when the column is beyond that part.
+/// file:line:column with the line for the caret display: its text part (up to the first byte
+/// that is neither printable UTF-8 nor a tab), cut 40 bytes after the column (at least 100 bytes)
+/// with "…"; no line when the column is beyond that part.
 fuzzy::SourceLocation csv_at(const std::string& file, int line, int column, const std::string& text) {
-  std::size_t clean = 0;
-  while (clean < text.size()) {
-    const std::size_t n = printable_length(text, clean);
-    if (n == 0) break;
-    clean += n;
-  }
+  const std::size_t clean = text_prefix(text);
   const std::size_t col = column > 0 ? static_cast<std::size_t>(column - 1) : 0;
   std::size_t keep = std::min(clean, std::max<std::size_t>(col + 40, 100));
   while (keep > 0 && keep < text.size() && (static_cast<unsigned char>(text[keep]) & 0xC0U) == 0x80U) --keep;
@@ -194,7 +192,7 @@ int eval_csv(const fuzzy::Engine& engine, std::istream& in, const std::string& f
     }
     const std::size_t i = find_input(engine, f.text);
     if (i == std::string_view::npos) {
-      if (const std::string other = other_separator(header); !other.empty() && columns.size() == 1) {
+      if (const std::string other = other_separator(header); !other.empty() && columns.size() == 1 && is_text(header)) {
         throw fuzzy::Error("the header " + other + ": this reader expects ',' between the columns (" +
                                join(known, ",") + ")",
                            csv_at(file, 1, f.column, header));

@@ -13,15 +13,14 @@
 #include <vector>
 
 #include "fuzzy/engine.hpp"
+#include "fuzzy/number.hpp"
 
 namespace fuzzy_cli {
 
-/// What reading a number gave.
-enum class Number { ok, invalid, out_of_range };
+using Number = fuzzy::NumberText;
 
-/// A decimal number, nan or inf ("+" allowed), as in CSV cells and NAME=VALUE arguments;
-/// out_of_range for a decimal beyond a double (1e400) or below its smallest magnitude (1e-400).
-Number read_value(std::string_view s, double& out);
+/// A CSV cell or the VALUE of NAME=VALUE: fuzzy::read_number.
+inline Number read_value(std::string_view s, double& out) { return fuzzy::read_number(s, out); }
 
 /// The message for a value `text` of `what` (e.g. "'de'") that read_value refused: "expected a
 /// number for 'de', found '0.2x'", or "'1e-400' for 'de' is out of range for a double (...)".

@@ -90,8 +90,9 @@ std::string conclusion_text(const Conclusion& c, const EngineSpec& spec) {
   return v.display_name() + " is " + hedge_words(c.hedges) + v.terms[c.term].name;
 }
 
+/// The rule as its file wrote it, else in the rule language with the variables' display names.
 std::string rule_text(const Rule& r, const EngineSpec& spec) {
-  return r.text.empty() ? to_string(r, spec.inputs, spec.outputs) : r.text;
+  return r.text.empty() ? to_string(r, displayed(spec.inputs), displayed(spec.outputs)) : r.text;
 }
 
 bool well_formed(const Rule& r, const EngineSpec& spec) {
@@ -299,10 +300,8 @@ void check_unused_output_terms(const EngineSpec& spec, std::vector<Diagnostic>& 
   for (std::size_t o = 0; o < spec.outputs.size(); ++o) {
     const OutputVariable& v = spec.outputs[o];
     if (std::none_of(used[o].begin(), used[o].end(), [](bool u) { return u; })) {
-      out.push_back({Diagnostic::Kind::unconcluded_output,
-                     "output '" + v.display_name() + "' is concluded by no rule: it is always its default (" +
-                         short_number(v.fallback()) + ")",
-                     v.where});
+      const std::string what = "output '" + v.display_name() + "' is concluded by no rule: it is always its default";
+      out.push_back({Diagnostic::Kind::unconcluded_output, what + " (" + short_number(v.fallback()) + ")", v.where});
       continue;
     }
     for (std::size_t t = 0; t < v.terms.size(); ++t) {
@@ -468,10 +467,8 @@ std::string_view name(Diagnostic::Kind kind) noexcept {
       return "unused-output-term";
     case Diagnostic::Kind::missing_combination:
       return "missing-combination";
-    case Diagnostic::Kind::no_rules:
-      return "no-rules";
-    case Diagnostic::Kind::unconcluded_output:
-      return "unconcluded-output";
+    case Diagnostic::Kind::no_rules: return "no-rules";
+    case Diagnostic::Kind::unconcluded_output: return "unconcluded-output";
   }
   return "warning";
 }
@@ -479,10 +476,9 @@ std::string_view name(Diagnostic::Kind kind) noexcept {
 std::vector<Diagnostic> check_engine(const EngineSpec& spec) {
   std::vector<Diagnostic> out;
   check_coverage(spec, out);
-  if (spec.rules.empty()) {
-    const SourceLocation where{spec.sources.empty() ? std::string{} : spec.sources.front(), 0, 0, {}};
-    out.push_back({Diagnostic::Kind::no_rules,
-                   "engine '" + spec.name + "' has no rules: every output is always its default", where});
+  if (spec.rules.empty()) {  // the one warning, not one per unused term
+    const std::string what = "engine '" + spec.name + "' has no rules: every output is always its default";
+    out.push_back({Diagnostic::Kind::no_rules, what, {spec.sources.empty() ? "" : spec.sources.front(), 0, 0, {}}});
     return out;
   }
   check_unused_input_terms(spec, out);

@@ -3,6 +3,8 @@
 #include <cctype>
 #include <cmath>
 #include <string>
+#include <utility>
+#include <vector>
 #include "text.hpp"
 
 namespace fuzzy {
@@ -87,6 +89,17 @@ void validate(const OutputVariable& v) {
     throw located("default of output '" + v.display_name() + "' must be finite or nan", v.where);
   }
 }
+
+namespace {
+template <class V>
+std::vector<V> named_for_display(std::vector<V> vars) {
+  for (V& v : vars) v.name = v.display_name();
+  return vars;
+}
+}  // namespace
+
+std::vector<InputVariable> displayed(std::vector<InputVariable> vars) { return named_for_display(std::move(vars)); }
+std::vector<OutputVariable> displayed(std::vector<OutputVariable> vars) { return named_for_display(std::move(vars)); }
 
 bool is_identifier(std::string_view s) noexcept {
   if (s.empty()) return false;

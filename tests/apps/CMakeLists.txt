@@ -135,6 +135,71 @@ endif()
 fuzzy_cli_test(eval_nan_row "-DARGS=eval|${rules}/paper/kp.ini|${data}/nan_row.csv" -DRC=1
                "-DOUT1=\n0\\.3,nan,nan" "-DERR1=nan_row\\.csv:3:5: error: input 'de' is nan")
 
+# explain: a NaN input, or one outside its range with out_of_range = error, is an error of that
+# argument (exit 1, as eval's row), after the explanation with its NaN outputs
+fuzzy_cli_test(explain_nan "-DARGS=explain|${rules}/paper/kp.ini|e=0.3|de=nan" -DRC=1 "-DOUT1=\nkp = nan\n"
+               "-DERR1=^fuzzy: error: argument 2 \\('de=nan'\\): input 'de' is nan: the outputs are nan\n$")
+fuzzy_cli_test(explain_huge_number "-DARGS=explain|${rules}/paper/kp.ini|e=1e-400|de=0" -DRC=2
+               "-DERR1='1e-400' for input 'e' is out of range for a double")
+
+# Files that cannot be read: the reason in words (permission denied: tests/fuzzy/test_file.cpp)
+fuzzy_cli_test(eval_no_such_csv "-DARGS=eval|${rules}/paper/kp.ini|${work}/no_such_dir/nosuch.csv" -DRC=1
+               "-DERR1=^fuzzy: error: cannot read CSV file '[^']*nosuch\\.csv': no such file\n$")
+fuzzy_cli_test(eval_directory_csv "-DARGS=eval|${rules}/paper/kp.ini|${data}" -DRC=1
+               "-DERR1=^fuzzy: error: cannot read CSV file '[^']*data': it is a directory\n$")
+
+# Names as the engine's file spells them (Food-Quality; the engine's identifier is Food__Quality):
+# in the CSV header (either spelling), the columns written, explain, check and surface
+fuzzy_cli_test(eval_dash_names "-DARGS=eval|${data}/dash_names.fis|${data}/dash_names.csv"
+               "-DOUT1=^Food-Quality,Tip-Amount\n0,0\\.25\n10,0\\.75\n$")
+fuzzy_cli_test(eval_dash_names_identifier "-DARGS=eval|${data}/dash_names.fis|${data}/dash_names_identifier.csv"
+               "-DOUT1=^Food-Quality,Tip-Amount\n10,0\\.75\n$")
+fuzzy_cli_test(eval_dash_names_unknown "-DARGS=eval|${data}/dash_names.fis" "-DSTDIN=${data}/kp_points.csv" -DRC=1
+               "-DERR1=unknown column 'e': not an input of engine 'Dash-Names' \\(known: Food-Quality\\)")
+fuzzy_cli_test(explain_dash_names "-DARGS=explain|${data}/dash_names.fis|Food-Quality=10" "-DOUT1=\ninput Food-Quality = 10\n"
+               "-DOUT2=if Food-Quality is good then Tip-Amount is high\n" "-DOUT3=\nTip-Amount = 0\\.75\n$")
+fuzzy_cli_test(check_dash_names "-DARGS=check|${data}/dash_names.fis" "-DOUT1=input  Food-Quality on \\[0, 10\\]"
+               "-DOUT2=output Tip-Amount on \\[0, 1\\]")
+fuzzy_cli_test(surface_dash_names "-DARGS=surface|${data}/dash_names.fis|--grid|2" "-DOUT1=^Food-Quality,Tip-Amount\n0,0\\.25\n10,0\\.75\n$")
+# every demo of Octave's toolkit, with its .fis names in the header, under --compat octave
+add_test(NAME apps:eval_octave_demos
+         COMMAND ${CMAKE_COMMAND} -DFUZZY=$<TARGET_FILE:fuzzy_cli> -DREFERENCES=${descriptions}/octave_demos
+                 -DWORK=${work}/eval_octave_demos -P ${CMAKE_CURRENT_SOURCE_DIR}/eval_octave_demos.cmake)
+set_tests_properties(apps:eval_octave_demos PROPERTIES SKIP_REGULAR_EXPRESSION "skipped: ")
+
+# check: no rules, and an output that no rule concludes, are warnings
+fuzzy_cli_test(check_no_rules "-DARGS=check|${data}/no_rules.ini" "-DOUT1=rules: 0\nvalid, 1 warning\n"
+               "-DERR1=no_rules\\.ini: warning: engine 'no_rules' has no rules: every output is always its default \\[-Wno-rules\\]")
+fuzzy_cli_test(check_no_rules_werror "-DARGS=check|--werror|${data}/no_rules.ini" -DRC=1 "-DERR1=-Wno-rules")
+fuzzy_cli_test(check_unconcluded_output "-DARGS=check|${data}/unconcluded_output.ini" "-DOUT1=valid, 1 warning\n"
+               "-DERR1=unconcluded_output\\.ini:[0-9]+:[0-9]+: warning: output 'w' is concluded by no rule: it is always its default \\(0\\.5\\) \\[-Wunconcluded-output\\]")
+
+# CSV data: numbers beyond a double, other separators, binary headers cut and escaped
+fuzzy_cli_test(eval_underflow "-DARGS=eval|${rules}/paper/kp.ini" "-DSTDIN=${data}/underflow.csv" -DRC=1
+               "-DERR1=<stdin>:2:5: error: '1e-400' for 'de' is out of range for a double")
+fuzzy_cli_test(eval_semicolons "-DARGS=eval|${rules}/paper/kp.ini" "-DSTDIN=${data}/semicolons.csv" -DRC=1
+               "-DERR1=<stdin>:1:1: error: the header has no ',' but 1 ';': this reader expects ',' between the columns \\(e,de\\)")
+fuzzy_cli_test(eval_tabs "-DARGS=eval|${rules}/paper/kp.ini" "-DSTDIN=${data}/tabs.csv" -DRC=1
+               "-DERR1=the header has no ',' but 1 tabs: this reader expects ','")
+fuzzy_cli_test(eval_binary_header "-DARGS=eval|${rules}/paper/kp.ini" "-DSTDIN=${data}/binary_header.csv" -DRC=1
+               "-DERR1=^<stdin>:1:1: error: unknown column '\\\\x7FELF\\\\x02\\\\x01[^\n]+…': not an input"
+               "-DERR2=\n    …\n    \\^\n$")
+
+# options: readable ranges, "not a number", the parser's messages prefixed like the others
+fuzzy_cli_test(usage_negative_resolution "-DARGS=eval|${rules}/paper/kp.ini|--resolution|-5" -DRC=2
+               "-DERR1=^fuzzy: error: --resolution: -5 is not in \\[0, 100000000\\]\nRun with --help")
+fuzzy_cli_test(usage_compile_grid_not_number "-DARGS=compile|${rules}/paper/kp.ini|--grid|2x" -DRC=2
+               "-DERR1=--grid: '2x' is not N or NXxNY: '' is not a number")
+fuzzy_cli_test(usage_surface_grid_not_number "-DARGS=surface|${rules}/paper/kp.ini|--grid|2x" -DRC=2
+               "-DERR1=^fuzzy: error: --grid: '2x' is not a number\n")
+fuzzy_cli_test(usage_parser_prefix "-DARGS=eval|${rules}/paper/kp.ini|--frob" -DRC=2
+               "-DERR1=^fuzzy: error: The following argument was not expected: --frob\nRun with --help")
+
+# F_KP(0.3, -0.7) = 49/93, whose nearest double is 0.5268817204301075; the engine's exact centroid,
+# a sum of floating-point pieces, prints the next double up, 0.5268817204301076 (docs/cli.md)
+fuzzy_cli_test(eval_kp_49_93 "-DARGS=eval|${rules}/paper/kp.ini" "-DSTDIN=${data}/kp_49_93.csv"
+               "-DOUT1=^e,de,kp\n0\\.3,-0\\.7,0\\.526881720430107[56]\n$")
+
 # The tracking demo `track` (docs/tracking.md): the README's main command prints both cases'
 # tables for all five controllers; errors exit non-zero with the path; output is deterministic.
 if(TARGET track)

@@ -92,6 +92,10 @@ struct OutputVariable {
 void validate(const InputVariable& v);
 void validate(const OutputVariable& v);
 
+/// Copies of `vars` with `name` set to display_name(): to print rules as users know them.
+std::vector<InputVariable> displayed(std::vector<InputVariable> vars);
+std::vector<OutputVariable> displayed(std::vector<OutputVariable> vars);
+
 /// True when `s` is a valid variable or term name: a letter or '_' followed by letters, digits, '_'.
 bool is_identifier(std::string_view s) noexcept;
 

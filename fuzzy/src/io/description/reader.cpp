@@ -86,8 +86,9 @@ bool parse_number(std::string_view s, double& out, std::string& why) {
     out = num / den;
     return true;
   }
-  if (!parse_decimal(s, out)) {
-    why = "expected a number, found '" + std::string(s) + "'";
+  if (const lex::Number n = lex::decimal(s, out); n != lex::Number::ok) {
+    why = n == lex::Number::out_of_range ? "'" + std::string(s) + "' is out of range for a double"
+                                         : "expected a number, found '" + std::string(s) + "'";
     return false;
   }
   return true;

@@ -620,10 +620,14 @@ class Reader {
       }
     }
     if (rules == nullptr) return;
-    for (const Entry& e : rules->entries) spec_.rules.push_back(read_rule(e));
+    // Rule::text names the variables as the file does (Food-Quality), for explain and check.
+    const std::vector<InputVariable> inputs = displayed(spec_.inputs);
+    const std::vector<OutputVariable> outputs = displayed(spec_.outputs);
+    for (const Entry& e : rules->entries) spec_.rules.push_back(read_rule(e, inputs, outputs));
   }
 
-  Rule read_rule(const Entry& e) const {
+  Rule read_rule(const Entry& e, const std::vector<InputVariable>& inputs,
+                 const std::vector<OutputVariable>& outputs) const {
     Cursor c = cursor(e);
     struct Token {
       std::string_view text;
@@ -736,7 +740,7 @@ class Reader {
       throw error(e.line, e.value_column, "the rule has no conclusion (every output index is 0)");
     }
     try {
-      r.text = to_string(r, spec_.inputs, spec_.outputs);
+      r.text = to_string(r, inputs, outputs);
     } catch (const Error&) {
       r.text = e.value;
     }
