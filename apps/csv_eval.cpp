@@ -37,6 +37,25 @@ std::size_t find_input(const fuzzy::Engine& engine, std::string_view name) {
   return std::string_view::npos;
 }
 
+std::size_t refused_input(const fuzzy::Engine& engine, std::span<const double> inputs, fuzzy::Status status) {
+  const fuzzy::EngineSpec& spec = engine.spec();
+  for (std::size_t i = 0; i < inputs.size() && i < spec.inputs.size(); ++i) {
+    const fuzzy::InputVariable& v = spec.inputs[i];
+    const bool refused = status == fuzzy::Status::nan_input
+                             ? std::isnan(inputs[i])
+                             : (inputs[i] < v.min || inputs[i] > v.max) &&
+                                   v.out_of_range.value_or(spec.out_of_range) == fuzzy::OutOfRange::error;
+    if (refused) return i;
+  }
+  return 0;
+}
+
+std::string refusal(const fuzzy::Engine& engine, std::size_t input, fuzzy::Status status) {
+  return "input '" + engine.spec().inputs[input].display_name() + "' is " +
+         (status == fuzzy::Status::nan_input ? "nan" : "outside its range (out_of_range = error)") +
+         ": the outputs are nan";
+}
+
 std::string number_error(const std::string& what, std::string_view text, Number why) {
   if (why == Number::out_of_range) {
     return "'" + printable(text) + "' for " + what +
@@ -253,17 +272,9 @@ int eval_csv(const fuzzy::Engine& engine, std::istream& in, const std::string& f
     if (status != fuzzy::Status::ok) {
       // The row is still written (NaN outputs) so nothing is lost; the run exits with 1.
       ++bad_rows;
-      std::size_t c = 0;
-      while (c + 1 < fields.size() &&
-             !(status == fuzzy::Status::nan_input ? std::isnan(read[c])
-                                                  : read[c] < engine.spec().inputs[index[c]].min ||
-                                                        read[c] > engine.spec().inputs[index[c]].max)) {
-        ++c;
-      }
-      const std::string what = status == fuzzy::Status::nan_input
-                                   ? "input '" + known[index[c]] + "' is nan: the outputs are nan"
-                                   : "input '" + known[index[c]] +
-                                         "' is outside its range (out_of_range = error): the outputs are nan";
+      const std::size_t i = refused_input(engine, inputs, status);
+      const std::size_t c = static_cast<std::size_t>(seen[i] - 1);
+      const std::string what = refusal(engine, i, status);
       err << fuzzy::Error(what, csv_at(file, line_no, fields[c].column, line)).what() << "\n";
     }
     line_out.clear();

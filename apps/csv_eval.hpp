@@ -8,6 +8,7 @@
 ///     int rc = fuzzy_cli::eval_csv(engine, in, "points.csv", out, err);   // out: "e,de,kp\n0,0,0.666...\n"
 #include <cstddef>
 #include <iosfwd>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -38,6 +39,13 @@ std::vector<std::string> input_names(const fuzzy::Engine& engine);
 
 /// The input that `name` names (its identifier or its file's spelling), or npos.
 std::size_t find_input(const fuzzy::Engine& engine, std::string_view name);
+
+/// The input that made Engine::evaluate return `status` (not ok): the first NaN one, or the first
+/// outside its range whose out_of_range is error.
+std::size_t refused_input(const fuzzy::Engine& engine, std::span<const double> inputs, fuzzy::Status status);
+
+/// "input 'de' is nan: the outputs are nan" (or "... is outside its range (out_of_range = error)...").
+std::string refusal(const fuzzy::Engine& engine, std::size_t input, fuzzy::Status status);
 
 /// Reads the header and rows of `in`, writes the header plus the outputs' names, then one line per
 /// row (inputs, outputs) to `out`. Columns are named as the engine's file names the variables

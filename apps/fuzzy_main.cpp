@@ -78,6 +78,7 @@ CLI::Validator non_negative_number() {
       [](std::string& s) -> std::string {
         double v = 0.0;
         const fuzzy_cli::Number r = fuzzy_cli::read_value(s, v);
+        if (r == fuzzy_cli::Number::invalid) return "'" + fuzzy_cli::printable(s) + "' is not a number";
         if (r != fuzzy_cli::Number::ok) return fuzzy_cli::number_error("the option", s, r);
         if (!(v >= 0.0) || std::isinf(v)) return fuzzy_cli::printable(s) + " is not a finite number >= 0";
         return "";
@@ -184,17 +185,9 @@ int run_explain(const std::string& engine_path, const std::vector<std::string>& 
   std::vector<double> outputs(engine.output_count());
   const fuzzy::Status status = engine.evaluate(inputs, outputs, ws);
   if (status == fuzzy::Status::ok) return 0;
-  for (std::size_t i = 0; i < known.size(); ++i) {
-    const fuzzy::InputVariable& v = engine.spec().inputs[i];
-    const bool refused = status == fuzzy::Status::nan_input ? std::isnan(inputs[i]) : inputs[i] < v.min || inputs[i] > v.max;
-    if (!refused) continue;
-    std::cerr << "fuzzy: error: argument " << argument[i] << " ('" << fuzzy_cli::printable(assignments[argument[i] - 1])
-              << "'): input '" << known[i] << "' is "
-              << (status == fuzzy::Status::nan_input ? "nan" : "outside its range (out_of_range = error)")
-              << ": the outputs are nan\n";
-    return 1;
-  }
-  std::cerr << "fuzzy: error: the engine refused the inputs: the outputs are nan\n";
+  const std::size_t i = fuzzy_cli::refused_input(engine, inputs, status);
+  std::cerr << "fuzzy: error: argument " << argument[i] << " ('" << fuzzy_cli::printable(assignments[argument[i] - 1])
+            << "'): " << fuzzy_cli::refusal(engine, i, status) << "\n";
   return 1;
 }
 
