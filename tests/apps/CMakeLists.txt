@@ -199,6 +199,9 @@ fuzzy_cli_test(usage_parser_prefix "-DARGS=eval|${rules}/paper/kp.ini|--frob" -D
 # a sum of floating-point pieces, prints the next double up, 0.5268817204301076 (docs/cli.md)
 fuzzy_cli_test(eval_kp_49_93 "-DARGS=eval|${rules}/paper/kp.ini" "-DSTDIN=${data}/kp_49_93.csv"
                "-DOUT1=^e,de,kp\n0\\.3,-0\\.7,0\\.526881720430107[56]\n$")
+add_test(NAME apps:docs_eval_value
+         COMMAND ${CMAKE_COMMAND} -DFUZZY=$<TARGET_FILE:fuzzy_cli> -DDOC=${PROJECT_SOURCE_DIR}/docs/cli.md
+                 -DENGINE=${rules}/paper/kp.ini -DPOINTS=${data}/kp_49_93.csv -P ${CMAKE_CURRENT_SOURCE_DIR}/docs_eval_value.cmake)
 
 # The tracking demo `track` (docs/tracking.md): the README's main command prints both cases'
 # tables for all five controllers; errors exit non-zero with the path; output is deterministic.
