@@ -65,7 +65,7 @@ std::vector<std::pair<double, double>> uncovered_regions(const InputVariable& v)
 
 /// The control surface of a one- or two-input engine.
 struct Surface {
-  std::vector<std::string> columns;       ///< input names, then output names
+  std::vector<std::string> columns;       ///< input names, then output names (display_name())
   std::vector<std::vector<double>> rows;  ///< one row per point, values in column order
   std::size_t inputs = 0;                 ///< 1 or 2
   int grid = 0;                           ///< points per input
