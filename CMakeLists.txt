@@ -49,27 +49,42 @@ if(FUZZYTRACK_BUILD_BENCH)
 endif()
 
 if(FUZZYTRACK_INSTALL)
+  # Two export sets, so that a user of the engine alone needs neither Eigen nor the robot part:
+  # find_package(fuzzytrack COMPONENTS fuzzy robot) (cmake/fuzzytrackConfig.cmake.in).
   include(CMakePackageConfigHelpers)
-  set(targets fuzzy)
-  if(FUZZYTRACK_BUILD_ROBOT)
-    list(APPEND targets robot)
-  endif()
-  install(TARGETS ${targets} EXPORT fuzzytrackTargets
+  set(FUZZYTRACK_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/fuzzytrack)
+  set(FUZZYTRACK_RULES_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/fuzzytrack/rules)
+  install(TARGETS fuzzy EXPORT fuzzytrackFuzzyTargets
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
           LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
           INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
   install(DIRECTORY fuzzy/include/fuzzy DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(EXPORT fuzzytrackFuzzyTargets NAMESPACE fuzzytrack:: DESTINATION ${FUZZYTRACK_CMAKE_DIR})
+  set(FUZZYTRACK_HAS_ROBOT OFF)
   if(FUZZYTRACK_BUILD_ROBOT)
+    set(FUZZYTRACK_HAS_ROBOT ON)
+    install(TARGETS robot EXPORT fuzzytrackRobotTargets
+            ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+            LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+            INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
     install(DIRECTORY robot/include/robot DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+    install(EXPORT fuzzytrackRobotTargets NAMESPACE fuzzytrack:: DESTINATION ${FUZZYTRACK_CMAKE_DIR})
   endif()
-  install(DIRECTORY rules/ DESTINATION ${CMAKE_INSTALL_DATADIR}/fuzzytrack/rules)
-  install(EXPORT fuzzytrackTargets NAMESPACE fuzzytrack:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fuzzytrack)
+  install(DIRECTORY rules/ DESTINATION ${FUZZYTRACK_RULES_INSTALL_DIR})
   configure_package_config_file(cmake/fuzzytrackConfig.cmake.in
                                 ${CMAKE_CURRENT_BINARY_DIR}/fuzzytrackConfig.cmake
-                                INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fuzzytrack)
+                                INSTALL_DESTINATION ${FUZZYTRACK_CMAKE_DIR}
+                                PATH_VARS FUZZYTRACK_RULES_INSTALL_DIR)
   write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/fuzzytrackConfigVersion.cmake
                                    COMPATIBILITY SameMinorVersion)
   install(FILES ${CMAKE_CURRENT_BINARY_DIR}/fuzzytrackConfig.cmake
                 ${CMAKE_CURRENT_BINARY_DIR}/fuzzytrackConfigVersion.cmake
-          DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fuzzytrack)
+          DESTINATION ${FUZZYTRACK_CMAKE_DIR})
+  # pkg-config files for builds without CMake (relocatable: the prefix is found from the .pc file).
+  configure_file(cmake/fuzzytrack.pc.in ${CMAKE_CURRENT_BINARY_DIR}/fuzzytrack.pc @ONLY)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/fuzzytrack.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+  if(FUZZYTRACK_BUILD_ROBOT)
+    configure_file(cmake/fuzzytrack-robot.pc.in ${CMAKE_CURRENT_BINARY_DIR}/fuzzytrack-robot.pc @ONLY)
+    install(FILES ${CMAKE_CURRENT_BINARY_DIR}/fuzzytrack-robot.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+  endif()
 endif()

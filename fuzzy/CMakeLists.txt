@@ -7,5 +7,6 @@ add_library(fuzzy::fuzzy ALIAS fuzzy)
 target_include_directories(fuzzy PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(fuzzy PUBLIC cxx_std_20)
-target_link_libraries(fuzzy PUBLIC Threads::Threads PRIVATE Boost::headers $<BUILD_INTERFACE:fuzzytrack_warnings>)
+# Boost is header-only here: a build-time dependency, never asked of the installed package's users.
+target_link_libraries(fuzzy PUBLIC Threads::Threads PRIVATE $<BUILD_INTERFACE:Boost::headers> $<BUILD_INTERFACE:fuzzytrack_warnings>)
 set_target_properties(fuzzy PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME fuzzy)

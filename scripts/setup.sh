@@ -8,10 +8,11 @@ shift || true
 
 # libnlopt-cxx-dev: the tuner's optimisers (tune); libopenmpi-dev + openmpi-bin: ensemble_mpi and mpirun.
 # clang, libclang-rt-14-dev (libFuzzer and clang's sanitizer runtimes) and clang-tidy: the fuzz and
-# clang-tidy stages of scripts/test.sh (docs/reliability.md).
+# clang-tidy stages of scripts/test.sh (docs/reliability.md). pkgconf: the test of the installed
+# fuzzytrack.pc. python3: the test that runs the README's and docs/cli.md's shell blocks.
 packages=(cmake g++ make libeigen3-dev libboost-dev catch2 libcli11-dev nlohmann-json3-dev
-          gnuplot-nox libbenchmark-dev libfuzzylite-dev fuzzylite libnlopt-cxx-dev libopenmpi-dev openmpi-bin
-          clang libclang-rt-14-dev clang-tidy)
+          gnuplot-nox python3 libbenchmark-dev libfuzzylite-dev fuzzylite libnlopt-cxx-dev libopenmpi-dev openmpi-bin
+          clang libclang-rt-14-dev clang-tidy pkgconf)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -48,8 +48,40 @@ add_test(NAME check:file_sizes COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-
 # The fuzz harnesses, replayed on their seeds and found crashes (tests/fuzz/CMakeLists.txt).
 add_subdirectory(fuzz)
 
-# A separate CMake project that finds the installed package, proving find_package(fuzzytrack).
-add_test(NAME consumer:find_package
-         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
-                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+# Every shell block of the README and docs/cli.md, run in a scratch copy of the tree; the
+# transcripts in docs/cli.md must print what they show (tests/docs/run_doc_blocks.py).
+find_program(FUZZYTRACK_PYTHON3 python3)
+if(FUZZYTRACK_PYTHON3)
+  add_test(NAME docs:shell_blocks
+           COMMAND ${FUZZYTRACK_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_doc_blocks.py
+                   --source ${PROJECT_SOURCE_DIR} --build ${PROJECT_BINARY_DIR}
+                   --scratch ${CMAKE_CURRENT_BINARY_DIR}/docs-scratch README.md docs/cli.md)
+else()
+  add_test(NAME docs:shell_blocks COMMAND ${CMAKE_COMMAND} -E echo "skipped: python3 not found")
+  set_tests_properties(docs:shell_blocks PROPERTIES SKIP_REGULAR_EXPRESSION "skipped: ")
+endif()
+
+# The installed package from outside: find_package(fuzzytrack) with and without the robot
+# component, pkg-config, and the installed programs (tests/consumer/run_consumer.cmake).
+set(installed_programs fuzzy)
+foreach(program track ensemble ensemble_mpi tune)
+  if(TARGET ${program})
+    list(APPEND installed_programs ${program})
+  endif()
+endforeach()
+foreach(mode install find_package find_package_robot pkg_config programs)
+  add_test(NAME consumer:${mode}
+           COMMAND ${CMAKE_COMMAND} -DMODE=${mode} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DBINARY_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work
+                   -DCXX=${CMAKE_CXX_COMPILER} "-DPROGRAMS=${installed_programs}"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+  if(mode STREQUAL "install")
+    set_tests_properties(consumer:install PROPERTIES FIXTURES_SETUP consumer_prefix)
+  else()
+    set_tests_properties(consumer:${mode} PROPERTIES FIXTURES_REQUIRED consumer_prefix)
+  endif()
+endforeach()
+if(NOT FUZZYTRACK_BUILD_ROBOT)
+  set_tests_properties(consumer:find_package_robot PROPERTIES DISABLED ON)
+endif()
+set_tests_properties(consumer:pkg_config PROPERTIES SKIP_REGULAR_EXPRESSION "skipped: ")

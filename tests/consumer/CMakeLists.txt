@@ -1,7 +1,20 @@
-# A downstream project: uses the installed fuzzy engine through find_package only.
+# A downstream project: uses the installed package through find_package only.
+#   engine alone: find_package(fuzzytrack) must work without Eigen (the test configures this
+#   project with CMAKE_DISABLE_FIND_PACKAGE_Eigen3); -DWITH_ROBOT=ON adds the robot component.
 cmake_minimum_required(VERSION 3.25)
 project(fuzzytrack_consumer LANGUAGES CXX)
-find_package(fuzzytrack 0.1 REQUIRED)
+option(WITH_ROBOT "also build the robot consumer (COMPONENTS robot)" OFF)
+if(WITH_ROBOT)
+  find_package(fuzzytrack 0.1 REQUIRED COMPONENTS fuzzy robot)
+else()
+  find_package(fuzzytrack 0.1 REQUIRED)
+endif()
 add_executable(consumer consumer.cpp)
 target_link_libraries(consumer PRIVATE fuzzytrack::fuzzy)
+target_compile_definitions(consumer PRIVATE FUZZYTRACK_RULES_DIR="${fuzzytrack_RULES_DIR}")
 target_compile_features(consumer PRIVATE cxx_std_20)
+if(WITH_ROBOT)
+  add_executable(robot_consumer robot_consumer.cpp)
+  target_link_libraries(robot_consumer PRIVATE fuzzytrack::robot)
+  target_compile_definitions(robot_consumer PRIVATE FUZZYTRACK_RULES_DIR="${fuzzytrack_RULES_DIR}")
+endif()

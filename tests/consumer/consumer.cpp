@@ -1,5 +1,7 @@
 // Builds a two-rule engine in code and checks one closed-form value: the centroid of the
-// aggregated set when "low" and "high" fire equally is the midpoint by symmetry.
+// aggregated set when "low" and "high" fire equally is the midpoint by symmetry. Then loads the
+// installed K_P (FUZZYTRACK_RULES_DIR: the package's fuzzytrack_RULES_DIR, or pkg-config's
+// rulesdir) and checks F_KP(0, 0) = 2/3, the closed form of docs/tracking.md.
 #include <cmath>
 #include <cstdio>
 #include <fuzzy/fuzzy.hpp>
@@ -13,5 +15,14 @@ int main() {
   const fuzzy::Engine engine(spec);
   const double y = engine.evaluate({{"x", 0.5}}).at("y");
   std::printf("y(0.5) = %.17g\n", y);
-  return std::fabs(y - 5.0) < 1e-12 ? 0 : 1;
+  if (std::fabs(y - 5.0) > 1e-12) return 1;
+  try {
+    const fuzzy::Engine kp = fuzzy::load_engine(FUZZYTRACK_RULES_DIR "/paper/kp.ini");
+    const double k = kp.evaluate({{"e", 0.0}, {"de", 0.0}}).at("kp");
+    std::printf("F_KP(0, 0) = %.17g\n", k);
+    return std::fabs(k - 2.0 / 3.0) < 1e-15 ? 0 : 1;
+  } catch (const fuzzy::Error& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 1;
+  }
 }
