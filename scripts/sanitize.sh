@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The sanitized suite (docs/reliability.md): the whole test suite built with g++ under
 # AddressSanitizer + UndefinedBehaviorSanitizer (any report fails the test that triggered it),
-# then run by ctest. The benchmarks are left out, and so is consumer:find_package, which links an
-# installed copy of the library into a separate, unsanitized project. Warnings are not errors here:
+# then run by ctest. The benchmarks are left out, and so are the consumer: tests and
+# docs:shell_blocks, which link the library into separate, unsanitized programs. Warnings are not errors here:
 # the normal build checks them, and GCC warns falsely under -fsanitize (-Wmaybe-uninitialized in
 # libstdc++'s <regex>, which Catch2 includes).
 # -g1 (line tables only): the reports keep file:line, and the build is faster than with -g (the
@@ -19,4 +19,4 @@ cmake --build "$build" -j2
 cd "$build"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-ctest --output-on-failure -j2 -E '^consumer:'
+ctest --output-on-failure -j2 -E '^(consumer|docs):'

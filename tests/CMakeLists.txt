@@ -49,12 +49,13 @@ add_test(NAME check:file_sizes COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-
 add_subdirectory(fuzz)
 
 # Every shell block of the README and docs/cli.md, run in a scratch copy of the tree; the
-# transcripts in docs/cli.md must print what they show (tests/docs/run_doc_blocks.py).
+# transcripts in docs/cli.md must print what they show, the README's C++ program must compile and
+# run (tests/docs/run_doc_blocks.py).
 find_program(FUZZYTRACK_PYTHON3 python3)
 if(FUZZYTRACK_PYTHON3)
   add_test(NAME docs:shell_blocks
            COMMAND ${FUZZYTRACK_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_doc_blocks.py
-                   --source ${PROJECT_SOURCE_DIR} --build ${PROJECT_BINARY_DIR}
+                   --source ${PROJECT_SOURCE_DIR} --build ${PROJECT_BINARY_DIR} --cxx ${CMAKE_CXX_COMPILER}
                    --scratch ${CMAKE_CURRENT_BINARY_DIR}/docs-scratch README.md docs/cli.md)
 else()
   add_test(NAME docs:shell_blocks COMMAND ${CMAKE_COMMAND} -E echo "skipped: python3 not found")

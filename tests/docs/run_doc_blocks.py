@@ -15,7 +15,11 @@ that one block writes are there for the next):
 - a script: a block whose info string is `sh` or `bash` and that has no "$ " line. It is run with
   `bash -e -o pipefail` and must exit with 0; its output is not compared.
 
-Other blocks (C++, INI, rule tables, synopses) are not run. A block right after the HTML comment
+- a program: a `cpp` block with a `main`. It is compiled with --cxx against the engine (the
+  source tree's fuzzy/include, BUILD/fuzzy/libfuzzy.a), run from the scratch root, and must exit
+  with 0.
+
+Other blocks (INI, CMake, rule tables, synopses) are not run. A block right after the HTML comment
 `<!-- docs-test: skip: REASON -->` is not run either: set-up commands, the test command itself,
 and runs too long for the test suite. The scratch copy has `build` linked to BUILD, and BUILD/apps
 first on the PATH, so both `build/apps/fuzzy` and `fuzzy` name the built program.
@@ -120,6 +124,21 @@ def run_script(body, start, where, cwd, env):
     return []
 
 
+def run_program(body, start, where, cwd, env, cxx, source, build):
+    stem = os.path.join(cwd, f"doc_program_{start}")
+    with open(stem + ".cpp", "w", encoding="utf-8") as f:
+        f.write("\n".join(body) + "\n")
+    compile_cmd = [cxx, "-std=c++20", "-I", os.path.join(source, "fuzzy", "include"), stem + ".cpp",
+                   os.path.join(build, "fuzzy", "libfuzzy.a"), "-pthread", "-o", stem]
+    p = subprocess.run(compile_cmd, capture_output=True, text=True, errors="replace")
+    if p.returncode != 0:
+        return [f"{where}:{start}: the program does not compile\n{p.stderr[-3000:]}"]
+    p = subprocess.run([stem], cwd=cwd, env=env, capture_output=True, text=True, errors="replace", timeout=600)
+    if p.returncode != 0:
+        return [f"{where}:{start}: the program exited with {p.returncode}\n{p.stdout}{p.stderr}"]
+    return []
+
+
 def scratch_copy(source, scratch, build):
     if os.path.exists(scratch):
         shutil.rmtree(scratch)
@@ -143,6 +162,7 @@ def main():
     ap.add_argument("--source", required=True)
     ap.add_argument("--build", required=True)
     ap.add_argument("--scratch", required=True)
+    ap.add_argument("--cxx", default="c++", help="C++20 compiler for the cpp blocks")
     ap.add_argument("files", nargs="+", help="Markdown files, relative to the source tree")
     a = ap.parse_args()
     scratch_copy(a.source, a.scratch, a.build)
@@ -153,14 +173,18 @@ def main():
     for name in a.files:
         for start, info, body, skip in blocks(os.path.join(a.source, name)):
             transcript = any(line.startswith("$ ") for line in body)
-            if not transcript and info not in ("sh", "bash"):
+            program = info == "cpp" and any("int main(" in line for line in body)
+            if not transcript and not program and info not in ("sh", "bash"):
                 continue
             if skip is not None:
                 print(f"{name}:{start}: not run ({skip})")
                 skipped += 1
                 continue
-            run = run_transcript if transcript else run_script
-            found = run(body, start, name, a.scratch, env)
+            if program:
+                found = run_program(body, start, name, a.scratch, env, a.cxx, os.path.realpath(a.source),
+                                    os.path.realpath(a.build))
+            else:
+                found = (run_transcript if transcript else run_script)(body, start, name, a.scratch, env)
             ran += 1
             print(f"{name}:{start}: {'FAILED' if found else 'ok'}")
             failures += found
