@@ -11,6 +11,18 @@ catch_discover_tests(fuzzy_tests TEST_PREFIX "fuzzy:"
                     # A test that WARNs "skipped: ..." (a peer package is absent) is reported as skipped.
                     # (Not SKIP_RETURN_CODE: Catch2 exits with the number of failed assertions.)
                     PROPERTIES SKIP_REGULAR_EXPRESSION "skipped: ")
+# As root every file is readable: the permission test runs again as the unprivileged user
+# `nobody` (util-linux's setpriv), so "permission denied" is checked in CI too.
+find_program(FUZZYTRACK_SETPRIV setpriv)
+if(FUZZYTRACK_SETPRIV)
+  set(as_nobody ${FUZZYTRACK_SETPRIV} --reuid=65534 --regid=65534 --clear-groups)
+  add_test(NAME fuzzy:file_permission_as_nobody
+           COMMAND sh -c "if [ \"$(id -u)\" != 0 ]; then echo 'skipped: not root (the test ran as this user)'; \
+elif ! \"$0\" \"$1\" \"$2\" \"$3\" test -x \"$4\"; then echo 'skipped: nobody cannot reach the build tree'; \
+else exec \"$0\" \"$1\" \"$2\" \"$3\" \"$4\" \"$5\"; fi"
+                   ${as_nobody} $<TARGET_FILE:fuzzy_tests> "read_text_file says permission denied")
+  set_tests_properties(fuzzy:file_permission_as_nobody PROPERTIES SKIP_REGULAR_EXPRESSION "skipped: ")
+endif()
 # fuzzylite 6.0 (libfuzzylite-dev), when installed: test_expression.cpp compares with fl::Function.
 find_library(FUZZYLITE_LIBRARY fuzzylite)
 find_path(FUZZYLITE_INCLUDE_DIR fl/Headers.h)

@@ -20,7 +20,11 @@ std::string trim(std::string_view s) {
 }
 
 std::string read_text(const fs::path& file, std::string_view what) {
-  return as_config_error([&] { return fuzzy::read_text_file(file, std::string(what) + " file"); });
+  try {
+    return fuzzy::read_text_file(file, std::string(what) + " file");
+  } catch (const fuzzy::Error& e) {  // located at the file, as every scenario error is
+    throw ConfigError(e.message(), {file.string(), 0, 0, {}});
+  }
 }
 
 namespace {

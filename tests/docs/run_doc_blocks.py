@@ -34,12 +34,12 @@ import shutil
 import subprocess
 import sys
 
-SKIP = re.compile(r"^<!--\s*docs-test:\s*skip:\s*(.*?)\s*-->\s*$")
+LEFT_OUT = re.compile(r"^<!--\s*docs-test:\s*skip:\s*(.*?)\s*-->\s*$")
 FENCE = re.compile(r"^(```+|~~~+)\s*([A-Za-z0-9_+-]*)")
 
 
 def blocks(path):
-    """(first line number of the body, info, body lines, skip reason or None) per fenced block."""
+    """(first line number of the body, info, body lines, why it is left out or None) per fenced block."""
     with open(path, encoding="utf-8") as f:
         lines = f.read().split("\n")
     out = []
@@ -53,12 +53,12 @@ def blocks(path):
             i += 1
             continue
         fence, info = m.group(1), m.group(2)
-        skip = SKIP.match(previous)
+        left_out = LEFT_OUT.match(previous)
         body_start = i + 2
         j = i + 1
         while j < len(lines) and not lines[j].startswith(fence):
             j += 1
-        out.append((body_start, info, lines[i + 1:j], skip.group(1) if skip else None))
+        out.append((body_start, info, lines[i + 1:j], left_out.group(1) if left_out else None))
         previous = ""
         i = j + 1
     return out
@@ -144,14 +144,14 @@ def scratch_copy(source, scratch, build):
         shutil.rmtree(scratch)
 
     def ignore(directory, names):
-        skipped = {".git"}
+        ignored = {".git"}
         for n in names:
             full = os.path.join(directory, n)
             if os.path.isdir(full) and (os.path.exists(os.path.join(full, "CMakeCache.txt")) or n.startswith("build")):
-                skipped.add(n)
+                ignored.add(n)
             elif os.path.realpath(full) == os.path.realpath(build):
-                skipped.add(n)
-        return skipped
+                ignored.add(n)
+        return ignored
 
     shutil.copytree(source, scratch, ignore=ignore, symlinks=True)
     os.symlink(os.path.realpath(build), os.path.join(scratch, "build"))
@@ -169,16 +169,16 @@ def main():
     env = dict(os.environ)
     env["PATH"] = os.path.join(os.path.realpath(a.build), "apps") + os.pathsep + env.get("PATH", "")
     env["LC_ALL"] = "C.UTF-8"
-    failures, ran, skipped = [], 0, 0
+    failures, ran, left_out = [], 0, 0
     for name in a.files:
-        for start, info, body, skip in blocks(os.path.join(a.source, name)):
+        for start, info, body, reason in blocks(os.path.join(a.source, name)):
             transcript = any(line.startswith("$ ") for line in body)
             program = info == "cpp" and any("int main(" in line for line in body)
             if not transcript and not program and info not in ("sh", "bash"):
                 continue
-            if skip is not None:
-                print(f"{name}:{start}: not run ({skip})")
-                skipped += 1
+            if reason is not None:
+                print(f"{name}:{start}: not run ({reason})")
+                left_out += 1
                 continue
             if program:
                 found = run_program(body, start, name, a.scratch, env, a.cxx, os.path.realpath(a.source),
@@ -190,7 +190,7 @@ def main():
             failures += found
     for f in failures:
         print(f, file=sys.stderr)
-    print(f"{ran} blocks run, {len(failures)} failures, {skipped} marked not to run")
+    print(f"{ran} blocks run, {len(failures)} failures, {left_out} marked not to run")
     return 1 if failures or ran == 0 else 0
 
 

@@ -410,8 +410,9 @@ TEST_CASE("to_string of rules built in code", "[fuzzy][parser][to_string]") {
 TEST_CASE("read_rules reports a file it cannot read", "[fuzzy][parser]") {
   const std::string missing = FUZZYTRACK_DATA_DIR "/bad_rules/does_not_exist.rules";
   CHECK_THROWS_WITH(fuzzy::read_rules(missing, inputs(), outputs()),
-                    Catch::Contains("cannot read file") && Catch::Contains(missing));
-  CHECK_THROWS_WITH(fuzzy::read_rules(FUZZYTRACK_DATA_DIR, inputs(), outputs()), Catch::Contains("cannot read file"));
+                    Catch::Contains("cannot read rule file '" + missing + "': no such file"));
+  CHECK_THROWS_WITH(fuzzy::read_rules(FUZZYTRACK_DATA_DIR, inputs(), outputs()),
+                    Catch::Contains("cannot read rule file") && Catch::Contains("': it is a directory"));
 }
 
 TEST_CASE("one malformed file per diagnostic, with its line and column", "[fuzzy][parser][diagnostics]") {
