@@ -146,12 +146,6 @@ int run_explain(const std::string& engine_path, const std::vector<std::string>& 
 
 using report::shell_quote;
 
-std::string gnuplot_quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
-}
-
 std::optional<fs::path> find_in_path(const std::string& program) {
   const char* path = std::getenv("PATH");
   if (path == nullptr) return std::nullopt;
@@ -192,16 +186,6 @@ void write_file(const fs::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
   out << text;
   if (!out) throw fuzzy::Error("cannot write '" + path.string() + "'");
-}
-
-/// Runs gnuplot on DIR/stem.gp from DIR; false when it failed.
-bool run_gnuplot(const fs::path& gnuplot, const fs::path& dir, const std::string& stem) {
-  FILE* p = ::popen((shell_quote(gnuplot.string()) + " >/dev/null").c_str(), "w");
-  if (p == nullptr) return false;
-  const std::string commands =
-      "cd " + gnuplot_quote(dir.string()) + "\nload " + gnuplot_quote(stem + ".gp") + "\n";
-  std::fputs(commands.c_str(), p);
-  return ::pclose(p) == 0;
 }
 
 int run_surface(const std::string& engine_path, int grid, const std::string& out_dir) {
@@ -249,7 +233,8 @@ int run_surface(const std::string& engine_path, int grid, const std::string& out
   for (const auto& [stem, text] : scripts) {
     write_file(dir / (stem + ".gp"), text);
     if (terminals.png.empty() && !terminals.svg) continue;
-    if (!run_gnuplot(*gnuplot, dir, stem)) {
+    std::string log;
+    if (!report::run_gnuplot(dir / (stem + ".gp"), log, *gnuplot)) {
       std::cerr << "fuzzy: warning: gnuplot failed on " << (dir / (stem + ".gp")).string() << "\n";
       ++failures;
       continue;

@@ -247,13 +247,14 @@ static int run(int argc, char** argv) {  // main without its last catch
     }
     const fs::path plots = out / "plots";
     fs::create_directories(plots);
-    const robot::PlotOptions options{*png, has_svg, fs::absolute(plots)};
+    const robot::PlotOptions options{*png, has_svg};
     std::size_t images = 0;
-    for (const auto& plot_case : robot::plot_cases(sc, runs, out))
+    for (const auto& plot_case : robot::plot_cases(sc, runs, ".."))
       for (const auto& script : robot::plot_scripts(plot_case, options)) {
         const fs::path gp = plots / (script.name + ".gp");
+        report::write_text(gp, script.text);
         std::string log;
-        if (!report::run_gnuplot(gp, script.text, log)) {
+        if (!report::run_gnuplot(gp, log)) {
           std::cerr << "track: warning: gnuplot failed on " << gp.string() << ":\n" << log;
           continue;
         }

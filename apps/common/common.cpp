@@ -70,9 +70,11 @@ std::optional<std::string> gnuplot_png_terminal(bool& has_svg) {
   return std::string();
 }
 
-bool run_gnuplot(const fs::path& script, const std::string& text, std::string& log) {
-  write_text(script, text);
-  return run_command("gnuplot " + shell_quote(script.string()), log) == 0;
+bool run_gnuplot(const fs::path& script, std::string& log, const fs::path& gnuplot) {
+  const fs::path dir = script.has_parent_path() ? script.parent_path() : fs::path(".");
+  return run_command("cd " + shell_quote(dir.string()) + " && " + shell_quote(gnuplot.string()) + " " +
+                         shell_quote(script.filename().string()) + " </dev/null",
+                     log) == 0;
 }
 
 int print_error(std::string_view program, const std::exception& e) {

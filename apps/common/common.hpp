@@ -33,8 +33,10 @@ int run_command(const std::string& cmd, std::string& output);
 /// gnuplot's PNG terminal, "pngcairo", else "png", "" for none; nullopt when gnuplot cannot be
 /// run. `has_svg` tells whether it has the svg terminal.
 std::optional<std::string> gnuplot_png_terminal(bool& has_svg);
-/// Writes `text` to `script` and runs gnuplot on it; false when gnuplot failed (`log`: its output).
-bool run_gnuplot(const fs::path& script, const std::string& text, std::string& log);
+/// Runs `gnuplot` (by default the one on the PATH) on `script` from the script's folder, where the
+/// relative paths of every script the programs write resolve; false when it failed (`log`: its
+/// output).
+bool run_gnuplot(const fs::path& script, std::string& log, const fs::path& gnuplot = "gnuplot");
 
 /// Prints an error on stderr and returns exit code 1: a located fuzzy::Error (robot::ConfigError
 /// too) as its compiler-style diagnostic, any other as "<program>: error: <message>".

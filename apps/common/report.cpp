@@ -206,42 +206,25 @@ std::string box_plots(const robot::EnsembleResult& r, const fs::path& dir, const
   bool has_svg = false;
   const auto png = gnuplot_png_terminal(has_svg);
   if (!png) return "gnuplot not found (or it failed); the box-plot data is written, no figure";
-  std::ostringstream gp;
-  std::string files, labels, colours;
-  for (std::size_t c = 0; c < r.controllers.size(); ++c) {
-    std::string controller = r.controllers[c];  // '*' = tuned, in the colour of its controller
-    if (!controller.empty() && controller.back() == '*') controller.pop_back();
-    const std::string colour = robot::controller_color(controller);
-    colours += (c ? " " : "") + (colour.empty() ? std::string("#7f7f7f") : colour);
-    files += (c ? " " : "") + (fs::absolute(dir) / "boxplot" / (r.controllers[c] + ".dat")).string();
-    labels += (c ? ", " : "") + std::string("\"") + r.controllers[c] + "\" " + std::to_string(c + 1);
+  std::vector<robot::BoxSeries> series;
+  for (const auto& c : r.controllers) {  // "c*" = the tuned c
+    const bool tuned = !c.empty() && c.back() == '*';
+    series.push_back({tuned ? c.substr(0, c.size() - 1) : c, tuned, fs::path("boxplot") / (c + ".dat")});
   }
-  auto body = [&](std::ostream& os) {
-    os << "set multiplot layout 2,3 title \"" << title << "\"\n"
-       << "set style fill solid 0.35 border -1\nset style boxplot outliers pointtype 7\n"
-       << "set style data boxplot\nset boxwidth 0.6\nunset key\nset grid ytics\n"
-       << "set xtics (" << labels
-       << ") scale 0 rotate by -30\nset xrange [0.3:" << static_cast<double>(r.controllers.size()) + 0.7
-       << "]\nfiles = \"" << files << "\"\ncolours = \"" << colours << "\"\n";
-    for (std::size_t k = 0; k < metrics.size(); ++k)
-      os << "set title \"" << metrics[k]
-         << "\" noenhanced\nplot for [i=1:words(files)] word(files, i) using (i):" << columns[k]
-         << " lc rgb word(colours, i)\n";
-    os << "unset multiplot\n";
-  };
-  const fs::path out = fs::absolute(dir);
-  if (!png->empty()) {
-    gp << "set terminal " << *png << " size 1500,900 font \",11\"\nset output \""
-       << (out / (name + ".png")).string() << "\"\n";
-    body(gp);
+  std::vector<robot::BoxPanel> panels;
+  for (std::size_t k = 0; k < metrics.size(); ++k) {
+    double peak = 0.0;
+    for (const auto& m : r.runs) {
+      const double v = robot::metric_values(m)[static_cast<std::size_t>(columns[k] - 1)];
+      if (std::isfinite(v)) peak = std::max(peak, std::abs(v));
+    }
+    panels.push_back({metrics[k], metric_units.at(metrics[k]), columns[k], peak});
   }
-  if (has_svg) {
-    gp << "set terminal svg size 1500,900\nset output \"" << (out / (name + ".svg")).string() << "\"\n";
-    body(gp);
-  }
-  const fs::path script = dir / (name + ".gp");
+  const robot::PlotScript script = robot::box_plot_script(name, title, series, panels, {*png, has_svg});
+  const fs::path gp = dir / (name + ".gp");
+  write_text(gp, script.text);
   std::string log;
-  if (!run_gnuplot(script, gp.str(), log)) return "gnuplot failed on " + script.string() + ":\n" + log;
+  if (!run_gnuplot(gp, log)) return "gnuplot failed on " + gp.string() + ":\n" + log;
   return {};
 }
 

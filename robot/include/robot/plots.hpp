@@ -2,11 +2,13 @@
 /// \file plots.hpp
 /// gnuplot scripts for the figures of one case, generated from the CSV layout of simulation_log.hpp:
 /// trajectories against the reference (paper Fig. 8), the disturbance (Fig. 9), e_x, e_y, e_φ
-/// against time (Figs. 10-12), v and w, and the F-PID gain factors. Each script writes a PNG and an
-/// SVG. Text generation only; running gnuplot is the caller's job.
+/// against time (Figs. 10-12), v and w, and the F-PID gain factors; and the box plots of an
+/// ensemble. Each script writes a PNG and an SVG next to itself: every path in it is relative to
+/// the script's folder, so gnuplot runs from there and a results folder can be moved and replotted.
+/// Text generation only; running gnuplot is the caller's job.
 ///
 ///     auto scripts = robot::plot_scripts(plot_case, {.png_terminal = "pngcairo"});
-///     // scripts[0].name == "trajectory_dist", scripts[0].text == "set terminal pngcairo ..."
+///     // scripts[0].name == "trajectory_dist", scripts[0].text == "... set output 'trajectory_dist.png' ..."
 #include <array>
 #include <filesystem>
 #include <limits>
@@ -20,8 +22,8 @@
 namespace robot {
 
 struct PlotRun {
-  std::string controller;     ///< legend label
-  std::filesystem::path csv;  ///< written by write_csv
+  std::string controller;     ///< controller name (controller_names), or a legend label
+  std::filesystem::path csv;  ///< written by write_csv; relative to the script's folder
   bool has_factors = false;   ///< the CSV has the F_* columns
 };
 
@@ -36,6 +38,10 @@ struct PlotCase {
   double bias_v = std::numeric_limits<double>::quiet_NaN(), bias_w = bias_v, bound = bias_v;
   /// [x_min, x_max, y_min, y_max] of the transient, for the zoomed trajectory panel (empty = none).
   std::vector<double> transient_box;
+  /// The largest |e_x|, |e_y|, |e_φ| of any run over the whole run and over the lap-2 window
+  /// [m, m, rad]: they choose the unit of each error panel (mm, mrad when small; NaN = m, rad).
+  static constexpr double unknown = std::numeric_limits<double>::quiet_NaN();
+  std::array<double, 3> peak_whole{unknown, unknown, unknown}, peak_lap2{unknown, unknown, unknown};
   std::vector<PlotRun> runs;
 };
 
@@ -47,9 +53,10 @@ std::vector<double> transient_box(const std::vector<const SimulationLog*>& logs,
 std::string run_csv_name(const Run& run);
 
 /// One PlotCase per case of `scenario` that has runs, in the scenario's order: its runs in the
-/// order given, their CSVs `csv_dir / run_csv_name(run)` (made absolute), the saturation lines, the
-/// disturbance's bias and bound, and the transient zoomed until the slowest run settles (Ts_p,
-/// 1 s to 10 s).
+/// order given, their CSVs `csv_dir / run_csv_name(run)` where `csv_dir` is the CSVs' folder as
+/// seen from the scripts' folder (".." for `track --out`), the saturation lines, the disturbance's
+/// bias and bound, the transient zoomed until the slowest run settles (Ts_p, 1 s to 10 s), and the
+/// error peaks.
 std::vector<PlotCase> plot_cases(const Scenario& scenario, const std::vector<Run>& runs,
                                  const std::filesystem::path& csv_dir);
 
@@ -57,10 +64,18 @@ std::vector<PlotCase> plot_cases(const Scenario& scenario, const std::vector<Run
 /// controller_names.
 std::string controller_color(std::string_view controller);
 
+/// How values up to `peak` (in `unit`, "m" or "rad") are drawn: in the unit itself, or in its
+/// thousandth ("mm", "mrad") when peak < 0.1, its millionth ("µm", "µrad") when peak < 1e-4, so
+/// that tick labels have few digits. Other units, and a NaN peak, are drawn as they are.
+struct DisplayUnit {
+  std::string unit;
+  double factor = 1.0;  ///< value in the displayed unit = factor × value in `unit`
+};
+DisplayUnit display_unit(double peak, const std::string& unit);
+
 struct PlotOptions {
   std::string png_terminal = "pngcairo";  ///< "pngcairo" or "png"; "" = no PNG
   bool svg = true;
-  std::filesystem::path out_dir = ".";  ///< where the images go
 };
 
 struct PlotScript {
@@ -68,6 +83,30 @@ struct PlotScript {
   std::string text;  ///< the gnuplot script
 };
 
+/// The figures of one case, each drawing every run: the later runs in the legend dashed and thinner
+/// (dt 2, 3, ...) so that coinciding curves all stay visible.
 std::vector<PlotScript> plot_scripts(const PlotCase& c, const PlotOptions& options);
+
+/// One box of a box plot: a controller, hand-set or tuned, and its data file (one row per run,
+/// one column per metric, blank-separated, "#" header line), relative to the script's folder.
+struct BoxSeries {
+  std::string controller;
+  bool tuned = false;  ///< a darker shade of the controller's colour, labelled "tuned"
+  std::filesystem::path data;
+};
+
+/// One panel of a box plot: a metric, its unit, its 1-based column in the data files, and the
+/// largest |value| (for display_unit; NaN = as is).
+struct BoxPanel {
+  std::string metric, unit;
+  int column = 1;
+  double peak = std::numeric_limits<double>::quiet_NaN();
+};
+
+/// Box plots (one panel per metric, one box per series, y axis labelled with the metric and its
+/// unit), into `name`.png and .svg.
+PlotScript box_plot_script(const std::string& name, const std::string& title,
+                           const std::vector<BoxSeries>& series, const std::vector<BoxPanel>& panels,
+                           const PlotOptions& options);
 
 }  // namespace robot
