@@ -70,10 +70,13 @@ std::string gnuplot_surface_script(const Surface& s, std::size_t output, const s
     g << "set xyplane at 0\nset ticslevel 0\nset view 60, 35\nset grid\n";
     g << "set pm3d depthorder border lc rgb '#404040' lw 0.3\n";
     g << "set palette rgbformulae 33,13,10\n";
-    g << "set contour base\nset cntrparam levels 10\nset key off\n";
+    g << "set cblabel " << gp_label(out) << " noenhanced\n";
+    // contour lines on the base, each labelled with its level
+    g << "set contour base\nset cntrparam levels 10\n";
+    g << "set cntrlabel onecolor format '%.3g' font ',8' start 3 interval 25\nset key off\n";
     plot =
         "splot $surface using 1:2:3 with pm3d notitle, $surface using 1:2:3 with lines nosurface lc rgb "
-        "'black' notitle";
+        "'#303030' notitle, $surface using 1:2:3 with labels nosurface notitle";
   } else {
     g << "set title " << gp_label(out + "(" + s.columns[0] + ")") << " noenhanced\n";
     g << "set xlabel " << gp_label(s.columns[0]) << " noenhanced\n";

@@ -258,3 +258,14 @@ if(TARGET track)
              "-DERR2=position error beyond the bound at t = 0\\.000000 s"
              "-DNO_FILES=${work}/diverging/metrics.json|${work}/diverging/nominal_kanayama.csv")
 endif()
+
+# Results folders that can be moved: track, ensemble and tune write the same files into any
+# folder, and their gnuplot scripts redraw every image from inside a moved copy (docs/tracking.md).
+if(TARGET track AND TARGET ensemble)
+  add_test(NAME apps:plots_relocatable
+           COMMAND ${CMAKE_COMMAND} -DTRACK=$<TARGET_FILE:track> -DENSEMBLE=$<TARGET_FILE:ensemble>
+                   -DTUNE=$<$<TARGET_EXISTS:tune>:$<TARGET_FILE:tune>> -DSOURCE=${PROJECT_SOURCE_DIR}
+                   -DDATA=${data} -DWORK=${work}/plots_relocatable -DGNUPLOT=${FUZZYTRACK_GNUPLOT}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/plots_relocatable.cmake)
+  set_tests_properties(apps:plots_relocatable PROPERTIES SKIP_REGULAR_EXPRESSION "skipped: ")
+endif()

@@ -95,7 +95,8 @@ struct PlotTerminals {
 };
 
 /// A self-contained gnuplot script (data inline) drawing output `output` of `surface` as a 3-D
-/// surface (pm3d, with contour lines on the base) for two inputs or a curve for one, into
+/// surface (pm3d, its colour bar named after the output, with contour lines on the base labelled
+/// with their levels) for two inputs or a curve for one, into
 /// `stem`.png and `stem`.svg (relative to gnuplot's working directory).
 std::string gnuplot_surface_script(const Surface& surface, std::size_t output, const std::string& stem,
                                    const PlotTerminals& terminals);
