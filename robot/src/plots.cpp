@@ -71,9 +71,9 @@ std::string curves(const PlotCase& c, std::string_view x, std::string_view y, do
   for (std::size_t i = 0; i < c.runs.size(); ++i) {
     const PlotRun& r = c.runs[i];
     const Style s = style_of(r.controller, i);
-    os << (i ? ", \\\n     " : "") << quote(r.csv.string()) << " using "
-       << column(x, r.has_factors) << ':' << scaled_column(column(y, r.has_factors), factor) << " with lines "
-       << line_style(i, s.color) << " title " << quote(s.label);
+    os << (i ? ", \\\n     " : "") << quote(r.csv.string()) << " using " << column(x, r.has_factors) << ':'
+       << scaled_column(column(y, r.has_factors), factor) << " with lines " << line_style(i, s.color)
+       << " title " << quote(s.label);
   }
   return os.str();
 }
@@ -311,7 +311,8 @@ std::string shade(const std::string& color, double f) {
   char out[8];
   unsigned rgb[3];
   for (int i = 0; i < 3; ++i)
-    rgb[i] = static_cast<unsigned>(std::lround(static_cast<double>(std::stoul(color.substr(1 + 2 * i, 2), nullptr, 16)) * f));
+    rgb[i] = static_cast<unsigned>(
+        std::lround(static_cast<double>(std::stoul(color.substr(1 + 2 * i, 2), nullptr, 16)) * f));
   std::snprintf(out, sizeof out, "#%02x%02x%02x", rgb[0], rgb[1], rgb[2]);
   return out;
 }
@@ -321,7 +322,8 @@ std::string shade(const std::string& color, double f) {
 PlotScript box_plot_script(const std::string& name, const std::string& title,
                            const std::vector<BoxSeries>& series, const std::vector<BoxPanel>& panels,
                            const PlotOptions& options) {
-  const bool any_tuned = std::any_of(series.begin(), series.end(), [](const BoxSeries& s) { return s.tuned; });
+  const bool any_tuned =
+      std::any_of(series.begin(), series.end(), [](const BoxSeries& s) { return s.tuned; });
   // With tuned boxes, each box is labelled "hand" or "tuned" and each run of boxes of one
   // controller gets the controller's name once, centred under it.
   std::string files, colours, tics, groups;
@@ -353,9 +355,10 @@ PlotScript box_plot_script(const std::string& name, const std::string& title,
     << "]\nfiles = " << quote(files) << "\ncolours = " << quote(colours) << '\n';
   for (const BoxPanel& p : panels) {
     const DisplayUnit u = display_unit(p.peak, p.unit);
-    b << "set title " << quote(p.metric) << " noenhanced\nset ylabel " << quote(p.metric + " [" + u.unit + "]")
-      << " noenhanced\nplot for [i=1:words(files)] word(files, i) using (i):" << scaled_column(p.column, u.factor)
-      << " lc rgb word(colours, i)\n";
+    b << "set title " << quote(p.metric) << " noenhanced\nset ylabel "
+      << quote(p.metric + " [" + u.unit + "]")
+      << " noenhanced\nplot for [i=1:words(files)] word(files, i) using (i):"
+      << scaled_column(p.column, u.factor) << " lc rgb word(colours, i)\n";
   }
   Figure f{name, tall ? 1400 : 1500, (tall ? 1300 : 900) + (any_tuned ? 100 : 0), b.str(), box_preamble};
   return {name, render(f, options)};

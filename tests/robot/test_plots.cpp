@@ -1,7 +1,7 @@
 // robot/plots.hpp: the text of the gnuplot scripts (images cannot be compared, so the tests read
 // the scripts: their paths, units, line styles, legend order and box-plot labels and colours).
-#include <catch2/catch.hpp>
 #include <array>
+#include <catch2/catch.hpp>
 #include <iterator>
 #include <limits>
 #include <regex>
@@ -27,7 +27,8 @@ robot::PlotCase small_error_case() {
   c.peak_whole = {0.3, 0.2, 0.5};
   c.peak_lap2 = {1e-4, 3e-4, 3e-4};
   for (const char* k : {"kanayama", "samson", "pid", "fpid"})
-    c.runs.push_back({k, std::string("../nominal_") + k + ".csv", std::string(k) == "pid" || std::string(k) == "fpid"});
+    c.runs.push_back(
+        {k, std::string("../nominal_") + k + ".csv", std::string(k) == "pid" || std::string(k) == "fpid"});
   return c;
 }
 
@@ -121,7 +122,8 @@ TEST_CASE("display_unit: the unit's thousandth or millionth for small values", "
 TEST_CASE("error panels: lap 2 in mm and mrad when the errors are that small", "[robot][plots]") {
   const auto scripts = robot::plot_scripts(small_error_case(), {"pngcairo", false});
   const std::string ex = first_figure(script_named(scripts, "error_x_nominal"));
-  const std::string whole = ex.substr(ex.find("set title 'whole run'"), ex.find("set title 'lap 2") - ex.find("set title 'whole run'"));
+  const std::string whole = ex.substr(ex.find("set title 'whole run'"),
+                                      ex.find("set title 'lap 2") - ex.find("set title 'whole run'"));
   const std::string lap2 = ex.substr(ex.find("set title 'lap 2"));
   CHECK_THAT(whole, Catch::Contains("set ylabel 'e_x [m]'"));
   CHECK_THAT(lap2, Catch::Contains("set ylabel 'e_x [mm]'"));
@@ -132,7 +134,8 @@ TEST_CASE("error panels: lap 2 in mm and mrad when the errors are that small", "
 
 TEST_CASE("later curves are dashed, each with its own dash type", "[robot][plots]") {
   const auto scripts = robot::plot_scripts(small_error_case(), {"pngcairo", false});
-  for (const char* name : {"error_x_nominal", "error_phi_nominal", "commands_nominal", "trajectory_nominal"}) {
+  for (const char* name :
+       {"error_x_nominal", "error_phi_nominal", "commands_nominal", "trajectory_nominal"}) {
     INFO(name);
     const auto curves = curves_after(first_figure(script_named(scripts, name)), "\nplot ");
     REQUIRE(curves.size() >= 4);
@@ -144,7 +147,8 @@ TEST_CASE("later curves are dashed, each with its own dash type", "[robot][plots
   }
 }
 
-TEST_CASE("gains: the legend in the title's order F_KP, F_KI, F_KD, the later ones dashed", "[robot][plots]") {
+TEST_CASE("gains: the legend in the title's order F_KP, F_KI, F_KD, the later ones dashed",
+          "[robot][plots]") {
   const auto scripts = robot::plot_scripts(small_error_case(), {"pngcairo", false});
   const std::string gains = first_figure(script_named(scripts, "gains_nominal"));
   CHECK_THAT(gains, Catch::Contains("F_{KP}, F_{KI}, F_{KD}"));
@@ -164,7 +168,8 @@ TEST_CASE("box plots: y axes with units, a colour per box, labels that do not ov
                                              {"fpid", false, "boxplot/fpid.dat"},
                                              {"fpid", true, "boxplot/fpid*.dat"}};
   const std::vector<robot::BoxPanel> panels{{"IAE_p", "m s", 1, 0.4}, {"RMS_p_lap2", "m", 5, 0.004}};
-  const robot::PlotScript s = robot::box_plot_script("validation", "validation", series, panels, {"png", true});
+  const robot::PlotScript s =
+      robot::box_plot_script("validation", "validation", series, panels, {"png", true});
   CHECK(s.name == "validation");
   CHECK_THAT(s.text, Catch::Contains("set output 'validation.png'"));
   CHECK_THAT(s.text, Catch::Contains("set output 'validation.svg'"));
