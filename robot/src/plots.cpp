@@ -83,7 +83,7 @@ const char* preamble =
     "set datafile separator ','\n"
     "set datafile missing 'nan'\n"
     "set datafile columnheaders\n"
-    "set key outside right top vertical samplen 2.5 spacing 1.15 box\n"
+    "set key outside right top vertical samplen 2.5 spacing 1.15 width 1 box\n"
     "set grid lc rgb '#d8d8d8' lw 1\n"
     "set border lw 1.2\n"
     "set tics nomirror out\n"
