@@ -48,7 +48,7 @@ std::string pad(const std::string& s, std::size_t width) {
 template <class Var>
 std::size_t name_width(const Var& v) {
   std::size_t w = 0;
-  for (const Term& t : v.terms) w = std::max(w, t.name.size());
+  for (const Term& t : v.terms) w = std::max(w, t.display_name().size());
   return w;
 }
 
@@ -82,12 +82,12 @@ std::string hedge_words(const std::vector<Hedge>& hedges) {
 
 std::string proposition_text(const Proposition& p, const EngineSpec& spec) {
   const InputVariable& v = spec.inputs[p.variable];
-  return v.display_name() + " is " + hedge_words(p.hedges) + (p.term == no_term ? "any" : v.terms[p.term].name);
+  return v.display_name() + " is " + hedge_words(p.hedges) + (p.term == no_term ? "any" : v.terms[p.term].display_name());
 }
 
 std::string conclusion_text(const Conclusion& c, const EngineSpec& spec) {
   const OutputVariable& v = spec.outputs[c.variable];
-  return v.display_name() + " is " + hedge_words(c.hedges) + v.terms[c.term].name;
+  return v.display_name() + " is " + hedge_words(c.hedges) + v.terms[c.term].display_name();
 }
 
 /// The rule as its file wrote it, else in the rule language with the variables' display names.
@@ -285,7 +285,7 @@ void check_unused_input_terms(const EngineSpec& spec, std::vector<Diagnostic>& o
       if (used[i][t]) continue;
       const Term& term = spec.inputs[i].terms[t];
       out.push_back({Diagnostic::Kind::unused_input_term,
-                     "term '" + term.name + "' of input '" + spec.inputs[i].display_name() + "' is used by no rule",
+                     "term '" + term.display_name() + "' of input '" + spec.inputs[i].display_name() + "' is used by no rule",
                      term.where});
     }
   }
@@ -309,7 +309,7 @@ void check_unused_output_terms(const EngineSpec& spec, std::vector<Diagnostic>& 
       const Term& term = spec.outputs[o].terms[t];
       out.push_back(
           {Diagnostic::Kind::unused_output_term,
-           "term '" + term.name + "' of output '" + spec.outputs[o].display_name() + "' is concluded by no rule",
+           "term '" + term.display_name() + "' of output '" + spec.outputs[o].display_name() + "' is concluded by no rule",
            term.where});
     }
   }
@@ -402,8 +402,8 @@ void check_table(const EngineSpec& spec, std::vector<Diagnostic>& out) {
     for (std::size_t i = 0; i < row.terms.size(); ++i) {
       for (std::size_t j = 0; j < col.terms.size(); ++j) {
         if (covered[i][j]) continue;
-        std::string msg = "missing combination: no rule for '" + row.display_name() + " is " + row.terms[i].name +
-                          " and " + col.display_name() + " is " + col.terms[j].name + "'";
+        std::string msg = "missing combination: no rule for '" + row.display_name() + " is " + row.terms[i].display_name() +
+                          " and " + col.display_name() + " is " + col.terms[j].display_name() + "'";
         if (spec.outputs.size() > 1) msg += " concluding output '" + spec.outputs[o].display_name() + "'";
         out.push_back({Diagnostic::Kind::missing_combination, msg, where});
       }
@@ -548,7 +548,7 @@ std::string summary(const EngineSpec& spec) {
   auto terms = [&](const auto& v) {
     const std::size_t w = name_width(v);
     for (const Term& t : v.terms) {
-      out << "    " << pad(t.name, w) << "  " << type_name(t.mf);
+      out << "    " << pad(t.display_name(), w) << "  " << type_name(t.mf);
       for (double p : parameters(t.mf)) out << " " << short_number(p);
       out << "\n";
     }
@@ -645,7 +645,7 @@ std::string explain(const Engine& engine, std::span<const double> inputs, int wi
     const std::size_t w = name_width(v);
     for (std::size_t k = 0; k < v.terms.size(); ++k) {
       const double mu = t.input_degrees[i][k];
-      out << degree_line(v.terms[k].name, w, mu);
+      out << degree_line(v.terms[k].display_name(), w, mu);
     }
   }
 
@@ -679,7 +679,7 @@ std::string explain(const Engine& engine, std::span<const double> inputs, int wi
     for (std::size_t k = 0; k < v.terms.size(); ++k) {
       const double a = t.term_activation[o][k];
       any = any || a > 0.0;
-      out << degree_line(v.terms[k].name, w, a);
+      out << degree_line(v.terms[k].display_name(), w, a);
     }
     out << detail::describe_plan(detail::plan_of(engine), o) << "\n";
     out << "aggregated set over [" << short_number(v.min) << ", " << short_number(v.max) << "] ("

@@ -94,7 +94,7 @@ std::string gnuplot_terms_script(const std::string& variable, double lo, double 
   std::ostringstream g;
   g << "# Terms of '" << variable << "', written by `fuzzy surface`. Run: gnuplot " << stem << ".gp\n";
   g << "$terms << EOD\n" << variable;
-  for (const Term& t : terms) g << " " << t.name;
+  for (const Term& t : terms) g << " " << t.display_name();
   g << "\n";
   for (double x : sample_points(terms, lo, hi, 400)) {
     g << format_number(x);

@@ -62,7 +62,7 @@ void validate_common(const V& v, std::string_view kind) {
     }
     for (std::size_t j = 0; j < i; ++j) {
       if (v.terms[j].name == t.name) {
-        std::string msg = "duplicate term '" + t.name + "' in " + who;
+        std::string msg = "duplicate term '" + t.display_name() + "' in " + who;
         if (v.terms[j].where.line > 0) {
           msg += " (first defined on line " + std::to_string(v.terms[j].where.line) + ")";
         }
@@ -93,7 +93,10 @@ void validate(const OutputVariable& v) {
 namespace {
 template <class V>
 std::vector<V> named_for_display(std::vector<V> vars) {
-  for (V& v : vars) v.name = v.display_name();
+  for (V& v : vars) {
+    v.name = v.display_name();
+    for (Term& t : v.terms) t.name = t.display_name();
+  }
   return vars;
 }
 }  // namespace

@@ -45,6 +45,23 @@ TEST_CASE("a .fis name with '-' is the identifier inside and the file's name out
   CHECK(engine.evaluate({{"Food__Quality", 10.0}}).at("Tip__Amount") == Approx(0.75).epsilon(1e-12));
 }
 
+TEST_CASE("a .fis term name with '-' is shown and written as the file spells it", "[fuzzy][names]") {
+  const std::string text = std::string("[System]\nName='t'\nType='mamdani'\nNumInputs=1\nNumOutputs=1\n") +
+                           "NumRules=1\nAndMethod='min'\nOrMethod='max'\nImpMethod='min'\nAggMethod='max'\n" +
+                           "DefuzzMethod='centroid'\n\n[Input1]\nName='x'\nRange=[0 1]\nNumMFs=1\n" +
+                           "MF1='About-Half':'trimf',[0 0.5 1]\n\n[Output1]\nName='y'\nRange=[0 1]\nNumMFs=1\n" +
+                           "MF1='Not-Much':'trimf',[0 0.25 0.5]\n\n[Rules]\n1, 1 (1) : 1\n";
+  const fuzzy::EngineSpec spec = fuzzy::read_fis(text, "t.fis");
+  const fuzzy::Term& t = spec.inputs.at(0).terms.at(0);
+  CHECK(t.name == "About__Half");
+  CHECK(t.display_name() == "About-Half");
+  CHECK(spec.rules.at(0).text == "if x is About-Half then y is Not-Much");
+  CHECK(fuzzy::write_fis(spec).find("MF1='About-Half':'trimf'") != std::string::npos);
+  const std::string shown = fuzzy::explain(fuzzy::Engine(spec), std::vector<double>{0.5});
+  CHECK(shown.find("* About-Half  1") != std::string::npos);
+  CHECK(shown.find("About__Half") == std::string::npos);
+}
+
 TEST_CASE("a name without a label is its own display name", "[fuzzy][names]") {
   const fuzzy::EngineSpec spec = fuzzy::read_engine_spec(source_dir + "/rules/paper/kp.ini");
   CHECK(spec.inputs.at(0).label.empty());

@@ -32,6 +32,8 @@ struct Term {
   std::string name;
   Membership mf;
   SourceLocation where{};  ///< where it was defined (for diagnostics); may be empty
+  std::string label{};     ///< as InputVariable::label (a .fis `About-Five` is `name` About__Five)
+  const std::string& display_name() const noexcept { return label.empty() ? name : label; }
   bool operator==(const Term&) const = default;
 };
 
@@ -92,7 +94,8 @@ struct OutputVariable {
 void validate(const InputVariable& v);
 void validate(const OutputVariable& v);
 
-/// Copies of `vars` with `name` set to display_name(): to print rules as users know them.
+/// Copies of `vars` with the names of the variables and their terms set to display_name(): to
+/// print rules as users know them.
 std::vector<InputVariable> displayed(std::vector<InputVariable> vars);
 std::vector<OutputVariable> displayed(std::vector<OutputVariable> vars);
 

@@ -523,6 +523,7 @@ class Reader {
     expect(',', "type");
     Term t;
     t.name = identifier(fis_name, e.line, name_column, "membership function name");
+    if (t.name != fis_name) t.label = fis_name;
     t.where = at(e.line, name_column);
     site = TermSite{e.line, 0};
     const MfName* mf = nullptr;

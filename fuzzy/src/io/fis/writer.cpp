@@ -184,7 +184,7 @@ std::string identifier_to_fis_name(std::string_view identifier) {
 
 namespace {
 
-/// A variable's .fis name: as its file spelt it (the label) when that still reads back as its
+/// A variable's or term's .fis name: as its file spelt it (the label) when that still reads back as its
 /// identifier, else the identifier's .fis spelling.
 template <class Var>
 std::string fis_name(const Var& v) {
@@ -355,8 +355,8 @@ std::string write_fis(const EngineSpec& spec) {
     }
     os << "NumMFs=" << v.terms.size() << "\n";
     for (std::size_t t = 0; t < v.terms.size(); ++t) {
-      os << "MF" << t + 1 << "=" << fis_string(identifier_to_fis_name(v.terms[t].name), who) << ":"
-         << fis_term(v.terms[t], "term '" + v.terms[t].name + "' of " + who, spec.inputs.size()) << "\n";
+      os << "MF" << t + 1 << "=" << fis_string(fis_name(v.terms[t]), who) << ":"
+         << fis_term(v.terms[t], "term '" + v.terms[t].display_name() + "' of " + who, spec.inputs.size()) << "\n";
     }
   }
   for (std::size_t j = 0; j < spec.outputs.size(); ++j) {
@@ -371,8 +371,8 @@ std::string write_fis(const EngineSpec& spec) {
     if (v.lock_range) os << "LockRange=1\n";
     os << "NumMFs=" << v.terms.size() << "\n";
     for (std::size_t t = 0; t < v.terms.size(); ++t) {
-      os << "MF" << t + 1 << "=" << fis_string(identifier_to_fis_name(v.terms[t].name), who) << ":"
-         << fis_term(v.terms[t], "term '" + v.terms[t].name + "' of " + who, spec.inputs.size()) << "\n";
+      os << "MF" << t + 1 << "=" << fis_string(fis_name(v.terms[t]), who) << ":"
+         << fis_term(v.terms[t], "term '" + v.terms[t].display_name() + "' of " + who, spec.inputs.size()) << "\n";
     }
   }
   os << "\n[Rules]\n";
