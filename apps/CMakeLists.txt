@@ -2,11 +2,13 @@
 find_package(CLI11 REQUIRED)  # libcli11-dev: argument parsing with --help for free
 find_package(nlohmann_json 3 REQUIRED)  # nlohmann-json3-dev: JSON outputs with real numbers
 
-# apps/common: the I/O every program shares (formatting, files, gnuplot, errors; with the robot
-# part, progress, metric tables, ensemble.json, runs.csv and box plots). Not installed.
+# apps/common: the I/O every program shares (formatting, files, gnuplot, the command line's
+# conventions, errors; with the robot part, progress, metric tables, ensemble.json, runs.csv and
+# box plots). Not installed.
 add_library(app_common STATIC common/common.cpp)
 target_include_directories(app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
-target_link_libraries(app_common PUBLIC fuzzy::fuzzy nlohmann_json::nlohmann_json PRIVATE fuzzytrack_warnings)
+target_link_libraries(app_common PUBLIC fuzzy::fuzzy nlohmann_json::nlohmann_json CLI11::CLI11
+                                 PRIVATE fuzzytrack_warnings)
 if(FUZZYTRACK_BUILD_ROBOT)
   target_sources(app_common PRIVATE common/report.cpp)
   target_link_libraries(app_common PUBLIC robot::robot)

@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fuzzy/io/file.hpp>
 #include <iostream>
 #include <string>
 #include <thread>
@@ -65,14 +66,17 @@ std::vector<robot::Metrics> gather(const std::vector<robot::Metrics>& mine, std:
 
 int run(int argc, char** argv, const Ranks& ranks) {
   const bool root = ranks.rank == 0;
+  const std::string program = FUZZYTRACK_IS_MPI ? "ensemble_mpi" : "ensemble";
   CLI::App app{
-      "ensemble: a Monte Carlo robustness ensemble (noise seeds x initial-pose offsets x perturbations) of\n"
-      "the tracking experiment for a set of controllers; prints mean ± std (worst case) per controller\n"
-      "(docs/robustness.md)." +
-          std::string(ranks.size > 1 || FUZZYTRACK_IS_MPI ? "\nMPI build: the runs are split over the ranks."
-                                                          : ""),
-      FUZZYTRACK_IS_MPI ? "ensemble_mpi" : "ensemble"};
-  app.set_version_flag("--version", std::string("ensemble (fuzzytrack) ") + FUZZYTRACK_VERSION);
+      program +
+          ": a Monte Carlo robustness ensemble (noise seeds x initial-pose offsets x perturbations) of\n"
+          "the tracking experiment for a set of controllers; prints mean ± std (worst case) per controller\n"
+          "(docs/robustness.md)." +
+          std::string(FUZZYTRACK_IS_MPI ? "\nThe MPI build of `ensemble`: the runs are split over the ranks "
+                                          "(mpirun -np N ensemble_mpi FILE)."
+                                        : ""),
+      program};
+  app.set_version_flag("--version", program + " (fuzzytrack) " + FUZZYTRACK_VERSION);
   std::string file, out_dir;
   unsigned threads = 0;
   bool no_plots = false, quiet = false;
@@ -86,14 +90,13 @@ int run(int argc, char** argv, const Ranks& ranks) {
          "-j,--threads", threads,
          FUZZYTRACK_IS_MPI ? "worker threads per rank (default 1)" : "worker threads (default: all cores)")
       ->type_name("N")
-      ->check(CLI::Range(1u, 1024u));
+      ->check(report::whole_number_in(1, 1024));
   app.add_flag("--no-plots", no_plots, "with --out: no gnuplot figure");
   app.add_flag("-q,--quiet", quiet, "no table, no progress");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return root ? app.exit(e) : (e.get_exit_code() == 0 ? 0 : 2);
-  }
+  if (const auto rc = report::parse_command_line(
+          app, argc, argv, "failure (a bad ensemble, scenario or rule file, a diverged run, an output that cannot be written)",
+          root))
+    return *rc;
   if (FUZZYTRACK_IS_MPI && threads == 0) threads = 1;
 
   try {
@@ -101,6 +104,12 @@ int run(int argc, char** argv, const Ranks& ranks) {
     robot::Scenario sc = robot::load_scenario(ef.scenario);
     sc.controllers = ef.controllers;
     const robot::Experiment experiment(sc);
+    for (const auto& w : experiment.warnings())
+      if (root) std::cerr << program << ": warning: " << w << '\n';
+    const fs::path out = out_dir;
+    // before the runs, on every rank (an error on rank 0 alone would leave the others waiting in
+    // the gather): a bad --out fails fast
+    if (!out.empty()) fuzzy::make_output_directory(out);
     const auto members = robot::expand(ef.spec, experiment.scenario());
     const std::size_t total = members.size() * ef.controllers.size();
     const std::size_t begin =
@@ -108,7 +117,7 @@ int run(int argc, char** argv, const Ranks& ranks) {
     const std::size_t end =
         total * static_cast<std::size_t>(ranks.rank + 1) / static_cast<std::size_t>(ranks.size);
 
-    report::ProgressBar bar(root && !quiet, "ensemble");
+    report::ProgressBar bar(root && !quiet, program);
     robot::EnsembleOptions options;
     options.threads = threads;
     options.progress = [&](std::size_t d, std::size_t n) { bar(d, n); };
@@ -121,11 +130,11 @@ int run(int argc, char** argv, const Ranks& ranks) {
     result.runs = gather(mine, total, ranks);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!root) return 0;
-    if (report::report_diverged(FUZZYTRACK_IS_MPI ? "ensemble_mpi" : "ensemble", result)) return 1;
+    if (report::report_diverged(program, result)) return 1;
 
     const unsigned used = threads ? threads : std::max(1u, std::thread::hardware_concurrency());
     if (!quiet)
-      std::fprintf(stderr, "ensemble: %zu runs in %.3f s (%d rank%s x %u thread%s)\n", total, seconds,
+      std::fprintf(stderr, "%s: %zu runs in %.3f s (%d rank%s x %u thread%s)\n", program.c_str(), total, seconds,
                    ranks.size, ranks.size > 1 ? "s" : "", used, used > 1 ? "s" : "");
     std::vector<report::Summary> summaries;
     for (std::size_t c = 0; c < ef.controllers.size(); ++c)
@@ -139,9 +148,7 @@ int run(int argc, char** argv, const Ranks& ranks) {
                 << " perturbations)\nmean ± sample std (worst = max over the runs)\n\n";
       report::print_table(std::cout, ef.controllers, summaries);
     }
-    if (out_dir.empty()) return 0;
-    const fs::path out = out_dir;
-    fs::create_directories(out);
+    if (out.empty()) return 0;
     nlohmann::ordered_json j;
     j["scenario"] = sc.name;
     j["ensemble"] = report::spec_json(ef.spec, members.size());
@@ -154,12 +161,12 @@ int run(int argc, char** argv, const Ranks& ranks) {
           report::box_plots(result, out, "ensemble",
                             "ensemble: " + sc.name + ", case " + ef.spec.case_name + ", " +
                                 std::to_string(members.size()) + " runs per controller");
-      if (!warning.empty()) std::cerr << "ensemble: warning: " << warning << '\n';
+      if (!warning.empty()) std::cerr << program << ": warning: " << warning << '\n';
     }
-    if (!quiet) std::cerr << "ensemble: wrote " << (out / "ensemble.json").string() << ", runs.csv\n";
+    if (!quiet) std::cerr << program << ": wrote " << (out / "ensemble.json").string() << ", runs.csv\n";
     return 0;
   } catch (const std::exception& e) {
-    return root ? report::print_error("ensemble", e) : 1;
+    return root ? report::print_error(program, e) : 1;
   }
 }
 
@@ -176,7 +183,8 @@ int main(int argc, char** argv) {
   try {
     rc = run(argc, argv, ranks);
   } catch (...) {  // setting up the options or writing an error message threw: still no abort
-    std::fputs("ensemble: error: unexpected failure\n", stderr);
+    std::fputs(FUZZYTRACK_IS_MPI ? "ensemble_mpi: error: unexpected failure\n" : "ensemble: error: unexpected failure\n",
+               stderr);
   }
 #ifdef FUZZYTRACK_MPI
   int worst = 0;  // every rank reads the same file, so they agree; take the max to be safe

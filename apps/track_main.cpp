@@ -11,11 +11,12 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <fuzzy/error.hpp>
+#include <fuzzy/io/file.hpp>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -83,15 +84,18 @@ static int run(int argc, char** argv) {  // main without its last catch
       ->type_name("NAME")
       ->take_first();
   app.add_option("--seed", seed, "noise seed for every random case (replaces the scenario's)")
-      ->type_name("SEED");
+      ->type_name("SEED")
+      ->check(report::whole_number_in(0, 4294967295LL));
   app.add_option("--seeds", seeds,
                  "also run an ensemble of N noise seeds (seed, seed+1, ...) of every random case and print "
                  "mean ± std; with --out, writes ensemble.json")
       ->type_name("N")
-      ->check(CLI::Range(1u, 100000u));
+      ->check(report::whole_number_in(1, 100000));
   app.add_flag("--no-plots", no_plots, "with --out: write data only, no gnuplot figures");
   app.add_flag("-q,--quiet", quiet, "no tables, no progress (errors still go to stderr)");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = report::parse_command_line(
+          app, argc, argv, "failure (a bad scenario or rule file, a diverged run, an output that cannot be written)"))
+    return *rc;
 
   try {
     fs::path scenario_path = scenario_file;
@@ -118,7 +122,7 @@ static int run(int argc, char** argv) {  // main without its last catch
           for (const auto& k : scenario.cases) known.push_back(k.name);
           std::cerr << "track: error: --case " << name << ": no such case in " << scenario_path.string()
                     << fuzzy::suggest(name, known) << '\n';
-          return 1;
+          return report::usage_status;
         }
         kept.push_back(*c);
       }
@@ -130,7 +134,7 @@ static int run(int argc, char** argv) {  // main without its last catch
             scenario.controllers.end()) {
           std::cerr << "track: error: --controller " << name << ": not in the scenario's controllers"
                     << fuzzy::suggest(name, scenario.controllers) << '\n';
-          return 1;
+          return report::usage_status;
         }
       std::vector<std::string> kept;
       for (const auto& c : scenario.controllers)
@@ -140,7 +144,10 @@ static int run(int argc, char** argv) {  // main without its last catch
     }
 
     const robot::Experiment experiment(scenario);  // loads the rule files; throws on errors
+    for (const auto& w : experiment.warnings()) std::cerr << "track: warning: " << w << '\n';
     const robot::Scenario& sc = experiment.scenario();
+    const fs::path out = out_dir;
+    if (!out.empty()) fuzzy::make_output_directory(out);  // before the runs: a bad --out fails fast
     const bool tty = ::isatty(STDERR_FILENO) != 0;
 
     // The runs, case by case; a diverged run stops the program before any file is written.
@@ -213,8 +220,6 @@ static int run(int argc, char** argv) {  // main without its last catch
     if (out_dir.empty()) return 0;
 
     // --out: metrics.json, CSVs, plots
-    const fs::path out = out_dir;
-    fs::create_directories(out);
     nlohmann::ordered_json metrics_json = nlohmann::ordered_json::object();
     for (const auto& r : runs) {
       auto& j = metrics_json[r.case_name][r.controller];
@@ -224,10 +229,9 @@ static int run(int argc, char** argv) {  // main without its last catch
     report::write_text(out / "metrics.json", metrics_json.dump(2) + "\n");
     if (!ensemble_json.is_null()) report::write_text(out / "ensemble.json", ensemble_json.dump(2) + "\n");
     for (const auto& r : runs) {
-      const fs::path csv = out / robot::run_csv_name(r);
-      std::ofstream f(csv, std::ios::binary);
-      robot::write_csv(f, r.log, r.log.has_gain_factors);
-      if (!f) throw std::runtime_error("cannot write " + csv.string());
+      std::ostringstream csv;
+      robot::write_csv(csv, r.log, r.log.has_gain_factors);
+      report::write_text(out / robot::run_csv_name(r), csv.str());
     }
     if (!quiet)
       std::cerr << "track: wrote " << (out / "metrics.json").string() << " and " << runs.size()
@@ -246,7 +250,7 @@ static int run(int argc, char** argv) {  // main without its last catch
       return 0;
     }
     const fs::path plots = out / "plots";
-    fs::create_directories(plots);
+    fuzzy::make_output_directory(plots);
     const robot::PlotOptions options{*png, has_svg, fs::absolute(plots)};
     std::size_t images = 0;
     for (const auto& plot_case : robot::plot_cases(sc, runs, out))

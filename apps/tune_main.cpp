@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fuzzy/error.hpp>
+#include <fuzzy/io/file.hpp>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -24,6 +25,9 @@
 namespace fs = std::filesystem;
 
 namespace {
+
+constexpr unsigned quick_evaluations = 21;  // tune --quick: 1 + 13 + 7 with the default 2:1 split
+
 int run(int argc, char** argv) {
   CLI::App app{
       "tune: tunes each controller's parameters to minimise J = mean IAE_p + lambda * mean TV_w over the\n"
@@ -34,8 +38,8 @@ int run(int argc, char** argv) {
   app.set_version_flag("--version", std::string("tune (fuzzytrack) ") + FUZZYTRACK_VERSION);
   std::string file, out_dir;
   std::vector<std::string> only;
-  unsigned threads = 0;
-  bool no_plots = false, quiet = false;
+  unsigned threads = 0, evaluations = 0;
+  bool no_plots = false, quiet = false, quick = false;
   app.add_option("config", file, "tuning file (INI: [tuning], [training], [validation])")
       ->required()
       ->type_name("FILE");
@@ -47,13 +51,32 @@ int run(int argc, char** argv) {
       ->take_first();
   app.add_option("-j,--threads", threads, "worker threads (default: all cores)")
       ->type_name("N")
-      ->check(CLI::Range(1u, 1024u));
+      ->check(report::whole_number_in(1, 1024));
+  app.add_option("--evaluations", evaluations,
+                 "budget per controller: N evaluations of J, the start point included, shared by the two "
+                 "stages in the tuning file's proportion (default: the file's 1 + global + local)")
+      ->type_name("N")
+      ->check(report::whole_number_in(1, 10'000'000));
+  app.add_flag("--quick", quick,
+               "a trial of the whole run in seconds, not a tuning: " + std::to_string(quick_evaluations) +
+                   " evaluations per controller (unless --evaluations) and only the first seed of the "
+                   "training and validation ensembles");
   app.add_flag("--no-plots", no_plots, "no gnuplot figure");
   app.add_flag("-q,--quiet", quiet, "no tables, no progress");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = report::parse_command_line(
+          app, argc, argv,
+          "failure (a bad tuning, scenario or rule file, a diverged validation run, an output that cannot be "
+          "written)"))
+    return *rc;
 
   try {
-    const robot::TuningFile tf = robot::load_tuning_file(file);
+    robot::TuningFile tf = robot::load_tuning_file(file);
+    if (quick) {
+      tf.training.seeds = 1;
+      tf.validation.seeds = 1;
+      if (evaluations == 0) evaluations = quick_evaluations;
+    }
+    if (evaluations > 0) tf.settings = robot::with_budget(tf.settings, evaluations);
     robot::Scenario sc = robot::load_scenario(tf.scenario);
     std::vector<std::string> controllers = tf.controllers;
     if (!only.empty()) {
@@ -61,12 +84,13 @@ int run(int argc, char** argv) {
         if (std::find(controllers.begin(), controllers.end(), c) == controllers.end()) {
           std::cerr << "tune: error: --controller " << c << ": not among the tuning file's controllers"
                     << fuzzy::suggest(c, controllers) << '\n';
-          return 1;
+          return report::usage_status;
         }
       controllers = only;
     }
     sc.controllers = controllers;
     const robot::Experiment experiment(sc);
+    for (const auto& w : experiment.warnings()) std::cerr << "tune: warning: " << w << '\n';
     for (const auto& c : controllers) try {  // setup errors first, before any run
         (void)robot::tunable_parameters(experiment, c, tf.settings);
       } catch (const robot::ConfigError& e) {
@@ -76,7 +100,7 @@ int run(int argc, char** argv) {
     const auto training = robot::expand(tf.training, experiment.scenario());
     const auto validation = robot::expand(tf.validation, experiment.scenario());
     const fs::path out = out_dir;
-    fs::create_directories(out);
+    fuzzy::make_output_directory(out);
     robot::EnsembleOptions options;
     options.threads = threads;
     const auto& st = tf.settings;
@@ -157,7 +181,9 @@ int run(int argc, char** argv) {
       jc["evaluations"] = r.evaluations;
       jc["seconds"] = seconds;
       jc["global_result"] = r.global_result;
+      jc["global_evaluations_used"] = r.global_used;
       jc["local_result"] = r.local_result;
+      jc["local_evaluations_used"] = r.local_used;
       jc["training_J"] = {
           {"start", r.start_objective}, {"after_global", r.global_objective}, {"tuned", r.tuned_objective}};
       jc["validation_J"] = {{"hand", row.j_val_hand}, {"tuned", row.j_val_tuned}};
@@ -169,8 +195,10 @@ int run(int argc, char** argv) {
       if (!quiet) {
         std::cout << c << ": J(train) " << report::show(r.start_objective, "%.5g") << " -> "
                   << report::show(r.tuned_objective, "%.5g") << " in " << r.evaluations << " evaluations ("
-                  << report::show(seconds, "%.1f") << " s; " << r.global_result << ", " << r.local_result
-                  << "); wrote " << written.string() << "\n";
+                  << report::show(seconds, "%.1f") << " s); wrote " << written.string() << "\n  stopped: global "
+                  << st.global_algorithm << " after " << r.global_used << " of " << st.global_evaluations
+                  << " evaluations: " << r.global_result << "; local " << st.local_algorithm << " after "
+                  << r.local_used << " of " << st.local_evaluations << ": " << r.local_result << "\n";
         for (const auto& p : r.parameters)
           std::cout << "    " << report::pad(p.name, 22, false)
                     << report::pad(report::show(p.start, "%.5g"), 10, true) << " -> "

@@ -2,10 +2,11 @@
 
 #include <sys/wait.h>
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <fuzzy/error.hpp>
+#include <fuzzy/io/file.hpp>
 #include <iostream>
 #include <stdexcept>
 
@@ -36,9 +37,7 @@ nlohmann::ordered_json json_number(double v) {
 }
 
 void write_text(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  out << text;
-  if (!out) throw std::runtime_error("cannot write " + p.string());
+  fuzzy::write_text_file(p, text);
 }
 
 std::string shell_quote(const std::string& s) {
@@ -73,6 +72,42 @@ std::optional<std::string> gnuplot_png_terminal(bool& has_svg) {
 bool run_gnuplot(const fs::path& script, const std::string& text, std::string& log) {
   write_text(script, text);
   return run_command("gnuplot " + shell_quote(script.string()), log) == 0;
+}
+
+std::string exit_status_help(std::string_view failure) {
+  return "Exit status: 0 success, 1 " + std::string(failure) +
+         ", 2 usage error (an unknown option, a missing argument, a bad option value).";
+}
+
+std::optional<int> parse_command_line(CLI::App& app, int argc, const char* const* argv,
+                                      std::string_view failure, bool print) {
+  const std::string footer = app.get_footer();
+  app.footer(footer.empty() ? exit_status_help(failure) : footer + "\n" + exit_status_help(failure));
+  app.failure_message([](const CLI::App* a, const CLI::Error& e) {
+    return a->get_name() + ": error: " + e.what() + "\nRun with --help for more information.\n";
+  });
+  try {
+    app.parse(argc, argv);
+    return std::nullopt;
+  } catch (const CLI::ParseError& e) {
+    const int rc = print ? app.exit(e) : e.get_exit_code();
+    return rc == 0 ? 0 : usage_status;
+  }
+}
+
+CLI::Validator whole_number_in(long long lo, long long hi) {
+  const std::string range = "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  return CLI::Validator(
+      [lo, hi, range](std::string& text) -> std::string {
+        long long v = 0;
+        const char* end = text.data() + text.size();
+        const auto [ptr, ec] = std::from_chars(text.data(), end, v);
+        if (text.empty() || ptr != end || (ec != std::errc{} && ec != std::errc::result_out_of_range))
+          return "'" + text + "' is not a whole number";
+        if (ec == std::errc::result_out_of_range || v < lo || v > hi) return text + " is not in " + range;
+        return {};
+      },
+      "in " + range);
 }
 
 int print_error(std::string_view program, const std::exception& e) {

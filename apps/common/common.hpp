@@ -1,6 +1,8 @@
 #pragma once
 // The I/O pieces every program of apps/ shares (flags and I/O only, docs/architecture.md):
-// number formatting, column padding, writing files, running gnuplot, printing an error.
+// number formatting, column padding, writing files, running gnuplot, the command line's
+// conventions (exit statuses, parse errors, whole-number checks), printing an error.
+#include <CLI/CLI.hpp>
 #include <exception>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -22,7 +24,8 @@ std::string pad(const std::string& s, std::size_t width, bool right);
 /// and are written as null.
 nlohmann::ordered_json json_number(double v);
 
-/// Writes `text` to `p` (binary). @throws std::runtime_error "cannot write p".
+/// Writes `text` to `p` (binary), through fuzzy::write_text_file. @throws fuzzy::Error "cannot
+/// write 'p': REASON".
 void write_text(const fs::path& p, const std::string& text);
 
 /// `s` in single quotes for /bin/sh.
@@ -35,6 +38,25 @@ int run_command(const std::string& cmd, std::string& output);
 std::optional<std::string> gnuplot_png_terminal(bool& has_svg);
 /// Writes `text` to `script` and runs gnuplot on it; false when gnuplot failed (`log`: its output).
 bool run_gnuplot(const fs::path& script, const std::string& text, std::string& log);
+
+/// The exit status of a mistake on the command line. Every program exits with 0 on success, 1
+/// when the work fails (a bad input file, a failed run, an output that cannot be written) and 2
+/// on a usage error.
+inline constexpr int usage_status = 2;
+
+/// "Exit status: 0 success, 1 <failure>, 2 usage error (...)": the --help footer of every program.
+std::string exit_status_help(std::string_view failure);
+
+/// Parses the command line with the conventions of every program: `--help` ends with
+/// exit_status_help(failure), a parse error is printed as "<program>: error: <message>" and a
+/// hint to run --help. Returns nullopt to go on, else the exit status: 0 after --help or
+/// --version, usage_status after a parse error. `print` false: nothing printed (MPI ranks > 0).
+std::optional<int> parse_command_line(CLI::App& app, int argc, const char* const* argv,
+                                      std::string_view failure, bool print = true);
+
+/// A CLI11 check of a whole number in [lo, hi], with readable messages: "'2x' is not a whole
+/// number", "0 is not in [1, 100000]".
+CLI::Validator whole_number_in(long long lo, long long hi);
 
 /// Prints an error on stderr and returns exit code 1: a located fuzzy::Error (robot::ConfigError
 /// too) as its compiler-style diagnostic, any other as "<program>: error: <message>".

@@ -15,43 +15,64 @@
 
 namespace report {
 
+std::string eta_text(std::chrono::steady_clock::duration elapsed, double fraction) {
+  if (!(fraction > 0.0)) return {};
+  const double seconds = std::chrono::duration<double>(elapsed).count() * (1.0 - fraction) / fraction;
+  const long s = std::lround(std::max(0.0, seconds));
+  char buf[48];
+  if (s < 60)
+    std::snprintf(buf, sizeof buf, "ETA %ld s", s);
+  else if (s < 3600)
+    std::snprintf(buf, sizeof buf, "ETA %ld min %02ld s", s / 60, s % 60);
+  else
+    std::snprintf(buf, sizeof buf, "ETA %ld h %02ld min", s / 3600, s / 60 % 60);
+  return buf;
+}
+
 ProgressBar::ProgressBar(bool enabled, std::string label)
-    : enabled_(enabled), tty_(::isatty(STDERR_FILENO) != 0), label_(std::move(label)) {}
+    : enabled_(enabled),
+      tty_(::isatty(STDERR_FILENO) != 0),
+      label_(std::move(label)),
+      start_(std::chrono::steady_clock::now()) {}
 
 void ProgressBar::operator()(std::size_t done, std::size_t total, const std::string& extra) {
   if (!enabled_ || total == 0) return;
   std::lock_guard<std::mutex> lock(mutex_);
+  const auto now = std::chrono::steady_clock::now();
+  const double fraction = static_cast<double>(done) / static_cast<double>(total);
+  const std::string eta = done < total ? "  " + eta_text(now - start_, fraction) : std::string();
   if (tty_) {
-    const auto now = std::chrono::steady_clock::now();
     if (done < total && now - last_ < std::chrono::milliseconds(100)) return;
     last_ = now;
     const int width = 30, filled = static_cast<int>(width * done / total);
-    std::fprintf(stderr, "\r\033[K%s [%s%s] %3.0f%% %zu/%zu%s", label_.c_str(),
-                 std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(),
-                 100.0 * static_cast<double>(done) / static_cast<double>(total), done, total, extra.c_str());
+    std::fprintf(stderr, "\r\033[K%s [%s%s] %3.0f%% %zu/%zu%s%s", label_.c_str(),
+                 std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(), 100.0 * fraction,
+                 done, total, extra.c_str(), eta.c_str());
     if (done == total) std::fprintf(stderr, "\r\033[K");
     std::fflush(stderr);
   } else {
     const std::size_t tenth = std::max<std::size_t>(1, total / 10);
     if (done % tenth == 0 || done == total)
-      std::fprintf(stderr, "%s: %zu/%zu%s\n", label_.c_str(), done, total, extra.c_str());
+      std::fprintf(stderr, "%s: %zu/%zu%s%s\n", label_.c_str(), done, total, extra.c_str(), eta.c_str());
   }
 }
 
 void RunProgress::step(const std::string& what) {
+  if (done_ == 0) start_ = std::chrono::steady_clock::now();
   ++done_;
   what_ = what;
-  if (!enabled_) return;
-  std::fprintf(stderr, "\r\033[K[%zu/%zu] %s", done_, total_, what.c_str());
-  std::fflush(stderr);
+  within(0.0);
 }
 
 void RunProgress::within(double fraction) {
   if (!enabled_) return;
   const auto now = std::chrono::steady_clock::now();
-  if (now - last_ < std::chrono::milliseconds(100) && fraction < 1.0) return;
+  if (now - last_ < std::chrono::milliseconds(100) && fraction > 0.0 && fraction < 1.0) return;
   last_ = now;
-  std::fprintf(stderr, "\r\033[K[%zu/%zu] %s %3.0f%%", done_, total_, what_.c_str(), 100.0 * fraction);
+  // the whole: the runs done before this one, and `fraction` of this one
+  const double overall = (static_cast<double>(done_ - 1) + fraction) / static_cast<double>(total_);
+  std::fprintf(stderr, "\r\033[K[%zu/%zu] %s %3.0f%%  %s", done_, total_, what_.c_str(), 100.0 * fraction,
+               eta_text(now - start_, overall).c_str());
   std::fflush(stderr);
 }
 

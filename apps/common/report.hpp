@@ -18,7 +18,12 @@
 
 namespace report {
 
-/// A progress bar on stderr: redrawn at most 10 times a second on a terminal, else a line every 10 %.
+/// "ETA 42 s", "ETA 3 min 05 s", "ETA 1 h 02 min": the time left when `fraction` (in (0, 1]) of
+/// the work took `elapsed`, at the same pace; "" for no fraction done.
+std::string eta_text(std::chrono::steady_clock::duration elapsed, double fraction);
+
+/// A progress bar on stderr with the time left (eta_text, from the bar's construction): redrawn
+/// at most 10 times a second on a terminal, else a line every 10 %.
 class ProgressBar {
  public:
   ProgressBar(bool enabled, std::string label);
@@ -27,11 +32,12 @@ class ProgressBar {
  private:
   bool enabled_, tty_;
   std::string label_;
-  std::chrono::steady_clock::time_point last_{};
+  std::chrono::steady_clock::time_point start_, last_{};
   std::mutex mutex_;
 };
 
-/// `track`'s progress on a terminal: "[i/n] case / controller  p%", at most 10 updates a second.
+/// `track`'s progress on a terminal: "[i/n] case / controller  p%  ETA ...", at most 10 updates a
+/// second.
 class RunProgress {
  public:
   RunProgress(bool enabled, std::size_t total) : enabled_(enabled), total_(total) {}
@@ -44,7 +50,7 @@ class RunProgress {
   bool enabled_;
   std::size_t total_, done_ = 0;
   std::string what_;
-  std::chrono::steady_clock::time_point last_{};
+  std::chrono::steady_clock::time_point start_{}, last_{};
 };
 
 using Summary = std::vector<std::pair<std::string_view, robot::MetricSummary>>;

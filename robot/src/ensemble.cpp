@@ -238,13 +238,8 @@ EnsembleSpec read_ensemble_spec(Reader& r, const std::string& s, const Scenario&
       const std::size_t bar = std::min(text.find('|', start), text.size());
       std::istringstream in(text.substr(start, bar - start));
       std::vector<double> xs;
-      for (std::string w; in >> w;) {
-        double x = 0.0;
-        std::istringstream one(w);
-        if (!(one >> x) || !one.eof() || !std::isfinite(x))
-          r.fail(s, "offsets", "expected numbers 'dx dy dphi | dx dy dphi | ...', found '" + w + "'");
-        xs.push_back(x);
-      }
+      for (std::string w; in >> w;)
+        xs.push_back(r.list_number(s, "offsets", w, "expected numbers 'dx dy dphi | dx dy dphi | ...'"));
       if (xs.size() != 3)
         r.fail(s, "offsets",
                "each offset is three numbers 'dx dy dphi' [m m rad], separated by '|'; found " +

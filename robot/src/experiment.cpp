@@ -34,6 +34,12 @@ Experiment::Experiment(Scenario scenario, std::map<std::filesystem::path, fuzzy:
   if (wants(scenario_, "flc")) load(scenario_.flc_engine);
   // Build each controller once, so that engines of the wrong shape are reported here.
   for (const auto& name : scenario_.controllers) (void)make_controller(name);
+  if (wants(scenario_, "fpid"))
+    for (std::size_t c = 0; c < scenario_.fpid_engines.size(); ++c) {
+      const FuzzyGainScheduler scheduler = gain_scheduler(scenario_, c);
+      for (const auto& w : scheduler.warnings())
+        if (std::find(warnings_.begin(), warnings_.end(), w) == warnings_.end()) warnings_.push_back(w);
+    }
 
   // φ_r = atan2(ẏ_r, ẋ_r) needs v_r > 0 at every sample.
   const SimulationConfig& sim = scenario_.simulation;
@@ -46,6 +52,11 @@ Experiment::Experiment(Scenario scenario, std::map<std::filesystem::path, fuzzy:
           "the reference stops at t = " + std::to_string(t) + " s (v_r = 0), where its heading is undefined",
           {scenario_.file.string(), 0, 0, {}});
   }
+}
+
+FuzzyGainScheduler Experiment::gain_scheduler(const Scenario& s, std::size_t channel) const {
+  const auto& files = s.fpid_engines[channel];
+  return FuzzyGainScheduler(engines_.at(files[0]), engines_.at(files[1]), engines_.at(files[2]));
 }
 
 std::unique_ptr<TrackingController> Experiment::make_controller(std::string_view name) const {
@@ -61,14 +72,9 @@ std::unique_ptr<TrackingController> Experiment::make_controller(std::string_view
     const FixedGainScheduler f{s.fixed_factors};
     return std::make_unique<PidTrackingController>(s.pid, std::array<GainScheduler, 3>{f, f, f});
   }
-  if (name == "fpid") {
-    auto scheduler = [&](std::size_t c) {
-      const auto& files = s.fpid_engines[c];
-      return FuzzyGainScheduler(engines_.at(files[0]), engines_.at(files[1]), engines_.at(files[2]));
-    };
+  if (name == "fpid")
     return std::make_unique<PidTrackingController>(
-        s.pid, std::array<GainScheduler, 3>{scheduler(0), scheduler(1), scheduler(2)});
-  }
+        s.pid, std::array<GainScheduler, 3>{gain_scheduler(s, 0), gain_scheduler(s, 1), gain_scheduler(s, 2)});
   if (name == "flc") return std::make_unique<FuzzyPdController>(s.flc, engines_.at(s.flc_engine));
   const std::vector<std::string> known(controller_names.begin(), controller_names.end());
   throw ConfigError("unknown controller '" + std::string(name) + "'" + fuzzy::suggest(name, known));

@@ -2,6 +2,7 @@
 
 #include <fuzzy/error.hpp>
 #include <fuzzy/io/description.hpp>
+#include <sstream>
 #include <string>
 
 #include "robot/error.hpp"
@@ -38,7 +39,25 @@ std::size_t find_output(const fuzzy::Engine& e, const char* name) {
                     fuzzy::suggest(name, known));
 }
 
+// "its default V whatever the inputs" for output `o`.
+std::string constant_words(const fuzzy::OutputVariable& o) {
+  std::ostringstream v;
+  v << "its default " << o.fallback() << " whatever the inputs";
+  return v.str();
+}
+
 }  // namespace
+
+std::vector<std::string> constant_output_warnings(const fuzzy::Engine& e, std::size_t output) {
+  const auto& spec = e.spec();
+  const auto& o = spec.outputs.at(output);
+  if (spec.rules.empty())
+    return {engine_file(e) + ": the engine has no rules: output '" + o.name + "' is " + constant_words(o)};
+  for (const auto& rule : spec.rules)
+    for (const auto& c : rule.consequent)
+      if (c.variable == output) return {};
+  return {engine_file(e) + ": no rule concludes the output '" + o.name + "': it is " + constant_words(o)};
+}
 
 FuzzyGainScheduler::Gain::Gain(const fuzzy::Engine& e, const char* output)
     : engine(e),
@@ -58,7 +77,10 @@ double FuzzyGainScheduler::Gain::operator()(double E, double DE) noexcept {
 
 FuzzyGainScheduler::FuzzyGainScheduler(const fuzzy::Engine& kp, const fuzzy::Engine& ki,
                                        const fuzzy::Engine& kd)
-    : gains_{Gain(kp, "kp"), Gain(ki, "ki"), Gain(kd, "kd")} {}
+    : gains_{Gain(kp, "kp"), Gain(ki, "ki"), Gain(kd, "kd")} {
+  for (const auto& g : gains_)
+    for (auto& w : constant_output_warnings(g.engine, g.output_index)) warnings_.push_back(std::move(w));
+}
 
 FuzzyGainScheduler FuzzyGainScheduler::from_files(const std::filesystem::path& kp,
                                                   const std::filesystem::path& ki,

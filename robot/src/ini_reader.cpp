@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 #include <utility>
 
@@ -121,21 +122,42 @@ std::string Reader::text(std::string_view section, std::string_view key, std::st
 
 namespace {
 
-std::optional<double> parse_number(std::string_view s) {
-  auto one = [](std::string_view t) -> std::optional<double> {
+// A number of the files: a decimal, or a fraction "a/b". `out_of_range` tells, for a decimal
+// beyond what a double holds, which way (value unset then).
+struct ParsedNumber {
+  std::optional<double> value;
+  const char* out_of_range = nullptr;
+};
+
+ParsedNumber parse_number(std::string_view s) {
+  auto one = [](std::string_view t) -> ParsedNumber {
     double v = 0.0;
     if (!t.empty() && t.front() == '+') t.remove_prefix(1);
     const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
-    if (t.empty() || ec != std::errc{} || ptr != t.data() + t.size()) return std::nullopt;
-    return v;
+    if (t.empty() || ptr != t.data() + t.size()) return {};
+    if (ec == std::errc::result_out_of_range) {
+      // from_chars leaves v unset: strtod tells an overflow (±HUGE_VAL) from an underflow
+      const double near = std::strtod(std::string(t).c_str(), nullptr);
+      return {std::nullopt, std::fabs(near) > 1.0 ? "its magnitude is above 1.8e308"
+                                                  : "its magnitude is below 4.9e-324 and it is not 0"};
+    }
+    if (ec != std::errc{}) return {};
+    return {v};
   };
   if (const auto slash = s.find('/'); slash != std::string_view::npos) {  // "2/3"
-    const auto a = one(trim(s.substr(0, slash)));
-    const auto b = one(trim(s.substr(slash + 1)));
-    if (!a || !b || *b == 0.0) return std::nullopt;
-    return *a / *b;
+    const ParsedNumber a = one(trim(s.substr(0, slash)));
+    const ParsedNumber b = one(trim(s.substr(slash + 1)));
+    if (a.out_of_range) return a;
+    if (b.out_of_range) return b;
+    if (!a.value || !b.value || *b.value == 0.0) return {};
+    return {*a.value / *b.value};
   }
   return one(s);
+}
+
+// "'V' is out of range for a double (REASON)".
+std::string out_of_range(const std::string& v, const char* reason) {
+  return "'" + v + "' is out of range for a double (" + reason + ")";
 }
 
 // The blank- or comma-separated words of a value.
@@ -152,10 +174,11 @@ std::vector<std::string> split_list(std::string v) {
 double Reader::number(std::string_view section, std::string_view key, double fallback) {
   if (!has(section, key)) return fallback;
   const std::string& v = entry(section, key)->value;
-  const auto parsed = parse_number(v);
-  if (!parsed) fail(section, key, "expected a number, found '" + v + "'");
-  if (!std::isfinite(*parsed)) fail(section, key, "expected a finite number, found '" + v + "'");
-  return *parsed;
+  const ParsedNumber parsed = parse_number(v);
+  if (parsed.out_of_range) fail(section, key, out_of_range(v, parsed.out_of_range));
+  if (!parsed.value) fail(section, key, "expected a number, found '" + v + "'");
+  if (!std::isfinite(*parsed.value)) fail(section, key, "expected a finite number, found '" + v + "'");
+  return *parsed.value;
 }
 
 double Reader::positive(std::string_view section, std::string_view key, double fallback) {
@@ -201,14 +224,18 @@ std::vector<double> Reader::numbers(std::string_view section, std::string_view k
                                     std::vector<double> fallback) {
   if (!has(section, key)) return fallback;
   std::vector<double> out;
-  for (const std::string& w : split_list(entry(section, key)->value)) {
-    const auto parsed = parse_number(w);
-    if (!parsed || !std::isfinite(*parsed))
-      fail(section, key, "expected a list of finite numbers, found '" + w + "'");
-    out.push_back(*parsed);
-  }
+  for (const std::string& w : split_list(entry(section, key)->value))
+    out.push_back(list_number(section, key, w, "expected a list of finite numbers"));
   if (out.empty()) fail(section, key, "expected a list of numbers, found nothing");
   return out;
+}
+
+double Reader::list_number(std::string_view section, std::string_view key, const std::string& word,
+                           const std::string& expected) const {
+  const ParsedNumber parsed = parse_number(word);
+  if (parsed.out_of_range) fail(section, key, out_of_range(word, parsed.out_of_range));
+  if (!parsed.value || !std::isfinite(*parsed.value)) fail(section, key, expected + ", found '" + word + "'");
+  return *parsed.value;
 }
 
 std::optional<std::string> Reader::value(std::string_view section, std::string_view key) {
@@ -217,16 +244,19 @@ std::optional<std::string> Reader::value(std::string_view section, std::string_v
 }
 
 fs::path Reader::existing_file(std::string_view section, std::string_view key, const fs::path& fallback) {
-  fs::path p = fallback;
+  fs::path written = fallback;
   const bool given = has(section, key);
-  if (given) p = entry(section, key)->value;
-  if (p.empty()) fail(section, key, "expected a file name", false);
-  if (p.is_relative()) p = file_.parent_path() / p;
-  p = p.lexically_normal();
+  if (given) written = entry(section, key)->value;
+  if (written.empty()) fail(section, key, "expected a file name", false);
+  const fs::path p = (written.is_relative() ? file_.parent_path() / written : written).lexically_normal();
   std::error_code ec;
-  if (!fs::is_regular_file(p, ec))
-    fail(section, key, "no such file '" + p.string() + "'" + (given ? "" : " (the default)"));
-  return p;
+  if (fs::is_regular_file(p, ec)) return p;
+  // the name as written, and for a relative one the folder it was resolved against
+  std::string where = given ? "" : " (the default)";
+  if (written.is_relative())
+    where += " (relative to " + fs::absolute(file_, ec).parent_path().lexically_normal().string() + ")";
+  if (fs::is_directory(p, ec)) fail(section, key, "'" + written.string() + "' is a directory" + where);
+  fail(section, key, "no such file '" + written.string() + "'" + where);
 }
 
 void Reader::check_unknown() const {

@@ -258,3 +258,87 @@ if(TARGET track)
              "-DERR2=position error beyond the bound at t = 0\\.000000 s"
              "-DNO_FILES=${work}/diverging/metrics.json|${work}/diverging/nominal_kanayama.csv")
 endif()
+
+# The robot programs' conventions (docs/tracking.md, docs/robustness.md): exit status 0 success,
+# 1 failure of the work, 2 usage error, stated in --help; parser messages as "program: error: ...";
+# unreadable inputs and unwritable outputs with the reason; warnings of the loaded engines.
+if(TARGET track)
+  track_test(usage_unknown_option "-DARGS=--frob" -DRC=2
+             "-DERR1=^track: error: The following argument was not expected: --frob\nRun with --help")
+  track_test(usage_seeds_zero "-DARGS=--seeds|0" -DRC=2 "-DERR1=^track: error: --seeds: 0 is not in \\[1, 100000\\]")
+  track_test(usage_seeds_not_a_number "-DARGS=--seeds|2x" -DRC=2 "-DERR1=--seeds: '2x' is not a whole number")
+  track_test(usage_unknown_case "-DARGS=--case|nominl" -DRC=2 "-DERR1=--case nominl: no such case" "-DERR2=did you mean 'nominal'")
+  track_test(help_exit_status "-DARGS=--help" "-DOUT1=\nExit status: 0 success, 1 failure [^\n]*, 2 usage error")
+  track_test(scenario_is_directory "-DARGS=--scenario|${data}" -DRC=1
+             "-DERR1=^track: error: cannot read scenario file '[^']*data': it is a directory\n$")
+  track_test(scenario_missing_reason "-DARGS=--scenario|${work}/no_such.ini" -DRC=1
+             "-DERR1=cannot read scenario file '[^']*no_such\\.ini': no such file")
+  track_test(out_is_file "-DARGS=--out|${data}/kp_points.csv|--case|nominal|--controller|kanayama" -DRC=1
+             "-DERR1=^track: error: cannot write output folder '[^']*kp_points\\.csv': it is a file\n$")
+  track_test(warning_engine_without_rules "-DARGS=--scenario|${data}/no_rules_scenario.ini"
+             "-DERR1=track: warning: [^\n]*no_rules\\.ini: the engine has no rules: output 'kp' is its default 0\\.666667 whatever the inputs"
+             "-DOUT1=metric +unit +fpid\n")
+endif()
+if(TARGET ensemble)
+  ensemble_test(usage_no_file "-DARGS=" -DRC=2 "-DERR1=^ensemble: error: config is required\nRun with --help")
+  ensemble_test(usage_threads_zero "-DARGS=${data}/ensemble_small.ini|-j|0" -DRC=2
+                "-DERR1=^ensemble: error: --threads: 0 is not in \\[1, 1024\\]")
+  ensemble_test(help_exit_status "-DARGS=--help" "-DOUT1=^ensemble: a Monte Carlo"
+                "-DOUT2=\nExit status: 0 success, 1 failure [^\n]*, 2 usage error")
+  ensemble_test(config_is_directory "-DARGS=${data}" -DRC=1
+                "-DERR1=^ensemble: error: cannot read ensemble file '[^']*data': it is a directory\n$")
+  ensemble_test(config_missing_reason "-DARGS=${work}/no_such_ensemble.ini" -DRC=1
+                "-DERR1=cannot read ensemble file '[^']*no_such_ensemble\\.ini': no such file")
+  ensemble_test(out_is_file "-DARGS=${data}/ensemble_small.ini|--out|${data}/kp_points.csv" -DRC=1
+                "-DERR1=^ensemble: error: cannot write output folder '[^']*kp_points\\.csv': it is a file\n$")
+  ensemble_test(out_of_range "-DARGS=${data}/ensemble_out_of_range.ini" -DRC=1
+                "-DERR1=ensemble_out_of_range\\.ini:5:10: error: \\[ensemble\\] bias_v: '1e400' is out of range for a double")
+  # not a terminal: a progress line every 10 % with the time left
+  ensemble_test(progress_eta "-DARGS=${data}/ensemble_small.ini|-j|2" "-DERR1=\nensemble: 8/40  ETA [0-9]+ s\n"
+                "-DERR2=\nensemble: 40/40\n")
+  if(TARGET ensemble_mpi)
+    add_test(NAME apps:ensemble_mpi_help
+             COMMAND ${CMAKE_COMMAND} -DFUZZY=$<TARGET_FILE:ensemble_mpi> "-DARGS=--help"
+                     "-DOUT1=^ensemble_mpi: a Monte Carlo" "-DOUT2=Usage: ensemble_mpi"
+                     "-DOUT3=\nExit status: 0 success, 1 failure [^\n]*, 2 usage error"
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzy.cmake)
+    add_test(NAME apps:ensemble_mpi_version
+             COMMAND ${CMAKE_COMMAND} -DFUZZY=$<TARGET_FILE:ensemble_mpi> "-DARGS=--version"
+                     "-DOUT1=^ensemble_mpi \\(fuzzytrack\\) ${version_regex}\n" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzy.cmake)
+    set_tests_properties(apps:ensemble_mpi_help apps:ensemble_mpi_version PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+    if(MPIEXEC_EXECUTABLE)
+      add_test(NAME apps:ensemble_mpi_usage_no_file
+               COMMAND ${CMAKE_COMMAND} -E env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+                       ${CMAKE_COMMAND} "-DFUZZY=${MPIEXEC_EXECUTABLE}"
+                       "-DARGS=--oversubscribe|-np|2|$<TARGET_FILE:ensemble_mpi>" -DRC=2
+                       "-DERR1=^ensemble_mpi: error: config is required\nRun with --help for more information\.\n"
+                       -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzy.cmake)
+      set_tests_properties(apps:ensemble_mpi_usage_no_file PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+    endif()
+  endif()
+endif()
+if(TARGET tune)
+  function(tune_test name)
+    add_test(NAME apps:tune_${name}
+             COMMAND ${CMAKE_COMMAND} -DFUZZY=$<TARGET_FILE:tune> ${ARGN} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzy.cmake)
+  endfunction()
+  tune_test(usage_unknown_option "-DARGS=--frob" -DRC=2 "-DERR1=^tune: error: The following argument")
+  tune_test(usage_no_out "-DARGS=${data}/tune_small.ini" -DRC=2 "-DERR1=^tune: error: --out is required")
+  tune_test(usage_evaluations_zero "-DARGS=${data}/tune_small.ini|--out|${work}/tune_usage|--evaluations|0" -DRC=2
+            "-DERR1=^tune: error: --evaluations: 0 is not in \\[1, 10000000\\]" "-DNO_FILES=${work}/tune_usage")
+  tune_test(usage_unknown_controller "-DARGS=${data}/tune_small.ini|--out|${work}/tune_usage|--controller|sampson"
+            -DRC=2 "-DERR1=did you mean 'samson'")
+  tune_test(help "-DARGS=--help" "-DOUT1=--quick" "-DOUT2=--evaluations N"
+            "-DOUT3=\nExit status: 0 success, 1 failure [^\n]*, 2 usage error")
+  tune_test(config_is_directory "-DARGS=${data}|--out|${work}/tune_dir" -DRC=1
+            "-DERR1=^tune: error: cannot read tuning file '[^']*data': it is a directory\n$")
+  tune_test(out_is_file "-DARGS=${data}/tune_small.ini|--out|${data}/kp_points.csv" -DRC=1
+            "-DERR1=^tune: error: cannot write output folder '[^']*kp_points\\.csv': it is a file\n$")
+  # --quick: 21 evaluations (1 + 12 + 8, tune_small.ini's 6:4 split) on the first seed only; the summary
+  # names how each stage stopped
+  tune_test(quick "-DARGS=${data}/tune_small.ini|--quick|--controller|samson|--out|${work}/tune_quick|--no-plots|-j|2"
+            "-DCLEAN=${work}/tune_quick" "-DOUT1=budget per controller: 1 \\+ 12 GN_CRS2_LM \\+ 8 LN_BOBYQA evaluations"
+            "-DOUT2=\nsamson: J\\(train\\) [0-9.e-]+ -> [0-9.e-]+ in ([1-9]|1[0-9]|2[01]) evaluations \\([0-9.]+ s\\); wrote [^\n]*tuned_samson\\.ini\n"
+            "-DOUT3=\n  stopped: global GN_CRS2_LM after [0-9]+ of 12 evaluations: [a-z][^;\n]*; local LN_BOBYQA after [0-9]+ of 8: [a-z][^\n]*\n"
+            "-DFILES=${work}/tune_quick/tuned_samson.ini|${work}/tune_quick/tuning.json")
+endif()

@@ -258,6 +258,23 @@ TEST_CASE("ensemble files: keys read, bad input named by file, line and key", "[
              Catch::Contains("test.ini:2:12: error: [ensemble] scenario: no such file"));
   CHECK_THAT(error_of("[ensembel]\n"), Catch::Contains("needs a section [ensemble]"));
   CHECK_THROWS_AS(robot::load_ensemble_file(source_path("rules/robustness/no_such.ini")), fuzzy::Error);
+  // out of range for a double, in a list and in the offsets
+  CHECK_THAT(error_of(head + "case = dist\nbias_v = 0.1 1e400\n"),
+             Catch::Contains("test.ini:4:10: error: [ensemble] bias_v: '1e400' is out of range for a double"));
+  CHECK_THAT(error_of(head + "offsets = 0 0 1e-400\n"),
+             Catch::Contains("[ensemble] offsets: '1e-400' is out of range for a double"));
+  // a folder or a missing file, as the ensemble file or its scenario
+  CHECK_THROWS_WITH(robot::load_ensemble_file(source_path("rules/robustness")),
+                    Catch::Contains("cannot read ensemble file '" + source_path("rules/robustness").string() +
+                                    "': it is a directory"));
+  CHECK_THROWS_WITH(robot::load_ensemble_file(source_path("rules/robustness/no_such.ini")),
+                    Catch::Contains("no_such.ini': no such file"));
+  CHECK_THAT(error_of("[ensemble]\nscenario = ../scenarios\n"),
+             Catch::Contains("[ensemble] scenario: '../scenarios' is a directory (relative to " +
+                             source_path("rules/robustness").lexically_normal().string() + ")"));
+  CHECK_THAT(error_of("[ensemble]\nscenario = nowhere.ini\n"),
+             Catch::Contains("[ensemble] scenario: no such file 'nowhere.ini' (relative to " +
+                             source_path("rules/robustness").lexically_normal().string() + ")"));
   // the shipped example reads
   CHECK(robot::load_ensemble_file(source_path("rules/robustness/ensemble.ini")).spec.seeds == 25);
 }

@@ -68,6 +68,10 @@ TEST_CASE("every malformed scenario of the corpus gives its located error", "[ro
     } catch (const fuzzy::Error& e) {
       INFO(e.what());
       CHECK_THAT(e.message(), Catch::Contains(row.message));
+      if (row.line == 0) {  // an unreadable file: no position, the message names it
+        CHECK_THAT(e.message(), Catch::Contains("'" + std::string(FUZZYTRACK_DATA_DIR "/" + row.reported) + "'"));
+        continue;
+      }
       REQUIRE(e.location().has_value());
       CHECK(e.location()->file == FUZZYTRACK_DATA_DIR "/" + row.reported);
       CHECK(e.location()->line == row.line);
@@ -116,4 +120,48 @@ TEST_CASE("repeated sections and keys, and INI syntax errors, are located errors
   CHECK(error_of("[scenario]\n  cases\n") ==
         std::tuple<std::string, int, int>{"'=' character not found in line", 2, 3});
   CHECK(error_of("[scenario]\n [case x\n") == std::tuple<std::string, int, int>{"unmatched '['", 2, 2});
+}
+
+TEST_CASE("a scenario file that is a folder or missing says so", "[robot][scenario]") {
+  const auto folder = robot_test::source_path("rules/scenarios");
+  CHECK_THROWS_WITH(robot::load_scenario(folder),
+                    Catch::Contains("cannot read scenario file '" + folder.string() + "': it is a directory"));
+  CHECK_THROWS_WITH(robot::load_scenario("/nonexistent/dir/s.ini"),
+                    Catch::Contains("'/nonexistent/dir/s.ini': no such file"));
+}
+
+TEST_CASE("a relative path that does not resolve names the folder it was resolved against", "[robot][scenario]") {
+  // the shipped text copied elsewhere: its "../paper/kp.ini" no longer resolves
+  robot_test::TempDir dir;
+  const std::string text = robot_test::read_text(shipped);
+  const std::string absolute = std::filesystem::absolute(dir.path()).lexically_normal().string();
+  CHECK_THROWS_WITH(robot::parse_scenario(text, dir / "copy.ini"),
+                    Catch::Contains("[fpid] kp: no such file '../paper/kp.ini' (relative to " + absolute + ")"));
+  // a scenario named by a relative path: the folder is made absolute from the working directory
+  const std::string cwd = (std::filesystem::current_path() / "copies").lexically_normal().string();
+  CHECK_THROWS_WITH(robot::parse_scenario(text, "copies/copy.ini"),
+                    Catch::Contains("no such file '../paper/kp.ini' (relative to " + cwd + ")"));
+  // an absolute path is shown as written, with nothing to resolve
+  const auto [edited_text, line] = edited("kp = ../paper/kp.ini", "kp = /nonexistent/kp.ini");
+  CHECK_THROWS_WITH(robot::parse_scenario(edited_text, shipped),
+                    Catch::StartsWith(shipped.string() + ":" + std::to_string(line) +
+                                      ":6: error: [fpid] kp: no such file '/nonexistent/kp.ini'\n"));
+  // a folder where a file is expected
+  expect_error("kp = ../paper/kp.ini", "kp = ../paper",
+               "[fpid] kp: '../paper' is a directory (relative to " +
+                   std::filesystem::absolute(shipped).parent_path().lexically_normal().string() + ")");
+}
+
+TEST_CASE("a number beyond a double's range is out of range, not 'not a number'", "[robot][scenario]") {
+  expect_error("gp = 6.0", "gp = 1e400",
+               "[pid x] gp: '1e400' is out of range for a double (its magnitude is above 1.8e308)");
+  expect_error("gp = 6.0", "gp = -1e400", "'-1e400' is out of range for a double (its magnitude is above 1.8e308)");
+  expect_error("gp = 6.0", "gp = 1e-400",
+               "'1e-400' is out of range for a double (its magnitude is below 4.9e-324 and it is not 0)");
+  expect_error("gp = 6.0", "gp = 1/1e400", "'1/1e400' is out of range for a double");
+  // the largest and smallest doubles still read
+  CHECK_NOTHROW(robot::parse_scenario(edited("gp = 6.0", "gp = 1.7e308").first, shipped));
+  CHECK_NOTHROW(robot::parse_scenario(edited("gp = 6.0", "gp = 5e-324").first, shipped));
+  // not a number stays "expected a number"
+  expect_error("gp = 6.0", "gp = 1e4o0", "[pid x] gp: expected a number, found '1e4o0'");
 }

@@ -145,6 +145,15 @@ TEST_CASE("tuning lowers the training objective within the budget, and the writt
     CHECK(r.tuned_objective <= r.global_objective);
     CHECK(r.evaluations <= 1 + 12 + 8);
     CHECK(calls == r.evaluations);
+    // each stage's count, within its budget, and how it stopped in words
+    CHECK(r.global_used <= 12);
+    CHECK(r.local_used <= 8);
+    CHECK(1 + r.global_used + r.local_used == r.evaluations);
+    for (const std::string* stop : {&r.global_result, &r.local_result})
+      CHECK_THAT(*stop, Catch::StartsWith("max evaluations reached") || Catch::StartsWith("xtol reached") ||
+                            Catch::StartsWith("ftol reached") || Catch::StartsWith("roundoff limited") ||
+                            Catch::Equals("success"));
+    if (r.global_result.rfind("max evaluations reached", 0) == 0) CHECK(r.global_used == 12);
     for (const auto& p : r.parameters) {
       CHECK(p.value >= p.lower * (1 - 1e-12));
       CHECK(p.value <= p.upper * (1 + 1e-12));
@@ -176,6 +185,23 @@ TEST_CASE("tuning lowers the training objective within the budget, and the writt
     const robot::TuningResult again = robot::tune(s.experiment, s.file, controller, one);
     CHECK(again.tuned_objective == r.tuned_objective);
   }
+}
+
+TEST_CASE("a budget of N evaluations is shared by the stages in the file's proportion", "[robot][tuning]") {
+  robot::TuningSettings st;  // 400 global + 200 local
+  const auto quick = robot::with_budget(st, 21);
+  CHECK(quick.global_evaluations == 13);  // 20 * 400/600 = 13.3
+  CHECK(quick.local_evaluations == 7);
+  CHECK(robot::with_budget(st, 901).global_evaluations == 600);
+  CHECK(robot::with_budget(st, 901).local_evaluations == 300);
+  CHECK(robot::with_budget(st, 1).global_evaluations + robot::with_budget(st, 1).local_evaluations == 0);
+  st.global_evaluations = 0;
+  st.local_evaluations = 0;
+  CHECK(robot::with_budget(st, 11).global_evaluations == 10);
+  CHECK(robot::with_budget(st, 11).local_evaluations == 0);
+  // the rest of the settings is kept
+  st.local_algorithm = "LN_SBPLX";
+  CHECK(robot::with_budget(st, 5).local_algorithm == "LN_SBPLX");
 }
 
 TEST_CASE("set_ini_value replaces, adds to a section, or adds a section", "[robot][tuning]") {
@@ -225,6 +251,13 @@ TEST_CASE("tuning files: bad input named by file, line and key", "[robot][tuning
              Catch::Contains("needs a section [validation]"));
   CHECK_THAT(error_of(good, "seed = 3", "seed = 3\nrange = 0.5"),
              Catch::Contains("[tuning] range: expected a factor > 1"));
+  CHECK_THAT(error_of(good, "lambda = 0.005", "lambda = 1e400"),
+             Catch::Contains("t.ini:4:10: error: [tuning] lambda: '1e400' is out of range for a double"));
+  CHECK_THAT(error_of(good, "scenario = short.ini", "scenario = ../copied/short.ini"),
+             Catch::Contains("[tuning] scenario: no such file '../copied/short.ini' (relative to " +
+                             std::filesystem::absolute(dir.path()).lexically_normal().string() + ")"));
+  CHECK_THROWS_WITH(robot::load_tuning_file(dir.path()),
+                    Catch::Contains("cannot read tuning file '" + dir.path().string() + "': it is a directory"));
   // the shipped tuning file reads
   CHECK(robot::load_tuning_file(source_path("rules/robustness/tune.ini")).validation.seeds == 50);
 }

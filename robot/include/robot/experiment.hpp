@@ -17,6 +17,7 @@
 
 #include "robot/controller.hpp"
 #include "robot/error.hpp"
+#include "robot/gain_scheduler.hpp"
 #include "robot/metrics.hpp"
 #include "robot/scenario.hpp"
 #include "robot/simulation_log.hpp"
@@ -62,9 +63,18 @@ class Experiment {
 
   const Scenario& scenario() const noexcept { return scenario_; }
 
+  /// What the loaded engines make suspicious but not wrong, each once: the F-PID's gain schedulers'
+  /// FuzzyGainScheduler::warnings (an engine without rules, an output no rule concludes). The
+  /// programs print them as "<program>: warning: ...".
+  const std::vector<std::string>& warnings() const noexcept { return warnings_; }
+
  private:
+  /// The F-PID's scheduler of `channel` (x, y, φ) from the engines of `s`'s files.
+  FuzzyGainScheduler gain_scheduler(const Scenario& s, std::size_t channel) const;
+
   Scenario scenario_;
   std::map<std::filesystem::path, fuzzy::Engine> engines_;  // by resolved file
+  std::vector<std::string> warnings_;
 };
 
 /// A seeded variant of a disturbance (unchanged if it has no seed).

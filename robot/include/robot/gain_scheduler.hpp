@@ -11,6 +11,7 @@
 #include <array>
 #include <filesystem>
 #include <fuzzy/engine.hpp>
+#include <string>
 #include <variant>
 #include <vector>
 
@@ -29,6 +30,11 @@ class FixedGainScheduler {
   GainFactors f_;
 };
 
+/// Why output `output` of `engine` is its default value whatever the inputs, as warnings
+/// "FILE: warning text": the engine has no rules, or no rule concludes that output. Empty when
+/// some rule can set it.
+std::vector<std::string> constant_output_warnings(const fuzzy::Engine& engine, std::size_t output);
+
 /// Three Mamdani engines with inputs named `e` and `de` (normalised to [−1, 1]) and one output each
 /// (the output named kp / ki / kd, or the engine's only output). Holds one fuzzy::Workspace per
 /// engine, so factors() is noexcept and allocation-free; copies get their own workspaces.
@@ -43,6 +49,11 @@ class FuzzyGainScheduler {
   /// F = (F_KP(E, DE), F_KI(E, DE), F_KD(E, DE)): 3 inferences.
   GainFactors factors(double E, double DE) noexcept;
 
+  /// What makes a factor constant: constant_output_warnings of each engine, K_P's first. The
+  /// scheduler still runs (the factor is the output's default); the programs print these as
+  /// "<program>: warning: ..." (robot::Experiment::warnings).
+  const std::vector<std::string>& warnings() const noexcept { return warnings_; }
+
  private:
   struct Gain {
     Gain(const fuzzy::Engine& engine, const char* output);
@@ -53,6 +64,7 @@ class FuzzyGainScheduler {
     std::vector<double> in, out;  // sized once
   };
   std::array<Gain, 3> gains_;
+  std::vector<std::string> warnings_;
 };
 
 /// Either scheduler, as a value.

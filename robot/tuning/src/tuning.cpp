@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
-#include <fstream>
+#include <fuzzy/io/file.hpp>
 #include <fuzzy/io/ini.hpp>
 #include <limits>
 #include <nlopt.hpp>
@@ -217,20 +218,22 @@ double evaluate_objective(const Experiment& ex, std::string_view controller,
 
 namespace {
 
+// NLopt's return code in words, for the summary and tuning.json. No stage sets a tolerance or a
+// stop value, so the stops seen in practice are the budget and the method's own convergence.
 const char* result_name(nlopt::result r) {
   switch (r) {
     case nlopt::SUCCESS:
       return "success";
     case nlopt::STOPVAL_REACHED:
-      return "stopval reached";
+      return "stop value reached";
     case nlopt::FTOL_REACHED:
-      return "ftol reached";
+      return "ftol reached (J changed less than the tolerance)";
     case nlopt::XTOL_REACHED:
-      return "xtol reached";
+      return "xtol reached (the parameters moved less than the tolerance)";
     case nlopt::MAXEVAL_REACHED:
-      return "maxeval reached";
+      return "max evaluations reached";
     case nlopt::MAXTIME_REACHED:
-      return "maxtime reached";
+      return "max time reached";
     default:
       return "failure";
   }
@@ -273,7 +276,7 @@ struct Search {
 
 std::string run_stage(Search& s, const std::string& algorithm, unsigned evaluations, std::vector<double> x,
                       const std::vector<double>& lb, const std::vector<double>& ub) {
-  if (evaluations == 0) return "skipped";
+  if (evaluations == 0) return "skipped (no budget)";
   s.stage_end = s.evaluations + evaluations;
   nlopt::opt opt(algorithm.c_str(), static_cast<unsigned>(x.size()));
   opt.set_lower_bounds(lb);
@@ -284,9 +287,9 @@ std::string run_stage(Search& s, const std::string& algorithm, unsigned evaluati
   try {
     return result_name(opt.optimize(x, f));
   } catch (const nlopt::roundoff_limited&) {
-    return "roundoff limited";
+    return "roundoff limited (no further progress in floating point)";
   } catch (const nlopt::forced_stop&) {
-    return "maxeval reached (stopped at the budget)";
+    return "max evaluations reached (stopped at the budget)";
   }
 }
 
@@ -323,12 +326,24 @@ TuningResult tune(const Experiment& ex, const TuningFile& file, std::string_view
   nlopt::srand(st.seed);
   r.global_result = run_stage(s, st.global_algorithm, st.global_evaluations, x0, lb, ub);
   r.global_objective = s.best;
+  r.global_used = s.evaluations - 1;
   r.local_result = run_stage(s, st.local_algorithm, st.local_evaluations, s.best_x, lb, ub);
+  r.local_used = s.evaluations - 1 - r.global_used;
   s.set(s.best_x);
   r.parameters = s.params;
   r.tuned_objective = s.best;
   r.evaluations = s.evaluations;
   return r;
+}
+
+TuningSettings with_budget(TuningSettings st, unsigned evaluations) {
+  const unsigned rest = evaluations > 0 ? evaluations - 1 : 0;
+  const unsigned long long both = std::uint64_t{st.global_evaluations} + st.local_evaluations;
+  const auto global = both == 0 ? rest
+                                : static_cast<unsigned>((std::uint64_t{rest} * st.global_evaluations + both / 2) / both);
+  st.global_evaluations = global;
+  st.local_evaluations = rest - global;
+  return st;
 }
 
 // ---- files ---------------------------------------------------------------------------------------
@@ -366,9 +381,11 @@ std::string ini_value(const std::string& text, const std::string& section, const
 }
 
 void write_file(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  out << text;
-  if (!out) throw ConfigError("cannot write the file", {p.string(), 0, 0, {}});
+  as_config_error([&] { fuzzy::write_text_file(p, text); });
+}
+
+void make_directory(const fs::path& dir) {
+  as_config_error([&] { fuzzy::make_output_directory(dir); });
 }
 
 std::string relative_to(const fs::path& target, const fs::path& dir) {
@@ -399,7 +416,7 @@ std::string set_ini_value(const std::string& text, const std::string& section, c
 
 fs::path write_tuned(const TuningResult& result, const TuningFile& file, const Experiment& ex,
                      const fs::path& out) {
-  fs::create_directories(out);
+  make_directory(out);
   const Scenario& sc = ex.scenario();
   std::string text = detail::read_text(file.scenario, "scenario");
   const fs::path src_dir = file.scenario.parent_path();
@@ -431,7 +448,7 @@ fs::path write_tuned(const TuningResult& result, const TuningFile& file, const E
       std::string engine_path;
       const fs::path& original = sc.fpid_engines[0][g];
       if (auto e = engines.find(original); e != engines.end()) {
-        fs::create_directories(out / "rules");
+        make_directory(out / "rules");
         std::string desc = detail::read_text(original, "engine");
         const auto& o = e->second.spec().outputs[gain_output(e->second, gain_names[g])];
         for (const auto& t : o.terms) {

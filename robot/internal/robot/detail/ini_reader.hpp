@@ -45,7 +45,8 @@ class Reader {
                          bool at_value = true) const;
 
   std::string text(std::string_view section, std::string_view key, std::string fallback);
-  /// A finite number (fractions "a/b" allowed).
+  /// A finite number (fractions "a/b" allowed); a decimal beyond a double's range fails with "'V' is
+  /// out of range for a double (...)".
   double number(std::string_view section, std::string_view key, double fallback);
   double positive(std::string_view section, std::string_view key, double fallback);
   double non_negative(std::string_view section, std::string_view key, double fallback);
@@ -58,9 +59,15 @@ class Reader {
                                  std::vector<std::string> fallback);
   /// Numbers separated by blanks or commas (fractions allowed); `fallback` when absent.
   std::vector<double> numbers(std::string_view section, std::string_view key, std::vector<double> fallback);
+  /// `word`, one number of the value of `key` (fractions allowed): fails with "EXPECTED, found
+  /// 'word'", or "'word' is out of range for a double (...)".
+  double list_number(std::string_view section, std::string_view key, const std::string& word,
+                     const std::string& expected) const;
   /// The value (comment stripped), or nullopt.
   std::optional<std::string> value(std::string_view section, std::string_view key);
-  /// A file relative to this file's directory; must exist.
+  /// A file relative to this file's directory; must exist. Fails with the name as written and, when
+  /// relative, the absolute folder it was resolved against: "no such file '../paper/kp.ini'
+  /// (relative to /abs/dir)", or "'W' is a directory (relative to ...)".
   std::filesystem::path existing_file(std::string_view section, std::string_view key,
                                       const std::filesystem::path& fallback);
 

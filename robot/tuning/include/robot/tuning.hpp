@@ -95,8 +95,17 @@ struct TuningResult {
   double global_objective = 0.0;            ///< best J after the global stage
   double tuned_objective = 0.0;             ///< best J overall (≤ start_objective)
   unsigned evaluations = 0;                 ///< evaluations of J, the start included
-  std::string global_result, local_result;  ///< NLopt's return codes, as text
+  unsigned global_used = 0, local_used = 0; ///< evaluations of J of each stage
+  /// How each stage stopped, in words: NLopt's return code ("max evaluations reached", "xtol
+  /// reached (...)", "roundoff limited (...)", ...), "max evaluations reached (stopped at the
+  /// budget)" when the objective stopped a method that would overrun it, "skipped (no budget)".
+  std::string global_result, local_result;
 };
+
+/// `settings` with a budget of `evaluations` evaluations of J per controller, the start point
+/// included: the global and local stages share the rest in the proportion of their settings
+/// (all global when both are 0). `tune --evaluations N` and `--quick`.
+TuningSettings with_budget(TuningSettings settings, unsigned evaluations);
 
 /// Called after each evaluation with (evaluations so far, budget, best J so far).
 using TuningProgress = std::function<void(unsigned, unsigned, double)>;
