@@ -270,7 +270,7 @@ if(TARGET track)
   track_test(usage_unknown_case "-DARGS=--case|nominl" -DRC=2 "-DERR1=--case nominl: no such case" "-DERR2=did you mean 'nominal'")
   track_test(help_exit_status "-DARGS=--help" "-DOUT1=\nExit status: 0 success, 1 failure [^\n]*, 2 usage error")
   track_test(scenario_is_directory "-DARGS=--scenario|${data}" -DRC=1
-             "-DERR1=^track: error: cannot read scenario file '[^']*data': it is a directory\n$")
+             "-DERR1=data: error: cannot read scenario file '[^']*data': it is a directory\n$")
   track_test(scenario_missing_reason "-DARGS=--scenario|${work}/no_such.ini" -DRC=1
              "-DERR1=cannot read scenario file '[^']*no_such\\.ini': no such file")
   track_test(out_is_file "-DARGS=--out|${data}/kp_points.csv|--case|nominal|--controller|kanayama" -DRC=1
@@ -286,7 +286,7 @@ if(TARGET ensemble)
   ensemble_test(help_exit_status "-DARGS=--help" "-DOUT1=^ensemble: a Monte Carlo"
                 "-DOUT2=\nExit status: 0 success, 1 failure [^\n]*, 2 usage error")
   ensemble_test(config_is_directory "-DARGS=${data}" -DRC=1
-                "-DERR1=^ensemble: error: cannot read ensemble file '[^']*data': it is a directory\n$")
+                "-DERR1=data: error: cannot read ensemble file '[^']*data': it is a directory\n$")
   ensemble_test(config_missing_reason "-DARGS=${work}/no_such_ensemble.ini" -DRC=1
                 "-DERR1=cannot read ensemble file '[^']*no_such_ensemble\\.ini': no such file")
   ensemble_test(out_is_file "-DARGS=${data}/ensemble_small.ini|--out|${data}/kp_points.csv" -DRC=1
@@ -322,7 +322,8 @@ if(TARGET tune)
     add_test(NAME apps:tune_${name}
              COMMAND ${CMAKE_COMMAND} -DFUZZY=$<TARGET_FILE:tune> ${ARGN} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzy.cmake)
   endfunction()
-  tune_test(usage_unknown_option "-DARGS=--frob" -DRC=2 "-DERR1=^tune: error: The following argument")
+  tune_test(usage_unknown_option "-DARGS=${data}/tune_small.ini|--out|${work}/tune_usage|--frob" -DRC=2
+            "-DERR1=^tune: error: The following argument was not expected: --frob\nRun with --help")
   tune_test(usage_no_out "-DARGS=${data}/tune_small.ini" -DRC=2 "-DERR1=^tune: error: --out is required")
   tune_test(usage_evaluations_zero "-DARGS=${data}/tune_small.ini|--out|${work}/tune_usage|--evaluations|0" -DRC=2
             "-DERR1=^tune: error: --evaluations: 0 is not in \\[1, 10000000\\]" "-DNO_FILES=${work}/tune_usage")
@@ -331,7 +332,7 @@ if(TARGET tune)
   tune_test(help "-DARGS=--help" "-DOUT1=--quick" "-DOUT2=--evaluations N"
             "-DOUT3=\nExit status: 0 success, 1 failure [^\n]*, 2 usage error")
   tune_test(config_is_directory "-DARGS=${data}|--out|${work}/tune_dir" -DRC=1
-            "-DERR1=^tune: error: cannot read tuning file '[^']*data': it is a directory\n$")
+            "-DERR1=data: error: cannot read tuning file '[^']*data': it is a directory\n$")
   tune_test(out_is_file "-DARGS=${data}/tune_small.ini|--out|${data}/kp_points.csv" -DRC=1
             "-DERR1=^tune: error: cannot write output folder '[^']*kp_points\\.csv': it is a file\n$")
   # --quick: 21 evaluations (1 + 12 + 8, tune_small.ini's 6:4 split) on the first seed only; the summary

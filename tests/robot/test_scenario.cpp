@@ -68,10 +68,6 @@ TEST_CASE("every malformed scenario of the corpus gives its located error", "[ro
     } catch (const fuzzy::Error& e) {
       INFO(e.what());
       CHECK_THAT(e.message(), Catch::Contains(row.message));
-      if (row.line == 0) {  // an unreadable file: no position, the message names it
-        CHECK_THAT(e.message(), Catch::Contains("'" + std::string(FUZZYTRACK_DATA_DIR "/" + row.reported) + "'"));
-        continue;
-      }
       REQUIRE(e.location().has_value());
       CHECK(e.location()->file == FUZZYTRACK_DATA_DIR "/" + row.reported);
       CHECK(e.location()->line == row.line);
