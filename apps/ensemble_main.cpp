@@ -94,7 +94,8 @@ int run(int argc, char** argv, const Ranks& ranks) {
   app.add_flag("--no-plots", no_plots, "with --out: no gnuplot figure");
   app.add_flag("-q,--quiet", quiet, "no table, no progress");
   if (const auto rc = report::parse_command_line(
-          app, argc, argv, "failure (a bad ensemble, scenario or rule file, a diverged run, an output that cannot be written)",
+          app, argc, argv,
+          "failure (a bad ensemble, scenario or rule file, a diverged run, an output that cannot be written)",
           root))
     return *rc;
   if (FUZZYTRACK_IS_MPI && threads == 0) threads = 1;
@@ -134,8 +135,8 @@ int run(int argc, char** argv, const Ranks& ranks) {
 
     const unsigned used = threads ? threads : std::max(1u, std::thread::hardware_concurrency());
     if (!quiet)
-      std::fprintf(stderr, "%s: %zu runs in %.3f s (%d rank%s x %u thread%s)\n", program.c_str(), total, seconds,
-                   ranks.size, ranks.size > 1 ? "s" : "", used, used > 1 ? "s" : "");
+      std::fprintf(stderr, "%s: %zu runs in %.3f s (%d rank%s x %u thread%s)\n", program.c_str(), total,
+                   seconds, ranks.size, ranks.size > 1 ? "s" : "", used, used > 1 ? "s" : "");
     std::vector<report::Summary> summaries;
     for (std::size_t c = 0; c < ef.controllers.size(); ++c)
       summaries.push_back(robot::summarize(result.of(c)));
@@ -183,7 +184,8 @@ int main(int argc, char** argv) {
   try {
     rc = run(argc, argv, ranks);
   } catch (...) {  // setting up the options or writing an error message threw: still no abort
-    std::fputs(FUZZYTRACK_IS_MPI ? "ensemble_mpi: error: unexpected failure\n" : "ensemble: error: unexpected failure\n",
+    std::fputs(FUZZYTRACK_IS_MPI ? "ensemble_mpi: error: unexpected failure\n"
+                                 : "ensemble: error: unexpected failure\n",
                stderr);
   }
 #ifdef FUZZYTRACK_MPI

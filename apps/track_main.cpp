@@ -94,7 +94,8 @@ static int run(int argc, char** argv) {  // main without its last catch
   app.add_flag("--no-plots", no_plots, "with --out: write data only, no gnuplot figures");
   app.add_flag("-q,--quiet", quiet, "no tables, no progress (errors still go to stderr)");
   if (const auto rc = report::parse_command_line(
-          app, argc, argv, "failure (a bad scenario or rule file, a diverged run, an output that cannot be written)"))
+          app, argc, argv,
+          "failure (a bad scenario or rule file, a diverged run, an output that cannot be written)"))
     return *rc;
 
   try {

@@ -195,10 +195,11 @@ int run(int argc, char** argv) {
       if (!quiet) {
         std::cout << c << ": J(train) " << report::show(r.start_objective, "%.5g") << " -> "
                   << report::show(r.tuned_objective, "%.5g") << " in " << r.evaluations << " evaluations ("
-                  << report::show(seconds, "%.1f") << " s); wrote " << written.string() << "\n  stopped: global "
-                  << st.global_algorithm << " after " << r.global_used << " of " << st.global_evaluations
-                  << " evaluations: " << r.global_result << "; local " << st.local_algorithm << " after "
-                  << r.local_used << " of " << st.local_evaluations << ": " << r.local_result << "\n";
+                  << report::show(seconds, "%.1f") << " s); wrote " << written.string()
+                  << "\n  stopped: global " << st.global_algorithm << " after " << r.global_used << " of "
+                  << st.global_evaluations << " evaluations: " << r.global_result << "; local "
+                  << st.local_algorithm << " after " << r.local_used << " of " << st.local_evaluations << ": "
+                  << r.local_result << "\n";
         for (const auto& p : r.parameters)
           std::cout << "    " << report::pad(p.name, 22, false)
                     << report::pad(report::show(p.start, "%.5g"), 10, true) << " -> "

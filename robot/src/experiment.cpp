@@ -74,7 +74,8 @@ std::unique_ptr<TrackingController> Experiment::make_controller(std::string_view
   }
   if (name == "fpid")
     return std::make_unique<PidTrackingController>(
-        s.pid, std::array<GainScheduler, 3>{gain_scheduler(s, 0), gain_scheduler(s, 1), gain_scheduler(s, 2)});
+        s.pid,
+        std::array<GainScheduler, 3>{gain_scheduler(s, 0), gain_scheduler(s, 1), gain_scheduler(s, 2)});
   if (name == "flc") return std::make_unique<FuzzyPdController>(s.flc, engines_.at(s.flc_engine));
   const std::vector<std::string> known(controller_names.begin(), controller_names.end());
   throw ConfigError("unknown controller '" + std::string(name) + "'" + fuzzy::suggest(name, known));

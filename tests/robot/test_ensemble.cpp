@@ -259,8 +259,9 @@ TEST_CASE("ensemble files: keys read, bad input named by file, line and key", "[
   CHECK_THAT(error_of("[ensembel]\n"), Catch::Contains("needs a section [ensemble]"));
   CHECK_THROWS_AS(robot::load_ensemble_file(source_path("rules/robustness/no_such.ini")), fuzzy::Error);
   // out of range for a double, in a list and in the offsets
-  CHECK_THAT(error_of(head + "case = dist\nbias_v = 0.1 1e400\n"),
-             Catch::Contains("test.ini:4:10: error: [ensemble] bias_v: '1e400' is out of range for a double"));
+  CHECK_THAT(
+      error_of(head + "case = dist\nbias_v = 0.1 1e400\n"),
+      Catch::Contains("test.ini:4:10: error: [ensemble] bias_v: '1e400' is out of range for a double"));
   CHECK_THAT(error_of(head + "offsets = 0 0 1e-400\n"),
              Catch::Contains("[ensemble] offsets: '1e-400' is out of range for a double"));
   // a folder or a missing file, as the ensemble file or its scenario

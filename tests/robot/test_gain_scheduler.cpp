@@ -86,7 +86,8 @@ TEST_CASE("the gain factors at points with E != DE are the exact centroids of te
   }
 }
 
-TEST_CASE("a gain engine without rules, or whose output no rule concludes, gives a warning", "[robot][gain_scheduler]") {
+TEST_CASE("a gain engine without rules, or whose output no rule concludes, gives a warning",
+          "[robot][gain_scheduler]") {
   robot_test::TempDir dir;
   const std::string kp = robot_test::read_text(source_path("rules/paper/kp.ini"));
   // no rules: the factor is the output's default 2/3 at every step
@@ -95,8 +96,9 @@ TEST_CASE("a gain engine without rules, or whose output no rule concludes, gives
   auto empty = robot::FuzzyGainScheduler::from_files(dir / "kp.ini", source_path("rules/paper/ki.ini"),
                                                      source_path("rules/paper/kd.ini"));
   REQUIRE(empty.warnings().size() == 1);
-  CHECK_THAT(empty.warnings()[0], Catch::EndsWith("kp.ini: the engine has no rules: output 'kp' is its default "
-                                                  "0.666667 whatever the inputs"));
+  CHECK_THAT(empty.warnings()[0],
+             Catch::EndsWith("kp.ini: the engine has no rules: output 'kp' is its default "
+                             "0.666667 whatever the inputs"));
   CHECK(empty.factors(0.3, -0.7).kp == Approx(2.0 / 3.0).margin(1e-15));
 
   // a second output 'other' that every rule concludes, and none concludes kp
@@ -106,8 +108,10 @@ TEST_CASE("a gain engine without rules, or whose output no rule concludes, gives
   auto unconcluded = robot::FuzzyGainScheduler::from_files(dir / "kp2.ini", source_path("rules/paper/ki.ini"),
                                                            source_path("rules/paper/kd.ini"));
   REQUIRE(unconcluded.warnings().size() == 1);
-  CHECK_THAT(unconcluded.warnings()[0],
-             Catch::EndsWith("kp2.ini: no rule concludes the output 'kp': it is its default 0.666667 whatever the inputs"));
+  CHECK_THAT(
+      unconcluded.warnings()[0],
+      Catch::EndsWith(
+          "kp2.ini: no rule concludes the output 'kp': it is its default 0.666667 whatever the inputs"));
 
   // the shipped engines: no warning
   CHECK(shipped().warnings().empty());

@@ -120,19 +120,21 @@ TEST_CASE("repeated sections and keys, and INI syntax errors, are located errors
 
 TEST_CASE("a scenario file that is a folder or missing says so", "[robot][scenario]") {
   const auto folder = robot_test::source_path("rules/scenarios");
-  CHECK_THROWS_WITH(robot::load_scenario(folder),
-                    Catch::Contains("cannot read scenario file '" + folder.string() + "': it is a directory"));
+  CHECK_THROWS_WITH(robot::load_scenario(folder), Catch::Contains("cannot read scenario file '" +
+                                                                  folder.string() + "': it is a directory"));
   CHECK_THROWS_WITH(robot::load_scenario("/nonexistent/dir/s.ini"),
                     Catch::Contains("'/nonexistent/dir/s.ini': no such file"));
 }
 
-TEST_CASE("a relative path that does not resolve names the folder it was resolved against", "[robot][scenario]") {
+TEST_CASE("a relative path that does not resolve names the folder it was resolved against",
+          "[robot][scenario]") {
   // the shipped text copied elsewhere: its "../paper/kp.ini" no longer resolves
   robot_test::TempDir dir;
   const std::string text = robot_test::read_text(shipped);
   const std::string absolute = std::filesystem::absolute(dir.path()).lexically_normal().string();
-  CHECK_THROWS_WITH(robot::parse_scenario(text, dir / "copy.ini"),
-                    Catch::Contains("[fpid] kp: no such file '../paper/kp.ini' (relative to " + absolute + ")"));
+  CHECK_THROWS_WITH(
+      robot::parse_scenario(text, dir / "copy.ini"),
+      Catch::Contains("[fpid] kp: no such file '../paper/kp.ini' (relative to " + absolute + ")"));
   // a scenario named by a relative path: the folder is made absolute from the working directory
   const std::string cwd = (std::filesystem::current_path() / "copies").lexically_normal().string();
   CHECK_THROWS_WITH(robot::parse_scenario(text, "copies/copy.ini"),
@@ -151,7 +153,8 @@ TEST_CASE("a relative path that does not resolve names the folder it was resolve
 TEST_CASE("a number beyond a double's range is out of range, not 'not a number'", "[robot][scenario]") {
   expect_error("gp = 6.0", "gp = 1e400",
                "[pid x] gp: '1e400' is out of range for a double (its magnitude is above 1.8e308)");
-  expect_error("gp = 6.0", "gp = -1e400", "'-1e400' is out of range for a double (its magnitude is above 1.8e308)");
+  expect_error("gp = 6.0", "gp = -1e400",
+               "'-1e400' is out of range for a double (its magnitude is above 1.8e308)");
   expect_error("gp = 6.0", "gp = 1e-400",
                "'1e-400' is out of range for a double (its magnitude is below 4.9e-324 and it is not 0)");
   expect_error("gp = 6.0", "gp = 1/1e400", "'1/1e400' is out of range for a double");

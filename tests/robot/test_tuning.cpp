@@ -256,8 +256,9 @@ TEST_CASE("tuning files: bad input named by file, line and key", "[robot][tuning
   CHECK_THAT(error_of(good, "scenario = short.ini", "scenario = ../copied/short.ini"),
              Catch::Contains("[tuning] scenario: no such file '../copied/short.ini' (relative to " +
                              std::filesystem::absolute(dir.path()).lexically_normal().string() + ")"));
-  CHECK_THROWS_WITH(robot::load_tuning_file(dir.path()),
-                    Catch::Contains("cannot read tuning file '" + dir.path().string() + "': it is a directory"));
+  CHECK_THROWS_WITH(
+      robot::load_tuning_file(dir.path()),
+      Catch::Contains("cannot read tuning file '" + dir.path().string() + "': it is a directory"));
   // the shipped tuning file reads
   CHECK(robot::load_tuning_file(source_path("rules/robustness/tune.ini")).validation.seeds == 50);
 }

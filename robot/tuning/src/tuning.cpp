@@ -339,8 +339,9 @@ TuningResult tune(const Experiment& ex, const TuningFile& file, std::string_view
 TuningSettings with_budget(TuningSettings st, unsigned evaluations) {
   const unsigned rest = evaluations > 0 ? evaluations - 1 : 0;
   const unsigned long long both = std::uint64_t{st.global_evaluations} + st.local_evaluations;
-  const auto global = both == 0 ? rest
-                                : static_cast<unsigned>((std::uint64_t{rest} * st.global_evaluations + both / 2) / both);
+  const auto global =
+      both == 0 ? rest
+                : static_cast<unsigned>((std::uint64_t{rest} * st.global_evaluations + both / 2) / both);
   st.global_evaluations = global;
   st.local_evaluations = rest - global;
   return st;

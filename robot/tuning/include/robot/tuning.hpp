@@ -95,7 +95,7 @@ struct TuningResult {
   double global_objective = 0.0;            ///< best J after the global stage
   double tuned_objective = 0.0;             ///< best J overall (≤ start_objective)
   unsigned evaluations = 0;                 ///< evaluations of J, the start included
-  unsigned global_used = 0, local_used = 0; ///< evaluations of J of each stage
+  unsigned global_used = 0, local_used = 0;  ///< evaluations of J of each stage
   /// How each stage stopped, in words: NLopt's return code ("max evaluations reached", "xtol
   /// reached (...)", "roundoff limited (...)", ...), "max evaluations reached (stopped at the
   /// budget)" when the objective stopped a method that would overrun it, "skipped (no budget)".
