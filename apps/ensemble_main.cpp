@@ -80,10 +80,10 @@ int run(int argc, char** argv, const Ranks& ranks) {
   std::string file, out_dir;
   unsigned threads = 0;
   bool no_plots = false, quiet = false;
-  app.add_option("config", file,
+  app.add_option("FILE", file,
                  "ensemble file (INI, section [ensemble]); e.g. rules/robustness/ensemble.ini")
       ->required()
-      ->type_name("FILE");
+      ->type_name("INI");
   app.add_option("-o,--out", out_dir, "write ensemble.json, runs.csv and box plots (ensemble.png/.svg) here")
       ->type_name("DIR");
   app.add_option(

@@ -40,9 +40,9 @@ int run(int argc, char** argv) {
   std::vector<std::string> only;
   unsigned threads = 0, evaluations = 0;
   bool no_plots = false, quiet = false, quick = false;
-  app.add_option("config", file, "tuning file (INI: [tuning], [training], [validation])")
+  app.add_option("FILE", file, "tuning file (INI: [tuning], [training], [validation])")
       ->required()
-      ->type_name("FILE");
+      ->type_name("INI");
   app.add_option("-o,--out", out_dir, "write tuned_<controller>.ini, rules/, tuning.json, validation.md here")
       ->required()
       ->type_name("DIR");

@@ -280,7 +280,7 @@ if(TARGET track)
              "-DOUT1=metric +unit +fpid\n")
 endif()
 if(TARGET ensemble)
-  ensemble_test(usage_no_file "-DARGS=" -DRC=2 "-DERR1=^ensemble: error: config is required\nRun with --help")
+  ensemble_test(usage_no_file "-DARGS=" -DRC=2 "-DERR1=^ensemble: error: FILE is required\nRun with --help")
   ensemble_test(usage_threads_zero "-DARGS=${data}/ensemble_small.ini|-j|0" -DRC=2
                 "-DERR1=^ensemble: error: --threads: 0 is not in \\[1, 1024\\]")
   ensemble_test(help_exit_status "-DARGS=--help" "-DOUT1=^ensemble: a Monte Carlo"
@@ -311,7 +311,7 @@ if(TARGET ensemble)
                COMMAND ${CMAKE_COMMAND} -E env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
                        ${CMAKE_COMMAND} "-DFUZZY=${MPIEXEC_EXECUTABLE}"
                        "-DARGS=--oversubscribe|-np|2|$<TARGET_FILE:ensemble_mpi>" -DRC=2
-                       "-DERR1=^ensemble_mpi: error: config is required\nRun with --help for more information\.\n"
+                       "-DERR1=^ensemble_mpi: error: FILE is required\nRun with --help for more information\.\n"
                        -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzy.cmake)
       set_tests_properties(apps:ensemble_mpi_usage_no_file PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
     endif()
