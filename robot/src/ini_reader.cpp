@@ -256,9 +256,11 @@ fs::path Reader::existing_file(std::string_view section, std::string_view key, c
   std::error_code ec;
   if (fs::is_regular_file(p, ec)) return p;
   // the name as written, and for a relative one the folder it was resolved against
-  std::string where = given ? "" : " (the default)";
+  std::string where = given ? "" : "the default";
   if (written.is_relative())
-    where += " (relative to " + fs::absolute(file_, ec).parent_path().lexically_normal().string() + ")";
+    where += (where.empty() ? "" : ", ") + std::string("relative to ") +
+             fs::absolute(file_, ec).parent_path().lexically_normal().string();
+  if (!where.empty()) where = " (" + where + ")";
   if (fs::is_directory(p, ec)) fail(section, key, "'" + written.string() + "' is a directory" + where);
   fail(section, key, "no such file '" + written.string() + "'" + where);
 }

@@ -144,6 +144,11 @@ TEST_CASE("a relative path that does not resolve names the folder it was resolve
   CHECK_THROWS_WITH(robot::parse_scenario(edited_text, shipped),
                     Catch::StartsWith(shipped.string() + ":" + std::to_string(line) +
                                       ":6: error: [fpid] kp: no such file '/nonexistent/kp.ini'\n"));
+  // a default path (no key [fpid] kp): said so, with the folder
+  const std::string no_kp = edited("kp = ../paper/kp.ini", "").first;
+  CHECK_THROWS_WITH(robot::parse_scenario(no_kp, dir / "copy.ini"),
+                    Catch::Contains("[fpid] kp: no such file '../paper/kp.ini' (the default, relative to " +
+                                    absolute + ")"));
   // a folder where a file is expected
   expect_error("kp = ../paper/kp.ini", "kp = ../paper",
                "[fpid] kp: '../paper' is a directory (relative to " +
