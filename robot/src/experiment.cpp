@@ -34,12 +34,17 @@ Experiment::Experiment(Scenario scenario, std::map<std::filesystem::path, fuzzy:
   if (wants(scenario_, "flc")) load(scenario_.flc_engine);
   // Build each controller once, so that engines of the wrong shape are reported here.
   for (const auto& name : scenario_.controllers) (void)make_controller(name);
+  auto warn = [this](const std::vector<std::string>& ws) {
+    for (const auto& w : ws)
+      if (std::find(warnings_.begin(), warnings_.end(), w) == warnings_.end()) warnings_.push_back(w);
+  };
   if (wants(scenario_, "fpid"))
-    for (std::size_t c = 0; c < scenario_.fpid_engines.size(); ++c) {
-      const FuzzyGainScheduler scheduler = gain_scheduler(scenario_, c);
-      for (const auto& w : scheduler.warnings())
-        if (std::find(warnings_.begin(), warnings_.end(), w) == warnings_.end()) warnings_.push_back(w);
-    }
+    for (std::size_t c = 0; c < scenario_.fpid_engines.size(); ++c)
+      warn(gain_scheduler(scenario_, c).warnings());
+  if (wants(scenario_, "flc")) {
+    const fuzzy::Engine& flc = engines_.at(scenario_.flc_engine);
+    for (std::size_t o = 0; o < flc.output_count(); ++o) warn(constant_output_warnings(flc, o));
+  }
 
   // φ_r = atan2(ẏ_r, ẋ_r) needs v_r > 0 at every sample.
   const SimulationConfig& sim = scenario_.simulation;

@@ -83,3 +83,34 @@ TEST_CASE("in the dist case the F-PID's lap-2 position RMS is several times lowe
                             << ratio);
   CHECK(ratio > 3.0);
 }
+
+TEST_CASE("engines that answer their default whatever the inputs are warnings of the experiment",
+          "[robot][experiment]") {
+  robot_test::TempDir dir;
+  for (const char* name : {"kp", "flc"}) {  // the shipped descriptions with an empty rule file
+    std::string text = robot_test::read_text(source_path(std::string("rules/paper/") + name + ".ini"));
+    const std::string rules = std::string("rules = ") + name + ".rules";
+    text.replace(text.find(rules), rules.size(), "rules = empty.rules");
+    robot_test::write_text(dir / (std::string(name) + ".ini"), text);
+  }
+  robot_test::write_text(dir / "empty.rules", "# no rules\n");
+  std::string scenario = robot_test::read_text(source_path("rules/scenarios/paper.ini"));
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+           {"kp = ../paper/kp.ini", "kp = " + (dir / "kp.ini").string()},
+           {"ki = ../paper/ki.ini", "ki = " + source_path("rules/paper/ki.ini").string()},
+           {"kd = ../paper/kd.ini", "kd = " + source_path("rules/paper/kd.ini").string()},
+           {"engine = ../paper/flc.ini", "engine = " + (dir / "flc.ini").string()}}) {
+    const auto at = scenario.find(from);
+    REQUIRE(at != std::string::npos);
+    scenario.replace(at, from.size(), to);
+  }
+  const robot::Experiment ex(robot::parse_scenario(scenario, dir / "s.ini"));
+  // the K_P file once, although the three channels share it; then the FLC's
+  REQUIRE(ex.warnings().size() == 2);
+  CHECK(ex.warnings()[0] ==
+        (dir / "kp.ini").string() +
+            ": the engine has no rules: output 'kp' is its default 0.666667 whatever the inputs");
+  CHECK(ex.warnings()[1] == (dir / "flc.ini").string() +
+                                ": the engine has no rules: output 'u' is its default 0 whatever the inputs");
+  CHECK(shipped().warnings().empty());
+}

@@ -64,8 +64,9 @@ class Experiment {
   const Scenario& scenario() const noexcept { return scenario_; }
 
   /// What the loaded engines make suspicious but not wrong, each once: the F-PID's gain schedulers'
-  /// FuzzyGainScheduler::warnings (an engine without rules, an output no rule concludes). The
-  /// programs print them as "<program>: warning: ...".
+  /// FuzzyGainScheduler::warnings and constant_output_warnings of the FLC engine's outputs (an
+  /// engine without rules, an output no rule concludes). The programs print them as "<program>:
+  /// warning: ...".
   const std::vector<std::string>& warnings() const noexcept { return warnings_; }
 
  private:
