@@ -102,13 +102,15 @@ expect_in(${WORK}/ensemble/ensemble.gp "set ylabel 'IAE_p [m s]'" "set ylabel 'R
           "set ylabel 'RMS_phi_lap2 [mrad]'" "set ylabel 'TV_w [rad/s]'" "set ylabel 'E_fb [SI² s]'")
 expect_replot(${WORK}/ensemble ${WORK}/moved/ensemble .)
 
-# tune: its tuning.json holds the time, and its tuned scenarios name the rule files relative to
-# the folder, so only the figure and its data are compared.
+# tune: its tuning.json holds the time, so the figure, its data and the tuned scenarios are
+# compared; a tuned scenario names the shipped files outside the folder by absolute paths, so it
+# still loads after the folder is moved.
 if(TUNE)
   foreach(out tune deeper/folder/tune)
     run(${TUNE} ${DATA}/tune_small.ini --out ${WORK}/${out} --threads 2 -q)
     file(MAKE_DIRECTORY ${WORK}/figure/${out})
     file(COPY ${WORK}/${out}/boxplot ${WORK}/${out}/validation.gp ${WORK}/${out}/validation.png
+              ${WORK}/${out}/tuned_samson.ini ${WORK}/${out}/tuned_kanayama.ini
          DESTINATION ${WORK}/figure/${out})
   endforeach()
   expect_identical(${WORK}/figure/tune ${WORK}/figure/deeper/folder/tune)
@@ -116,4 +118,5 @@ if(TUNE)
   expect_in(${WORK}/tune/validation.gp "set xtics ('hand' 1, 'tuned' 2, 'hand' 3, 'tuned' 4)"
             "set label 'Samson' at first 1.5," "set ylabel 'MAX_p_lap2 [mm]'")
   expect_replot(${WORK}/tune ${WORK}/moved/tune .)
+  run(${TRACK} --scenario ${WORK}/moved/tune/tuned_samson.ini --case nominal -q)
 endif()

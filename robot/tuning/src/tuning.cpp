@@ -389,8 +389,14 @@ void make_directory(const fs::path& dir) {
   as_config_error([&] { fuzzy::make_output_directory(dir); });
 }
 
-std::string relative_to(const fs::path& target, const fs::path& dir) {
-  return fs::relative(fs::absolute(target), fs::absolute(dir)).generic_string();
+// How a file written into `dir` names `target`: relative when the target is inside `dir` (it moves
+// with the folder), else absolute (the folder can be moved or zipped without breaking the path, and
+// two runs into different folders write the same text).
+std::string path_from(const fs::path& target, const fs::path& dir) {
+  const fs::path t = fs::weakly_canonical(fs::absolute(target));
+  const fs::path rel = fs::relative(t, fs::weakly_canonical(fs::absolute(dir)));
+  const bool inside = !rel.empty() && *rel.begin() != "..";
+  return inside ? rel.generic_string() : t.generic_string();
 }
 
 }  // namespace
@@ -431,17 +437,17 @@ fs::path write_tuned(const TuningResult& result, const TuningFile& file, const E
   for (const auto& p : result.parameters)
     if (!p.term) text = set_ini_value(text, p.section, p.key, exact(p.value));
 
-  // every file path of the original, relative to the new location (the keys a scenario may hold)
+  // every file path of the original, as seen from the new location (the keys a scenario may hold)
   std::vector<std::pair<std::string, std::string>> path_keys{{"trajectory", "file"}, {"flc", "engine"}};
   for (const char* sec : {"fpid", "fpid x", "fpid y", "fpid phi"})
     for (const char* g : gain_names) path_keys.emplace_back(sec, g);
   for (const auto& [sec, key] : path_keys)
     if (const std::string w = ini_value(text, sec, key); !w.empty()) {
       const fs::path p = fs::path(w).is_relative() ? src_dir / w : fs::path(w);
-      text = set_ini_value(text, sec, key, relative_to(p, out));
+      text = set_ini_value(text, sec, key, path_from(p, out));
     }
   if (result.controller == "flc")
-    text = set_ini_value(text, "flc", "engine", relative_to(sc.flc_engine, out));
+    text = set_ini_value(text, "flc", "engine", path_from(sc.flc_engine, out));
   if (result.controller == "fpid") {
     const auto engines = tuned_engines(ex, result.parameters);
     for (std::size_t g = 0; g < 3; ++g) {
@@ -470,7 +476,7 @@ fs::path write_tuned(const TuningResult& result, const TuningFile& file, const E
         engine_path = "rules/" + name;
       }
       for (std::size_t c = 0; c < 3; ++c) {
-        const std::string path = engine_path.empty() ? relative_to(sc.fpid_engines[c][g], out) : engine_path;
+        const std::string path = engine_path.empty() ? path_from(sc.fpid_engines[c][g], out) : engine_path;
         if (c == 0) text = set_ini_value(text, "fpid", gain_names[g], path);
         text = set_ini_value(text, "fpid " + std::string(channel_names[c]), gain_names[g], path);
       }
