@@ -169,7 +169,7 @@ set_tests_properties(apps:eval_octave_demos PROPERTIES SKIP_REGULAR_EXPRESSION "
 
 # check: no rules, and an output that no rule concludes, are warnings
 fuzzy_cli_test(check_no_rules "-DARGS=check|${data}/no_rules.ini" "-DOUT1=rules: 0\nvalid, 1 warning\n"
-               "-DERR1=no_rules\\.ini: warning: engine 'no_rules' has no rules: every output is always its default \\[-Wno-rules\\]")
+               "-DERR1=no_rules\\.ini: warning: engine 'kp' has no rules: every output is always its default \\[-Wno-rules\\]")
 fuzzy_cli_test(check_no_rules_werror "-DARGS=check|--werror|${data}/no_rules.ini" -DRC=1 "-DERR1=-Wno-rules")
 fuzzy_cli_test(check_unconcluded_output "-DARGS=check|${data}/unconcluded_output.ini" "-DOUT1=valid, 1 warning\n"
                "-DERR1=unconcluded_output\\.ini:[0-9]+:[0-9]+: warning: output 'w' is concluded by no rule: it is always its default \\(0\\.5\\) \\[-Wunconcluded-output\\]")
