@@ -12,6 +12,7 @@
 
 #include "fuzzy/analysis.hpp"
 #include "fuzzy/error.hpp"
+#include "fuzzy/number.hpp"
 #include "fuzzy/fuzzy.hpp"
 
 namespace fuzzy_cli {
@@ -58,8 +59,8 @@ std::string refusal(const fuzzy::Engine& engine, std::size_t input, fuzzy::Statu
 
 std::string number_error(const std::string& what, std::string_view text, Number why) {
   if (why == Number::out_of_range) {
-    return "'" + printable(text) + "' for " + what +
-           " is out of range for a double (magnitudes from 4.9e-324 to 1.8e308, or 0)";
+    return "'" + printable(text) + "' for " + what + " is out of range for a double (" +
+           fuzzy::out_of_range_reason(text) + ")";
   }
   return "expected a number for " + what + ", found '" + printable(text) + "'";
 }

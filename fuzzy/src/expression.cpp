@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "fuzzy/error.hpp"
+#include "fuzzy/number.hpp"
 
 namespace fuzzy {
 namespace {
@@ -441,7 +442,7 @@ class Compiler {
     double value = 0.0;
     const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
     if (ec == std::errc::result_out_of_range)
-      fail(start, "number '" + std::string(token) + "' is out of the range of a double");
+      fail(start, "number " + out_of_range_message(token));
     if (ec != std::errc() || ptr != token.data() + token.size())
       fail(start, "malformed number '" + std::string(token) + "'");
     emit(op_constant, start, value);

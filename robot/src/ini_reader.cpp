@@ -1,6 +1,7 @@
 #include "robot/detail/ini_reader.hpp"
 
 #include <fuzzy/io/file.hpp>
+#include <fuzzy/number.hpp>
 
 #include <algorithm>
 #include <charconv>
@@ -126,41 +127,36 @@ std::string Reader::text(std::string_view section, std::string_view key, std::st
 
 namespace {
 
-// A number of the files: a decimal, or a fraction "a/b". `out_of_range` tells, for a decimal
-// beyond what a double holds, which way (value unset then).
+// A number of the files: a decimal (fuzzy::read_number), or a fraction "a/b". `out_of_range` is,
+// for a decimal beyond what a double holds, why (value unset then).
 struct ParsedNumber {
   std::optional<double> value;
-  const char* out_of_range = nullptr;
+  std::string out_of_range;
 };
 
 ParsedNumber parse_number(std::string_view s) {
   auto one = [](std::string_view t) -> ParsedNumber {
     double v = 0.0;
-    if (!t.empty() && t.front() == '+') t.remove_prefix(1);
-    const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
-    if (t.empty() || ptr != t.data() + t.size()) return {};
-    if (ec == std::errc::result_out_of_range) {
-      // from_chars leaves v unset: strtod tells an overflow (±HUGE_VAL) from an underflow
-      const double near = std::strtod(std::string(t).c_str(), nullptr);
-      return {std::nullopt, std::fabs(near) > 1.0 ? "its magnitude is above 1.8e308"
-                                                  : "its magnitude is below 4.9e-324 and it is not 0"};
+    switch (fuzzy::read_number(t, v)) {
+      case fuzzy::NumberText::ok: return {v, {}};
+      case fuzzy::NumberText::out_of_range: return {std::nullopt, fuzzy::out_of_range_reason(t)};
+      case fuzzy::NumberText::invalid: break;
     }
-    if (ec != std::errc{}) return {};
-    return {v};
+    return {};
   };
   if (const auto slash = s.find('/'); slash != std::string_view::npos) {  // "2/3"
     const ParsedNumber a = one(trim(s.substr(0, slash)));
     const ParsedNumber b = one(trim(s.substr(slash + 1)));
-    if (a.out_of_range) return a;
-    if (b.out_of_range) return b;
+    if (!a.out_of_range.empty()) return a;
+    if (!b.out_of_range.empty()) return b;
     if (!a.value || !b.value || *b.value == 0.0) return {};
-    return {*a.value / *b.value};
+    return {*a.value / *b.value, {}};
   }
   return one(s);
 }
 
 // "'V' is out of range for a double (REASON)".
-std::string out_of_range(const std::string& v, const char* reason) {
+std::string out_of_range(const std::string& v, const std::string& reason) {
   return "'" + v + "' is out of range for a double (" + reason + ")";
 }
 
@@ -179,7 +175,7 @@ double Reader::number(std::string_view section, std::string_view key, double fal
   if (!has(section, key)) return fallback;
   const std::string& v = entry(section, key)->value;
   const ParsedNumber parsed = parse_number(v);
-  if (parsed.out_of_range) fail(section, key, out_of_range(v, parsed.out_of_range));
+  if (!parsed.out_of_range.empty()) fail(section, key, out_of_range(v, parsed.out_of_range));
   if (!parsed.value) fail(section, key, "expected a number, found '" + v + "'");
   if (!std::isfinite(*parsed.value)) fail(section, key, "expected a finite number, found '" + v + "'");
   return *parsed.value;
@@ -237,7 +233,7 @@ std::vector<double> Reader::numbers(std::string_view section, std::string_view k
 double Reader::list_number(std::string_view section, std::string_view key, const std::string& word,
                            const std::string& expected) const {
   const ParsedNumber parsed = parse_number(word);
-  if (parsed.out_of_range) fail(section, key, out_of_range(word, parsed.out_of_range));
+  if (!parsed.out_of_range.empty()) fail(section, key, out_of_range(word, parsed.out_of_range));
   if (!parsed.value || !std::isfinite(*parsed.value)) fail(section, key, expected + ", found '" + word + "'");
   return *parsed.value;
 }

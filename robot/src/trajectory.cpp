@@ -1,10 +1,10 @@
 #include "robot/trajectory.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <fuzzy/error.hpp>
 #include <fuzzy/io/file.hpp>
+#include <fuzzy/number.hpp>
 #include <sstream>
 #include <numbers>
 #include <stdexcept>
@@ -135,27 +135,33 @@ WaypointSpline WaypointSpline::from_csv(const std::filesystem::path& file) {
     std::vector<double> fields;
     bool numeric = true;
     int bad_column = 0;
+    std::string too_big;  // the first number beyond a double's range
     std::size_t pos = 0;
     while (pos < body.size()) {
       pos = body.find_first_not_of(' ', pos);
       if (pos == std::string::npos) break;
       const std::size_t end = std::min(body.find(' ', pos), body.size());
       double v = 0.0;
-      const auto [ptr, ec] = std::from_chars(body.data() + pos, body.data() + end, v);
-      if (ec != std::errc{} || ptr != body.data() + end) {
-        if (numeric) bad_column = static_cast<int>(pos) + 1;
+      const std::string_view word(body.data() + pos, end - pos);
+      const fuzzy::NumberText read = fuzzy::read_number(word, v);
+      if (read != fuzzy::NumberText::ok || !std::isfinite(v)) {
+        if (numeric) {
+          bad_column = static_cast<int>(pos) + 1;
+          if (read == fuzzy::NumberText::out_of_range) too_big = word;
+        }
         numeric = false;
       }
       fields.push_back(v);
       pos = end;
     }
     if (fields.empty()) continue;
-    if (!numeric && !seen_data && t.empty()) {  // one header line is allowed
+    if (!numeric && too_big.empty() && !seen_data && t.empty()) {  // one header line is allowed
       seen_data = true;
       continue;
     }
     seen_data = true;
     const fuzzy::SourceLocation where{file.string(), number, numeric ? 1 : bad_column, line};
+    if (!too_big.empty()) throw ConfigError(fuzzy::out_of_range_message(too_big), where);
     if (!numeric) throw ConfigError("expected numbers 't, x, y'", where);
     if (fields.size() != 3)
       throw ConfigError("expected 3 values 't, x, y', found " + std::to_string(fields.size()), where);

@@ -193,7 +193,7 @@ TEST_CASE("expression: errors carry the column", "[expression]") {
   expect_error("1.5e", 1, "exponent has no digits");
   expect_error("2x", 1, "malformed number '2x'");
   expect_error("1.2.3", 1, "malformed number");
-  expect_error("1e400", 1, "out of the range");
+  expect_error("1e400", 1, "out of range for a double (its magnitude is above 1.8e308)");
   expect_error("x $ 1", 3, "expected an operator");
   expect_error("x * ", 5, "found the end");
   expect_error("and 1", 1, "expected an operand");

@@ -1148,7 +1148,7 @@ TEST_CASE("fcl: malformed inputs name the line and column", "[fcl]") {
       {replaced(g, "  x : REAL;", "  x : BOOL;"), 3, 7, "unsupported type 'BOOL' (fuzzy variables are REAL)"},
       // a numeral beyond a double is said so (from_chars: result_out_of_range)
       {replaced(g, "RANGE := (0 .. 1);", "RANGE := (0 .. 1e999);"), 9, 18,
-       "the upper end of the range: '1e999' is out of the range of a double"},
+       "the upper end of the range: '1e999' is out of range for a double (its magnitude is above 1.8e308)"},
   };
   for (const Case& c : cases) {
     INFO(c.text);

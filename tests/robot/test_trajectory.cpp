@@ -1,7 +1,9 @@
 // Tests of robot/trajectory.hpp: the reference velocities against finite differences of the path.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <fuzzy/error.hpp>
 #include <sstream>
+#include <string>
 
 #include "robot/tracking_error.hpp"
 #include "robot/trajectory.hpp"
@@ -62,4 +64,23 @@ TEST_CASE("w_r equals the finite-difference derivative of phi_r (corrected Eq. 6
   CHECK(vmax == Approx(0.3278).margin(5e-5));
   CHECK(wmin == Approx(-1.2213).margin(5e-5));
   CHECK(wmax == Approx(1.2213).margin(5e-5));
+}
+
+TEST_CASE("a waypoint file's bad numbers are located, out-of-range ones said so", "[robot][trajectory]") {
+  robot_test::TempDir dir;
+  auto error_of = [&](const std::string& text) {
+    robot_test::write_text(dir / "w.csv", text);
+    try {
+      (void)robot::WaypointSpline::from_csv(dir / "w.csv");
+    } catch (const fuzzy::Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  CHECK_THAT(error_of("t, x, y\n0, 0, 0\n1, 1e400, 0\n2, 0, 0\n"),
+             Catch::Contains("w.csv:3:4: error: '1e400' is out of range for a double (its magnitude is above 1.8e308)"));
+  // not taken for the header line
+  CHECK_THAT(error_of("0, 1e-400, 0\n1, 0, 0\n"), Catch::Contains("w.csv:1:4: error: '1e-400' is out of range"));
+  CHECK_THAT(error_of("t, x, y\n0, 0, 0\n1, nan, 0\n"), Catch::Contains("w.csv:3:4: error: expected numbers 't, x, y'"));
+  CHECK_THAT(error_of("t, x, y\n0, 0, 0\n1, 2, 0\n"), Catch::Equals("no error"));
 }

@@ -18,4 +18,12 @@ enum class NumberText { ok, invalid, out_of_range };
 /// its smallest magnitude (1e-400); `out` is set only when ok.
 NumberText read_number(std::string_view s, double& out) noexcept;
 
+/// Why `text`, a decimal read_number found out_of_range, is: "its magnitude is above 1.8e308" or
+/// "its magnitude is below 4.9e-324 and it is not 0".
+std::string out_of_range_reason(std::string_view text);
+
+/// The one message of every reader for such a number: "'1e400' is out of range for a double (its
+/// magnitude is above 1.8e308)".
+std::string out_of_range_message(std::string_view text);
+
 }  // namespace fuzzy

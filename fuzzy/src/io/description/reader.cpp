@@ -41,6 +41,7 @@
 #include "fuzzy/error.hpp"
 #include "fuzzy/membership.hpp"
 #include "fuzzy/rule_parser.hpp"
+#include "fuzzy/number.hpp"
 #include "fuzzy/variable.hpp"
 
 namespace fuzzy {
@@ -87,7 +88,7 @@ bool parse_number(std::string_view s, double& out, std::string& why) {
     return true;
   }
   if (const lex::Number n = lex::decimal(s, out); n != lex::Number::ok) {
-    why = n == lex::Number::out_of_range ? "'" + std::string(s) + "' is out of range for a double"
+    why = n == lex::Number::out_of_range ? out_of_range_message(s)
                                          : "expected a number, found '" + std::string(s) + "'";
     return false;
   }

@@ -122,7 +122,7 @@ class Reader {
     const lex::Number n = t.kind == Token::Kind::number || t.kind == Token::Kind::word ? lex::number(t.text, v)
                                                                                       : lex::Number::invalid;
     if (n == lex::Number::out_of_range)
-      lex_.fail(t, std::string(what) + ": '" + std::string(t.text) + "' is out of the range of a double");
+      lex_.fail(t, std::string(what) + ": " + out_of_range_message(t.text));
     if (n != lex::Number::ok) lex_.fail(t, "expected " + std::string(what) + " (a number), found " + describe(t));
     if (std::isnan(v) && !nan_allowed) lex_.fail(t, "NaN is not allowed as " + std::string(what));
     return v;

@@ -109,7 +109,7 @@ class Reader {
     const lex::Number n = lex::decimal(token, v);
     if (n == lex::Number::ok) return v;
     if (n == lex::Number::out_of_range)
-      throw error(line, column, what + ": '" + std::string(token) + "' is out of the range of a double");
+      throw error(line, column, what + ": " + out_of_range_message(token));
     if (lex::special_number(token, v) && std::isnan(v)) throw error(line, column, "NaN is not allowed as " + what);
     if (lex::special_number(token, v)) {
       if (allow_infinite) return v;

@@ -276,7 +276,7 @@ class Reader {
     const std::optional<double> v = to_double(w.text, overflow);
     const std::size_t col = l.value_col + w.offset;
     if (overflow)
-      fail(l, col, std::string(what) + ": '" + std::string(w.text) + "' is out of the range of a double");
+      fail(l, col, std::string(what) + ": " + out_of_range_message(w.text));
     if (!v)
       fail(l, col, "expected a number for " + std::string(what) + ", found '" + std::string(w.text) + "'");
     if (std::isnan(*v) && !allow_nan) fail(l, col, std::string(what) + " must not be NaN");
