@@ -378,10 +378,6 @@ static int run(int argc, char** argv) {  // main without its last catch
       "fuzzy"};
   app.set_version_flag("--version", version);
   app.require_subcommand(1);
-  // The parser's messages read like the others: "fuzzy: error: ..." (exit code 2).
-  app.failure_message([](const CLI::App*, const CLI::Error& e) {
-    return "fuzzy: error: " + std::string(e.what()) + "\nRun with --help for more information.\n";
-  });
 
   std::string engine_path;
   std::string compat;
@@ -468,12 +464,10 @@ static int run(int argc, char** argv) {  // main without its last catch
       return 2;
     }
   }
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int rc = app.exit(e);
-    return rc == 0 ? 0 : 2;
-  }
+  // The parser's messages read like the others' ("fuzzy: error: ..."); --help states the exit status.
+  if (const auto rc = report::parse_command_line(app, argc, argv,
+                                                 "an error in the engine, the data or a file (also a NaN input)"))
+    return *rc;
 
   try {
     if (eval->parsed()) return run_eval(engine_path, csv_path, compat, resolution);

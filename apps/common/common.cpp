@@ -83,8 +83,12 @@ std::string exit_status_help(std::string_view failure) {
 
 std::optional<int> parse_command_line(CLI::App& app, int argc, const char* const* argv,
                                       std::string_view failure, bool print) {
-  const std::string footer = app.get_footer();
-  app.footer(footer.empty() ? exit_status_help(failure) : footer + "\n" + exit_status_help(failure));
+  auto add_footer = [&](CLI::App& a) {
+    const std::string footer = a.get_footer();
+    a.footer(footer.empty() ? exit_status_help(failure) : footer + "\n" + exit_status_help(failure));
+  };
+  add_footer(app);
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) add_footer(*sub);
   app.failure_message([](const CLI::App* a, const CLI::Error& e) {
     return a->get_name() + ": error: " + e.what() + "\nRun with --help for more information.\n";
   });
