@@ -10,8 +10,6 @@
 ///     fuzzy compile rules/paper/kp.ini --grid 33 --out kp_table.h   # certified C lookup table
 ///
 /// Exit codes: 0 success, 1 error (engine, data, I/O; or warnings with check --werror), 2 usage.
-#include <unistd.h>
-
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <charconv>
@@ -19,12 +17,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <limits>
 #include <map>
 #include <optional>
-#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -194,50 +190,6 @@ int run_explain(const std::string& engine_path, const std::vector<std::string>& 
 // ------------------------------------------------------------------------------------------------
 // surface
 
-using report::shell_quote;
-
-std::optional<fs::path> find_in_path(const std::string& program) {
-  const char* path = std::getenv("PATH");
-  if (path == nullptr) return std::nullopt;
-  std::stringstream dirs(path);
-  std::string dir;
-  while (std::getline(dirs, dir, ':')) {
-    if (dir.empty()) continue;
-    const fs::path candidate = fs::path(dir) / program;
-    std::error_code ec;
-    if (fs::is_regular_file(candidate, ec) && ::access(candidate.c_str(), X_OK) == 0) return candidate;
-  }
-  return std::nullopt;
-}
-
-fuzzy::PlotTerminals gnuplot_terminals(const fs::path& gnuplot) {
-  fuzzy::PlotTerminals t;
-  const std::string cmd = shell_quote(gnuplot.string()) + " -e 'set terminal' 2>&1 </dev/null";
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (p == nullptr) return t;
-  std::string listing;
-  char buf[4096];
-  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) listing.append(buf, n);
-  ::pclose(p);
-  std::set<std::string> names;
-  std::istringstream lines(listing);
-  std::string line;
-  while (std::getline(lines, line)) {
-    std::istringstream words(line);
-    std::string first;
-    if (words >> first) names.insert(first);
-  }
-  t.png = names.count("pngcairo") ? "pngcairo" : names.count("png") ? "png" : "";
-  t.svg = names.count("svg") > 0;
-  return t;
-}
-
-void write_file(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  if (!out) throw fuzzy::Error("cannot write '" + path.string() + "'");
-}
-
 int run_surface(const std::string& engine_path, int grid, const std::string& out_dir) {
   const fuzzy::Engine engine = load_any(engine_path);
   const fuzzy::Surface s = fuzzy::sample_surface(engine, grid);
@@ -251,18 +203,17 @@ int run_surface(const std::string& engine_path, int grid, const std::string& out
     return 0;
   }
   const fs::path dir(out_dir);
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw fuzzy::Error("cannot create directory '" + out_dir + "': " + ec.message());
-  write_file(dir / "surface.csv", csv);
+  fuzzy::make_output_directory(dir);
+  fuzzy::write_text_file(dir / "surface.csv", csv);
   std::cout << "wrote " << (dir / "surface.csv").string() << "\n";
 
-  const std::optional<fs::path> gnuplot = find_in_path("gnuplot");
-  if (!gnuplot) {
+  bool has_svg = false;
+  const std::optional<std::string> png = report::gnuplot_png_terminal(has_svg);
+  if (!png) {
     std::cerr << "fuzzy: warning: gnuplot not found in PATH: wrote the CSV only (apt-get install gnuplot)\n";
     return 0;
   }
-  const fuzzy::PlotTerminals terminals = gnuplot_terminals(*gnuplot);
+  const fuzzy::PlotTerminals terminals{*png, has_svg};
   if (terminals.png.empty() && !terminals.svg) {
     std::cerr
         << "fuzzy: warning: gnuplot has neither a png nor an svg terminal: wrote the CSV and scripts only\n";
@@ -281,10 +232,10 @@ int run_surface(const std::string& engine_path, int grid, const std::string& out
   for (const auto& v : spec.outputs) add_terms(v);
   int failures = 0;
   for (const auto& [stem, text] : scripts) {
-    write_file(dir / (stem + ".gp"), text);
+    fuzzy::write_text_file(dir / (stem + ".gp"), text);
     if (terminals.png.empty() && !terminals.svg) continue;
     std::string log;
-    if (!report::run_gnuplot(dir / (stem + ".gp"), log, *gnuplot)) {
+    if (!report::run_gnuplot(dir / (stem + ".gp"), log)) {
       std::cerr << "fuzzy: warning: gnuplot failed on " << (dir / (stem + ".gp")).string() << "\n";
       ++failures;
       continue;
@@ -306,10 +257,7 @@ int run_convert(const std::string& in, const std::string& out) {
   } catch (const fuzzy::Error& e) {
     throw e.at(fuzzy::SourceLocation{in, 0, 0, {}});
   }
-  const fs::path dir = fs::path(out).parent_path();
-  std::error_code ec;
-  if (!dir.empty()) fs::create_directories(dir, ec);
-  if (ec) throw fuzzy::Error("cannot create directory '" + dir.string() + "': " + ec.message());
+  if (const fs::path dir = fs::path(out).parent_path(); !dir.empty()) fuzzy::make_output_directory(dir);
   for (const std::string& file : fuzzy::write_any_engine(spec, out)) std::cout << "wrote " << file << "\n";
   return 0;
 }
@@ -363,7 +311,7 @@ int run_compile(const std::string& engine_path, const std::string& output, const
     std::cout << header;
     return 0;
   }
-  write_file(out, header);
+  fuzzy::write_text_file(out, header);
   std::cout << "wrote " << out << "\n";
   return 0;
 }
