@@ -145,8 +145,8 @@ ParsedNumber parse_number(std::string_view s) {
     return {};
   };
   if (const auto slash = s.find('/'); slash != std::string_view::npos) {  // "2/3"
-    const ParsedNumber a = one(trim(s.substr(0, slash)));
-    const ParsedNumber b = one(trim(s.substr(slash + 1)));
+    ParsedNumber a = one(trim(s.substr(0, slash)));
+    ParsedNumber b = one(trim(s.substr(slash + 1)));
     if (!a.out_of_range.empty()) return a;
     if (!b.out_of_range.empty()) return b;
     if (!a.value || !b.value || *b.value == 0.0) return {};
@@ -248,7 +248,7 @@ fs::path Reader::existing_file(std::string_view section, std::string_view key, c
   const bool given = has(section, key);
   if (given) written = entry(section, key)->value;
   if (written.empty()) fail(section, key, "expected a file name", false);
-  const fs::path p = (written.is_relative() ? file_.parent_path() / written : written).lexically_normal();
+  fs::path p = (written.is_relative() ? file_.parent_path() / written : written).lexically_normal();
   std::error_code ec;
   if (fs::is_regular_file(p, ec)) return p;
   // the name as written, and for a relative one the folder it was resolved against
