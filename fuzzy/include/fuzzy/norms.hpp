@@ -51,6 +51,14 @@ inline double apply(TNorm t, double a, double b) noexcept {
   return std::min(a, b);
 }
 
+/// A term's membership `mu` implied by a rule's degree: apply(t, mu, degree), except that
+/// Einstein's formula, a t-norm on [0, 1] with a pole beyond it (a + b − a·b = 2), takes a degree
+/// above 1 (from unbounded_sum) as 1; fuzzylite gives NaN or negative memberships there.
+inline double implicate(TNorm t, double mu, double degree) noexcept {
+  if (t == TNorm::einstein && degree > 1.0) degree = 1.0;
+  return apply(t, mu, degree);
+}
+
 inline double apply(SNorm s, double a, double b) noexcept {
   switch (s) {
     case SNorm::maximum: return std::max(a, b);

@@ -54,7 +54,7 @@ void Engine::Impl::walk_adaptive(std::size_t o, Ws& ws, std::size_t n, Visitor& 
   np = sort_unique(P, np);
   auto f = [&](double z) { return aggregated(o, ws, n, z); };
   auto set = [&](std::size_t k, double z) {
-    return apply(outputs[o].implication, slot_membership(slots[ws.act_slot_[k]], z), ws.act_degree_[k]);
+    return implicate(outputs[o].implication, slot_membership(slots[ws.act_slot_[k]], z), ws.act_degree_[k]);
   };
   // Kinks: bracket sign changes on 16 samples per initial interval, then bisect.
   const bool clip = outputs[o].implication == TNorm::minimum;

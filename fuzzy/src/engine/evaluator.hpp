@@ -167,7 +167,7 @@ struct Engine::Impl : detail::Plan {
     double acc = 0.0;
     for (std::size_t k = 0; k < n; ++k) {
       const double mu = slot_membership(slots[ws.act_slot_[k]], z);
-      acc = apply(oi.aggregation, acc, apply(oi.implication, mu, ws.act_degree_[k]));
+      acc = apply(oi.aggregation, acc, implicate(oi.implication, mu, ws.act_degree_[k]));
     }
     return acc;
   }
