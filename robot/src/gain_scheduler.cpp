@@ -77,9 +77,13 @@ double FuzzyGainScheduler::Gain::operator()(double E, double DE) noexcept {
 
 FuzzyGainScheduler::FuzzyGainScheduler(const fuzzy::Engine& kp, const fuzzy::Engine& ki,
                                        const fuzzy::Engine& kd)
-    : gains_{Gain(kp, "kp"), Gain(ki, "ki"), Gain(kd, "kd")} {
+    : gains_{Gain(kp, "kp"), Gain(ki, "ki"), Gain(kd, "kd")} {}
+
+std::vector<std::string> FuzzyGainScheduler::warnings() const {
+  std::vector<std::string> out;
   for (const auto& g : gains_)
-    for (auto& w : constant_output_warnings(g.engine, g.output_index)) warnings_.push_back(std::move(w));
+    for (auto& w : constant_output_warnings(g.engine, g.output_index)) out.push_back(std::move(w));
+  return out;
 }
 
 FuzzyGainScheduler FuzzyGainScheduler::from_files(const std::filesystem::path& kp,

@@ -51,8 +51,9 @@ class FuzzyGainScheduler {
 
   /// What makes a factor constant: constant_output_warnings of each engine, K_P's first. The
   /// scheduler still runs (the factor is the output's default); the programs print these as
-  /// "<program>: warning: ..." (robot::Experiment::warnings).
-  const std::vector<std::string>& warnings() const noexcept { return warnings_; }
+  /// "<program>: warning: ..." (robot::Experiment::warnings). Computed when asked, so that the
+  /// schedulers built for every run of an ensemble do not pay for it.
+  std::vector<std::string> warnings() const;
 
  private:
   struct Gain {
@@ -64,7 +65,6 @@ class FuzzyGainScheduler {
     std::vector<double> in, out;  // sized once
   };
   std::array<Gain, 3> gains_;
-  std::vector<std::string> warnings_;
 };
 
 /// Either scheduler, as a value.
