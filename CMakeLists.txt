@@ -22,6 +22,27 @@ option(FUZZYTRACK_BUILD_BENCH "Build the benchmarks" ${FUZZYTRACK_TOP_LEVEL})
 option(FUZZYTRACK_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang; docs/reliability.md)" OFF)
 option(FUZZYTRACK_INSTALL "Generate the install target" ${FUZZYTRACK_TOP_LEVEL})
 
+# The Python module (python/, docs/python.md): on by default when the system's Python 3 with NumPy
+# and pybind11 (Debian's python3-dev, python3-numpy, pybind11-dev) are found. The system interpreter
+# comes first, before any other python3 on PATH (pyenv, a virtualenv): python3-numpy belongs to it.
+# -DPython3_EXECUTABLE=... picks another.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module NumPy QUIET)
+if(Python3_FOUND)
+  find_package(pybind11 2.6 CONFIG QUIET)
+endif()
+set(fuzzytrack_python_default OFF)
+if(Python3_FOUND AND pybind11_FOUND AND FUZZYTRACK_TOP_LEVEL)
+  set(fuzzytrack_python_default ON)
+endif()
+option(FUZZYTRACK_BUILD_PYTHON "Build the Python module fuzzytrack (pybind11)" ${fuzzytrack_python_default})
+if(FUZZYTRACK_BUILD_PYTHON AND NOT (Python3_FOUND AND pybind11_FOUND))
+  message(FATAL_ERROR "FUZZYTRACK_BUILD_PYTHON needs Python 3 with NumPy and pybind11 "
+                      "(apt-get install python3-dev python3-numpy pybind11-dev)")
+endif()
+
 # Warnings through a build-only interface target: linked PRIVATE, never exported.
 add_library(fuzzytrack_warnings INTERFACE)
 # -Wno-restrict: GCC 12 reports false positives on std::string concatenation at -O2 (GCC PR 105329).
@@ -37,6 +58,9 @@ if(FUZZYTRACK_BUILD_ROBOT)
 endif()
 if(FUZZYTRACK_BUILD_APPS)
   add_subdirectory(apps)
+endif()
+if(FUZZYTRACK_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 if(FUZZYTRACK_BUILD_TESTS)
   enable_testing()

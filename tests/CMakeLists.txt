@@ -57,6 +57,11 @@ add_test(NAME check:skip_messages COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/che
                                           ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME check:file_sizes COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-limits.sh ${PROJECT_SOURCE_DIR})
 
+# The Python module's tests (pytest; tests/python/CMakeLists.txt).
+if(FUZZYTRACK_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+
 # The fuzz harnesses, replayed on their seeds and found crashes (tests/fuzz/CMakeLists.txt).
 add_subdirectory(fuzz)
 

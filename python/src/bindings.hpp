@@ -1,0 +1,15 @@
+#pragma once
+// The parts of the module fuzzytrack._core, one function per source file of python/src/.
+#include <pybind11/pybind11.h>
+
+namespace fuzzytrack_python {
+
+/// fuzzytrack.Error (file, line, column, message) and the translation of fuzzy::Error into it
+/// (errors.cpp).
+void bind_errors(pybind11::module_& m);
+/// Engine, load, loads (engine.cpp).
+void bind_engine(pybind11::module_& m);
+/// The submodule fuzzytrack._core.robot: Scenario, simulate (robot.cpp).
+void bind_robot(pybind11::module_& robot);
+
+}  // namespace fuzzytrack_python
