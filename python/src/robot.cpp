@@ -7,10 +7,12 @@
 #include <algorithm>
 #include <cstdint>
 #include <filesystem>
+#include <initializer_list>
 #include <memory>
 #include <optional>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -90,6 +92,11 @@ RobotResult simulate(const PyScenario& s, const std::string& controller, const s
   return RobotResult::from_run(s.experiment->run(c, controller, used ? seed : std::nullopt), sc, used);
 }
 
+/// d[key] = value for each pair: the numbers of a section, by their keys in the scenario file.
+void put(py::dict& d, std::initializer_list<std::pair<const char*, double>> numbers) {
+  for (const auto& [key, value] : numbers) d[key] = value;
+}
+
 py::dict case_settings(const robot::CaseConfig& c) {
   py::dict d;
   d["name"] = c.name;
@@ -98,16 +105,28 @@ py::dict case_settings(const robot::CaseConfig& c) {
       [&d](const auto& x) {
         using T = std::decay_t<decltype(x)>;
         if constexpr (std::is_same_v<T, robot::BiasNoise>) {
-          d["bias_v"] = x.bias[0]; d["bias_w"] = x.bias[1];
-          d["sigma_v"] = x.sigma[0]; d["sigma_w"] = x.sigma[1];
-          d["bound"] = x.bound; d["hold"] = x.hold; d["seed"] = x.seed;
+          put(d, {{"bias_v", x.bias[0]},
+                  {"bias_w", x.bias[1]},
+                  {"sigma_v", x.sigma[0]},
+                  {"sigma_w", x.sigma[1]},
+                  {"bound", x.bound}});
+          d["hold"] = x.hold;
+          d["seed"] = x.seed;
         } else if constexpr (std::is_same_v<T, robot::Sinusoid>) {
-          d["bias_v"] = x.bias[0]; d["bias_w"] = x.bias[1];
-          d["amplitude_v"] = x.amplitude[0]; d["amplitude_w"] = x.amplitude[1];
-          d["frequency"] = x.frequency; d["phase"] = x.phase; d["bound"] = x.bound;
+          put(d, {{"bias_v", x.bias[0]},
+                  {"bias_w", x.bias[1]},
+                  {"amplitude_v", x.amplitude[0]},
+                  {"amplitude_w", x.amplitude[1]},
+                  {"frequency", x.frequency},
+                  {"phase", x.phase},
+                  {"bound", x.bound}});
         } else if constexpr (std::is_same_v<T, robot::StepDisturbance>) {
-          d["time"] = x.time; d["before_v"] = x.before[0]; d["before_w"] = x.before[1];
-          d["after_v"] = x.after[0]; d["after_w"] = x.after[1]; d["bound"] = x.bound;
+          put(d, {{"time", x.time},
+                  {"before_v", x.before[0]},
+                  {"before_w", x.before[1]},
+                  {"after_v", x.after[0]},
+                  {"after_w", x.after[1]},
+                  {"bound", x.bound}});
         }
       },
       c.disturbance);
@@ -121,15 +140,21 @@ py::dict trajectory_settings(const robot::Trajectory& t) {
       [&d](const auto& x) {
         using T = std::decay_t<decltype(x)>;
         if constexpr (std::is_same_v<T, robot::Lemniscate>) {
-          d["center_x"] = x.center_x; d["center_y"] = x.center_y;
-          d["amplitude_x"] = x.amplitude_x; d["amplitude_y"] = x.amplitude_y; d["period"] = x.period;
+          put(d, {{"center_x", x.center_x},
+                  {"center_y", x.center_y},
+                  {"amplitude_x", x.amplitude_x},
+                  {"amplitude_y", x.amplitude_y},
+                  {"period", x.period}});
         } else if constexpr (std::is_same_v<T, robot::Circle>) {
-          d["center_x"] = x.center_x; d["center_y"] = x.center_y; d["radius"] = x.radius;
-          d["period"] = x.period; d["phase"] = x.phase;
+          put(d, {{"center_x", x.center_x},
+                  {"center_y", x.center_y},
+                  {"radius", x.radius},
+                  {"period", x.period},
+                  {"phase", x.phase}});
         } else if constexpr (std::is_same_v<T, robot::StraightLine>) {
-          d["x0"] = x.x0; d["y0"] = x.y0; d["heading"] = x.heading; d["speed"] = x.speed;
+          put(d, {{"x0", x.x0}, {"y0", x.y0}, {"heading", x.heading}, {"speed", x.speed}});
         } else {
-          d["start_time"] = x.start_time(); d["end_time"] = x.end_time();
+          put(d, {{"start_time", x.start_time()}, {"end_time", x.end_time()}});
         }
       },
       t.shape());
@@ -137,7 +162,8 @@ py::dict trajectory_settings(const robot::Trajectory& t) {
 }
 
 /// The reference at the times `t` (any shape): {"x", "y", "phi", "v", "w"} arrays of t's shape.
-py::dict reference(const PyScenario& s, const py::array_t<double, py::array::c_style | py::array::forcecast>& t) {
+py::dict reference(const PyScenario& s,
+                   const py::array_t<double, py::array::c_style | py::array::forcecast>& t) {
   const std::vector<py::ssize_t> shape(t.shape(), t.shape() + t.ndim());
   std::array<py::array_t<double>, 5> out{py::array_t<double>(shape), py::array_t<double>(shape),
                                          py::array_t<double>(shape), py::array_t<double>(shape),
@@ -168,10 +194,11 @@ py::dict reference(const PyScenario& s, const py::array_t<double, py::array::c_s
 void bind_robot(py::module_& robot) {
   robot.doc() = "The trajectory-tracking experiment of fuzzytrack's robot part (import fuzzytrack.robot).";
   bind_result(robot);
-  robot.attr("controller_names") = py::tuple(py::cast(std::vector<std::string>(
-      robot::controller_names.begin(), robot::controller_names.end())));
+  robot.attr("controller_names") = py::tuple(
+      py::cast(std::vector<std::string>(robot::controller_names.begin(), robot::controller_names.end())));
   py::list metric_names;
-  for (const auto& [name, value] : robot::named_metrics(robot::diverged_metrics())) metric_names.append(std::string(name));
+  for (const auto& [name, value] : robot::named_metrics(robot::diverged_metrics()))
+    metric_names.append(std::string(name));
   robot.attr("metric_names") = py::tuple(metric_names);
 
   py::class_<PyScenario>(robot, "Scenario", R"doc(
@@ -185,7 +212,8 @@ of the fuzzy controllers loaded.
 A bad file raises fuzzytrack.Error with .file, .line, .column (the position of the bad key or
 value) and .message, like the track program's "paper.ini:67:6: error: ..." messages.
 )doc")
-      .def(py::init([](const std::filesystem::path& path) { return make_scenario(robot::load_scenario(path)); }),
+      .def(py::init(
+               [](const std::filesystem::path& path) { return make_scenario(robot::load_scenario(path)); }),
            py::arg("path"),
            "Reads and validates the scenario file `path` (str or os.PathLike) and loads the rule files it "
            "names (relative to its folder). Raises fuzzytrack.Error on a bad scenario or rule file.")
@@ -198,8 +226,9 @@ value) and .message, like the track program's "paper.ini:67:6: error: ..." messa
           "A scenario from the text of a scenario file; `file` names it in error messages, gives the "
           "default name (its stem) and is the folder relative paths (rule files) are resolved against "
           "(default 'scenario.ini': the current directory).")
-      .def_property_readonly("name", [](const PyScenario& s) { return s.get().name; },
-                             "[scenario] name (default: the file's stem).")
+      .def_property_readonly(
+          "name", [](const PyScenario& s) { return s.get().name; },
+          "[scenario] name (default: the file's stem).")
       .def_property_readonly(
           "path", [](const PyScenario& s) { return s.get().file.string(); }, "The file it was read from.")
       .def_property_readonly(
@@ -208,7 +237,10 @@ value) and .message, like the track program's "paper.ini:67:6: error: ..." messa
       .def_property_readonly(
           "cases", [](const PyScenario& s) { return case_names(s.get()); }, "The case names, in run order.")
       .def(
-          "case", [](const PyScenario& s, const std::string& name) { return case_settings(find_case(s.get(), name)); },
+          "case",
+          [](const PyScenario& s, const std::string& name) {
+            return case_settings(find_case(s.get(), name));
+          },
           py::arg("name"),
           "The settings of case `name` as a dict with the keys of its [case NAME] section: 'name', "
           "'disturbance' (none, bias_noise, sinusoid, step) and that disturbance's numbers (bias_v, "
@@ -216,7 +248,8 @@ value) and .message, like the track program's "paper.ini:67:6: error: ..." messa
       .def_property_readonly(
           "step", [](const PyScenario& s) { return s.get().simulation.step; }, "Ts: the time step [s].")
       .def_property_readonly(
-          "horizon", [](const PyScenario& s) { return s.get().simulation.horizon; }, "T_end: the duration [s].")
+          "horizon", [](const PyScenario& s) { return s.get().simulation.horizon; },
+          "T_end: the duration [s].")
       .def_property_readonly(
           "steps", [](const PyScenario& s) { return robot::step_count(s.get().simulation); },
           "N = round(horizon/step): a completed run has N + 1 samples.")
@@ -233,9 +266,14 @@ value) and .message, like the track program's "paper.ini:67:6: error: ..." messa
           [](const PyScenario& s) {
             const auto& c = s.get().simulation;
             py::dict d;
-            d["step"] = c.step; d["horizon"] = c.horizon; d["max_position_error"] = c.max_position_error;
-            d["x0"] = c.initial[0]; d["y0"] = c.initial[1]; d["phi0"] = c.initial[2];
-            d["v_max"] = c.v_max; d["w_max"] = c.w_max;
+            put(d, {{"step", c.step},
+                    {"horizon", c.horizon},
+                    {"max_position_error", c.max_position_error},
+                    {"x0", c.initial[0]},
+                    {"y0", c.initial[1]},
+                    {"phi0", c.initial[2]},
+                    {"v_max", c.v_max},
+                    {"w_max", c.w_max}});
             return d;
           },
           "The [simulation] and [robot] numbers as a dict: step, horizon, max_position_error, x0, y0, "
@@ -245,8 +283,9 @@ value) and .message, like the track program's "paper.ini:67:6: error: ..." messa
           [](const PyScenario& s) {
             const auto& m = s.get().metrics;
             py::dict d;
-            d["steady_from"] = m.steady_from; d["settle_position"] = m.settle_position;
-            d["settle_heading"] = m.settle_heading;
+            put(d, {{"steady_from", m.steady_from},
+                    {"settle_position", m.settle_position},
+                    {"settle_heading", m.settle_heading}});
             return d;
           },
           "The [metrics] numbers as a dict: steady_from (start of the lap-2 window) [s], "
@@ -269,7 +308,8 @@ names raise ValueError with a suggestion. A run that diverges is returned with s
 'diverged', not raised. The run releases the GIL, so threads can simulate in parallel.
 )doc")
       .def(
-          "_check_controller", [](const PyScenario& s, const std::string& name) { check_controller(s.get(), name); },
+          "_check_controller",
+          [](const PyScenario& s, const std::string& name) { check_controller(s.get(), name); },
           py::arg("name"), "Raises the ValueError of simulate when `name` is not among .controllers.")
       .def("__repr__", [](const PyScenario& s) {
         const auto& sc = s.get();

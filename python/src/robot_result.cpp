@@ -52,9 +52,9 @@ constexpr std::size_t factor_column_count = 9;
 /// One record in robot::csv_columns(true) order.
 std::array<double, base_columns.size() + factor_column_count> record_values(const robot::StepRecord& r) {
   const auto& f = r.factors;
-  return {r.t,    r.q[0],  r.q[1], r.q[2], r.ref.x, r.ref.y, r.ref.phi, r.ref.v,  r.ref.w,
-          r.e.x,  r.e.y,   r.e.phi, r.v,   r.w,     r.v_ff,  r.w_ff,    r.d[0],   r.d[1],
-          f[0].kp, f[0].ki, f[0].kd, f[1].kp, f[1].ki, f[1].kd, f[2].kp, f[2].ki, f[2].kd};
+  return {r.t,     r.q[0],  r.q[1],  r.q[2],  r.ref.x, r.ref.y, r.ref.phi, r.ref.v, r.ref.w,
+          r.e.x,   r.e.y,   r.e.phi, r.v,     r.w,     r.v_ff,  r.w_ff,    r.d[0],  r.d[1],
+          f[0].kp, f[0].ki, f[0].kd, f[1].kp, f[1].ki, f[1].kd, f[2].kp,   f[2].ki, f[2].kd};
 }
 
 py::array read_only(py::array a) {
@@ -179,7 +179,8 @@ d_v, d_w and the gain factors hold NaN there, as in the CSV files of ``track --o
             return out;
           },
           "{column name: array} for every column, in .columns order (e.g. pandas.DataFrame(r.to_dict())).")
-      .def("__len__", [](const RobotResult& r) { return r.samples; }, "The number of samples.")
+      .def(
+          "__len__", [](const RobotResult& r) { return r.samples; }, "The number of samples.")
       .def_property_readonly(
           "metrics",
           [](const RobotResult& r) {
@@ -207,7 +208,8 @@ d_v, d_w and the gain factors hold NaN there, as in the CSV files of ``track --o
       .def_readonly("step", &RobotResult::step, "The time step Ts [s].")
       .def("__repr__", [](const RobotResult& r) {
         return "<fuzzytrack.robot.Result case='" + r.case_name + "' controller='" + r.controller +
-               "' status='" + (r.diverged ? "diverged" : "ok") + "' samples=" + std::to_string(r.samples) + ">";
+               "' status='" + (r.diverged ? "diverged" : "ok") + "' samples=" + std::to_string(r.samples) +
+               ">";
       });
 }
 
