@@ -58,8 +58,13 @@ def plot(out, scenario, runs):
         print("paper_experiment: matplotlib is not installed: no figures (the CSV files are written)",
               file=sys.stderr)
         return []
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    try:
+        matplotlib.use("Agg")  # no display needed
+        import matplotlib.pyplot as plt
+    except Exception as e:  # an installation that imports but cannot plot
+        print(f"paper_experiment: matplotlib does not load ({e}): no figures (the CSV files are written)",
+              file=sys.stderr)
+        return []
 
     written = []
     for case in dict.fromkeys(c for c, _ in runs):

@@ -59,10 +59,13 @@ void check_controller(const robot::Scenario& s, const std::string& name) {
   if (std::find(s.controllers.begin(), s.controllers.end(), name) != s.controllers.end()) return;
   const bool known = std::find(robot::controller_names.begin(), robot::controller_names.end(), name) !=
                      robot::controller_names.end();
-  if (known)
+  if (known) {
+    std::string runs;
+    for (const auto& c : s.controllers) runs += (runs.empty() ? "" : ", ") + c;
     throw py::value_error("controller '" + name + "' is not among the controllers of " + describe(s) +
-                          " (it runs " + py::str(py::cast(s.controllers)).cast<std::string>() +
-                          "; list it under [scenario] controllers)");
+                          " (it runs " + runs +
+                          "; list it under [scenario] controllers to load its rule files)");
+  }
   throw py::value_error("unknown controller '" + name + "' in " + describe(s) +
                         fuzzy::suggest(name, s.controllers));
 }

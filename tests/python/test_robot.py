@@ -4,10 +4,12 @@ classical RK4 and the exact arc of the unicycle, an independent NumPy implementa
 Kanayama loop and of the metrics' formulas (robot/include/robot/metrics.hpp), NumPy's own
 RandomState for the disturbance, and the values the spec publishes (docs/tracking.md)."""
 import configparser
+import importlib.util
 import math
 import subprocess
 import sys
 import threading
+import time
 
 import numpy as np
 import pytest
@@ -472,6 +474,31 @@ def test_threads_give_the_serial_results(paper, runs):
     assert all(parallel[k].metrics == runs[k].metrics for k in runs)
 
 
+def test_the_run_releases_the_gil(paper_path):
+    # a Python thread counts while another runs a 10-lap simulation: with the GIL held it could
+    # only count in the few switch intervals around the call
+    long = fr.Scenario.from_string(paper_path.read_text().replace("horizon = 60", "horizon = 600"), paper_path)
+    count, stop = [0], threading.Event()
+
+    def counter():
+        while not stop.is_set():
+            count[0] += 1
+
+    c = threading.Thread(target=counter)
+    c.start()
+    try:
+        start = count[0]
+        time.sleep(0.05)
+        rate = (count[0] - start) / 0.05  # increments per second with the GIL free
+        before = count[0]
+        long.simulate("fpid", "dist")
+        during = count[0] - before
+    finally:
+        stop.set()
+        c.join()
+    assert during > rate * 4 * sys.getswitchinterval()
+
+
 def test_metrics_table_has_every_metric_and_controller(runs, paper):
     text = fr.metrics_table(runs, "dist")
     lines = text.splitlines()
@@ -495,3 +522,7 @@ def test_the_example_runs_headless(tmp_path, source_dir):
     assert len(metrics) == 3
     header = (out / "nominal_fpid.csv").read_text().splitlines()[0]
     assert header.split(",") == BASE_COLUMNS + FACTOR_COLUMNS
+    if importlib.util.find_spec("matplotlib") is None:
+        assert "matplotlib is not installed" in r.stderr
+    else:
+        assert (out / "nominal_paths.png").exists() or "matplotlib does not load" in r.stderr
