@@ -102,7 +102,7 @@ def main(argv=None):
         print(f"paper_experiment: error: {e}", file=sys.stderr)
         return 1
     print(f"scenario {scenario.name} ({scenario.path}): {scenario.trajectory}, Ts = {scenario.step:g} s, "
-          f"T_end = {scenario.horizon:g} s\n")
+          f"T_end = {scenario.horizon:g} s, lap-2 window from {scenario.metrics_settings['steady_from']:g} s\n")
     for case in dict.fromkeys(c for c, _ in runs):
         print(fr.metrics_table(runs, case))
     diverged = [r for r in runs.values() if r.status != "ok"]
