@@ -316,8 +316,11 @@ names raise ValueError with a suggestion. A run that diverges is returned with s
           py::arg("name"), "Raises the ValueError of simulate when `name` is not among .controllers.")
       .def("__repr__", [](const PyScenario& s) {
         const auto& sc = s.get();
-        return "<fuzzytrack.robot.Scenario " + describe(sc) + ": " + std::to_string(sc.cases.size()) +
-               " cases, " + std::to_string(sc.controllers.size()) + " controllers>";
+        auto count = [](std::size_t n, const char* what) {
+          return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+        };
+        return "<fuzzytrack.robot.Scenario " + describe(sc) + ": " + count(sc.cases.size(), "case") + ", " +
+               count(sc.controllers.size(), "controller") + ">";
       });
 }
 

@@ -183,6 +183,51 @@ disturbance = none
     assert r.status == "ok"
 
 
+@pytest.mark.parametrize("disturbance", ["sinusoid", "step"])
+def test_line_and_deterministic_disturbances_closed_form(tmp_path, disturbance):
+    settings = {"sinusoid": "bias_v = 0.01\nbias_w = -0.03\namplitude_v = 0.02\namplitude_w = 0.04\n"
+                            "frequency = 0.7\nphase = 0.4\nbound = 0.05",
+                "step": "time = 1.25\nbefore_v = 0.01\nbefore_w = -0.2\nafter_v = -0.03\nafter_w = 0.04\n"
+                        "bound = 0.05"}[disturbance]
+    text = f"""[scenario]
+controllers = samson
+cases = c
+[simulation]
+horizon = 3
+[metrics]
+steady_from = 1
+[robot]
+x0 = -0.5
+y0 = 0.1
+[trajectory]
+type = line
+x0 = -0.4
+y0 = 0.2
+heading = 2.5
+speed = 0.3
+[case c]
+disturbance = {disturbance}
+{settings}
+"""
+    s = fr.Scenario.from_string(text, tmp_path / "line.ini")
+    c = s.case("c")
+    assert c["disturbance"] == disturbance and s.trajectory_settings["speed"] == 0.3
+    r = s.simulate("samson", "c", seed=5)
+    assert r.seed is None
+    t = r.t[:-1]
+    np.testing.assert_allclose(r.x_r, -0.4 + 0.3 * r.t * math.cos(2.5), rtol=0, atol=1e-14)
+    np.testing.assert_allclose(r.y_r, 0.2 + 0.3 * r.t * math.sin(2.5), rtol=0, atol=1e-14)
+    assert (r.phi_r == pytest.approx(2.5, abs=1e-15)) and (r.w_r == 0).all()
+    if disturbance == "sinusoid":
+        s_ = np.sin(2 * np.pi * c["frequency"] * t + c["phase"])
+        dv, dw = c["bias_v"] + c["amplitude_v"] * s_, c["bias_w"] + c["amplitude_w"] * s_
+    else:
+        dv = np.where(t < c["time"], c["before_v"], c["after_v"])
+        dw = np.where(t < c["time"], c["before_w"], c["after_w"])
+    np.testing.assert_allclose(r.d_v[:-1], np.clip(dv, -0.05, 0.05), rtol=0, atol=1e-15)
+    np.testing.assert_allclose(r.d_w[:-1], np.clip(dw, -0.05, 0.05), rtol=0, atol=1e-15)
+
+
 # ---- the plant ---------------------------------------------------------------------------------
 
 def rk4(q, u, dt):
