@@ -109,6 +109,25 @@ def test_arrays_outlive_their_result(paper):
     assert x.shape == (paper.steps + 1,) and x[0] == paper.simulation["x0"]
 
 
+def resident_bytes():
+    with open("/proc/self/statm") as f:
+        return int(f.read().split()[1]) * 4096
+
+
+def test_results_and_their_arrays_are_freed(paper):
+    # one Result holds 18 columns x 6001 samples (0.86 MB): 100 leaked ones would be 86 MB
+    def work():
+        r = paper.simulate("kanayama", "nominal")
+        return r.to_dict(), r.x, r.metrics
+
+    for _ in range(10):
+        work()
+    before = resident_bytes()
+    for _ in range(100):
+        work()
+    assert resident_bytes() - before < 16 * 2**20
+
+
 def test_time_grid_is_k_times_the_step(runs, paper):
     t = runs["nominal", "fpid"].t
     k = np.arange(paper.steps + 1)
