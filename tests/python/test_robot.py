@@ -15,7 +15,15 @@ import numpy as np
 import pytest
 
 import fuzzytrack
-import fuzzytrack.robot as fr
+
+try:
+    import fuzzytrack.robot as fr
+except ImportError as e:  # built with FUZZYTRACK_BUILD_ROBOT=OFF; any other import error is a failure
+    if "has no robot part" not in str(e):
+        raise
+    fr = None
+pytestmark = pytest.mark.skipif(fr is None, reason="fuzzytrack was built without the robot part "
+                                                   "(FUZZYTRACK_BUILD_ROBOT=OFF)")
 
 BASE_COLUMNS = ["t", "x", "y", "phi", "x_r", "y_r", "phi_r", "v_r", "w_r", "e_x", "e_y", "e_phi",
                 "v", "w", "v_ff", "w_ff", "d_v", "d_w"]
