@@ -398,11 +398,11 @@ def test_kanayama_run_equals_an_independent_implementation(paper, ini, runs):
     ours = runs["nominal", "kanayama"]
     theirs = kanayama_loop(paper, ini)
     for name in ("x", "y", "phi", "e_x", "e_y", "e_phi", "v", "w", "v_ff", "w_ff"):
-        np.testing.assert_allclose(ours[name], theirs[name], rtol=0, atol=1e-9, err_msg=name)
+        np.testing.assert_allclose(ours[name], theirs[name], rtol=0, atol=1e-12, err_msg=name)
     expected = reference_metrics(theirs, paper.step, paper.metrics_settings)
     assert list(expected) == list(ours.metrics)
     for name, value in ours.metrics.items():
-        assert value == pytest.approx(expected[name], rel=1e-7, abs=1e-12), name
+        assert value == pytest.approx(expected[name], rel=1e-10, abs=1e-15), name
 
 
 @pytest.mark.parametrize("key", [("dist", "fpid"), ("nominal", "flc"), ("dist", "pid")])
