@@ -69,13 +69,21 @@ Points points_of(const PyEngine& engine, py::handle x) {
     if (a.ndim() == 1 && ni == 1) hint = " (for n points of a one-input engine use x.reshape(-1, 1))";
     throw py::value_error("x has shape " + shape_text(a) + ": expected " + expected_shape(spec) + hint);
   }
-  using Float64 = py::array_t<double, py::array::c_style | py::array::forcecast | py::detail::npy_api::NPY_ARRAY_ALIGNED_>;
-  Float64 converted = Float64::ensure(a);
-  if (!converted) throw py::error_already_set();
-  if (!is_array || converted.ptr() != a.ptr()) input_copies.fetch_add(1, std::memory_order_relaxed);
   Points p;
   p.single = a.ndim() == 1;
   p.rows = p.single ? 1 : static_cast<std::size_t>(a.shape(0));
+  using api = py::detail::npy_api;
+  constexpr int in_place = api::NPY_ARRAY_C_CONTIGUOUS_ | api::NPY_ARRAY_ALIGNED_;
+  if (is_array && (py::detail::array_proxy(a.ptr())->flags & in_place) == in_place &&
+      py::isinstance<py::array_t<double>>(a)) {  // native float64 (isinstance compares dtypes)
+    p.values = static_cast<const double*>(a.data());
+    p.data = std::move(a);
+    return p;
+  }
+  using Float64 = py::array_t<double, py::array::c_style | py::array::forcecast | api::NPY_ARRAY_ALIGNED_>;
+  Float64 converted = Float64::ensure(a);
+  if (!converted) throw py::error_already_set();
+  input_copies.fetch_add(1, std::memory_order_relaxed);
   p.values = converted.data();
   p.data = std::move(converted);
   return p;
@@ -147,8 +155,8 @@ py::object evaluate(PyEngine& e, py::handle x, int threads, const std::string& e
   const auto rows = static_cast<py::ssize_t>(p.rows);
   py::array_t<double> out = p.single ? py::array_t<double>(no) : py::array_t<double>({rows, no});
   const bool want_status = return_status || errors == "raise";
-  py::array_t<std::int8_t> status = p.single ? py::array_t<std::int8_t>(std::vector<py::ssize_t>{})
-                                             : py::array_t<std::int8_t>(rows);
+  py::array_t<std::int8_t> status;
+  if (want_status) status = p.single ? py::array_t<std::int8_t>(std::vector<py::ssize_t>{}) : py::array_t<std::int8_t>(rows);
   std::int8_t* status_data = want_status ? status.mutable_data() : nullptr;
   double* out_data = out.mutable_data();
   const unsigned t = effective_threads(threads, p.rows);
