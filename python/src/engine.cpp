@@ -241,6 +241,8 @@ std::vector<std::string> rule_texts(const fuzzy::EngineSpec& spec) {
 }  // namespace
 
 void bind_engine(py::module_& m) {
+  py::options options;  // the docstrings begin with their Python signatures
+  options.disable_function_signatures();
   const py::object namedtuple = py::module_::import("collections").attr("namedtuple");
   py::object term = namedtuple("Term", py::make_tuple("name", "type", "parameters", "formula"));
   term.attr("__module__") = "fuzzytrack";
@@ -268,6 +270,12 @@ programs do instead.
 
 Thread safety: any number of Python threads may call one Engine; evaluate() releases the GIL for
 batches. See docs/python.md.)doc");
+  cls.attr("__module__") = "fuzzytrack";  // the public name, fuzzytrack.Engine
+  cls.def(py::init([](const py::args&, const py::kwargs&) -> std::shared_ptr<PyEngine> {
+            throw py::type_error("an Engine is made by fuzzytrack.load(path), loads(text, format) or "
+                                 "Engine.from_spec(dict)");
+          }),
+          "Engine(...) raises TypeError: use fuzzytrack.load, loads or Engine.from_spec.");
   cls.def_property_readonly(
          "name", [](const PyEngine& e) { return e.spec().name; }, "The engine's name (from its file).")
       .def_property_readonly(
@@ -284,9 +292,10 @@ batches. See docs/python.md.)doc");
           "True when an output has lock_previous (or a term is a Function, which may read outputs): "
           "then the engine carries its outputs' previous values from call to call (see reset()).")
       .def("reset", &PyEngine::reset,
-           "Forgets the previous values a stateful engine carries (nothing for a stateless engine).")
-      .def("__repr__", &repr)
-      .def("__call__", &call, R"doc(
+           "reset() -> None\n\nForgets the previous values a stateful engine carries (nothing for a stateless engine).")
+      .def("__repr__", &repr, "__repr__() -> str")
+      .def("__call__", &call, R"doc(__call__(**inputs) -> dict[str, float]
+
 Evaluates one point given by name: e(e=0.0, de=0.0) -> {'kp': 0.666...}.
 
 Names are the inputs' names as the file spells them (or their identifiers: a .fis 'Food-Quality'
@@ -299,7 +308,8 @@ that is not a number.)doc")
       .def(
           "save",
           [](const PyEngine& e, const std::string& path) { return fuzzy::write_any_engine(e.spec(), path); },
-          py::arg("path"), R"doc(
+          py::arg("path"), R"doc(save(path) -> list[str]
+
 Writes the engine to `path` in the format of its extension: .ini (the description and its rule
 files NEXT TO IT: NAME.rules, or one file per rule block), .json and .xml (one self-contained
 file), .fis, .fll, .fcl. Returns the list of paths written, the description first.
@@ -312,7 +322,8 @@ rule blocks in a .fis) and when a file cannot be written.)doc");
       [](const std::string& path, const std::optional<std::string>& compat) {
         return build(read_naming(path, [&] { return fuzzy::read_any_engine(path); }), path, compat);
       },
-      py::arg("path"), py::arg("compat") = py::none(), R"doc(
+      py::arg("path"), py::arg("compat") = py::none(), R"doc(load(path, compat=None) -> Engine
+
 Reads an engine file of any format the fuzzy program reads, by extension: .ini, .json, .xml
 (docs/engine-files.md), .fis (MATLAB / Octave), .fll (fuzzylite), .fcl (IEC 61131-7).
 
@@ -328,7 +339,8 @@ e.file is the path when the file cannot be read.)doc");
          const std::string& file) {
         return build(read_naming(file, [&] { return read_text(text, format, file); }), file, compat);
       },
-      py::arg("text"), py::arg("format"), py::arg("compat") = py::none(), py::arg("file") = "<string>", R"doc(
+      py::arg("text"), py::arg("format"), py::arg("compat") = py::none(), py::arg("file") = "<string>", R"doc(loads(text, format, compat=None, file='<string>') -> Engine
+
 Reads an engine from text: format is 'ini', 'json', 'xml', 'fis', 'fll' or 'fcl'.
 
 file names the text in errors (e.file; '<string>' by default) and gives the engine's name when the

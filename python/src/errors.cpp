@@ -15,6 +15,7 @@ void bind_errors(py::module_& m) {
   error.doc() =
       "An error in an engine file or an engine description: str(e) is 'file:line:column: error: "
       "message' with the offending line; e.message, e.file, e.line, e.column (None when unknown).";
+  error.attr("__module__") = "fuzzytrack";  // the public name, fuzzytrack.Error
   for (const char* attribute : {"message", "file", "line", "column"}) error.attr(attribute) = py::none();
   py::register_exception_translator([](std::exception_ptr p) {
     if (!p) return;

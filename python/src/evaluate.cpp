@@ -183,6 +183,8 @@ py::object evaluate(PyEngine& e, py::handle x, int threads, const std::string& e
 }  // namespace
 
 void bind_evaluate(py::module_& m) {
+  py::options options;  // the docstrings begin with their Python signatures
+  options.disable_function_signatures();
   py::list codes;
   codes.append(py::make_tuple("OK", static_cast<int>(fuzzy::Status::ok)));
   codes.append(py::make_tuple("NAN_INPUT", static_cast<int>(fuzzy::Status::nan_input)));
@@ -196,7 +198,8 @@ void bind_evaluate(py::module_& m) {
   status_type = status.release();
   auto cls = py::reinterpret_borrow<py::class_<PyEngine, std::shared_ptr<PyEngine>>>(m.attr("Engine"));
   cls.def("evaluate", &evaluate, py::arg("x"), py::arg("threads") = 1, py::arg("errors") = "nan",
-          py::arg("return_status") = false, R"doc(
+          py::arg("return_status") = false, R"doc(evaluate(x, threads=1, errors='nan', return_status=False) -> numpy.ndarray | (numpy.ndarray, numpy.ndarray)
+
 Evaluates the engine at one point or at n points.
 
 x: numbers of shape (n_inputs,) (one point) or (n, n_inputs) (one point per row), columns in the
@@ -226,7 +229,7 @@ Raises TypeError for values that are not real numbers (None, strings, complex, b
 for another shape.)doc");
   m.def(
       "_input_copies", [] { return input_copies.load(); },
-      "How many evaluate() calls converted their x instead of reading it in place (for the tests).");
+      "_input_copies() -> int\n\nHow many evaluate() calls converted their x instead of reading it in place (for the tests).");
 }
 
 }  // namespace fuzzytrack_python

@@ -51,7 +51,7 @@ std::vector<double> set_abscissae(const fuzzy::OutputVariable& v, int points) {
 }
 
 py::dict explain(PyEngine& e, py::handle x, int points) {
-  if (points < 2) throw py::value_error("points must be >= 2, got " + std::to_string(points));
+  if (points < 2 || points > 1000000) throw py::value_error("points must be in [2, 1000000], got " + std::to_string(points));
   const Points p = points_of(e, x);
   if (!p.single) throw py::value_error("explain takes one point: x of shape (" + std::to_string(e.engine().input_count()) + ",)");
   const fuzzy::Engine& engine = e.engine();
@@ -102,6 +102,13 @@ std::vector<double> axis(const fuzzy::InputVariable& v, int n) {
   return xs;
 }
 
+/// A name given as `what` (a str), else TypeError.
+std::string name_of(py::handle name, const char* what) {
+  if (!py::isinstance<py::str>(name))
+    throw py::type_error(std::string(what) + ": expected input names, got " + std::string(py::str(py::type::of(name).attr("__name__"))));
+  return py::cast<std::string>(name);
+}
+
 py::array_t<double> grid_array(const std::vector<double>& values, py::ssize_t rows, py::ssize_t cols) {
   py::array_t<double> a(rows == 0 ? std::vector<py::ssize_t>{cols} : std::vector<py::ssize_t>{rows, cols});
   std::copy(values.begin(), values.end(), a.mutable_data());
@@ -112,7 +119,7 @@ py::tuple surface(PyEngine& e, const std::optional<std::string>& output, const s
                   int n, const std::optional<py::dict>& fixed) {
   const fuzzy::Engine& engine = e.engine();
   const fuzzy::EngineSpec& spec = engine.spec();
-  if (n < 2) throw py::value_error("n must be >= 2 points per input, got " + std::to_string(n));
+  if (n < 2 || n > 100000) throw py::value_error("n must be in [2, 100000] points per input, got " + std::to_string(n));
   std::size_t o = 0;
   if (output) {
     o = variable_index(spec, *output, true);
@@ -128,8 +135,10 @@ py::tuple surface(PyEngine& e, const std::optional<std::string>& output, const s
     for (std::size_t i = 0; i < spec.inputs.size(); ++i) axes.push_back(i);
   } else if (py::isinstance<py::str>(*inputs)) {
     axes.push_back(variable_index(spec, py::cast<std::string>(*inputs), false));
+  } else if (py::isinstance<py::iterable>(*inputs)) {
+    for (const py::handle name : *inputs) axes.push_back(variable_index(spec, name_of(name, "inputs"), false));
   } else {
-    for (const py::handle name : *inputs) axes.push_back(variable_index(spec, py::cast<std::string>(name), false));
+    throw py::type_error("inputs: expected a name or a sequence of one or two names");
   }
   if (axes.empty() || axes.size() > 2) throw py::value_error("inputs: name one or two inputs, got " + std::to_string(axes.size()));
   if (axes.size() == 2 && axes[0] == axes[1]) throw py::value_error("inputs: the same input twice");
@@ -138,10 +147,14 @@ py::tuple surface(PyEngine& e, const std::optional<std::string>& output, const s
   for (std::size_t i = 0; i < spec.inputs.size(); ++i) point[i] = 0.5 * (spec.inputs[i].min + spec.inputs[i].max);
   if (fixed) {
     for (const auto& [key, value] : *fixed) {
-      const std::size_t i = variable_index(spec, py::cast<std::string>(key), false);
+      const std::size_t i = variable_index(spec, name_of(key, "fixed"), false);
       if (std::find(axes.begin(), axes.end(), i) != axes.end())
         throw py::value_error("fixed: input '" + spec.inputs[i].display_name() + "' is one of the varied inputs");
-      point[i] = py::cast<double>(value);
+      point[i] = PyFloat_AsDouble(value.ptr());
+      if (point[i] == -1.0 && PyErr_Occurred()) {
+        PyErr_Clear();
+        throw py::type_error("fixed: input '" + spec.inputs[i].display_name() + "': expected a number");
+      }
     }
   }
   const std::vector<double> xs = axis(spec.inputs[axes[0]], n);
@@ -174,8 +187,11 @@ py::tuple surface(PyEngine& e, const std::optional<std::string>& output, const s
 }  // namespace
 
 void bind_explain(py::module_& m) {
+  py::options options;  // the docstrings begin with their Python signatures
+  options.disable_function_signatures();
   auto cls = py::reinterpret_borrow<py::class_<PyEngine, std::shared_ptr<PyEngine>>>(m.attr("Engine"));
-  cls.def("explain", &explain, py::arg("x"), py::arg("points") = 201, R"doc(
+  cls.def("explain", &explain, py::arg("x"), py::arg("points") = 201, R"doc(explain(x, points=201) -> dict
+
 What the engine does at one point x (shape (n_inputs,)), as `fuzzy explain` prints it, as data:
 
   {'status': Status.OK,
@@ -192,7 +208,8 @@ defuzzifier (Takagi-Sugeno) have no aggregated set: z and membership are empty. 
 is refused (status NAN_INPUT or OUT_OF_RANGE) the degrees, rules and values are NaN. explain
 starts from the engine's initial state and leaves a stateful engine's state alone.)doc");
   cls.def("surface", &surface, py::arg("output") = py::none(), py::arg("inputs") = py::none(), py::arg("n") = 41,
-          py::arg("fixed") = py::none(), R"doc(
+          py::arg("fixed") = py::none(), R"doc(surface(output=None, inputs=None, n=41, fixed=None) -> (X, Y, Z) | (x, y)
+
 The output `output` over a grid of one or two inputs, for plotting.
 
 output: an output's name (may be omitted when there is one). inputs: one name or a sequence of

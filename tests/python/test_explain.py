@@ -64,6 +64,8 @@ def test_explain_takes_one_point(kp):
         kp.explain(np.zeros((2, 2)))
     with pytest.raises(ValueError, match="expected"):
         kp.explain([0.0])
+    with pytest.raises(ValueError, match="points must be in"):
+        kp.explain([0.0, 0.0], points=1)
 
 
 def test_surface_on_the_reference_grid(kp):
@@ -99,8 +101,16 @@ def test_surface_arguments_are_checked(kp):
         kp.surface(inputs=["ee"])
     with pytest.raises(f.Error, match="unknown output 'k'"):
         kp.surface("k")
-    with pytest.raises(ValueError, match="n must be >= 2"):
+    with pytest.raises(ValueError, match=r"n must be in \[2, 100000\]"):
         kp.surface(n=1)
+    with pytest.raises(ValueError, match=r"n must be in \[2, 100000\]"):
+        kp.surface(n=10**9)
+    with pytest.raises(TypeError, match="fixed: input 'de': expected a number"):
+        kp.surface(inputs="e", fixed={"de": "a"})
+    with pytest.raises(TypeError, match="inputs: expected input names, got int"):
+        kp.surface(inputs=[3])
+    with pytest.raises(TypeError, match="inputs: expected a name or a sequence"):
+        kp.surface(inputs=3)
     with pytest.raises(ValueError, match="one or two inputs"):
         kp.surface(inputs=[])
     with pytest.raises(ValueError, match="the same input twice"):
