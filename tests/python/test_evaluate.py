@@ -162,3 +162,12 @@ def test_calls_by_name(kp):
     with pytest.raises(TypeError, match="input 'e': expected a number, got str"):
         kp(e="0", de=0.0)
     assert math.isnan(kp(e=math.nan, de=0.0)["kp"])
+
+
+def test_a_one_input_engine_says_how_to_pass_n_points():
+    e = f.loads("[engine]\nname = one\nrule = if x is low then y is a\n[input x]\nrange = 0 1\n"
+                "term low = triangle 0 0 1\n[output y]\nrange = 0 1\nterm a = triangle 0 0 1\n", "ini")
+    assert e.evaluate([0.0]).shape == (1,)
+    with pytest.raises(ValueError, match=r"x has shape \(3,\).*use x.reshape\(-1, 1\)"):
+        e.evaluate([0.0, 0.5, 1.0])
+    assert e.evaluate(np.array([0.0, 0.5, 1.0]).reshape(-1, 1)).shape == (3, 1)
