@@ -64,8 +64,8 @@ class PyEngine {
 std::size_t find_input(const fuzzy::EngineSpec& spec, const std::string& name);
 /// The same for outputs.
 std::size_t find_output(const fuzzy::EngineSpec& spec, const std::string& name);
-/// The input or output index `name` names. @throws fuzzy::Error "unknown input 'x' (did you mean
-/// 'e'?)" (what = "input" or "output").
+/// The index of the output (`output`) or input that `name` names. @throws fuzzy::Error "unknown
+/// input 'x' of engine 'kp' (did you mean 'e'?)".
 std::size_t variable_index(const fuzzy::EngineSpec& spec, const std::string& name, bool output);
 
 }  // namespace fuzzytrack_python
