@@ -3,6 +3,18 @@
 #
 #   cmake --build build --target fuzzy_bench && build/bench/fuzzy_bench --benchmark_repetitions=5
 
+# bench_python: the Python module against scikit-fuzzy (bench/python/bench_skfuzzy.py,
+# docs/python-benchmark.md). scikit-fuzzy is not a dependency: the script finds it through
+# SKFUZZY_PATH in the environment of the build command, and says "skipped: ..." without it.
+#
+#   SKFUZZY_PATH=/path/to/folder-with-skfuzzy cmake --build build --target bench_python
+if(TARGET fuzzytrack_python)
+  add_custom_target(bench_python
+                    COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python
+                            ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/bench_skfuzzy.py
+                    DEPENDS fuzzytrack_python WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} USES_TERMINAL VERBATIM)
+endif()
+
 find_package(benchmark QUIET)  # libbenchmark-dev
 if(NOT benchmark_FOUND)
   message(STATUS "fuzzy_bench: Google Benchmark not found (apt-get install libbenchmark-dev): not built")

@@ -44,7 +44,7 @@ CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebI
   "-DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined" \
   "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined" \
   -DFUZZYTRACK_FUZZ=ON -DFUZZYTRACK_BUILD_TESTS=OFF -DFUZZYTRACK_BUILD_APPS=OFF \
-  -DFUZZYTRACK_BUILD_BENCH=OFF -DFUZZYTRACK_INSTALL=OFF >/dev/null
+  -DFUZZYTRACK_BUILD_BENCH=OFF -DFUZZYTRACK_BUILD_PYTHON=OFF -DFUZZYTRACK_INSTALL=OFF >/dev/null
 manifest="$build/tests/fuzz/fuzzers.txt"
 names=()
 while IFS=$'\t' read -r name _; do names+=("$name"); done <"$manifest"

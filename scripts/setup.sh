@@ -10,9 +10,12 @@ shift || true
 # clang, libclang-rt-14-dev (libFuzzer and clang's sanitizer runtimes) and clang-tidy: the fuzz and
 # clang-tidy stages of scripts/test.sh (docs/reliability.md). pkgconf: the test of the installed
 # fuzzytrack.pc. python3: the test that runs the README's and docs/cli.md's shell blocks.
+# python3-dev, python3-numpy, pybind11-dev: the Python module fuzzytrack (python/, docs/python.md;
+# the headers it compiles against, NumPy's arrays, the binding generator); python3-pytest: its tests.
 packages=(cmake g++ make libeigen3-dev libboost-dev catch2 libcli11-dev nlohmann-json3-dev
           gnuplot-nox python3 libbenchmark-dev libfuzzylite-dev fuzzylite libnlopt-cxx-dev libopenmpi-dev openmpi-bin
-          clang libclang-rt-14-dev clang-tidy pkgconf)
+          clang libclang-rt-14-dev clang-tidy pkgconf
+          python3-dev python3-numpy pybind11-dev python3-pytest)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -5,7 +5,8 @@
 # Checked: the libraries, the apps and the fuzz harnesses (fuzzy/, robot/, apps/, tests/fuzz/), and
 # through HeaderFilterRegex their public headers. The Catch2 tests and the benchmarks are not: their
 # macros expand to code clang-tidy flags (bugprone-macro-parentheses and the like), and they would
-# double the stage's time.
+# double the stage's time. Nor is the Python module (python/src/): pybind11's macros
+# (PYBIND11_MODULE) and headers raise findings of the same kind in code that is not ours.
 # Usage: scripts/tidy.sh [BUILD_DIR]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
