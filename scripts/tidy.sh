@@ -5,8 +5,10 @@
 # Checked: the libraries, the apps and the fuzz harnesses (fuzzy/, robot/, apps/, tests/fuzz/), and
 # through HeaderFilterRegex their public headers. The Catch2 tests and the benchmarks are not: their
 # macros expand to code clang-tidy flags (bugprone-macro-parentheses and the like), and they would
-# double the stage's time. Nor is the Python module (python/src/): pybind11's macros
-# (PYBIND11_MODULE) and headers raise findings of the same kind in code that is not ours.
+# double the stage's time. Nor are the Python bindings (python/src/, in compile_commands.json but
+# not matched below): they are glue written in pybind11's idioms (lambdas with the signatures its
+# API documents, e.g. exception translators taking std::exception_ptr by value, which
+# performance-unnecessary-value-param flags), and the engine code they call is checked here.
 # Usage: scripts/tidy.sh [BUILD_DIR]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"

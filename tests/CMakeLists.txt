@@ -67,13 +67,22 @@ add_subdirectory(fuzz)
 
 # Every shell block of the README and docs/cli.md, run in a scratch copy of the tree; the
 # transcripts in docs/cli.md must print what they show, the README's C++ program must compile and
-# run (tests/docs/run_doc_blocks.py).
+# run (tests/docs/run_doc_blocks.py). With the Python module: the README's Python transcript, and
+# docs/python.md's shell and Python blocks, run with the module's interpreter.
 find_program(FUZZYTRACK_PYTHON3 python3)
 if(FUZZYTRACK_PYTHON3)
+  set(doc_files README.md docs/cli.md)
+  set(doc_python)
+  if(FUZZYTRACK_BUILD_PYTHON)
+    set(doc_python --python ${Python3_EXECUTABLE})
+    if(EXISTS ${PROJECT_SOURCE_DIR}/docs/python.md)
+      list(APPEND doc_files docs/python.md)
+    endif()
+  endif()
   add_test(NAME docs:shell_blocks
            COMMAND ${FUZZYTRACK_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_doc_blocks.py
                    --source ${PROJECT_SOURCE_DIR} --build ${PROJECT_BINARY_DIR} --cxx ${CMAKE_CXX_COMPILER}
-                   --scratch ${CMAKE_CURRENT_BINARY_DIR}/docs-scratch README.md docs/cli.md)
+                   --scratch ${CMAKE_CURRENT_BINARY_DIR}/docs-scratch ${doc_python} ${doc_files})
 else()
   add_test(NAME docs:shell_blocks COMMAND ${CMAKE_COMMAND} -E echo "skipped: python3 not found")
   set_tests_properties(docs:shell_blocks PROPERTIES SKIP_REGULAR_EXPRESSION "skipped: ")
@@ -87,11 +96,16 @@ foreach(program track ensemble ensemble_mpi tune)
     list(APPEND installed_programs ${program})
   endif()
 endforeach()
-foreach(mode install find_package find_package_robot pkg_config programs)
+set(consumer_modes install find_package find_package_robot pkg_config programs)
+if(FUZZYTRACK_BUILD_PYTHON)
+  list(APPEND consumer_modes python)  # the installed Python package, imported from the prefix
+endif()
+foreach(mode IN LISTS consumer_modes)
   add_test(NAME consumer:${mode}
            COMMAND ${CMAKE_COMMAND} -DMODE=${mode} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                    -DBINARY_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work
                    -DCXX=${CMAKE_CXX_COMPILER} "-DPROGRAMS=${installed_programs}"
+                   -DPYTHON=${Python3_EXECUTABLE} -DPYTHON_DIR=${FUZZYTRACK_PYTHON_INSTALL_DIR}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
   if(mode STREQUAL "install")
     set_tests_properties(consumer:install PROPERTIES FIXTURES_SETUP consumer_prefix)

@@ -5,6 +5,12 @@
 #   find_package_robot the same with COMPONENTS fuzzy robot (Eigen required and found)
 #   pkg_config         consumer.cpp compiled with `pkg-config --cflags --libs fuzzytrack` only
 #   programs           every program of apps/ that was built is installed, and runs --version
+#   python             the installed Python package (PYTHON_DIR under the prefix) imported by
+#                      PYTHON with only PYTHONPATH=<prefix>/PYTHON_DIR (-I-like: no user site, no
+#                      other PYTHON* variable, run from an empty folder, so the build tree is not
+#                      on sys.path), evaluating the installed rules/paper/kp.ini at (0, 0): 2/3;
+#                      and _core may not name the build tree (RPATH/RUNPATH) nor need fuzzytrack's
+#                      own shared libraries
 # Fails on any step.
 set(prefix ${WORK_DIR}/prefix)
 
@@ -63,6 +69,39 @@ elseif(MODE STREQUAL "programs")
     endif()
     run(${prefix}/bin/${program} --version)
   endforeach()
+elseif(MODE STREQUAL "python")
+  set(site ${prefix}/${PYTHON_DIR})
+  file(GLOB core ${site}/fuzzytrack/_core*.so)
+  if(NOT core)
+    message(FATAL_ERROR "not installed: ${PYTHON_DIR}/fuzzytrack/_core*.so")
+  endif()
+  find_program(READELF readelf)
+  if(READELF)
+    run(${READELF} -d ${core})
+    if(last_output MATCHES "R(UN)?PATH[^\n]*${BINARY_DIR}")
+      message(FATAL_ERROR "${core} has the build tree in its RPATH/RUNPATH:\n${last_output}")
+    endif()
+    if(last_output MATCHES "NEEDED[^\n]*\\[lib(fuzzy|robot)[.]so")
+      message(FATAL_ERROR "${core} needs fuzzytrack's shared libraries:\n${last_output}")
+    endif()
+  endif()
+  set(probe ${WORK_DIR}/python-probe)
+  file(REMOVE_RECURSE ${probe})
+  file(MAKE_DIRECTORY ${probe})
+  # -s: no user site; -E is not used because it would drop PYTHONPATH too; env -i keeps only PATH.
+  set(code "import sys, fuzzytrack as f, numpy as np
+assert f.__file__.startswith(sys.argv[1]), f.__file__
+e = f.load(sys.argv[2])
+y = e.evaluate(np.zeros((1, 2)))
+assert y.shape == (1, 1) and abs(y[0, 0] - 2 / 3) <= 2.0**-52, y
+print('installed fuzzytrack', f.__file__, 'kp(0, 0) =', repr(y[0, 0]))")
+  execute_process(COMMAND env -i PATH=/usr/bin:/bin PYTHONPATH=${site} ${PYTHON} -s -c "${code}"
+                          ${site}/fuzzytrack/ ${prefix}/share/fuzzytrack/rules/paper/kp.ini
+                  WORKING_DIRECTORY ${probe} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(rc)
+    message(FATAL_ERROR "the installed module failed (${rc}):\n${out}\n${err}")
+  endif()
+  message(STATUS "${out}")
 else()
   message(FATAL_ERROR "unknown MODE '${MODE}'")
 endif()
