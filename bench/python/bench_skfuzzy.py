@@ -114,14 +114,15 @@ def measure(name, engine, make_model, lo, hi, args, skfuzzy, models):
     fine_system, _, _ = make_model(skfuzzy, FINE)
     sk_fine = models.evaluate_batch(control.ControlSystemSimulation(fine_system), inputs, outputs, fine_rows)
 
+    # The table's errors are those of the first output (kp, Tip); every output's follow it.
     return {
         "name": name,
         "outputs": outputs,
         "rows": [
-            ("scikit-fuzzy", "single", len(single_rows), sk_single_s, errors(sk_single, exact[:args.single])),
-            ("scikit-fuzzy", "batch", len(rows), sk_batch_s, errors(sk_batch, exact)),
-            ("fuzzytrack", "single", len(rows), ft_single_s, errors(ft_single, exact)),
-            ("fuzzytrack", "batch", len(rows), ft_batch_s, errors(exact, exact)),
+            ("scikit-fuzzy", "single", len(single_rows), sk_single_s, errors(sk_single[:, 0], exact[:args.single, 0])),
+            ("scikit-fuzzy", "batch", len(rows), sk_batch_s, errors(sk_batch[:, 0], exact[:, 0])),
+            ("fuzzytrack", "single", len(rows), ft_single_s, errors(ft_single[:, 0], exact[:, 0])),
+            ("fuzzytrack", "batch", len(rows), ft_batch_s, errors(exact[:, 0], exact[:, 0])),
         ],
         "per_output": [errors(sk_batch[:, k], exact[:, k]) for k in range(len(outputs))],
         "fine": [(errors(sk_fine[:, k], exact[:args.fine, k]), errors(sk_batch[:args.fine, k], sk_fine[:, k]))
@@ -184,7 +185,7 @@ def main():
     ]
 
     print()
-    print("| engine | implementation | call | points | time per point | max abs error | mean abs error |")
+    print("| engine | implementation | call | points | time per point | max abs error (kp, Tip) | mean abs error |")
     print("|---|---|---|---:|---:|---:|---:|")
     for r in results:
         for impl, call, count, seconds, (emax, emean, nans) in r["rows"]:
