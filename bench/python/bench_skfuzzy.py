@@ -56,8 +56,8 @@ def import_skfuzzy():
 
 def check_kp_reference(engine, data):
     """max |fuzzytrack - exact rational centroid| on the 321 points of tests/data/paper_exact.csv."""
-    rows = [r for r in csv.DictReader(open(data / "paper_exact.csv", encoding="utf-8"))
-            if r["engine"] == "kp" and r["defuzzifier"] == "centroid"]
+    with open(data / "paper_exact.csv", encoding="utf-8") as f:
+        rows = [r for r in csv.DictReader(f) if r["engine"] == "kp" and r["defuzzifier"] == "centroid"]
     x = np.array([[float(r["e"]), float(r["de"])] for r in rows])
     want = np.array([float(r["value"]) for r in rows])
     return len(rows), float(np.max(np.abs(engine.evaluate(x)[:, 0] - want)))

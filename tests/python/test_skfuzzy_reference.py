@@ -53,8 +53,8 @@ def models():
 @pytest.fixture(scope="module")
 def exact_kp():
     data = pathlib.Path(os.environ.get("FUZZYTRACK_DATA_DIR", pathlib.Path(__file__).parents[1] / "data"))
-    rows = [r for r in csv.DictReader(open(data / "paper_exact.csv", encoding="utf-8"))
-            if r["engine"] == "kp" and r["defuzzifier"] == "centroid"]
+    with open(data / "paper_exact.csv", encoding="utf-8") as f:
+        rows = [r for r in csv.DictReader(f) if r["engine"] == "kp" and r["defuzzifier"] == "centroid"]
     assert len(rows) == 321
     return (np.array([[float(r["e"]), float(r["de"])] for r in rows]),
             np.array([float(r["value"]) for r in rows]))
