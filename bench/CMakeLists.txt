@@ -4,7 +4,7 @@
 #   cmake --build build --target fuzzy_bench && build/bench/fuzzy_bench --benchmark_repetitions=5
 
 # bench_python: the Python module against scikit-fuzzy (bench/python/bench_skfuzzy.py,
-# docs/python-benchmark.md). scikit-fuzzy is not a dependency: the script finds it through
+# docs/python.md, "Benchmark against scikit-fuzzy"). scikit-fuzzy is not a dependency: the script finds it through
 # SKFUZZY_PATH in the environment of the build command, and says "skipped: ..." without it.
 #
 #   SKFUZZY_PATH=/path/to/folder-with-skfuzzy cmake --build build --target bench_python

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """fuzzytrack against scikit-fuzzy from Python, in one run, on the same seeded points
-(docs/python-benchmark.md).
+(docs/python.md, "Benchmark against scikit-fuzzy").
 
     PYTHONPATH=build/python SKFUZZY_PATH=/path/to/folder-with-skfuzzy /usr/bin/python3 bench/python/bench_skfuzzy.py
     cmake --build build --target bench_python        (the same, with SKFUZZY_PATH from the environment)

@@ -1,4 +1,4 @@
-"""The two benchmark engines written for scikit-fuzzy's `skfuzzy.control` (docs/python-benchmark.md).
+"""The two benchmark engines written for scikit-fuzzy's `skfuzzy.control` (docs/python.md, "Benchmark against scikit-fuzzy").
 
 Each model is the engine file rewritten term for term as a scikit-fuzzy user would write it: one
 `Antecedent`/`Consequent` per variable on a universe of `points` evenly spaced samples over the
@@ -74,7 +74,7 @@ def tipper_model(skfuzzy, points=POINTS):
 
     The file's AlgebraicSum aggregation becomes each Consequent's accumulation_method; scikit-fuzzy
     applies it to the firing levels of rules that share a consequent term, and always joins the
-    clipped sets of different terms with max (docs/python-benchmark.md).
+    clipped sets of different terms with max (docs/python.md, "Benchmark against scikit-fuzzy").
     """
     ctrl = skfuzzy.control
     food = ctrl.Antecedent(universe(1.0, 10.0, points), "FoodQuality")

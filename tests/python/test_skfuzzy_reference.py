@@ -1,6 +1,6 @@
 """The benchmark's scikit-fuzzy model of K_P (bench/python/skfuzzy_models.py) is the engine of
 rules/paper/kp.ini: on the 321 points of tests/data/paper_exact.csv (the exact rational centroid)
-its answers are within scikit-fuzzy's sampling error, so docs/python-benchmark.md compares the same
+its answers are within scikit-fuzzy's sampling error, so docs/python.md, "Benchmark against scikit-fuzzy" compares the same
 engine. Needs scikit-fuzzy through SKFUZZY_PATH (a folder holding skfuzzy/); skipped without it.
 
 The bound, for an output universe of step h on [0, 1] (the inputs' triangle vertices are samples
