@@ -82,9 +82,14 @@ CLI::Validator non_negative_number() {
       "NUMBER >= 0");
 }
 
-/// Reads an engine file of any known format (by extension) and builds it.
-fuzzy::Engine load_any(const std::string& path) {
+/// Reads an engine file of any known format (by extension) and builds it. `notes`: print the
+/// reader's notes (EngineSpec::notes) on standard error as warnings; check lists them itself.
+fuzzy::Engine load_any(const std::string& path, bool notes = true) {
   fuzzy::EngineSpec spec = fuzzy::read_any_engine(path);
+  if (notes) {
+    for (const fuzzy::ReadingNote& n : spec.notes)
+      std::cerr << fuzzy::format({fuzzy::Diagnostic::Kind::reading, n.message, n.where}) << "\n";
+  }
   try {
     return fuzzy::Engine(std::move(spec));
   } catch (const fuzzy::Error& e) {
@@ -127,7 +132,7 @@ int run_eval(const std::string& engine_path, const std::string& csv_path, const 
 // check
 
 int run_check(const std::string& engine_path, bool werror) {
-  const fuzzy::Engine engine = load_any(engine_path);  // validates everything
+  const fuzzy::Engine engine = load_any(engine_path, false);  // validates everything
   std::cout << fuzzy::summary(engine.spec()) << std::flush;
   const std::vector<fuzzy::Diagnostic> warnings = fuzzy::check_engine(engine.spec());
   for (const fuzzy::Diagnostic& d : warnings) std::cerr << fuzzy::format(d) << "\n";

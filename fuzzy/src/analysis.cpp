@@ -431,12 +431,14 @@ std::string_view name(Diagnostic::Kind kind) noexcept {
       return "missing-combination";
     case Diagnostic::Kind::no_rules: return "no-rules";
     case Diagnostic::Kind::unconcluded_output: return "unconcluded-output";
+    case Diagnostic::Kind::reading: return "reading";
   }
   return "warning";
 }
 
 std::vector<Diagnostic> check_engine(const EngineSpec& spec) {
   std::vector<Diagnostic> out;
+  for (const ReadingNote& n : spec.notes) out.push_back({Diagnostic::Kind::reading, n.message, n.where});
   check_coverage(spec, out);
   if (spec.rules.empty()) {  // the one warning, not one per unused term
     const std::string what = "engine '" + spec.name + "' has no rules: every output is always its default";
@@ -544,6 +546,7 @@ std::string summary(const EngineSpec& spec) {
     out << " from ";
     for (std::size_t i = 0; i < spec.sources.size(); ++i) out << (i ? ", " : "") << spec.sources[i];
   }
+  if (!spec.dialect.empty()) out << ", read as " << spec.dialect;
   out << "\n";
   auto terms = [&](const auto& v) {
     const std::size_t w = name_width(v);

@@ -294,3 +294,17 @@ TEST_CASE("gnuplot scripts carry their data and name their outputs", "[fuzzy][an
   CHECK_THAT(terms, Catch::Contains("set output 'terms_e.png'"));
   CHECK_THAT(terms, !Catch::Contains("svg"));
 }
+
+TEST_CASE("a reader's notes come first as warnings of kind reading; summary names the dialect",
+          "[fuzzy][analysis]") {
+  fuzzy::EngineSpec spec = engine(low_high(6, 4), full_table);
+  spec.sources = {"f.fcl"};
+  spec.dialect = "jFuzzyLogic FCL";
+  spec.notes.push_back({"read as jFuzzyLogic does", {"f.fcl", 3, 7, "  ACCU : SUM;"}});
+  const auto warnings = fuzzy::check_engine(spec);
+  REQUIRE(warnings.size() == 1);
+  CHECK(warnings[0].kind == Kind::reading);
+  CHECK(fuzzy::name(Kind::reading) == "reading");
+  CHECK(fuzzy::format(warnings[0]).rfind("f.fcl:3:7: warning: read as jFuzzyLogic does [-Wreading]\n", 0) == 0);
+  CHECK(fuzzy::summary(spec).rfind("engine 'engine' from f.fcl, read as jFuzzyLogic FCL\n", 0) == 0);
+}

@@ -32,6 +32,7 @@ struct Diagnostic {
     missing_combination,  ///< two-input engine of and-rules: a (row, column) cell with no rule
     no_rules,             ///< an engine without rules: every output is always its default
     unconcluded_output,   ///< an output no rule concludes: it is always its default
+    reading,              ///< a ReadingNote of the reader: read as the home tool reads it
   };
   Kind kind = Kind::uncovered_input;
   std::string message;
@@ -40,7 +41,7 @@ struct Diagnostic {
 
 /// Stable names of the kinds, as printed after a warning: "uncovered-input", "rule-never-fires",
 /// "duplicate-rule", "contradicting-rules", "unused-input-term", "unused-output-term",
-/// "missing-combination", "no-rules", "unconcluded-output".
+/// "missing-combination", "no-rules", "unconcluded-output", "reading".
 std::string_view name(Diagnostic::Kind kind) noexcept;
 
 /// Checks what users get wrong in an engine that is otherwise valid (variables validated and rules
@@ -48,7 +49,8 @@ std::string_view name(Diagnostic::Kind kind) noexcept;
 /// range plus every term's vertices and the midpoints between them, so gaps between piecewise-linear
 /// terms are found exactly; a rule "never fires" only when that is certain for any t-norm. An engine
 /// without rules gets the one warning no_rules (not one per unused term), an output no rule
-/// concludes the one warning unconcluded_output.
+/// concludes the one warning unconcluded_output. The reader's notes (EngineSpec::notes) come first,
+/// as warnings of kind reading.
 std::vector<Diagnostic> check_engine(const EngineSpec& spec);
 
 /// "file:line:col: warning: message [-Wkind]" with the line and a caret, like a compiler; without

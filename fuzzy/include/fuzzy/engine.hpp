@@ -57,6 +57,16 @@ enum class ConclusionHedges {
 ConclusionHedges parse_conclusion_hedges(std::string_view name);  ///< "reshape", "degree"
 std::string_view name(ConclusionHedges c) noexcept;
 
+/// A construct that a reader accepted and read as the file's home tool reads it, where another
+/// tool (or this project's default mode) reads it differently or not at all (docs/formats.md,
+/// "Dialects"). `fuzzy check` lists them as warnings [-Wreading]; `fuzzy eval` and `explain` print
+/// them on standard error.
+struct ReadingNote {
+  std::string message;
+  SourceLocation where{};
+  bool operator==(const ReadingNote&) const = default;
+};
+
 /// Everything that defines an engine. Plain data: build it in code or load it from a file.
 struct EngineSpec {
   std::string name = "engine";
@@ -75,6 +85,10 @@ struct EngineSpec {
   SugenoSemantics sugeno = SugenoSemantics::rules;
   ConclusionHedges conclusion_hedges = ConclusionHedges::reshape;
   std::vector<std::string> sources{};  ///< files it was read from (for messages)
+  /// The dialect a reader recognised, e.g. "MATLAB .fis", "jFuzzyLogic FCL"; empty when the file
+  /// holds only what its format's own definition has (and for engines built in code).
+  std::string dialect{};
+  std::vector<ReadingNote> notes{};  ///< what the reader read as the home tool does (ReadingNote)
   bool operator==(const EngineSpec&) const = default;
 };
 
