@@ -84,8 +84,8 @@ CLI::Validator non_negative_number() {
 
 /// Reads an engine file of any known format (by extension) and builds it. `notes`: print the
 /// reader's notes (EngineSpec::notes) on standard error as warnings; check lists them itself.
-fuzzy::Engine load_any(const std::string& path, bool notes = true) {
-  fuzzy::EngineSpec spec = fuzzy::read_any_engine(path);
+fuzzy::Engine load_any(const std::string& path, const fuzzy::ReadOptions& options = {}, bool notes = true) {
+  fuzzy::EngineSpec spec = fuzzy::read_any_engine(path, options);
   if (notes) {
     for (const fuzzy::ReadingNote& n : spec.notes)
       std::cerr << fuzzy::format({fuzzy::Diagnostic::Kind::reading, n.message, n.where}) << "\n";
@@ -119,7 +119,7 @@ fuzzy::Engine with_mode(fuzzy::Engine engine, const std::string& compat, int res
 
 int run_eval(const std::string& engine_path, const std::string& csv_path, const std::string& compat,
              int resolution) {
-  const fuzzy::Engine engine = with_mode(load_any(engine_path), compat, resolution);
+  const fuzzy::Engine engine = with_mode(load_any(engine_path, fuzzy::ReadOptions{compat, ""}), compat, resolution);
   const std::string file = csv_path.empty() || csv_path == "-" ? "<stdin>" : csv_path;
   std::istringstream in_file;
   if (file != "<stdin>") in_file.str(fuzzy::read_text_file(csv_path, "CSV file"));
@@ -132,7 +132,7 @@ int run_eval(const std::string& engine_path, const std::string& csv_path, const 
 // check
 
 int run_check(const std::string& engine_path, bool werror) {
-  const fuzzy::Engine engine = load_any(engine_path, false);  // validates everything
+  const fuzzy::Engine engine = load_any(engine_path, {}, false);  // validates everything
   std::cout << fuzzy::summary(engine.spec()) << std::flush;
   const std::vector<fuzzy::Diagnostic> warnings = fuzzy::check_engine(engine.spec());
   for (const fuzzy::Diagnostic& d : warnings) std::cerr << fuzzy::format(d) << "\n";
@@ -151,7 +151,7 @@ int run_check(const std::string& engine_path, bool werror) {
 
 int run_explain(const std::string& engine_path, const std::vector<std::string>& assignments,
                 const std::string& compat, int resolution, int width, int height) {
-  const fuzzy::Engine engine = with_mode(load_any(engine_path), compat, resolution);
+  const fuzzy::Engine engine = with_mode(load_any(engine_path, fuzzy::ReadOptions{compat, ""}), compat, resolution);
   const std::vector<std::string> known = input_names(engine);
   std::vector<std::optional<double>> values(known.size());
   std::vector<std::size_t> argument(known.size());  // input -> its argument (1-based)

@@ -13,14 +13,14 @@
 
 namespace fuzz {
 
-using Read = fuzzy::EngineSpec (*)(std::string_view, const std::string&);
+using Read = fuzzy::EngineSpec (*)(std::string_view, const std::string&, const fuzzy::ReadOptions&);
 using Write = std::string (*)(const fuzzy::EngineSpec&);
 
 inline int interchange(const std::uint8_t* data, std::size_t size, Read read, Write write,
                        const char* name) {
   fuzzy::EngineSpec spec;
   try {
-    spec = read(text(data, size), name);
+    spec = read(text(data, size), name, {});
     const fuzzy::Engine engine(spec);
     FUZZ_CHECK(engine.output_count() == spec.outputs.size());
   } catch (const fuzzy::Error& e) {
@@ -35,7 +35,7 @@ inline int interchange(const std::uint8_t* data, std::size_t size, Read read, Wr
     return 0;
   }
   try {
-    (void)read(written, name);
+    (void)read(written, name, {});
   } catch (const fuzzy::Error&) {
     FUZZ_CHECK(!"the writer wrote a file its reader refuses");
   }

@@ -35,15 +35,15 @@ std::vector<std::string> engine_file_extensions() {
   return {".ini", ".json", ".xml", ".fis", ".fll", ".fcl"};
 }
 
-EngineSpec read_any_engine(const std::string& path) {
+EngineSpec read_any_engine(const std::string& path, const ReadOptions& options) {
   std::error_code ec;  // the same messages for every format, before looking at the extension
   if (std::filesystem::is_directory(path, ec))
     throw Error("cannot read engine description '" + path + "': it is a directory");
   const std::string ext = lowercase(std::filesystem::path(path).extension().string());
   if (ext == ".ini" || ext == ".json" || ext == ".xml") return read_engine_spec(path);
-  if (ext == ".fis") return read_fis_file(path);
-  if (ext == ".fll") return read_fll_file(path);
-  if (ext == ".fcl") return read_fcl_file(path);
+  if (ext == ".fis") return read_fis_file(path, options);
+  if (ext == ".fll") return read_fll_file(path, options);
+  if (ext == ".fcl") return read_fcl_file(path, options);
   throw Error(unsupported_extension(path, "read"));
 }
 

@@ -37,6 +37,7 @@
 #include <vector>
 
 #include "fuzzy/engine.hpp"
+#include "fuzzy/io/read_options.hpp"
 
 namespace fuzzy {
 
@@ -99,9 +100,10 @@ std::vector<std::string> write_native(const EngineSpec& spec, const std::string&
 // ------------------------------------------------------------------------------------------------
 // Any format, by the file's extension (case-insensitive)
 
-/// .ini, .json, .xml: read_engine_spec; .fis: read_fis_file; .fll: read_fll_file; .fcl: read_fcl_file.
-/// @throws fuzzy::Error naming the path and the known extensions for any other extension.
-EngineSpec read_any_engine(const std::string& path);
+/// .ini, .json, .xml: read_engine_spec; .fis: read_fis_file; .fll: read_fll_file; .fcl: read_fcl_file,
+/// each with `options`. @throws fuzzy::Error naming the path and the known extensions for any
+/// other extension.
+EngineSpec read_any_engine(const std::string& path, const ReadOptions& options = {});
 
 /// .ini: write_native (the description and its rule files); .json, .xml: one self-contained file
 /// (write_json, write_xml); .fis, .fll, .fcl: write_fis, write_fll, write_fcl. Returns the paths written. @throws fuzzy::Error for another extension

@@ -32,16 +32,17 @@
 #include <string_view>
 
 #include "fuzzy/engine.hpp"
+#include "fuzzy/io/read_options.hpp"
 
 namespace fuzzy {
 
 /// Parses FCL text. `file` names the source in diagnostics (and is recorded in spec.sources).
 /// @throws fuzzy::Error at the first problem, with file, line and column (1-based), and a
 /// suggestion for unknown names and keywords.
-EngineSpec read_fcl(std::string_view text, const std::string& file);
+EngineSpec read_fcl(std::string_view text, const std::string& file, const ReadOptions& options = {});
 
 /// Reads and parses an .fcl file. @throws fuzzy::Error (also when the file cannot be read).
-EngineSpec read_fcl_file(const std::string& path);
+EngineSpec read_fcl_file(const std::string& path, const ReadOptions& options = {});
 
 /// Writes the spec as FCL: standard constructs where the standard has them, fuzzylite 6.0's
 /// dialect otherwise (named membership functions, hedges, the extra norms and methods).

@@ -37,16 +37,17 @@
 #include <string_view>
 
 #include "fuzzy/engine.hpp"
+#include "fuzzy/io/read_options.hpp"
 
 namespace fuzzy {
 
 /// Parses .fis text. `file` names the source in diagnostics and in spec.sources.
 /// @throws fuzzy::Error with file, line and column (1-based) at the first error, with a
 /// suggestion for unknown keys, membership types and operators.
-EngineSpec read_fis(std::string_view text, const std::string& file);
+EngineSpec read_fis(std::string_view text, const std::string& file, const ReadOptions& options = {});
 
 /// Reads and parses a .fis file. @throws fuzzy::Error (also when the file cannot be read).
-EngineSpec read_fis_file(const std::string& path);
+EngineSpec read_fis_file(const std::string& path, const ReadOptions& options = {});
 
 /// Writes the spec as a .fis that MATLAB and Octave read (plus fuzzylite's extra keys Default,
 /// LockPrevious, LockRange when the spec needs them). Numbers are written to the last bit.

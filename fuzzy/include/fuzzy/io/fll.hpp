@@ -38,6 +38,7 @@
 #include <string_view>
 
 #include "fuzzy/engine.hpp"
+#include "fuzzy/io/read_options.hpp"
 
 namespace fuzzy {
 
@@ -45,10 +46,10 @@ namespace fuzzy {
 /// @throws fuzzy::Error with file, line and column (1-based) at the first problem, with a
 /// suggestion for unknown names; also for constructs this library does not support (disabled
 /// variables or blocks, activation methods other than General, a term height other than 1, ...).
-EngineSpec read_fll(std::string_view text, const std::string& file);
+EngineSpec read_fll(std::string_view text, const std::string& file, const ReadOptions& options = {});
 
 /// Reads and parses a .fll file. @throws fuzzy::Error (also when the file cannot be read).
-EngineSpec read_fll_file(const std::string& path);
+EngineSpec read_fll_file(const std::string& path, const ReadOptions& options = {});
 
 /// The spec in .fll, every field written, numbers in their shortest round-trip form.
 /// @throws fuzzy::Error naming the feature and the element when the spec uses something .fll

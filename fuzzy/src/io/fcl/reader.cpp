@@ -748,14 +748,14 @@ class Reader {
 
 }  // namespace
 
-EngineSpec read_fcl(std::string_view text, const std::string& file) {
+EngineSpec read_fcl(std::string_view text, const std::string& file, const ReadOptions& /*options*/) {
   EngineSpec spec = Reader(text, file).run();
   detail::apply_semantics_pragma(text, file, spec);
   return spec;
 }
 
-EngineSpec read_fcl_file(const std::string& path) {
-  return read_fcl(read_text_file(path, "FCL file"), path);
+EngineSpec read_fcl_file(const std::string& path, const ReadOptions& options) {
+  return read_fcl(read_text_file(path, "FCL file"), path, options);
 }
 
 }  // namespace fuzzy

@@ -773,12 +773,14 @@ class Reader {
 
 // ------------------------------------------------------------------------------------------------
 
-EngineSpec read_fis(std::string_view text, const std::string& file) {
+EngineSpec read_fis(std::string_view text, const std::string& file, const ReadOptions& /*options*/) {
   EngineSpec spec = Reader(text, file).run();
   detail::apply_semantics_pragma(text, file, spec);
   return spec;
 }
 
-EngineSpec read_fis_file(const std::string& path) { return read_fis(read_text_file(path, ".fis file"), path); }
+EngineSpec read_fis_file(const std::string& path, const ReadOptions& options) {
+  return read_fis(read_text_file(path, ".fis file"), path, options);
+}
 
 }  // namespace fuzzy

@@ -738,20 +738,20 @@ class Reader {
 
 }  // namespace
 
-EngineSpec read_fll(std::string_view text, const std::string& file) {
+EngineSpec read_fll(std::string_view text, const std::string& file, const ReadOptions& /*options*/) {
   EngineSpec spec = Reader(text, file).run();
   detail::apply_semantics_pragma(text, file, spec);
   return spec;
 }
 
-EngineSpec read_fll_file(const std::string& path) {
+EngineSpec read_fll_file(const std::string& path, const ReadOptions& options) {
   std::string text;
   try {
     text = read_text_file(path, ".fll file");
   } catch (const Error& e) {
     throw e.at(SourceLocation{path, 0, 0, ""});
   }
-  return read_fll(text, path);
+  return read_fll(text, path, options);
 }
 
 }  // namespace fuzzy
