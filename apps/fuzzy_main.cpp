@@ -381,10 +381,13 @@ static int run(int argc, char** argv) {  // main without its last catch
   CLI::App* convert = app.add_subcommand(
       "convert",
       "convert an engine file to another format, chosen by OUT's extension: .ini (with its .rules "
-      "files next to it), .json or .xml (self-contained, rules inline)");
+      "files next to it), .json or .xml (self-contained, rules inline), .fis (MATLAB / Octave), .fll "
+      "(fuzzylite) or .fcl (IEC 61131-7); what the target format cannot express is refused with an "
+      "error naming it");
   std::string convert_out;
-  convert->add_option("IN", engine_path, "engine description to read (.ini, .json, .xml)")->required();
-  convert->add_option("OUT", convert_out, "file to write (.ini, .json, .xml); existing files are replaced")
+  convert->add_option("IN", engine_path, "engine file to read (.ini, .json, .xml, .fis, .fll, .fcl)")->required();
+  convert->add_option("OUT", convert_out,
+                      "file to write (.ini, .json, .xml, .fis, .fll, .fcl); existing files are replaced")
       ->required();
 
   CLI::App* compile = app.add_subcommand(

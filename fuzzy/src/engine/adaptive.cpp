@@ -2,6 +2,7 @@
 // not piecewise linear, or operators whose aggregate is not piecewise polynomial.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "evaluator.hpp"
 #include "integrate.hpp"
@@ -94,8 +95,11 @@ void Engine::Impl::walk_adaptive(std::size_t o, Ws& ws, std::size_t n, Visitor& 
     moment0 += std::fabs(g.moment);
   }
   const double scale = std::max(std::fabs(lo), std::fabs(hi));
-  const double tol_area = 1e-14 * std::max(area0, 1e-300);
-  const double tol_moment = 1e-14 * std::max(moment0 + area0 * scale, 1e-300);
+  // Relative to the totals at any degree (the aggregated set's values scale with the firing
+  // degrees, down to the smallest normal double); the floor only keeps an all-zero estimate finite.
+  constexpr double floor = std::numeric_limits<double>::denorm_min();
+  const double tol_area = 1e-14 * std::max(area0, floor);
+  const double tol_moment = 1e-14 * std::max(moment0 + area0 * scale, floor);
   const double width = hi - lo;
   double* S = ws.stack2_.data();
   const std::size_t cap = ws.stack2_.size() / 2;

@@ -79,7 +79,7 @@ void Engine::Impl::walk_exact(std::size_t o, Ws& ws, std::size_t n, Visitor& v) 
     if (clip) {
       for (std::size_t i = s.first; i < s.last; ++i) {
         const double y0 = s.yr[i], y1 = s.yl[i + 1];
-        if ((y0 - d) * (y1 - d) < 0.0) {
+        if (detail::crosses(y0, y1, d)) {
           P[np++] = s.x[i] + (d - y0) / (y1 - y0) * (s.x[i + 1] - s.x[i]);
         }
       }
@@ -112,6 +112,12 @@ void Engine::Impl::walk_exact(std::size_t o, Ws& ws, std::size_t n, Visitor& v) 
       const double d = ws.act_degree_[k];
       L[k] = clip ? std::min(d, gp) : d * gp;
       R[k] = clip ? std::min(d, gq) : d * gq;
+      if (clip && detail::crosses(gp, gq, d)) {
+        // The set is clipped inside (p, q) but the kink's abscissa rounded onto an end (at a tiny
+        // degree, 2 - 1e-18 is 2): the plateau reaches that end, and the slope beyond it is
+        // narrower than one ulp there.
+        if (std::fabs(d - gp) >= std::fabs(gq - d)) R[k] = d; else L[k] = d;
+      }
       if (L[k] > 0.0 || R[k] > 0.0) ++degree;
     }
     switch (outputs[o].aggregation) {
@@ -174,9 +180,14 @@ void Engine::Impl::walk_exact(std::size_t o, Ws& ws, std::size_t n, Visitor& v) 
         const double w = q - p;
         auto f = [&](double z) {
           const double t = (z - p) / w;
-          double prod = 1.0;
-          for (std::size_t k = 0; k < n; ++k) prod *= 1.0 - (L[k] + (R[k] - L[k]) * t);
-          return 1.0 - prod;
+          // a + b - ab folded over the sets, not 1 - Π(1 - f_k): the same polynomial, without the
+          // cancellation that makes 1 - (1 - 1e-18) zero.
+          double sum = 0.0;
+          for (std::size_t k = 0; k < n; ++k) {
+            const double fk = L[k] + (R[k] - L[k]) * t;
+            sum = sum + fk - sum * fk;
+          }
+          return sum;
         };
         v.poly(p, q, std::max(degree, 1), f);
         break;
@@ -276,7 +287,7 @@ detail::CentroidVisitor Engine::Impl::fast_centroid_sum(const FastOutput& f, con
     if (m == 1) {
       // The general code below for one set: at most one kink, no crossings.
       const double d0 = dd[0], g0 = a0[0], g1 = a1[0];
-      if (clip && (g0 - d0) * (g1 - d0) < 0.0) {
+      if (clip && detail::crosses(g0, g1, d0)) {
         const double t = (d0 - g0) / (g1 - g0);
         const double zt = z(t), vt = val(0, t);
         acc.linear(p, zt, val(0, 0.0), vt);
@@ -292,8 +303,8 @@ detail::CentroidVisitor Engine::Impl::fast_centroid_sum(const FastOutput& f, con
       std::size_t nt = 0;
       T[nt++] = 0.0;
       if (clip) {
-        if ((a0[0] - dd[0]) * (a1[0] - dd[0]) < 0.0) T[nt++] = (dd[0] - a0[0]) / (a1[0] - a0[0]);
-        if ((a0[1] - dd[1]) * (a1[1] - dd[1]) < 0.0) T[nt++] = (dd[1] - a0[1]) / (a1[1] - a0[1]);
+        if (detail::crosses(a0[0], a1[0], dd[0])) T[nt++] = (dd[0] - a0[0]) / (a1[0] - a0[0]);
+        if (detail::crosses(a0[1], a1[1], dd[1])) T[nt++] = (dd[1] - a0[1]) / (a1[1] - a0[1]);
         if (nt == 3 && T[1] > T[2]) std::swap(T[1], T[2]);
       }
       T[nt++] = 1.0;
@@ -333,7 +344,7 @@ detail::CentroidVisitor Engine::Impl::fast_centroid_sum(const FastOutput& f, con
     T[nt++] = 0.0;
     if (clip) {
       for (std::size_t k = 0; k < m; ++k) {
-        if ((a0[k] - dd[k]) * (a1[k] - dd[k]) < 0.0) T[nt++] = (dd[k] - a0[k]) / (a1[k] - a0[k]);
+        if (detail::crosses(a0[k], a1[k], dd[k])) T[nt++] = (dd[k] - a0[k]) / (a1[k] - a0[k]);
       }
     }
     T[nt++] = 1.0;

@@ -55,6 +55,10 @@ inline std::size_t sort_unique(double* p, std::size_t n) noexcept {
 }
 
 
+/// Whether the line from ya to yb crosses the level d strictly between its ends. Compared by sign,
+/// not by the product (ya - d)(yb - d), which underflows to zero at tiny degrees.
+inline bool crosses(double ya, double yb, double d) noexcept { return (ya < d && yb > d) || (ya > d && yb < d); }
+
 struct GK {
   double area, moment, err_area, err_moment;
 };
@@ -157,10 +161,14 @@ struct AreaVisitor {  // bisector, second pass: find where the cumulative area r
     const double w = b - a;
     const double piece = 0.5 * w * (fa + fb);
     if (cum + piece >= target && piece > 0.0) {
-      const double r = target - cum;
-      const double k = (fb - fa) / (2.0 * w);
-      const double disc = std::max(0.0, fa * fa + 4.0 * k * r);
-      double u = (fa + std::sqrt(disc)) > 0.0 ? 2.0 * r / (fa + std::sqrt(disc)) : 0.0;
+      // Solved with the values scaled by a power of two towards 1 (exact), so that fa² does not
+      // underflow at tiny degrees.
+      const double top = std::max(fa, fb);
+      const double sc = top > 0.0 ? std::ldexp(1.0, -std::ilogb(top)) : 1.0;
+      const double ga = fa * sc, r = (target - cum) * sc;
+      const double k = (fb * sc - ga) / (2.0 * w);
+      const double disc = std::max(0.0, ga * ga + 4.0 * k * r);
+      double u = (ga + std::sqrt(disc)) > 0.0 ? 2.0 * r / (ga + std::sqrt(disc)) : 0.0;
       result = a + std::clamp(u, 0.0, w);
       done = true;
       return;
@@ -191,16 +199,16 @@ struct AreaVisitor {  // bisector, second pass: find where the cumulative area r
   }
 };
 
-struct MaxVisitor {  // the set where μ is maximal; values compared with a relative 1e-12
+struct MaxVisitor {  // the set where μ is maximal; values compared with a relative 1e-12 of the height
   double height = -1.0, smallest = nan, largest = nan;
   double length = 0.0, moment = 0.0;    // of the flat pieces at the height (its measure)
   double points = 0.0, point_sum = 0.0; // of the isolated maximisers (when it has no length)
   /// A power of two multiplying the abscissae in `moment` and `point_sum`: 1 unless the output's
   /// range is so wide (beyond 2^500) that z·dz would overflow (scaling by 2^k is exact).
   double scale = 1.0;
-  bool at(double v) const noexcept { return v >= height - 1e-12 * std::max(1.0, std::fabs(height)); }
+  bool at(double v) const noexcept { return v >= height - 1e-12 * std::fabs(height); }
   void raise(double v) noexcept {
-    if (v > height + 1e-12 * std::max(1.0, std::fabs(height))) {
+    if (v > height + 1e-12 * std::fabs(height)) {
       height = v;
       smallest = largest = nan;
       length = moment = points = point_sum = 0.0;

@@ -137,9 +137,10 @@ std::string write_fll(const EngineSpec& spec) {
     const bool weighted = is_weighted(v.defuzzifier);
     if (v.aggregation)
       out += "  aggregation: " + std::string(fll_name(*v.aggregation)) + "\n";
-    else if (weighted)
-      out += "  aggregation: none\n";  // a weighted output does not aggregate (sugeno = rules)
-    else
+    else if (weighted && spec.sugeno == SugenoSemantics::rules && v.defuzzifier != Defuzzifier::weighted_average_custom &&
+             v.defuzzifier != Defuzzifier::weighted_sum_custom)
+      out += "  aggregation: none\n";  // this weighted output does not aggregate
+    else  // merging equal Sugeno outputs (sugeno = locations) and the custom forms use it
       out += "  aggregation: " + std::string(fll_name(spec.aggregation)) + "\n";
     out += "  defuzzifier: " + std::string(fll_name(v.defuzzifier));
     if (weighted) {
