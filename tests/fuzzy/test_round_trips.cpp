@@ -101,6 +101,14 @@ TEST_CASE("every conversion of every engine file keeps the exact results bit for
     for (const Codec& c : codecs())
       if (c.ext == path.extension().string()) own = &c;
     REQUIRE(own != nullptr);
+    // A file its own writer cannot write (a fuzzylite .fis with a Function term) is not written
+    // back either: that refusal is the writer's, not the conversion's.
+    bool own_refuses = false;
+    try {
+      own->write(original);
+    } catch (const Error&) {
+      own_refuses = true;
+    }
     for (const Codec& b : codecs()) {
       INFO(path.string() << " -> " << b.ext << " -> " << own->ext);
       std::string text;
@@ -118,7 +126,9 @@ TEST_CASE("every conversion of every engine file keeps the exact results bit for
       try {
         again = own->write(via);
       } catch (const Error& e) {
-        FAIL("the file's own format refuses what it wrote to " << b.ext << ": " << e.what());
+        if (!own_refuses) FAIL_CHECK("the file's own format refuses what it read from " << b.ext << ": " << e.what());
+        ++refusals;
+        continue;
       }
       CHECK(same_bits(outputs_at_seeded_points(own->read(again), path.filename().string()), expected));
       ++conversions;

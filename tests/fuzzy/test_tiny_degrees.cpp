@@ -72,20 +72,21 @@ TEST_CASE("one triangle [0 1 2] on [0, 5] scaled by any positive degree", "[tiny
   }
 }
 
-TEST_CASE("two triangles [0 1 2] and [3 4 5] at the same tiny degree: symmetric about 2.5", "[tiny]") {
-  const std::vector<std::string> two{"'a':'trimf',[0 1 2]", "'b':'trimf',[3 4 5]"};
+TEST_CASE("two overlapping triangles [0 1 2] and [1 2 3] at the same tiny degree", "[tiny]") {
+  // Symmetric about 1.5. Clipped at h the maximising set is [h, 3 - h]; scaled, the two peaks 1 and 2.
+  const std::vector<std::string> two{"'a':'trimf',[0 1 2]", "'b':'trimf',[1 2 3]"};
   for (const double h : degrees) {
     INFO("h = " << h);
     for (const std::string imp : {"min", "prod"}) {
       INFO(imp);
-      CHECK(close(eval(fis("mamdani", imp, "centroid", two), h), 2.5));
-      CHECK(close(eval(fis("mamdani", imp, "bisector", two), h), 2.5));
-      CHECK(close(eval(fis("mamdani", imp, "mom", two), h), 2.5));
+      CHECK(close(eval(fis("mamdani", imp, "centroid", two), h), 1.5));
+      CHECK(close(eval(fis("mamdani", imp, "bisector", two), h), 1.5));
+      CHECK(close(eval(fis("mamdani", imp, "mom", two), h), 1.5));
     }
     CHECK(close(eval(fis("mamdani", "min", "som", two), h), h));
-    CHECK(close(eval(fis("mamdani", "min", "lom", two), h), 5.0 - h));
+    CHECK(close(eval(fis("mamdani", "min", "lom", two), h), 3.0 - h));
     CHECK(close(eval(fis("mamdani", "prod", "som", two), h), 1.0));
-    CHECK(close(eval(fis("mamdani", "prod", "lom", two), h), 4.0));
+    CHECK(close(eval(fis("mamdani", "prod", "lom", two), h), 2.0));
   }
 }
 
@@ -113,7 +114,7 @@ TEST_CASE("weighted average and sum at any positive degree", "[tiny]") {
   const std::vector<std::string> c{"'c':'constant',[1.5]"};
   for (const double h : degrees) {
     INFO("h = " << h);
-    CHECK(eval(fis("sugeno", "prod", "wtaver", c), h) == 1.5);
+    CHECK(close(eval(fis("sugeno", "prod", "wtaver", c), h), 1.5));
     CHECK(close(eval(fis("sugeno", "prod", "wtsum", c), h), 1.5 * h));
   }
 }

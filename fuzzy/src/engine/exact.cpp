@@ -4,6 +4,7 @@
 // defuzzifier.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "evaluator.hpp"
@@ -110,6 +111,14 @@ void Engine::Impl::walk_exact(std::size_t o, Ws& ws, std::size_t n, Visitor& v) 
       double gp, gq;
       s.ends(i, p, q, gp, gq);
       const double d = ws.act_degree_[k];
+      if (clip) {
+        // At the set's own kink the line y0 + slope (z - x0) evaluates to d up to its rounding, a
+        // few ulps of |y0| + |slope (z - x0)| (1 - (1 - 1e-14) is not 1e-14): that is d.
+        constexpr double ulps = 4.0 * std::numeric_limits<double>::epsilon();
+        const double y0 = s.yr[i];
+        if (std::fabs(gp - d) <= ulps * (std::fabs(y0) + std::fabs(gp - y0))) gp = d;
+        if (std::fabs(gq - d) <= ulps * (std::fabs(y0) + std::fabs(gq - y0))) gq = d;
+      }
       L[k] = clip ? std::min(d, gp) : d * gp;
       R[k] = clip ? std::min(d, gq) : d * gq;
       if (clip && detail::crosses(gp, gq, d)) {
@@ -289,7 +298,7 @@ detail::CentroidVisitor Engine::Impl::fast_centroid_sum(const FastOutput& f, con
       const double d0 = dd[0], g0 = a0[0], g1 = a1[0];
       if (clip && detail::crosses(g0, g1, d0)) {
         const double t = (d0 - g0) / (g1 - g0);
-        const double zt = z(t), vt = val(0, t);
+        const double zt = z(t), vt = d0;  // at its kink a clipped set is its degree (no cancellation)
         acc.linear(p, zt, val(0, 0.0), vt);
         acc.linear(zt, q, vt, val(0, 1.0));
       } else {
@@ -300,19 +309,27 @@ detail::CentroidVisitor Engine::Impl::fast_centroid_sum(const FastOutput& f, con
     if (m == 2) {
       // The general code below for two sets, unrolled: the same pieces, the same arithmetic.
       double T[4];
+      int own[4] = {-1, -1, -1, -1};  // the set whose kink T[i] is
       std::size_t nt = 0;
       T[nt++] = 0.0;
       if (clip) {
-        if (detail::crosses(a0[0], a1[0], dd[0])) T[nt++] = (dd[0] - a0[0]) / (a1[0] - a0[0]);
-        if (detail::crosses(a0[1], a1[1], dd[1])) T[nt++] = (dd[1] - a0[1]) / (a1[1] - a0[1]);
-        if (nt == 3 && T[1] > T[2]) std::swap(T[1], T[2]);
+        for (int k = 0; k < 2; ++k) {
+          if (detail::crosses(a0[k], a1[k], dd[k])) {
+            own[nt] = k;
+            T[nt++] = (dd[k] - a0[k]) / (a1[k] - a0[k]);
+          }
+        }
+        if (nt == 3 && T[1] > T[2]) {
+          std::swap(T[1], T[2]);
+          std::swap(own[1], own[2]);
+        }
       }
       T[nt++] = 1.0;
       double ta = T[0], za = p;
       double va0 = val(0, ta), va1 = val(1, ta);
       for (std::size_t s = 1; s < nt; ++s) {
         const double tb = T[s], zb = z(tb);
-        const double vb0 = val(0, tb), vb1 = val(1, tb);
+        const double vb0 = own[s] == 0 ? dd[0] : val(0, tb), vb1 = own[s] == 1 ? dd[1] : val(1, tb);
         const double fa = std::max(std::max(0.0, va0), va1);
         const double fb = std::max(std::max(0.0, vb0), vb1);
         const double da = va0 - va1, db = vb0 - vb1;
@@ -340,22 +357,31 @@ detail::CentroidVisitor Engine::Impl::fast_centroid_sum(const FastOutput& f, con
     }
     // Kinks where a set is clipped: between them every set is linear on the interval.
     double T[10];
+    std::size_t own[10];  // the set whose kink T[i] is (m: none)
     std::size_t nt = 0;
+    own[nt] = m;
     T[nt++] = 0.0;
     if (clip) {
       for (std::size_t k = 0; k < m; ++k) {
-        if (detail::crosses(a0[k], a1[k], dd[k])) T[nt++] = (dd[k] - a0[k]) / (a1[k] - a0[k]);
+        if (detail::crosses(a0[k], a1[k], dd[k])) {
+          own[nt] = k;
+          T[nt++] = (dd[k] - a0[k]) / (a1[k] - a0[k]);
+        }
       }
     }
+    own[nt] = m;
     T[nt++] = 1.0;
     for (std::size_t i = 2; i < nt; ++i) {  // insertion sort of the few kinks; duplicates are harmless
       const double v = T[i - 1];
+      const std::size_t w_own = own[i - 1];
       std::size_t k = i - 1;
       while (k > 0 && T[k - 1] > v) {
         T[k] = T[k - 1];
+        own[k] = own[k - 1];
         --k;
       }
       T[k] = v;
+      own[k] = w_own;
     }
     for (std::size_t s = 0; s + 1 < nt; ++s) {
       const double ta = T[s], tb = T[s + 1];
@@ -366,8 +392,8 @@ detail::CentroidVisitor Engine::Impl::fast_centroid_sum(const FastOutput& f, con
       double va[8], vb[8];
       double fa = 0.0, fb = 0.0;
       for (std::size_t k = 0; k < m; ++k) {
-        va[k] = val(k, ta);
-        vb[k] = val(k, tb);
+        va[k] = own[s] == k ? dd[k] : val(k, ta);
+        vb[k] = own[s + 1] == k ? dd[k] : val(k, tb);
         fa = std::max(fa, va[k]);
         fb = std::max(fb, vb[k]);
       }

@@ -159,7 +159,9 @@ std::string write_fcl(const EngineSpec& spec) {
              " has no FCL form (fuzzylite's FCL reader samples at 100)");
     }
     std::optional<SNorm> accu = v.aggregation;
-    if (!accu && is_integral(v.defuzzifier) && (explicit_all || spec.aggregation != defaults.aggregation))
+    // A Takagi-Sugeno output aggregates too where equal values are merged (sugeno=locations).
+    if (!accu && (is_integral(v.defuzzifier) || spec.sugeno == SugenoSemantics::locations) &&
+        (explicit_all || spec.aggregation != defaults.aggregation))
       accu = spec.aggregation;
     if (accu) out << "  ACCU : " << code_of(names::snorms, *accu) << ";\n";
     out << "  DEFAULT := " << num(v.fallback());

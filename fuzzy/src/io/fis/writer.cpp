@@ -207,13 +207,16 @@ std::string write_fis(const EngineSpec& spec) {
   if (spec.blocks.size() > 1) {
     refuse("several rule blocks (a .fis has one [Rules] section with the [System] operators)", engine);
   }
+  // The operators every rule uses: the single block's own, else the engine's.
+  TNorm conjunction = spec.conjunction, implication = spec.implication;
+  SNorm disjunction = spec.disjunction;
   if (spec.blocks.size() == 1) {
     const RuleBlock& b = spec.blocks.front();
-    const std::string who = "rule block '" + b.name + "'";
-    if (b.conjunction && *b.conjunction != spec.conjunction) refuse("a rule block's own conjunction", who);
-    if (b.disjunction && *b.disjunction != spec.disjunction) refuse("a rule block's own disjunction", who);
-    if (b.implication && *b.implication != spec.implication) refuse("a rule block's own implication", who);
+    conjunction = b.conjunction.value_or(conjunction);
+    disjunction = b.disjunction.value_or(disjunction);
+    implication = b.implication.value_or(implication);
   }
+  std::optional<SNorm> aggregation;  // every output's, which a .fis has one of
   // Type and DefuzzMethod: one defuzzifier for the Mamdani outputs, one for the Sugeno ones.
   std::optional<Defuzzifier> mamdani, sugeno;
   for (const OutputVariable& v : spec.outputs) {
@@ -225,11 +228,13 @@ std::string write_fis(const EngineSpec& spec) {
              who);
     }
     slot = v.defuzzifier;
-    if (v.aggregation && *v.aggregation != spec.aggregation) {
-      refuse("an output's own aggregation (" + std::string(name(*v.aggregation)) +
-                 ") differing from the engine's (" + std::string(name(spec.aggregation)) + ")",
+    const SNorm own = v.aggregation.value_or(spec.aggregation);
+    if (aggregation && *aggregation != own) {
+      refuse("outputs with different aggregations (" + std::string(name(*aggregation)) + ", " +
+                 std::string(name(own)) + "): a .fis has one AggMethod",
              who);
     }
+    aggregation = own;
   }
   std::string type = "mamdani";
   Defuzzifier defuzz = Defuzzifier::centroid;
@@ -337,10 +342,10 @@ std::string write_fis(const EngineSpec& spec) {
   os << "NumInputs=" << spec.inputs.size() << "\n";
   os << "NumOutputs=" << spec.outputs.size() << "\n";
   os << "NumRules=" << spec.rules.size() << "\n";
-  os << "AndMethod='" << fis_tnorm(spec.conjunction) << "'\n";
-  os << "OrMethod='" << fis_snorm(spec.disjunction) << "'\n";
-  os << "ImpMethod='" << fis_tnorm(spec.implication) << "'\n";
-  os << "AggMethod='" << fis_snorm(spec.aggregation) << "'\n";
+  os << "AndMethod='" << fis_tnorm(conjunction) << "'\n";
+  os << "OrMethod='" << fis_snorm(disjunction) << "'\n";
+  os << "ImpMethod='" << fis_tnorm(implication) << "'\n";
+  os << "AggMethod='" << fis_snorm(aggregation.value_or(spec.aggregation)) << "'\n";
   os << "DefuzzMethod='" << fis_defuzzifier(defuzz) << "'\n";
   for (std::size_t i = 0; i < spec.inputs.size(); ++i) {
     const InputVariable& v = spec.inputs[i];
