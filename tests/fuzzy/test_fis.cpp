@@ -777,9 +777,10 @@ TEST_CASE("fis: the writer refuses what a .fis cannot express", "[fis]") {
     refused(s, "several rule blocks");
   }
   {
+    // A single block's own operators are the ones every rule uses: written as the [System] ones.
     auto s = base();
     s.blocks = {{"one", fuzzy::TNorm::product}};
-    refused(s, "rule block 'one'");
+    CHECK(fuzzy::read_fis(fuzzy::write_fis(s), "one.fis").conjunction == fuzzy::TNorm::product);
   }
   {
     auto s = base();
