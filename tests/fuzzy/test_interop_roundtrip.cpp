@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "codecs.hpp"
 #include "fuzzy/fuzzy.hpp"
 
 namespace fs = std::filesystem;
@@ -19,23 +20,8 @@ using namespace fuzzy;
 
 namespace {
 
-struct Format {
-  std::string name;
-  std::function<std::string(const EngineSpec&)> write;
-  std::function<EngineSpec(const std::string&)> read;
-};
-
-const std::vector<Format>& formats() {
-  static const std::vector<Format> all = {
-      {"ini", write_ini, [](const std::string& t) { return read_ini(t, "roundtrip.ini"); }},
-      {"json", write_json, [](const std::string& t) { return read_json(t, "roundtrip.json"); }},
-      {"xml", write_xml, [](const std::string& t) { return read_xml(t, "roundtrip.xml"); }},
-      {"fll", write_fll, [](const std::string& t) { return read_fll(t, "roundtrip.fll"); }},
-      {"fis", write_fis, [](const std::string& t) { return read_fis(t, "roundtrip.fis"); }},
-      {"fcl", write_fcl, [](const std::string& t) { return read_fcl(t, "roundtrip.fcl"); }},
-  };
-  return all;
-}
+using Format = test::Codec;
+const std::vector<Format>& formats() { return test::codecs(); }
 
 const Format& format_of(const std::string& path) {
   const std::string ext = fs::path(path).extension().string().substr(1);

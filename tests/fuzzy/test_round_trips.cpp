@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "codecs.hpp"
 #include "fuzzy/fuzzy.hpp"
 
 namespace fs = std::filesystem;
@@ -21,23 +22,8 @@ using namespace fuzzy;
 
 namespace {
 
-struct Codec {
-  std::string ext;
-  std::function<std::string(const EngineSpec&)> write;
-  std::function<EngineSpec(const std::string&)> read;
-};
-
-const std::vector<Codec>& codecs() {
-  static const std::vector<Codec> all = {
-      {".ini", write_ini, [](const std::string& t) { return read_ini(t, "converted.ini"); }},
-      {".json", write_json, [](const std::string& t) { return read_json(t, "converted.json"); }},
-      {".xml", write_xml, [](const std::string& t) { return read_xml(t, "converted.xml"); }},
-      {".fll", write_fll, [](const std::string& t) { return read_fll(t, "converted.fll"); }},
-      {".fis", write_fis, [](const std::string& t) { return read_fis(t, "converted.fis"); }},
-      {".fcl", write_fcl, [](const std::string& t) { return read_fcl(t, "converted.fcl"); }},
-  };
-  return all;
-}
+using test::Codec;
+using test::codecs;
 
 /// The engine files under `dir` (recursively) with an extension a codec reads.
 void collect(const fs::path& dir, std::vector<fs::path>& out) {
@@ -45,7 +31,7 @@ void collect(const fs::path& dir, std::vector<fs::path>& out) {
   for (const auto& e : fs::recursive_directory_iterator(dir)) {
     const std::string ext = e.path().extension().string();
     for (const Codec& c : codecs())
-      if (c.ext == ext) out.push_back(e.path());
+      if ("." + c.name == ext) out.push_back(e.path());
   }
 }
 
@@ -99,7 +85,7 @@ TEST_CASE("every conversion of every engine file keeps the exact results bit for
     const std::vector<double> expected = outputs_at_seeded_points(original, path.filename().string());
     const Codec* own = nullptr;
     for (const Codec& c : codecs())
-      if (c.ext == path.extension().string()) own = &c;
+      if ("." + c.name == path.extension().string()) own = &c;
     REQUIRE(own != nullptr);
     // A file its own writer cannot write (a fuzzylite .fis with a Function term) is not written
     // back either: that refusal is the writer's, not the conversion's.
@@ -110,7 +96,7 @@ TEST_CASE("every conversion of every engine file keeps the exact results bit for
       own_refuses = true;
     }
     for (const Codec& b : codecs()) {
-      INFO(path.string() << " -> " << b.ext << " -> " << own->ext);
+      INFO(path.string() << " -> " << b.name << " -> " << own->name);
       std::string text;
       try {
         text = b.write(original);
@@ -126,7 +112,7 @@ TEST_CASE("every conversion of every engine file keeps the exact results bit for
       try {
         again = own->write(via);
       } catch (const Error& e) {
-        if (!own_refuses) FAIL_CHECK("the file's own format refuses what it read from " << b.ext << ": " << e.what());
+        if (!own_refuses) FAIL_CHECK("the file's own format refuses what it read from " << b.name << ": " << e.what());
         ++refusals;
         continue;
       }
