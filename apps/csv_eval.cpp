@@ -14,6 +14,7 @@
 #include "fuzzy/error.hpp"
 #include "fuzzy/number.hpp"
 #include "fuzzy/fuzzy.hpp"
+#include "fuzzy/io/fis.hpp"
 
 namespace fuzzy_cli {
 
@@ -34,6 +35,13 @@ std::size_t find_input(const fuzzy::Engine& engine, std::string_view name) {
   const auto& inputs = engine.spec().inputs;
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     if (inputs[i].is_called(name)) return i;
+  }
+  // A column named as written ('far left') against an engine converted to a format whose names are
+  // identifiers (.fll, .fcl: far_left), through the alias every reader gives that name.
+  if (name.empty()) return std::string_view::npos;
+  const std::string alias = fuzzy::fis_name_alias(name);
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    if (inputs[i].label.empty() && inputs[i].name == alias) return i;
   }
   return std::string_view::npos;
 }

@@ -32,6 +32,7 @@
 #include "csv_eval.hpp"
 #include "fuzzy/analysis.hpp"
 #include "fuzzy/fuzzy.hpp"
+#include "fuzzy/io/encoding.hpp"
 
 namespace {
 
@@ -84,8 +85,13 @@ CLI::Validator non_negative_number() {
 
 /// Reads an engine file of any known format (by extension) and builds it. `notes`: print the
 /// reader's notes (EngineSpec::notes) on standard error as warnings; check lists them itself.
+/// --encoding: the character encoding of every engine file read ("" detects it).
+std::string file_encoding;  // NOLINT(cppcoreguidelines-avoid-non-const-global-variables)
+
 fuzzy::Engine load_any(const std::string& path, const fuzzy::ReadOptions& options = {}, bool notes = true) {
-  fuzzy::EngineSpec spec = fuzzy::read_any_engine(path, options);
+  fuzzy::ReadOptions read = options;
+  if (read.encoding.empty()) read.encoding = file_encoding;
+  fuzzy::EngineSpec spec = fuzzy::read_any_engine(path, read);
   if (notes) {
     for (const fuzzy::ReadingNote& n : spec.notes)
       std::cerr << fuzzy::format({fuzzy::Diagnostic::Kind::reading, n.message, n.where}) << "\n";
@@ -256,7 +262,7 @@ int run_surface(const std::string& engine_path, int grid, const std::string& out
 // convert
 
 int run_convert(const std::string& in, const std::string& out) {
-  const fuzzy::EngineSpec spec = fuzzy::read_any_engine(in);
+  const fuzzy::EngineSpec spec = fuzzy::read_any_engine(in, fuzzy::ReadOptions{"", file_encoding});
   try {
     const fuzzy::Engine engine(spec);  // the engine must be valid before it is written anywhere
   } catch (const fuzzy::Error& e) {
@@ -407,7 +413,18 @@ static int run(int argc, char** argv) {  // main without its last catch
   compile->add_option("--name", compile_name, "C name of the function (default OUTPUT_table)");
   compile->add_option("--out", compile_out, "header file to write (default: standard output)");
 
-  for (CLI::App* sub : {eval, check, explain, surface, convert, compile}) sub->set_version_flag("--version", version);
+  for (CLI::App* sub : {eval, check, explain, surface, convert, compile}) {
+    sub->set_version_flag("--version", version);
+    sub->add_option("--encoding", file_encoding,
+                    "character encoding of the engine file: utf-8, windows-1250, windows-1252 or windows-1254 "
+                    "(default: detected)")
+        ->check(CLI::Validator(
+            [](std::string& name) -> std::string {
+              if (!fuzzy::canonical_encoding(name).empty()) return "";
+              return "unknown encoding '" + name + "' (known: " + join(fuzzy::known_encodings(), ", ") + ")";
+            },
+            "NAME"));
+  }
 
   if (argc > 1 && argv[1][0] != '-') {
     const std::vector<std::string> commands{"eval", "check", "explain", "surface", "convert", "compile"};

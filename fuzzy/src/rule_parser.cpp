@@ -45,7 +45,7 @@ template <class Variable>
 std::vector<std::string> names_of(std::span<const Variable> variables) {
   std::vector<std::string> out;
   out.reserve(variables.size());
-  for (const Variable& v : variables) out.push_back(v.name);
+  for (const Variable& v : variables) out.push_back(v.display_name());
   return out;
 }
 
@@ -53,21 +53,22 @@ template <class Variable>
 std::vector<std::string> term_names(const Variable& v) {
   std::vector<std::string> out;
   out.reserve(v.terms.size());
-  for (const Term& t : v.terms) out.push_back(t.name);
+  for (const Term& t : v.terms) out.push_back(t.display_name());
   return out;
 }
 
+// A name in a rule is a variable's or term's identifier or its name as written (its label).
 template <class Variable>
 std::optional<std::size_t> find_variable(std::span<const Variable> variables, std::string_view name) {
   for (std::size_t i = 0; i < variables.size(); ++i)
-    if (variables[i].name == name) return i;
+    if (variables[i].is_called(name)) return i;
   return std::nullopt;
 }
 
 template <class Variable>
 std::optional<std::size_t> find_term_index(const Variable& v, std::string_view name) {
   for (std::size_t i = 0; i < v.terms.size(); ++i)
-    if (v.terms[i].name == name) return i;
+    if (v.terms[i].name == name || (!v.terms[i].label.empty() && v.terms[i].label == name)) return i;
   return std::nullopt;
 }
 
@@ -83,11 +84,11 @@ std::string join(const std::vector<std::string>& names) {
 // ---------------------------------------------------------------------------------------------
 // Lexer
 
-enum class Kind { identifier, number, lparen, rparen, backslash, arrow, dash, newline, end_of_file, invalid };
+enum class Kind { identifier, quoted, number, lparen, rparen, backslash, arrow, dash, newline, end_of_file, invalid };
 
 struct Token {
   Kind kind = Kind::invalid;
-  std::string_view text;  ///< as written (for invalid tokens: the offending character)
+  std::string_view text;  ///< as written (quoted: without the quotes; invalid: the offending character)
   int line = 1;           ///< 1-based
   int column = 1;         ///< 1-based byte column
   int end_column = 1;     ///< one past the last byte
@@ -186,6 +187,21 @@ void lex(std::string_view text, std::vector<std::string_view>& lines, std::vecto
           else
             break;
         }
+      } else if (c == '\'' || c == '"') {
+        // A quoted name: any characters up to the same quote on this line (docs/rule-language.md).
+        const std::size_t close = line.find(c, i + 1);
+        if (close == std::string_view::npos) {
+          t.kind = Kind::invalid;
+          t.message = std::string("unterminated quoted name (no closing ") + c + " on this line)";
+          length = line.size() - i;
+        } else if (close == i + 1) {
+          t.kind = Kind::invalid;
+          t.message = "empty quoted name";
+          length = 2;
+        } else {
+          t.kind = Kind::quoted;
+          length = close + 1 - i;
+        }
       } else if (c == '(') {
         t.kind = Kind::lparen;
       } else if (c == ')') {
@@ -209,7 +225,7 @@ void lex(std::string_view text, std::vector<std::string_view>& lines, std::vecto
         t.column = to_int(i + 1);
         t.message = bad_character(line, i, length);
       }
-      t.text = line.substr(i, length);
+      t.text = t.kind == Kind::quoted ? line.substr(i + 1, length - 2) : line.substr(i, length);
       t.end_column = to_int(i + length + 1);
       last_end = t.end_column;
       tokens.push_back(std::move(t));
@@ -296,7 +312,7 @@ class Parser {
   }
 
   static bool is_name(const Token& t) noexcept {
-    return t.kind == Kind::identifier && !is_rule_keyword(t.text);
+    return (t.kind == Kind::identifier && !is_rule_keyword(t.text)) || t.kind == Kind::quoted;
   }
 
   std::string describe(const Token& t) const {

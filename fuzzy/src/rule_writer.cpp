@@ -16,6 +16,14 @@ namespace {
 // ---------------------------------------------------------------------------------------------
 // Writing rules back
 
+/// How a writer spells a variable's or term's name: `name` as it is, or rule_name(display_name()).
+enum class Spelling { name, source };
+
+template <class T>
+std::string spelt(const T& x, Spelling s) {
+  return s == Spelling::name ? x.name : rule_name(x.display_name());
+}
+
 std::string proposition_text(const std::string& variable, const std::vector<Hedge>& hedges,
                              const std::string* term) {
   std::string out = variable + " is";
@@ -32,7 +40,7 @@ std::string proposition_text(const std::string& variable, const std::vector<Hedg
 
 
 std::string condition_text(const Rule& rule, std::span<const InputVariable> inputs,
-                           std::span<const OutputVariable> outputs) {
+                           std::span<const OutputVariable> outputs, Spelling spelling) {
   return infix(rule.antecedent, [&](const Proposition& p) {
     const std::size_t count = p.output ? outputs.size() : inputs.size();
     const char* kind = p.output ? "output" : "input";
@@ -44,18 +52,17 @@ std::string condition_text(const Rule& rule, std::span<const InputVariable> inpu
     if (p.term != no_term && p.term >= terms)
       throw Error("rule refers to term " + std::to_string(p.term) + " of " + kind + " '" + vname +
                   "', which has " + std::to_string(terms) + " terms", rule.where);
-    const std::string* tname = p.term == no_term ? nullptr
-                               : p.output ? &outputs[p.variable].terms[p.term].name
-                                          : &inputs[p.variable].terms[p.term].name;
-    return proposition_text(vname, p.hedges, tname);
+    const std::string var = p.output ? spelt(outputs[p.variable], spelling) : spelt(inputs[p.variable], spelling);
+    if (p.term == no_term) return proposition_text(var, p.hedges, nullptr);
+    const std::string term = p.output ? spelt(outputs[p.variable].terms[p.term], spelling)
+                                      : spelt(inputs[p.variable].terms[p.term], spelling);
+    return proposition_text(var, p.hedges, &term);
   });
 }
 
-}  // namespace
-
-std::string to_string(const Rule& rule, std::span<const InputVariable> inputs,
-                      std::span<const OutputVariable> outputs) {
-  std::string out = "if " + condition_text(rule, inputs, outputs) + " then ";
+std::string rule_text(const Rule& rule, std::span<const InputVariable> inputs,
+                      std::span<const OutputVariable> outputs, Spelling spelling) {
+  std::string out = "if " + condition_text(rule, inputs, outputs, spelling) + " then ";
   if (rule.consequent.empty()) throw Error("rule has no conclusion", rule.where);
 
   for (std::size_t i = 0; i < rule.consequent.size(); ++i) {
@@ -68,10 +75,35 @@ std::string to_string(const Rule& rule, std::span<const InputVariable> inputs,
       throw Error("rule refers to term " + std::to_string(c.term) + " of output '" + v.name +
                   "', which has " + std::to_string(v.terms.size()) + " terms", rule.where);
     if (i > 0) out += " and ";
-    out += proposition_text(v.name, c.hedges, &v.terms[c.term].name);
+    const std::string term = spelt(v.terms[c.term], spelling);
+    out += proposition_text(spelt(v, spelling), c.hedges, &term);
   }
   if (rule.weight != 1.0) out += " with " + format_number(rule.weight);
   return out;
+}
+
+}  // namespace
+
+std::string to_string(const Rule& rule, std::span<const InputVariable> inputs,
+                      std::span<const OutputVariable> outputs) {
+  return rule_text(rule, inputs, outputs, Spelling::name);
+}
+
+std::string to_source(const Rule& rule, std::span<const InputVariable> inputs,
+                      std::span<const OutputVariable> outputs) {
+  return rule_text(rule, inputs, outputs, Spelling::source);
+}
+
+std::string rule_name(std::string_view name) {
+  if (name.empty()) throw Error("an empty name cannot be written in a rule");
+  if (name.find_first_of("\n\r") != std::string_view::npos)
+    throw Error("the name '" + std::string(name) + "' has a line break, which a rule cannot hold");
+  if (is_identifier(name) && !is_rule_keyword(name)) return std::string(name);
+  const bool single = name.find('\'') != std::string_view::npos;
+  if (single && name.find('"') != std::string_view::npos)
+    throw Error("the name '" + std::string(name) + "' has both quotes (' and \"), which a rule cannot hold");
+  const char q = single ? '"' : '\'';
+  return q + std::string(name) + q;
 }
 
 }  // namespace fuzzy

@@ -11,10 +11,12 @@
 ///     disjunction = conjunction { "or" conjunction } ;
 ///     conjunction = primary { "and" primary } ;          (* "and" binds tighter than "or" *)
 ///     primary     = "(" disjunction ")" | proposition ;
-///     proposition = identifier "is" { hedge } identifier
-///                 | identifier "is" { hedge } "any" ;
+///     proposition = name "is" { hedge } name
+///                 | name "is" { hedge } "any" ;
 ///     consequent  = conclusion { "and" conclusion } ;
-///     conclusion  = identifier "is" { hedge } identifier ;
+///     conclusion  = name "is" { hedge } name ;
+///     name        = identifier | "'" { character } "'" | '"' { character } '"' ;
+///                   (* a quoted name: a variable's or term's name as written, e.g. 'far left' *)
 ///     hedge       = "not" | "very" | "somewhat" | "extremely" | "seldom"
 ///                 | "power" "(" number ")" ;               (* μ^e, e > 0: MATLAB's .fis hedges *)
 ///     table       = "table" identifier "\" identifier "->" identifier [ "with" number ] newline
@@ -97,8 +99,21 @@ std::vector<Rule> read_rules(const std::string& path, std::span<const InputVaria
 /// table, end and the hedges): they cannot name variables or terms.
 bool is_rule_keyword(std::string_view word) noexcept;
 
-/// The rule written back in the language, e.g. "if e is NB and de is not Z then kp is PM with 0.8".
+/// The rule written back in the language with the variables' and terms' `name`s as they are, e.g.
+/// "if e is NB and de is not Z then kp is PM with 0.8" (with displayed() copies: the names users
+/// see, unquoted, for messages and `explain`).
 std::string to_string(const Rule& rule, std::span<const InputVariable> inputs,
                       std::span<const OutputVariable> outputs);
+
+/// The rule in the language with the names as written (display_name()), each through rule_name:
+/// "if 'far left' is 'Neg.Big' then y is low". Reads back (parse_rules) to the same rule.
+std::string to_source(const Rule& rule, std::span<const InputVariable> inputs,
+                      std::span<const OutputVariable> outputs);
+
+/// A name as the rule language writes it: bare when it is an identifier and no keyword, else in
+/// single quotes, or double quotes when it holds a single quote (docs/rule-language.md, "Names").
+/// The one quoting of names every writer uses. @throws fuzzy::Error when `name` is empty or holds
+/// a line break or both quotes.
+std::string rule_name(std::string_view name);
 
 }  // namespace fuzzy

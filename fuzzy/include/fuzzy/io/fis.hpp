@@ -17,7 +17,7 @@
 ///     DefuzzMethod='centroid'
 ///
 ///     [Input1]
-///     Name='Food-Quality'            % read as the identifier Food__Quality (fis_name_to_identifier)
+///     Name='Food-Quality'            % label Food-Quality, identifier Food__Quality (fis_name_alias)
 ///     Range=[0 10]
 ///     NumMFs=2
 ///     MF1='Bad':'trapmf',[0 0 3 7]
@@ -63,6 +63,13 @@ std::string write_fis(const EngineSpec& spec);
 /// @throws fuzzy::Error (no position) when the name is empty or has a character other than
 /// letters, digits, '_' and '-'.
 std::string fis_name_to_identifier(std::string_view name);
+
+/// The identifier a .fis name is known by in rules without quotes, for any name MATLAB accepts:
+/// fis_name_to_identifier's when it has one; otherwise each run of other characters (spaces, dots,
+/// '*', '/', parentheses, a non-ASCII letter) becomes one '_' ("far left" -> far_left, "Neg.Big" ->
+/// Neg_Big, "Sıcaklık" -> S_cakl_k), with the same digit and keyword rules. The name as written
+/// stays the variable's or term's label. @throws fuzzy::Error (no position) when `name` is empty.
+std::string fis_name_alias(std::string_view name);
 
 /// The .fis name written for an identifier (the inverse of fis_name_to_identifier).
 std::string identifier_to_fis_name(std::string_view identifier);

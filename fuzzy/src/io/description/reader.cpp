@@ -36,6 +36,7 @@
 
 #include "../../text.hpp"
 #include "fuzzy/io/file.hpp"
+#include "fuzzy/io/fis.hpp"
 #include "../lex.hpp"
 #include "document.hpp"
 #include "fuzzy/error.hpp"
@@ -64,6 +65,7 @@ using lex::join_words;
 using lex::split_words;
 using lex::to_int;
 using lex::trimmed;
+using lex::trim;
 using lex::Word;
 
 bool parse_decimal(std::string_view s, double& out) noexcept { return lex::decimal(s, out) == lex::Number::ok; }
@@ -253,15 +255,19 @@ class Interpreter {
       read_block(sec, join_words(name));
       return;
     }
-    if (words.size() != 2) {
-      throw error(sec, words.size() < 2 ? Part::key : Part::name, 0,
-                  "section [" + kind + "] needs one variable name, as in [" + kind + " NAME]");
+    if (words.size() < 2) {
+      throw error(sec, Part::key, 0, "section [" + kind + "] needs one variable name, as in [" + kind + " NAME]");
     }
-    const std::string name(words[1].text);
-    if (!is_identifier(name)) {
+    std::string label;
+    const std::string name = written_name(std::string(trim(std::string_view(sec.key).substr(words[1].offset))), label);
+    if (label.empty() && words.size() != 2) {
+      throw error(sec, Part::name, 0, "section [" + kind + "] needs one variable name, as in [" + kind + " NAME]");
+    }
+    if (label.empty() && !is_identifier(name)) {
       throw error(
           sec, Part::name, 0,
-          "variable name '" + name + "' is not an identifier (a letter or '_', then letters, digits or '_')");
+          "variable name '" + name + "' is not an identifier (a letter or '_', then letters, digits or '_'; "
+          "quote any other name: [" + kind + " 'far left'])");
     }
     if (const auto it = variables_.find(name); it != variables_.end()) {
       throw error(sec, Part::name, 0, "variable '" + name + "' is already defined" + first_on(it->second));
@@ -270,10 +276,12 @@ class Interpreter {
     if (kind == "input") {
       InputVariable v;
       read_variable(sec, name, v, false);
+      v.label = label;
       spec_.inputs.push_back(std::move(v));
     } else {
       OutputVariable v;
       read_variable(sec, name, v, true);
+      v.label = label;
       spec_.outputs.push_back(std::move(v));
     }
   }
@@ -291,7 +299,9 @@ class Interpreter {
       msg += elsewhere.empty() ? suggest(k, known) : elsewhere;
       throw error(n, Part::key, 0, msg);
     }
-    if (k == "term") {
+    if (k == "term" && words.size() > 2 && (words[1].text.front() == '\'' || words[1].text.front() == '"')) {
+      *term_name = std::string(trim(std::string_view(n.key).substr(words[1].offset)));  // a quoted name
+    } else if (k == "term") {
       if (words.size() != 2) {
         throw error(n, words.size() < 2 ? Part::key : Part::name, 0,
                     "expected one term name: 'term NAME = TYPE PARAMETERS...'");
@@ -301,6 +311,20 @@ class Interpreter {
       throw error(n, Part::name, 0, "key '" + k + "' takes no name");
     }
     return k;
+  }
+
+  /// A variable's or term's name from a key: a quoted name ('far left', "it's") is the name as
+  /// written, returned as its identifier (fis_name_alias) with `label` set to it when they differ;
+  /// anything else is returned as it is, with `label` empty.
+  static std::string written_name(const std::string& text, std::string& label) {
+    label.clear();
+    if (text.size() < 3 || (text.front() != '\'' && text.front() != '"') || text.back() != text.front() ||
+        text.find(text.front(), 1) != text.size() - 1)
+      return text;
+    const std::string as_written = text.substr(1, text.size() - 2);
+    std::string id = fis_name_alias(as_written);
+    if (id != as_written) label = as_written;
+    return id;
   }
 
   void read_engine(const Node& sec) {
@@ -440,7 +464,9 @@ class Interpreter {
       std::string term;
       const std::string k = key_name(n, output ? output_keys : input_keys, sec.key, &term);
       if (k == "term") {
-        if (!is_identifier(term)) {
+        std::string label;
+        term = written_name(term, label);
+        if (label.empty() && !is_identifier(term)) {
           throw error(
               n, Part::name, 0,
               "term name '" + term + "' is not an identifier (a letter or '_', then letters, digits or '_')");
@@ -451,6 +477,7 @@ class Interpreter {
         }
         terms.emplace(term, n);
         v.terms.push_back(read_term(n, term, kind + " '" + name + "'"));
+        v.terms.back().label = label;
         continue;
       }
       if (const auto it = seen.find(k); it != seen.end())

@@ -9,6 +9,7 @@
 
 #include "../../text.hpp"
 #include "fuzzy/io/file.hpp"
+#include "fuzzy/rule_parser.hpp"
 #include "../lex.hpp"
 #include "document.hpp"
 #include "fuzzy/error.hpp"
@@ -89,9 +90,21 @@ std::string term_value(const Term& t, const std::string& owner, Format format) {
   return s;
 }
 
+/// A variable's or term's name as written (display_name()), quoted as the rule language quotes it
+/// (rule_name), so that `[input 'far left']` and `term 'Neg.Big' = ...` read back with their labels.
+template <class Named>
+std::string written_name(const Named& x, const std::string& what, Format format) {
+  const std::string n = rule_name(x.display_name());
+  check_value(n, what, format == Format::ini ? Format::json : format);
+  if (format == Format::ini && n.find_first_of("]=;#") != std::string::npos)
+    throw Error("cannot write " + what + " '" + x.display_name() + "' as INI: it contains ']', '=', ';' or '#'");
+  return n;
+}
+
 template <class Var>
 void add_terms(Section& sec, const Var& v, const std::string& owner, Format format) {
-  for (const Term& t : v.terms) sec.entries.push_back({"term", t.name, term_value(t, owner, format)});
+  for (const Term& t : v.terms)
+    sec.entries.push_back({"term", written_name(t, "the name of a term of " + owner, format), term_value(t, owner, format)});
 }
 
 /// The rules of block `block` in spec order, as text.
@@ -107,7 +120,7 @@ std::vector<std::string> rule_texts(const EngineSpec& spec, std::size_t block) {
     }
     if (r.block != block) continue;
     try {
-      out.push_back(to_string(r, spec.inputs, spec.outputs));
+      out.push_back(to_source(r, spec.inputs, spec.outputs));
     } catch (const Error& e) {
       const std::string msg = "cannot write rule " + std::to_string(i + 1) + " of engine '" + spec.name +
                               "': " + e.message();
@@ -151,14 +164,14 @@ std::vector<Section> sections_of(const EngineSpec& spec, const std::vector<std::
   out.push_back(std::move(engine));
 
   for (const InputVariable& v : spec.inputs) {
-    Section sec{"input", v.name, {}};
+    Section sec{"input", written_name(v, "the name of input '" + v.display_name() + "'", format), {}};
     sec.entries.push_back({"range", "", numbers({v.min, v.max})});
     if (v.out_of_range) sec.entries.push_back({"out_of_range", "", std::string(name(*v.out_of_range))});
-    add_terms(sec, v, "input '" + v.name + "'", format);
+    add_terms(sec, v, "input '" + v.display_name() + "'", format);
     out.push_back(std::move(sec));
   }
   for (const OutputVariable& v : spec.outputs) {
-    Section sec{"output", v.name, {}};
+    Section sec{"output", written_name(v, "the name of output '" + v.display_name() + "'", format), {}};
     sec.entries.push_back({"range", "", numbers({v.min, v.max})});
     sec.entries.push_back({"defuzzifier", "", std::string(name(v.defuzzifier))});
     if (v.default_value) sec.entries.push_back({"default", "", format_number(*v.default_value)});
@@ -166,7 +179,7 @@ std::vector<Section> sections_of(const EngineSpec& spec, const std::vector<std::
     if (v.resolution != 0) sec.entries.push_back({"resolution", "", std::to_string(v.resolution)});
     if (v.lock_previous) sec.entries.push_back({"lock_previous", "", "true"});
     if (v.lock_range) sec.entries.push_back({"lock_range", "", "true"});
-    add_terms(sec, v, "output '" + v.name + "'", format);
+    add_terms(sec, v, "output '" + v.display_name() + "'", format);
     out.push_back(std::move(sec));
   }
   for (std::size_t b = 0; b < spec.blocks.size(); ++b) {

@@ -12,6 +12,8 @@
 /// writes `x is any` as 0.99.
 #include "sections.hpp"
 
+#include "fuzzy/io/encoding.hpp"
+
 namespace fuzzy {
 namespace {
 
@@ -155,12 +157,15 @@ class Reader {
     if (!c.at_end()) throw error(line, c.column(), "unexpected text '" + std::string(c.line.substr(c.pos, c.end - c.pos)) + "'");
   }
 
-  /// A name read from the file, as an identifier; errors point at `column`.
-  std::string identifier(const std::string& name, int line, int column, const std::string& what) const {
-    try {
-      return fis_name_to_identifier(name);
-    } catch (const Error& e) {
-      throw relocate(e, line, column, what + ": ");
+  /// The identifier a name of the file is known by in rules without quotes (its alias): the
+  /// fis_name_to_identifier spelling, or for a name with other characters (spaces, dots, '*', '/',
+  /// parentheses, non-ASCII letters) fis_name_alias's, made distinct from `taken`.
+  static std::string identifier(const std::string& name, const std::vector<std::string>& taken) {
+    std::string id = fis_name_alias(name);
+    if (std::find(taken.begin(), taken.end(), id) == taken.end()) return id;
+    for (int k = 2;; ++k) {
+      const std::string candidate = id + "_" + std::to_string(k);
+      if (std::find(taken.begin(), taken.end(), candidate) == taken.end()) return candidate;
     }
   }
 
@@ -217,7 +222,8 @@ class Reader {
     }
     static const std::vector<std::string> keys{"Name",      "Type",      "Version",   "NumInputs",
                                                "NumOutputs", "NumRules",  "AndMethod", "OrMethod",
-                                               "ImpMethod", "AggMethod", "DefuzzMethod"};
+                                               "ImpMethod", "AggMethod", "DefuzzMethod",
+                                               "DisableStructuralChecks"};
     const auto v = keyed(*sys, keys, "System");
     for (const Entry& e : sys->entries) {
       if (e.key.rfind("MF", 0) == 0) throw error(e.line, e.key_column, "membership functions belong in [InputN] or [OutputN] sections");
@@ -234,6 +240,13 @@ class Reader {
       }
     }
     if (v[2] != nullptr) number_at(v[2]->value, v[2]->line, v[2]->value_column, false, "Version");
+    if (v[11] != nullptr) {
+      // mamfis/sugfis (R2018b and later): whether MATLAB checks edits of the object; no effect on
+      // what the file computes.
+      const std::string d = lowercase(v[11]->value);
+      if (d != "0" && d != "1" && d != "true" && d != "false")
+        throw error(*v[11], "DisableStructuralChecks must be 0, 1, true or false, found '" + v[11]->value + "'");
+    }
     num_inputs_ = v[3];
     num_outputs_ = v[4];
     num_rules_ = v[5];
@@ -296,15 +309,15 @@ class Reader {
     auto check = [&](const std::string& name, const SourceLocation& where) {
       for (const auto& [other, loc] : seen) {
         if (other == name) {
-          throw Error("duplicate variable name '" + identifier_to_fis_name(name) + "' (first on line " +
+          throw Error("duplicate variable name '" + name + "' (first on line " +
                           std::to_string(loc->line) + ")",
                       where);
         }
       }
       seen.emplace_back(name, &where);
     };
-    for (const InputVariable& v : spec_.inputs) check(v.name, v.where);
-    for (const OutputVariable& v : spec_.outputs) check(v.name, v.where);
+    for (const InputVariable& v : spec_.inputs) check(v.display_name(), v.where);
+    for (const OutputVariable& v : spec_.outputs) check(v.display_name(), v.where);
     // Sugeno linear terms: c_1 ... c_n c_0 over the n inputs.
     for (std::size_t o = 0; o < spec_.outputs.size(); ++o) {
       const OutputVariable& v = spec_.outputs[o];
@@ -313,7 +326,7 @@ class Reader {
           if (lin->coefficients.size() != spec_.inputs.size() + 1) {
             const TermSite& s = output_sites_[o][t];
             throw error(s.line, s.column,
-                        "linear term '" + identifier_to_fis_name(v.terms[t].name) + "' needs NumInputs + 1 = " +
+                        "linear term '" + v.terms[t].display_name() + "' needs NumInputs + 1 = " +
                             std::to_string(spec_.inputs.size() + 1) + " coefficients, found " +
                             std::to_string(lin->coefficients.size()));
           }
@@ -384,8 +397,9 @@ class Reader {
     if (k[0] == nullptr) throw error(s.line, s.column, "[" + section + "] has no Name");
     const std::string fis_name = string_value(*k[0]);
     const std::string what = (output ? "output " : "input ") + std::string("'") + fis_name + "'";
-    v.name = identifier(fis_name, k[0]->line, k[0]->value_column + (k[0]->value.front() == '\'' ? 1 : 0),
-                        "name of " + what);
+    if (fis_name.empty()) throw error(*k[0], "empty name of " + std::string(output ? "output" : "input"));
+    v.name = identifier(fis_name, variable_ids_);
+    variable_ids_.push_back(v.name);
     if (v.name != fis_name) v.label = fis_name;  // CSV columns, explain and messages say fis_name
     v.where = at(k[0]->line, k[0]->value_column);
     if (k[1] == nullptr) throw error(s.line, s.column, "[" + section + "] has no Range");
@@ -462,14 +476,16 @@ class Reader {
       }
     }
     std::vector<TermSite> sites;
+    std::vector<std::string> term_ids;
     for (const Entry* e : mfs) {
       TermSite site;
-      v.terms.push_back(read_term(*e, what, site));
+      v.terms.push_back(read_term(*e, what, site, term_ids));
       sites.push_back(site);
+      term_ids.push_back(v.terms.back().name);
       for (std::size_t j = 0; j + 1 < v.terms.size(); ++j) {
-        if (v.terms[j].name == v.terms.back().name) {
+        if (v.terms[j].display_name() == v.terms.back().display_name()) {
           throw error(site.line, v.terms.back().where.column,
-                      "duplicate membership function name '" + identifier_to_fis_name(v.terms.back().name) +
+                      "duplicate membership function name '" + v.terms.back().display_name() +
                           "' in " + what + " (first on line " + std::to_string(v.terms[j].where.line) + ")");
         }
       }
@@ -483,7 +499,7 @@ class Reader {
   }
 
   /// MFk = 'name' : 'type' , [p1 p2 ...]   (fuzzylite: 'function', [formula])
-  Term read_term(const Entry& e, const std::string& owner, TermSite& site) const {
+  Term read_term(const Entry& e, const std::string& owner, TermSite& site, const std::vector<std::string>& taken) const {
     Cursor c = cursor(e);
     auto quoted_or_word = [&](char stop, const std::string& what, int& column) {
       c.skip_space();
@@ -522,7 +538,7 @@ class Reader {
     const std::string type = quoted_or_word(',', "membership function type", type_column);
     expect(',', "type");
     Term t;
-    t.name = identifier(fis_name, e.line, name_column, "membership function name");
+    t.name = identifier(fis_name, taken);
     if (t.name != fis_name) t.label = fis_name;
     t.where = at(e.line, name_column);
     site = TermSite{e.line, 0};
@@ -556,6 +572,14 @@ class Reader {
     const Numbers p = bracket_numbers(c, e.line, true, "parameters");
     expect_end(c, e.line);
     site.column = p.open_column;
+    const std::string_view ours = mf->ours;
+    if ((ours == "trimf" || ours == "trapmf") && !p.values.empty() &&
+        std::all_of(p.values.begin(), p.values.end(), [&](double v) { return v == p.values.front(); }) &&
+        p.values.size() == (ours == "trimf" ? 3U : 4U) && std::isfinite(p.values.front())) {
+      // A point (trimf [b b b], trapmf [a a a a]): MATLAB's trimf and trapmf give 1 there, 0 elsewhere.
+      t.mf = Rectangle{p.values.front(), p.values.front()};
+      return t;
+    }
     try {
       t.mf = make_membership(mf->ours, p.values);
     } catch (const Error& err) {
@@ -614,10 +638,13 @@ class Reader {
     if (num_rules_ != nullptr) {
       const int declared = count_value(*num_rules_, 0);
       if (static_cast<std::size_t>(declared) != count) {
-        if (rules == nullptr)
-          throw error(*num_rules_, "NumRules = " + std::to_string(declared) + " but the file has no [Rules] section");
-        throw error(*num_rules_, "NumRules = " + std::to_string(declared) + " but [Rules] has " +
-                                     std::to_string(count) + (count == 1 ? " rule" : " rules"));
+        // MATLAB's readfis reads the rules the file has and ignores NumRules.
+        spec_.notes.push_back(ReadingNote{
+            "NumRules = " + std::to_string(declared) + " but " +
+                (rules == nullptr ? std::string("the file has no [Rules] section")
+                                  : "[Rules] has " + std::to_string(count) + (count == 1 ? " rule" : " rules")) +
+                ": read the rules present, as MATLAB does",
+            at(num_rules_->line, num_rules_->value_column)});
       }
     }
     if (rules == nullptr) return;
@@ -767,15 +794,28 @@ class Reader {
   std::string type_ = "mamdani";
   Defuzzifier defuzzifier_ = Defuzzifier::centroid;
   std::vector<std::vector<TermSite>> output_sites_;
+  std::vector<std::string> variable_ids_;  ///< the identifiers given to the variables so far
 };
 
 }  // namespace
 
 // ------------------------------------------------------------------------------------------------
 
-EngineSpec read_fis(std::string_view text, const std::string& file, const ReadOptions& /*options*/) {
-  EngineSpec spec = Reader(text, file).run();
-  detail::apply_semantics_pragma(text, file, spec);
+EngineSpec read_fis(std::string_view text, const std::string& file, const ReadOptions& options) {
+  Decoded decoded;
+  try {
+    decoded = decode_text(text, options.encoding);
+  } catch (const Error& e) {
+    throw Error(e.message(), SourceLocation{file, 0, 0, {}});
+  }
+  EngineSpec spec = Reader(decoded.text, file).run();
+  if (decoded.detected && decoded.encoding != "utf-8") {
+    spec.notes.insert(spec.notes.begin(),
+                      ReadingNote{"the file is not UTF-8: read as " + decoded.encoding +
+                                      " (chosen by its letters; --encoding names another)",
+                                  SourceLocation{file, 1, 1, {}}});
+  }
+  detail::apply_semantics_pragma(decoded.text, file, spec);
   return spec;
 }
 

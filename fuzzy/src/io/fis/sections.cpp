@@ -109,24 +109,26 @@ class Splitter {
     Section s;
     s.line = ln;
     s.column = to_int(p + 2);
+    // Section names in any case ([system], [INPUT1]), as MATLAB's readfis reads them.
+    const std::string low = lowercase(inner);
     auto numbered = [&](std::string_view prefix, Section::Kind kind) {
-      if (inner.size() <= prefix.size() || inner.compare(0, prefix.size(), prefix) != 0) return false;
+      if (low.size() <= prefix.size() || low.compare(0, prefix.size(), prefix) != 0) return false;
       const std::string digits = inner.substr(prefix.size());
       int n = 0;
       const auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), n);
       if (ec != std::errc() || ptr != digits.data() + digits.size() || n < 1) {
         throw error(ln, s.column,
-                    "section [" + inner + "]: expected a number from 1 after '" + std::string(prefix) + "'");
+                    "section [" + inner + "]: expected a number from 1 after '" + inner.substr(0, prefix.size()) + "'");
       }
       s.kind = kind;
       s.index = n;
       return true;
     };
-    if (inner == "System") {
+    if (low == "system") {
       s.kind = Section::Kind::system;
-    } else if (inner == "Rules") {
+    } else if (low == "rules") {
       s.kind = Section::Kind::rules;
-    } else if (!numbered("Input", Section::Kind::input) && !numbered("Output", Section::Kind::output)) {
+    } else if (!numbered("input", Section::Kind::input) && !numbered("output", Section::Kind::output)) {
       static const std::vector<std::string> known{"System", "Input1", "Output1", "Rules"};
       throw error(ln, s.column, "unknown section [" + inner + "]" + suggest(inner, known));
     }

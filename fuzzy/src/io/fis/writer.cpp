@@ -39,7 +39,10 @@ std::string fis_term(const Term& t, const std::string& owner, std::size_t inputs
     std::size_t inputs;
     std::string operator()(const Triangle& m) const { return "'trimf'," + numbers({m.a, m.b, m.c}); }
     std::string operator()(const Trapezoid& m) const { return "'trapmf'," + numbers({m.a, m.b, m.c, m.d}); }
-    std::string operator()(const Rectangle& m) const { return "'rectmf'," + numbers({m.start, m.end}); }
+    std::string operator()(const Rectangle& m) const {  // a point is MATLAB's trimf [b b b]
+      return m.start == m.end ? "'trimf'," + numbers({m.start, m.start, m.start})
+                              : "'rectmf'," + numbers({m.start, m.end});
+    }
     std::string operator()(const Gaussian& m) const { return "'gaussmf'," + numbers({m.sigma, m.mean}); }
     std::string operator()(const Gaussian2& m) const {
       return "'gauss2mf'," + numbers({m.sigma1, m.mean1, m.sigma2, m.mean2});
@@ -166,6 +169,26 @@ std::string fis_name_to_identifier(std::string_view name) {
   return out;
 }
 
+std::string fis_name_alias(std::string_view name) {
+  try {
+    return fis_name_to_identifier(name);
+  } catch (const Error&) {
+    if (name.empty()) throw;
+  }
+  std::string out;
+  bool run = false;  // inside a run of characters an identifier cannot hold
+  for (const char c : name) {
+    const bool kept = is_alnum(c) || c == '_';
+    if (kept) out += c;
+    else if (c == '-') out += "__";
+    else if (!run) out += '_';
+    run = !kept && c != '-';
+  }
+  if (is_digit(out.front())) out.insert(out.begin(), '_');
+  if (is_rule_keyword(out)) out += '_';
+  return out;
+}
+
 std::string identifier_to_fis_name(std::string_view identifier) {
   std::string s(identifier);
   if (s.size() > 1 && s.back() == '_' && is_rule_keyword(std::string_view(s).substr(0, s.size() - 1))) s.pop_back();
@@ -184,17 +207,10 @@ std::string identifier_to_fis_name(std::string_view identifier) {
 
 namespace {
 
-/// A variable's or term's .fis name: as its file spelt it (the label) when that still reads back as its
-/// identifier, else the identifier's .fis spelling.
+/// A variable's or term's .fis name: as written (its label), else the identifier's .fis spelling.
 template <class Var>
 std::string fis_name(const Var& v) {
-  if (!v.label.empty()) {
-    try {
-      if (fis_name_to_identifier(v.label) == v.name) return v.label;
-    } catch (const Error&) {  // a label no .fis name can spell
-    }
-  }
-  return identifier_to_fis_name(v.name);
+  return v.label.empty() ? identifier_to_fis_name(v.name) : v.label;
 }
 
 }  // namespace
