@@ -12,8 +12,6 @@
 /// writes `x is any` as 0.99.
 #include "sections.hpp"
 
-#include "fuzzy/io/encoding.hpp"
-
 namespace fuzzy {
 namespace {
 
@@ -21,26 +19,6 @@ using namespace fis_format;  // NOLINT(google-build-using-namespace)
 
 // ------------------------------------------------------------------------------------------------
 // The reader
-
-/// A cursor over one line, for the values that have structure (MF definitions, ranges, rules).
-struct Cursor {
-  std::string_view line;
-  std::size_t pos = 0;
-  std::size_t end = 0;
-
-  void skip_space() {
-    while (pos < end && is_space(line[pos])) ++pos;
-  }
-  bool at_end() {
-    skip_space();
-    return pos >= end;
-  }
-  char peek() {
-    skip_space();
-    return pos < end ? line[pos] : '\0';
-  }
-  int column() const { return to_int(pos + 1); }
-};
 
 class Reader {
  public:
@@ -802,20 +780,11 @@ class Reader {
 // ------------------------------------------------------------------------------------------------
 
 EngineSpec read_fis(std::string_view text, const std::string& file, const ReadOptions& options) {
-  Decoded decoded;
-  try {
-    decoded = decode_text(text, options.encoding);
-  } catch (const Error& e) {
-    throw Error(e.message(), SourceLocation{file, 0, 0, {}});
-  }
-  EngineSpec spec = Reader(decoded.text, file).run();
-  if (decoded.detected && decoded.encoding != "utf-8") {
-    spec.notes.insert(spec.notes.begin(),
-                      ReadingNote{"the file is not UTF-8: read as " + decoded.encoding +
-                                      " (chosen by its letters; --encoding names another)",
-                                  SourceLocation{file, 1, 1, {}}});
-  }
-  detail::apply_semantics_pragma(decoded.text, file, spec);
+  std::vector<ReadingNote> notes;
+  const std::string decoded = decode(text, file, options.encoding, notes);
+  EngineSpec spec = Reader(decoded, file).run();
+  spec.notes.insert(spec.notes.begin(), notes.begin(), notes.end());
+  detail::apply_semantics_pragma(decoded, file, spec);
   return spec;
 }
 

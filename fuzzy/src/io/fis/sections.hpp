@@ -25,6 +25,31 @@ struct Section {
   std::vector<Entry> entries;  ///< key/value lines, or (rules) the rule lines with an empty key
 };
 
+/// A cursor over one line, for the values that have structure (MF definitions, ranges, rules).
+struct Cursor {
+  std::string_view line;
+  std::size_t pos = 0;
+  std::size_t end = 0;
+
+  void skip_space() {
+    while (pos < end && is_space(line[pos])) ++pos;
+  }
+  bool at_end() {
+    skip_space();
+    return pos >= end;
+  }
+  char peek() {
+    skip_space();
+    return pos < end ? line[pos] : '\0';
+  }
+  int column() const { return to_int(pos + 1); }
+};
+
+/// `text` decoded to UTF-8 (fuzzy::decode_text with `encoding`, "" to detect), adding to `notes` a
+/// reading note when the detection chose a code page. @throws fuzzy::Error naming `file`.
+std::string decode(std::string_view text, const std::string& file, const std::string& encoding,
+                   std::vector<ReadingNote>& notes);
+
 /// Line `line`, column `column` of the file (1-based), with the line's text.
 SourceLocation position(const std::string& file, const std::vector<std::string>& lines, int line, int column);
 
