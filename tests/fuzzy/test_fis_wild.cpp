@@ -242,6 +242,17 @@ TEST_CASE("fis wild: MATLAB's leniency: section case, NumRules, R2018b keys", "[
   CHECK(has_note(n, "NumRules = 7 but [Rules] has 4 rules: read the rules present, as MATLAB does"));
   REQUIRE_FALSE(n.notes.empty());
   CHECK(n.notes[0].where.line == 7);
+  // Octave's readfis reads the first NumRules rules (checked with octave-cli on plain.fis with
+  // NumRules=2: 2 rules, evalfis([5 0.5]) = 30.000000000000004); --compat octave follows it.
+  std::string two = bytes_of("plain.fis");
+  two.replace(two.find("NumRules=4"), 10, "NumRules=2");
+  fuzzy::ReadOptions octave;
+  octave.compat = "octave";
+  const fuzzy::EngineSpec o = fuzzy::read_fis(two, "two.fis", octave);
+  CHECK(o.rules.size() == 2);
+  CHECK(has_note(o, "read the first 2, as Octave does"));
+  CHECK(fuzzy::Engine(o).evaluate({{"x", 5.0}, {"y", 0.5}}).at("z") == Approx(30.000000000000004).epsilon(1e-14));
+  CHECK(fuzzy::read_fis(two, "two.fis").rules.size() == 4);
   std::string bad = bytes_of("r2018b_keys.fis");
   bad.replace(bad.find("DisableStructuralChecks=0"), 25, "DisableStructuralChecks=2");
   CHECK_THROWS_WITH(fuzzy::read_fis(bad, "b.fis"), Catch::Contains("DisableStructuralChecks must be 0, 1"));

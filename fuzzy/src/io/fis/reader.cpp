@@ -22,7 +22,8 @@ using namespace fis_format;  // NOLINT(google-build-using-namespace)
 
 class Reader {
  public:
-  Reader(std::string_view text, const std::string& file) : file_(file), lines_(split_lines(text)) {}
+  Reader(std::string_view text, const std::string& file, bool octave)
+      : file_(file), lines_(split_lines(text)), octave_(octave) {}
 
   EngineSpec run() {
     sections_ = read_sections(file_, lines_);
@@ -190,7 +191,6 @@ class Reader {
     throw error(*e, e->key + " '" + name + "' is not a known " + std::string(std::string_view(kind).substr(std::string_view(kind).find(' ') + 1)) +
                         " (custom MATLAB functions cannot be read)" + suggest(name, fis_names(table, aliases)));
   }
-
 
   void read_system() {
     const Section* sys = find_section(Section::Kind::system);
@@ -614,22 +614,25 @@ class Reader {
     const Section* rules = find_section(Section::Kind::rules);
     std::size_t count = rules != nullptr ? rules->entries.size() : 0;
     if (num_rules_ != nullptr) {
-      const int declared = count_value(*num_rules_, 0);
-      if (static_cast<std::size_t>(declared) != count) {
-        // MATLAB's readfis reads the rules the file has and ignores NumRules.
+      const auto declared = static_cast<std::size_t>(count_value(*num_rules_, 0));
+      if (declared != count) {
+        // MATLAB's readfis reads the rules the file has; Octave's the first NumRules of them.
+        const bool first = octave_ && declared < count;
         spec_.notes.push_back(ReadingNote{
             "NumRules = " + std::to_string(declared) + " but " +
                 (rules == nullptr ? std::string("the file has no [Rules] section")
                                   : "[Rules] has " + std::to_string(count) + (count == 1 ? " rule" : " rules")) +
-                ": read the rules present, as MATLAB does",
+                (first ? ": read the first " + std::to_string(declared) + ", as Octave does (MATLAB reads them all)"
+                       : ": read the rules present, as MATLAB does"),
             at(num_rules_->line, num_rules_->value_column)});
+        if (first) count = declared;
       }
     }
     if (rules == nullptr) return;
     // Rule::text names the variables as the file does (Food-Quality), for explain and check.
     const std::vector<InputVariable> inputs = displayed(spec_.inputs);
     const std::vector<OutputVariable> outputs = displayed(spec_.outputs);
-    for (const Entry& e : rules->entries) spec_.rules.push_back(read_rule(e, inputs, outputs));
+    for (std::size_t i = 0; i < count; ++i) spec_.rules.push_back(read_rule(rules->entries[i], inputs, outputs));
   }
 
   Rule read_rule(const Entry& e, const std::vector<InputVariable>& inputs,
@@ -772,6 +775,7 @@ class Reader {
   std::string type_ = "mamdani";
   Defuzzifier defuzzifier_ = Defuzzifier::centroid;
   std::vector<std::vector<TermSite>> output_sites_;
+  bool octave_ = false;                    ///< --compat octave: Octave's reading where MATLAB's differs
   std::vector<std::string> variable_ids_;  ///< the identifiers given to the variables so far
 };
 
@@ -782,7 +786,7 @@ class Reader {
 EngineSpec read_fis(std::string_view text, const std::string& file, const ReadOptions& options) {
   std::vector<ReadingNote> notes;
   const std::string decoded = decode(text, file, options.encoding, notes);
-  EngineSpec spec = Reader(decoded, file).run();
+  EngineSpec spec = Reader(decoded, file, options.compat == "octave").run();
   spec.notes.insert(spec.notes.begin(), notes.begin(), notes.end());
   detail::apply_semantics_pragma(decoded, file, spec);
   return spec;
