@@ -37,6 +37,10 @@ octave generate/octave_paper.m  # paper_octave101.csv
 # 4. the toolkit's six demo systems (reference of the .fis conformance test)
 octave generate/octave_demos.m  # octave_demos/*.csv
 
+# 5. .fis files as people write them (reference of test_fis_wild.cpp)
+$py generate/fis_wild.py  # fis_wild/*.fis
+octave generate/octave_fis_wild.m  # fis_wild/octave.csv
+
 # cross-checks (exit non-zero on a disagreement)
 $py generate/check_membership.py membership_fuzzylite.csv membership_octave.csv
 $py generate/check_operators.py norms_hedges_fuzzylite.csv
