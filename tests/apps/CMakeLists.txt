@@ -422,3 +422,16 @@ if(TARGET tune)
             "-DOUT3=\n  stopped: global GN_CRS2_LM after [0-9]+ of 12 evaluations: [a-z][^;\n]*; local LN_BOBYQA after [0-9]+ of 8: [a-z][^\n]*\n"
             "-DFILES=${work}/tune_quick/tuned_samson.ini|${work}/tune_quick/tuning.json")
 endif()
+
+# .fis files as people write them (docs/formats-fis.md, "Names", "Encoding"): the code page is
+# detected, --encoding names another or is a usage error; CSV columns named as written. The value
+# at (5, 0.5) is Octave's evalfis of the plain twin (tests/data/fis_wild/octave.csv: 68.495917157467261).
+set(wild ${descriptions}/fis_wild)
+fuzzy_cli_test(encoding_detected "-DARGS=check|${wild}/names_cp1250.fis" "-DOUT1=input  Obsługa on \\[0, 10\\]"
+               "-DERR1=read as windows-1250")
+fuzzy_cli_test(encoding_named "-DARGS=check|${wild}/names_cp1250.fis|--encoding|cp1252" "-DOUT1=input  Obs³uga on"
+               "-DNO_OUT=Obsługa")
+fuzzy_cli_test(encoding_unknown "-DARGS=eval|${wild}/names_cp1250.fis|--encoding|latin9" -DRC=2
+               "-DERR1=--encoding: unknown encoding 'latin9' \\(known: utf-8, windows-1252, windows-1250, windows-1254\\)")
+fuzzy_cli_test(names_as_written "-DARGS=eval|${wild}/names_ascii.fis|${wild}/names_ascii.csv"
+               "-DOUT1=^far left,obstacle\\.pos,Light Level\n5,0\\.5,68\\.4959171574672[56]")

@@ -372,3 +372,32 @@ TEST_CASE("rule language: quoted names", "[rules][wild]") {
   CHECK_THROWS_WITH(fuzzy::rule_name("a\nb"), Catch::Contains("line break"));
   CHECK_THROWS(fuzzy::rule_name(""));
 }
+
+TEST_CASE("description files: quoted variable and term names", "[description][wild]") {
+  // The engine of plain.fis written by hand with names as written; rules use both spellings.
+  const std::string ini = std::string("[engine]\nconjunction = product\nimplication = product\n") +
+                          "aggregation = unbounded_sum\nsugeno = locations\nout_of_range = error\n\n" +
+                          "[input 'far left']\nrange = 0 10\nterm 'Neg.Big' = triangle -10 0 10\n" +
+                          "term 'a*b (hot)' = triangle 0 10 20\n\n[input \"it's\"]\nrange = 0 1\n" +
+                          "term 'x/y' = gaussian 0 0.3\nterm 'not' = gaussian 1 0.3\n\n" +
+                          "[output 'Light Level']\nrange = 0 100\ndefuzzifier = weighted_average\n" +
+                          "term dim = singleton 10\nterm 'mid level' = singleton 50\nterm 'very' = singleton 90\n\n" +
+                          "[block]\nrule = if 'far left' is 'Neg.Big' and \"it's\" is 'x/y' then 'Light Level' is dim\n" +
+                          "rule = if far_left is Neg_Big and it_s is not_ then Light_Level is mid_level\n" +
+                          "rule = if 'far left' is 'a*b (hot)' and \"it's\" is 'x/y' then 'Light Level' is 'mid level' with 0.5\n" +
+                          "rule = if 'far left' is 'a*b (hot)' or \"it's\" is 'not' then 'Light Level' is 'very'\n";
+  const fuzzy::EngineSpec s = fuzzy::read_ini(ini, "q.ini");
+  CHECK(shown_names(s) == std::vector<std::string>{"far left", "Neg.Big", "a*b (hot)", "it's", "x/y", "not",
+                                                   "Light Level", "dim", "mid level", "very"});
+  CHECK(s.inputs[1].name == "it_s");
+  check_close(values(s), octave_values("plain"));
+  CHECK_THROWS_WITH(fuzzy::read_ini("[input far left]\nrange = 0 1\nterm a = triangle 0 0.5 1\n", "u.ini"),
+                    Catch::Contains("needs one variable name"));
+  CHECK_THROWS_WITH(fuzzy::read_ini("[input a.b]\nrange = 0 1\nterm a = triangle 0 0.5 1\n", "u.ini"),
+                    Catch::Contains("quote any other name"));
+  // What INI cannot hold is refused, naming the element.
+  fuzzy::EngineSpec bad = s;
+  bad.inputs[0].label = "a;b";
+  CHECK_THROWS_WITH(fuzzy::write_ini(bad), Catch::Contains("the name of input 'a;b'"));
+  CHECK_NOTHROW(fuzzy::read_json(fuzzy::write_json(bad), "b.json"));
+}
