@@ -362,6 +362,17 @@ TEST_CASE("rule language: quoted names", "[rules][wild]") {
   CHECK_THROWS_WITH(parse("if '' is a then y is dim"), Catch::Contains("empty quoted name"));
   CHECK_THROWS_WITH(parse("if 'far  left' is 'Neg.Big' then 'Light Level' is dim"),
                     Catch::Contains("unknown input variable 'far  left'"));
+  // Table blocks take quoted names in every place.
+  const auto table = parse("table 'far left' \\ 'obstacle.pos' -> 'Light Level'\n"
+                           "             'x/y'  'not'\n"
+                           "  'Neg.Big'  dim    'mid level'\n"
+                           "  'a*b (hot)' -     'very'\n"
+                           "end\n");
+  REQUIRE(table.size() == 3);
+  CHECK(fuzzy::to_source(table[1], s.inputs, s.outputs) ==
+        "if 'far left' is 'Neg.Big' and 'obstacle.pos' is 'not' then 'Light Level' is 'mid level'");
+  CHECK(fuzzy::to_source(table[2], s.inputs, s.outputs) ==
+        "if 'far left' is 'a*b (hot)' and 'obstacle.pos' is 'not' then 'Light Level' is 'very'");
   // rule_name: the one quoting of every writer.
   CHECK(fuzzy::rule_name("e") == "e");
   CHECK(fuzzy::rule_name("not") == "'not'");

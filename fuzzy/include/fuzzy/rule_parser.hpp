@@ -19,11 +19,11 @@
 ///                   (* a quoted name: a variable's or term's name as written, e.g. 'far left' *)
 ///     hedge       = "not" | "very" | "somewhat" | "extremely" | "seldom"
 ///                 | "power" "(" number ")" ;               (* μ^e, e > 0: MATLAB's .fis hedges *)
-///     table       = "table" identifier "\" identifier "->" identifier [ "with" number ] newline
+///     table       = "table" name "\" name "->" name [ "with" number ] newline
 ///                   header-row newline { table-row newline } "end" ;
-///     header-row  = identifier { identifier } ;            (* terms of the column variable *)
-///     table-row   = identifier { cell } ;                  (* a row term, then one cell per column *)
-///     cell        = identifier | "-" ;                     (* "-": no rule for this cell *)
+///     header-row  = name { name } ;                  (* terms of the column variable *)
+///     table-row   = name { cell } ;                  (* a row term, then one cell per column *)
+///     cell        = name | "-" ;                     (* "-": no rule for this cell *)
 ///
 /// Keywords are case-insensitive; variable and term names are case-sensitive. A rule may continue
 /// on the next line when the line ends inside it (before "then" or after a connective).
