@@ -13,6 +13,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "fuzzy/engine.hpp"
@@ -319,18 +320,17 @@ TEST_CASE("fis wild: round trips through every writer keep names and results", "
     INFO(f);
     const fuzzy::EngineSpec spec = fuzzy::read_fis(bytes_of(f), f);
     const std::vector<double> want = values(spec);
-    const fuzzy::EngineSpec fis = fuzzy::read_fis(fuzzy::write_fis(spec), "back.fis");
-    CHECK(shown_names(fis) == shown_names(spec));
-    CHECK(bitwise_equal(values(fis), want));
-    const fuzzy::EngineSpec ini = fuzzy::read_ini(fuzzy::write_ini(spec), "back.ini");
-    CHECK(shown_names(ini) == shown_names(spec));
-    CHECK(bitwise_equal(values(ini), want));
-    const fuzzy::EngineSpec json = fuzzy::read_json(fuzzy::write_json(spec), "back.json");
-    CHECK(shown_names(json) == shown_names(spec));
-    CHECK(bitwise_equal(values(json), want));
-    const fuzzy::EngineSpec xml = fuzzy::read_xml(fuzzy::write_xml(spec), "back.xml");
-    CHECK(shown_names(xml) == shown_names(spec));
-    CHECK(bitwise_equal(values(xml), want));
+    const std::pair<const char*, fuzzy::EngineSpec> back[] = {
+        {"fis", fuzzy::read_fis(fuzzy::write_fis(spec), "back.fis")},
+        {"ini", fuzzy::read_ini(fuzzy::write_ini(spec), "back.ini")},
+        {"json", fuzzy::read_json(fuzzy::write_json(spec), "back.json")},
+        {"xml", fuzzy::read_xml(fuzzy::write_xml(spec), "back.xml")},
+    };
+    for (const auto& [format, b] : back) {
+      INFO(format);
+      CHECK(shown_names(b) == shown_names(spec));
+      CHECK(bitwise_equal(values(b), want));
+    }
     // The .ini with its rule file: the rules name the variables as written, quoted.
     const std::string rules = fuzzy::write_rules(spec, 0);
     if (f == "names_ascii.fis")
