@@ -1,5 +1,7 @@
 #include "sections.hpp"
 
+#include "fuzzy/io/encoding.hpp"
+
 #include <charconv>
 #include <cstdio>
 #include <string>
@@ -109,24 +111,26 @@ class Splitter {
     Section s;
     s.line = ln;
     s.column = to_int(p + 2);
+    // Section names in any case ([system], [INPUT1]), as MATLAB's readfis reads them.
+    const std::string low = lowercase(inner);
     auto numbered = [&](std::string_view prefix, Section::Kind kind) {
-      if (inner.size() <= prefix.size() || inner.compare(0, prefix.size(), prefix) != 0) return false;
+      if (low.size() <= prefix.size() || low.compare(0, prefix.size(), prefix) != 0) return false;
       const std::string digits = inner.substr(prefix.size());
       int n = 0;
       const auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), n);
       if (ec != std::errc() || ptr != digits.data() + digits.size() || n < 1) {
         throw error(ln, s.column,
-                    "section [" + inner + "]: expected a number from 1 after '" + std::string(prefix) + "'");
+                    "section [" + inner + "]: expected a number from 1 after '" + inner.substr(0, prefix.size()) + "'");
       }
       s.kind = kind;
       s.index = n;
       return true;
     };
-    if (inner == "System") {
+    if (low == "system") {
       s.kind = Section::Kind::system;
-    } else if (inner == "Rules") {
+    } else if (low == "rules") {
       s.kind = Section::Kind::rules;
-    } else if (!numbered("Input", Section::Kind::input) && !numbered("Output", Section::Kind::output)) {
+    } else if (!numbered("input", Section::Kind::input) && !numbered("output", Section::Kind::output)) {
       static const std::vector<std::string> known{"System", "Input1", "Output1", "Rules"};
       throw error(ln, s.column, "unknown section [" + inner + "]" + suggest(inner, known));
     }
@@ -145,6 +149,22 @@ class Splitter {
 };
 
 }  // namespace
+
+std::string decode(std::string_view text, const std::string& file, const std::string& encoding,
+                   std::vector<ReadingNote>& notes) {
+  Decoded decoded;
+  try {
+    decoded = decode_text(text, encoding);
+  } catch (const Error& e) {
+    throw Error(e.message(), SourceLocation{file, 0, 0, {}});
+  }
+  if (decoded.detected && decoded.encoding != "utf-8") {
+    notes.push_back(ReadingNote{"the file is not UTF-8: read as " + decoded.encoding +
+                                    " (chosen by its letters; --encoding names another)",
+                                SourceLocation{file, 1, 1, {}}});
+  }
+  return std::move(decoded.text);
+}
 
 SourceLocation position(const std::string& file, const std::vector<std::string>& lines, int line, int column) {
   return lex::at(file, lines, line, column);
