@@ -105,8 +105,8 @@ fuzzy::Engine with_mode(fuzzy::Engine engine, const std::string& compat, int res
   if (resolution > 0) {
     if (engine.spec().integration == fuzzy::Integration::exact) {
       std::cerr
-          << "fuzzy: warning: --resolution has no effect with exact integration (add --compat fuzzylite "
-             "or --compat octave)\n";
+          << "fuzzy: warning: --resolution has no effect with exact integration (add --compat fuzzylite, "
+             "octave or jfuzzylogic)\n";
       return engine;
     }
     return engine.with_integration(engine.spec().integration, resolution);
@@ -337,9 +337,10 @@ static int run(int argc, char** argv) {  // main without its last catch
   int resolution = 0;
   auto add_mode_options = [&](CLI::App* sub) {
     sub->add_option("--compat", compat,
-                    "integrate like a peer: fuzzylite (midpoint rule, 100 samples) or octave "
-                    "(trapezoid rule, 101 samples); exact by default")
-        ->check(CLI::IsMember({"fuzzylite", "octave", "exact"}));
+                    "read and integrate like a peer: fuzzylite (midpoint rule, 100 samples), octave "
+                    "(trapezoid rule, 101 samples) or jfuzzylogic (its readings of .fcl, 1000 samples); "
+                    "exact by default")
+        ->check(CLI::IsMember({"fuzzylite", "octave", "jfuzzylogic", "exact"}));
     sub->add_option("--resolution", resolution, "samples of the --compat mode (0 = its default)")
         ->check(integer_range(0, 100000000));
   };

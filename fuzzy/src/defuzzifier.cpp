@@ -45,7 +45,8 @@ Integration parse_integration(std::string_view n) {
   if (low == "exact") return Integration::exact;
   if (low == "fuzzylite") return Integration::fuzzylite;
   if (low == "octave") return Integration::octave;
-  const std::vector<std::string> known{"exact", "fuzzylite", "octave"};
+  if (low == "jfuzzylogic") return Integration::jfuzzylogic;
+  const std::vector<std::string> known{"exact", "fuzzylite", "octave", "jfuzzylogic"};
   throw Error("unknown integration mode '" + std::string(n) + "'" + suggest(n, known));
 }
 
@@ -54,6 +55,7 @@ std::string_view name(Integration i) noexcept {
     case Integration::exact: return "exact";
     case Integration::fuzzylite: return "fuzzylite";
     case Integration::octave: return "octave";
+    case Integration::jfuzzylogic: return "jfuzzylogic";
   }
   return "exact";
 }

@@ -41,6 +41,8 @@ enum class Integration {
                ///< its 1e-6 absolute tolerances in comparisons and rule firing
   octave,      ///< Octave fuzzy-logic-toolkit / MATLAB: N samples linspace(lo, hi, N) including
                ///< both ends (default 101), trapezoid rule for the centroid
+  jfuzzylogic, ///< jFuzzyLogic: N samples (default 1000) x_i = lo + i(hi - lo)/N, i < N (hi not
+               ///< sampled), x accumulated step by step; sums for the centroid
 };
 
 /// "centroid", "bisector", "mom"/"mean_of_maximum", "som", "lom", "wtaver"/"weighted_average",
@@ -48,7 +50,7 @@ enum class Integration {
 /// with a suggestion.
 Defuzzifier parse_defuzzifier(std::string_view name);
 std::string_view name(Defuzzifier d) noexcept;
-/// "exact", "fuzzylite", "octave". @throws fuzzy::Error.
+/// "exact", "fuzzylite", "octave", "jfuzzylogic". @throws fuzzy::Error.
 Integration parse_integration(std::string_view name);
 std::string_view name(Integration i) noexcept;
 

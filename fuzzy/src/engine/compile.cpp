@@ -100,7 +100,11 @@ void validate_variables(EngineSpec& spec, Plan& m) {
     }
   }
   if (spec.integration != Integration::exact) {
-    if (spec.resolution == 0) spec.resolution = spec.integration == Integration::fuzzylite ? 100 : 101;
+    if (spec.resolution == 0) {
+      spec.resolution = spec.integration == Integration::fuzzylite     ? 100
+                        : spec.integration == Integration::jfuzzylogic ? 1000
+                                                                       : 101;
+    }
     if (spec.resolution < 2 || spec.resolution > 100000000) {
       throw Error("resolution must be between 2 and 1e8, got " + std::to_string(spec.resolution));
     }
@@ -422,6 +426,7 @@ void plan_outputs(const EngineSpec& spec, Plan& m) {
     oi.method = weighted                                      ? Method::weighted
                 : spec.integration == Integration::fuzzylite ? Method::sampled_fuzzylite
                 : spec.integration == Integration::octave    ? Method::sampled_octave
+                : spec.integration == Integration::jfuzzylogic ? Method::sampled_jfuzzylogic
                 : exact                                       ? Method::exact
                                                               : Method::adaptive;
   }
@@ -620,6 +625,7 @@ std::string_view name(Method m) noexcept {
     case Method::adaptive: return "adaptive Gauss-Kronrod";
     case Method::sampled_fuzzylite: return "fuzzylite sampling";
     case Method::sampled_octave: return "Octave sampling";
+    case Method::sampled_jfuzzylogic: return "jFuzzyLogic sampling";
     case Method::weighted: return "weighted";
   }
   return "adaptive Gauss-Kronrod";
@@ -640,7 +646,8 @@ std::string describe_plan(const Plan& plan, std::size_t o) {
   const OutputVariable& ov = plan.spec.outputs[o];
   std::string s = "plan: path " + std::string(name(plan.path)) + ", " + std::string(name(ov.defuzzifier)) +
                   " by " + std::string(name(op.method));
-  if (op.method == Method::sampled_fuzzylite || op.method == Method::sampled_octave) {
+  if (op.method == Method::sampled_fuzzylite || op.method == Method::sampled_octave ||
+      op.method == Method::sampled_jfuzzylogic) {
     s += " (" + std::to_string(op.resolution) + " samples)";
   }
   return s;

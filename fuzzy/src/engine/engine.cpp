@@ -164,6 +164,11 @@ Engine Engine::emulating(Integration peer, int resolution) const {
     s.sugeno = SugenoSemantics::rules;
     s.conclusion_hedges = ConclusionHedges::degree;
     s.out_of_range = OutOfRange::extrapolate;
+  } else if (peer == Integration::jfuzzylogic) {
+    // COGS accumulates rules that conclude the same value; inputs outside the range are
+    // evaluated (jFuzzyLogic only warns); jFuzzyLogic has no hedges.
+    s.sugeno = SugenoSemantics::locations;
+    s.out_of_range = OutOfRange::extrapolate;
   } else {
     s.sugeno = SugenoSemantics::locations;
     s.conclusion_hedges = ConclusionHedges::reshape;

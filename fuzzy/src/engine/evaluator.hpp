@@ -153,6 +153,7 @@ struct Engine::Impl : detail::Plan {
   detail::CentroidVisitor fast_centroid_sum(const FastOutput& f, const double* deg) const noexcept;
   double sampled_fuzzylite(std::size_t o, const Ws& ws, std::size_t n) const noexcept;
   double sampled_octave(std::size_t o, const Ws& ws, std::size_t n) const noexcept;
+  double sampled_jfuzzylogic(std::size_t o, const Ws& ws, std::size_t n) const noexcept;
   double weighted(std::size_t o, Ws& ws, std::size_t n) const noexcept;
 
   // --- shared pieces ---------------------------------------------------------------------------

@@ -54,6 +54,7 @@ double Engine::Impl::defuzzify(std::size_t o, Ws& ws) const noexcept {
     case Method::weighted: return weighted(o, ws, n);
     case Method::sampled_fuzzylite: return sampled_fuzzylite(o, ws, n);
     case Method::sampled_octave: return sampled_octave(o, ws, n);
+    case Method::sampled_jfuzzylogic: return sampled_jfuzzylogic(o, ws, n);
     case Method::fast_centroid:
     case Method::exact:
     case Method::adaptive: break;

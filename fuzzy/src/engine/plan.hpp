@@ -98,6 +98,7 @@ enum class Method {
   adaptive,           // adaptive Gauss-Kronrod, any integral defuzzifier (adaptive.cpp)
   sampled_fuzzylite,  // fuzzylite 6.0's sampling (sampled.cpp)
   sampled_octave,     // Octave's toolkit's sampling (sampled.cpp)
+  sampled_jfuzzylogic,  // jFuzzyLogic's sampling (sampled.cpp)
   weighted,           // weighted average / sum of the rules' values (Sugeno, Tsukamoto; sampled.cpp)
 };
 std::string_view name(Method m) noexcept;

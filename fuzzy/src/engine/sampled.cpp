@@ -1,5 +1,5 @@
-// The peers' sampled modes (Method::sampled_fuzzylite, sampled_octave), sample for sample, and the
-// weighted forms (Method::weighted: Takagi-Sugeno and Tsukamoto outputs).
+// The peers' sampled modes (Method::sampled_fuzzylite, sampled_octave, sampled_jfuzzylogic), sample
+// for sample, and the weighted forms (Method::weighted: Takagi-Sugeno and Tsukamoto outputs).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -158,6 +158,71 @@ double Engine::Impl::sampled_octave(std::size_t o, const Ws& ws, std::size_t n) 
       if (ov.defuzzifier == Defuzzifier::smallest_of_maximum) return smallest;
       if (ov.defuzzifier == Defuzzifier::largest_of_maximum) return largest;
       return sum / count;
+    }
+    default: return fallback(o, ws);
+  }
+}
+
+// jFuzzyLogic (DefuzzifierContinuous and its subclasses): N samples (default 1000) x_0 = lo,
+// x_{i+1} = x_i + (hi - lo)/N as it accumulates them (hi itself is not sampled); the centroid
+// weighs the accumulated x, the others report lo + i·step. No sample above 0: the default.
+double Engine::Impl::sampled_jfuzzylogic(std::size_t o, const Ws& ws, std::size_t n) const noexcept {
+  const OutputVariable& ov = spec.outputs[o];
+  const double lo = ov.min;
+  const int N = outputs[o].resolution;
+  const double step = (ov.max - lo) / N;
+  auto f = [&](double z) { return aggregated(o, ws, n, z); };
+  auto at = [&](int i) { return lo + step * i; };
+  switch (ov.defuzzifier) {
+    case Defuzzifier::centroid: {  // DefuzzifierCenterOfGravity
+      double x = lo, sum = 0.0, weighted_sum = 0.0;
+      for (int i = 0; i < N; ++i, x += step) {
+        const double y = f(x);
+        sum += y;
+        weighted_sum += x * y;
+      }
+      if (!(sum > 0.0)) return fallback(o, ws);
+      return weighted_sum / sum;
+    }
+    case Defuzzifier::bisector: {  // DefuzzifierCenterOfArea: sums from both ends until they meet
+      // (the upper end's samples at lo + i·step, which differs from the accumulated x by rounding)
+      double x_low = lo, sum_low = 0.0, sum_high = 0.0;
+      int low = 0, high = N - 1;
+      while (low < high) {
+        if (sum_low <= sum_high) {
+          ++low;
+          x_low += step;
+          sum_low += f(x_low);
+        } else {
+          --high;
+          sum_high += f(at(high));
+        }
+      }
+      if (!(sum_low > 0.0)) return fallback(o, ws);
+      return at(low);
+    }
+    case Defuzzifier::mean_of_maximum:
+    case Defuzzifier::smallest_of_maximum:
+    case Defuzzifier::largest_of_maximum: {  // DefuzzifierMeanMax, LeftMostMax, RightMostMax
+      double x = lo, ymax = 0.0, first = 0.0, last = 0.0, sum_at_max = 0.0;
+      int count = 0;
+      for (int i = 0; i < N; ++i, x += step) {
+        const double y = f(x);
+        if (y > ymax) {
+          ymax = y;
+          first = last = at(i);
+          sum_at_max = at(i);
+          count = 1;
+        } else if (y == ymax && count > 0) {
+          last = at(i);
+          sum_at_max += at(i);
+          ++count;
+        }
+      }
+      if (!(ymax > 0.0)) return fallback(o, ws);
+      if (ov.defuzzifier == Defuzzifier::smallest_of_maximum) return first;
+      if (ov.defuzzifier == Defuzzifier::largest_of_maximum) return last;
+      return sum_at_max / count;
     }
     default: return fallback(o, ws);
   }

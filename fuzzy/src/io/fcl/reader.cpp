@@ -22,29 +22,10 @@ using namespace fcl_format;  // NOLINT(google-build-using-namespace)
 // ------------------------------------------------------------------------------------------------
 // Reader
 
-struct DeclaredVariable {
-  bool output = false;
-  std::size_t index = 0;
-  Token name;
-  std::optional<Token> block;  ///< its FUZZIFY / DEFUZZIFY
-};
-
-const char* const block_keywords[] = {"VAR_INPUT", "VAR_OUTPUT", "FUZZIFY",
-                                      "DEFUZZIFY", "RULEBLOCK",  "END_FUNCTION_BLOCK"};
-
-bool is_block_keyword(const Token& t) noexcept {
-  for (const char* k : block_keywords)
-    if (t.is(k)) return true;
-  return t.is("VAR") || t.is("OPTION") || t.is("FUNCTION_BLOCK");
-}
-
-std::string first_at(const Token& t) {
-  return " (first at line " + std::to_string(t.line) + ")";
-}
-
 class Reader {
  public:
-  Reader(std::string_view text, const std::string& file) : file_(file), lex_(text, file) {}
+  Reader(std::string_view text, const std::string& file, bool compat)
+      : file_(file), lex_(text, file), compat_(compat) {}
 
   EngineSpec run() {
     Token t = lex_.next();
@@ -157,6 +138,12 @@ class Reader {
     if (t.kind == Token::Kind::word) {
       for (const names::Row<E>& n : table)
         if (iequal(n.fcl, t.text) || iequal(n.fll, t.text)) return n.value;
+      if (const std::optional<E> j = jfl_name(static_cast<const E*>(nullptr), t.text)) {
+        jfl();
+        return *j;
+      }
+      if (t.is("COGF"))
+        lex_.fail(t, "METHOD : COGF (jFuzzyLogic's centre of gravity of FUNCTION terms) is not supported");
     }
     lex_.fail(t, "unknown " + std::string(kind) + " " + describe(t) + " in " + std::string(keyword) +
                      (t.kind == Token::Kind::word ? suggest(t.text, names_of(table)) : ""));
@@ -206,6 +193,16 @@ class Reader {
         lex_.fail(type, "unsupported type " + describe(type) + " (fuzzy variables are REAL)");
       }
       end_statement(type, "the declaration");
+      std::optional<std::pair<double, double>> range;
+      Token range_key;
+      if (lex_.peek().is("RANGE")) {  // jFuzzyLogic's var_def: x : REAL; RANGE := (a .. b);
+        jfl();
+        range_key = lex_.next();
+        std::map<std::string, Token> once_here;
+        Span span;
+        read_range(span, once_here, range_key, "'" + std::string(names.back().text) + "'");
+        range = std::make_pair(span.min, span.max);
+      }
       for (const Token& n : names) {
         const std::string name(n.text);
         if (const auto it = declared_.find(name); it != declared_.end())
@@ -213,6 +210,8 @@ class Reader {
         DeclaredVariable d;
         d.output = output;
         d.name = n;
+        d.range = range;
+        d.range_key = range_key;
         if (output) {
           d.index = spec_.outputs.size();
           OutputVariable v;
@@ -327,6 +326,12 @@ class Reader {
                     describe(first));
     }
     lex_.next();
+    if (const JflTerm* j = find_jfl_term(first.text, compat_)) {
+      jfl();
+      read_jfl_term(*j, first, who);
+      term.mf = jfl_term_;
+      return term;
+    }
     const TermClass* cls = find_term_class(first.text);
     if (!cls) {
       std::vector<std::string> known;
@@ -387,6 +392,40 @@ class Reader {
     return term;
   }
 
+  /// jFuzzyLogic's membership keyword and its parameters (numbers, over any lines; SINGLETONS:
+  /// points), into jfl_term_.
+  void read_jfl_term(const JflTerm& j, const Token& first, const std::string& who) {
+    std::vector<double> params;
+    Token last = first;
+    for (int i = 0; j.count < 0 ? lex_.peek().sym("(") : i < j.count; ++i) {
+      if (j.count < 0) {
+        lex_.next();
+        params.push_back(expect_number("the x of a point"));
+        expect_symbol(",", "between the x and y of a point");
+      }
+      const Token t = lex_.peek();
+      if (t.kind == Token::Kind::word && !parse_number(t.text, jfl_value_)) {
+        lex_.fail(t, who + ": a parameter naming a variable ('" + std::string(t.text) +
+                         "', jFuzzyLogic's) is not supported; write a number");
+      }
+      if (t.kind != Token::Kind::number && t.kind != Token::Kind::word) {
+        lex_.fail(t, who + ": " + std::string(j.keyword) + " takes " + std::to_string(j.count) + " parameters (" +
+                         std::string(j.params) + "), found " + describe(t));
+      }
+      params.push_back(expect_number("a parameter of " + std::string(j.keyword)));
+      last = j.count < 0 ? expect_symbol(")", "after a point") : t;
+    }
+    if (params.empty()) lex_.fail(first, who + ": SINGLETONS needs points (x, y)");
+    try {
+      jfl_term_ = jfl_membership(j, params);
+    } catch (const Error& e) {
+      lex_.fail(first, who + ": " + e.message());
+    }
+    end_statement(last, "the parameters");
+  }
+
+  void jfl() { spec_.dialect = "jFuzzyLogic FCL"; }
+
   void read_enabled() {
     expect_symbol(":", "after ENABLED");
     const Token t = next_tracked();
@@ -424,6 +463,7 @@ class Reader {
     v.where = lex_.at(*d.block);
     const std::string where = "input '" + v.name + "'";
     std::map<std::string, Token> seen;
+    declared_range(d, v, seen);
     for (;;) {
       const Token t = lex_.next();
       if (t.kind == Token::Kind::end || is_block_keyword(t)) {
@@ -460,6 +500,7 @@ class Reader {
     v.where = lex_.at(*d.block);
     const std::string where = "output '" + v.name + "'";
     std::map<std::string, Token> seen;
+    declared_range(d, v, seen);
     bool have_method = false;
     for (;;) {
       const Token t = lex_.next();
@@ -483,6 +524,7 @@ class Reader {
         once(seen, t, where);
         v.aggregation = read_named(names::snorms, "ACCU", "accumulation method");
         output_accu_.emplace(d.index, t);
+        jfl_context_.accumulated.insert(d.index);
         end_statement(last_, "ACCU");
       } else if (t.is("DEFAULT")) {
         once(seen, t, where);
@@ -508,6 +550,13 @@ class Reader {
     if (!have_method) lex_.fail(*d.block, "DEFUZZIFY '" + v.name + "' has no METHOD (e.g. METHOD : COG;)");
     finish_variable(v, seen, opener, where);
     v.resolution = is_integral(v.defuzzifier) ? fuzzylite_resolution : 0;
+  }
+
+  template <class Var>
+  void declared_range(const DeclaredVariable& d, Var& v, std::map<std::string, Token>& seen) {
+    if (!d.range) return;
+    std::tie(v.min, v.max) = *d.range;
+    seen.emplace("range", d.range_key);
   }
 
   /// DEFAULT := value [| NC]  or the standard's DEFAULT := NC.
@@ -541,13 +590,13 @@ class Reader {
     if (v.terms.empty()) lex_.fail(opener, where + " has no terms (add TERM name := ...;)");
     if (seen.count("range") == 0) {
       // The standard makes RANGE optional: the span of the terms' points and singletons, as other
-      // FCL tools do; named forms need an explicit RANGE.
+      // FCL tools do; in jFuzzyLogic's files, the span it estimates for each term (jfl_universe);
+      // fuzzylite's named forms need an explicit RANGE.
       double lo = std::numeric_limits<double>::infinity(), hi = -lo;
       for (const Term& t : v.terms) {
-        if (const auto* p = std::get_if<PiecewiseLinear>(&t.mf)) {
-          for (const auto& [x, y] : p->points) lo = std::min(lo, x), hi = std::max(hi, x);
-        } else if (const auto* s = std::get_if<Singleton>(&t.mf)) {
-          lo = std::min(lo, s->value), hi = std::max(hi, s->value);
+        const bool plain = std::holds_alternative<PiecewiseLinear>(t.mf) || std::holds_alternative<Singleton>(t.mf);
+        if (const auto u = plain || !spec_.dialect.empty() ? jfl_universe(t.mf) : std::nullopt) {
+          lo = std::min(lo, u->first), hi = std::max(hi, u->second);
         } else {
           lex_.fail(opener, where +
                                 " has no RANGE (required when terms are not points or singletons: "
@@ -578,6 +627,7 @@ class Reader {
     const std::string where = block.name.empty() ? "RULEBLOCK" : "RULEBLOCK '" + block.name + "'";
     std::map<std::string, Token> seen;
     std::map<long long, Token> numbers;
+    BlockOps ops;
     for (;;) {
       const Token t = lex_.next();
       if (t.kind == Token::Kind::end || is_block_keyword(t)) {
@@ -588,10 +638,12 @@ class Reader {
       if (t.is("AND")) {
         once(seen, t, where);
         block.conjunction = read_named(names::tnorms, "AND", "t-norm");
+        if (block.conjunction) ops = {true, true, lex_.at(t)};
         end_statement(last_, "AND");
       } else if (t.is("OR")) {
         once(seen, t, where);
         block.disjunction = read_named(names::snorms, "OR", "s-norm");
+        if (block.disjunction) ops = {true, false, lex_.at(t)};
         end_statement(last_, "OR");
       } else if (t.is("ACT")) {
         once(seen, t, where);
@@ -607,6 +659,12 @@ class Reader {
         read_enabled();
       } else if (t.is("RULE")) {
         const Token num = lex_.next();
+        if (num.kind == Token::Kind::word && lex_.peek().sym(":")) {  // jFuzzyLogic's rule_name : ID
+          jfl();
+          lex_.next();
+          read_rule(t, index);
+          continue;
+        }
         long long n = 0;
         const auto [ptr, ec] = std::from_chars(num.text.data(), num.text.data() + num.text.size(), n);
         if (num.kind != Token::Kind::number || ec != std::errc() ||
@@ -627,6 +685,7 @@ class Reader {
     }
     optional_semicolon();
     spec_.blocks.push_back(std::move(block));
+    jfl_context_.block_ops.push_back(ops);
   }
 
   /// A word that starts a RULEBLOCK setting rather than naming the block ("RULEBLOCK" alone on its
@@ -685,32 +744,6 @@ class Reader {
 
   // ---------------------------------------------------------------------------- rules
 
-  /// The standard's ACCU in a RULEBLOCK: the aggregation of every output its rules conclude.
-  void apply_block_accumulation() {
-    std::map<std::size_t, std::pair<SNorm, Token>> from_block;  // output -> (norm, ACCU token)
-    for (const BlockAccu& a : block_accu_) {
-      for (const Rule& r : spec_.rules) {
-        if (r.block != a.block) continue;
-        for (const Conclusion& c : r.consequent) {
-          OutputVariable& o = spec_.outputs[c.variable];
-          if (const auto it = output_accu_.find(c.variable);
-              it != output_accu_.end() && o.aggregation != a.norm) {
-            lex_.fail(a.where, "this ACCU contradicts the ACCU of output '" + o.name + "' at line " +
-                                   std::to_string(it->second.line));
-          }
-          if (const auto it = from_block.find(c.variable);
-              it != from_block.end() && it->second.first != a.norm) {
-            lex_.fail(a.where, "this ACCU contradicts the ACCU at line " +
-                                   std::to_string(it->second.second.line) + " for output '" + o.name +
-                                   "' (an output accumulates one way)");
-          }
-          from_block.emplace(c.variable, std::make_pair(a.norm, a.where));
-          o.aggregation = a.norm;
-        }
-      }
-    }
-  }
-
   void finish() {
     const DeclaredVariable* missing = nullptr;  // the first one declared
     for (const auto& [name, d] : declared_) {
@@ -721,21 +754,17 @@ class Reader {
                                    std::string(missing->name.text) + "' has no " +
                                    (missing->output ? "DEFUZZIFY" : "FUZZIFY") + " block");
     }
-    read_rules(lex_, rules_, spec_);
-    apply_block_accumulation();
+    read_rules(lex_, rules_, spec_, compat_);
+    apply_block_accumulation(lex_, block_accu_, output_accu_, spec_, jfl_context_.accumulated);
     complete_de_morgan(spec_);
+    jfl_readings(spec_, jfl_context_, compat_);
+    if (lex_.c_comment()) jfl();
     // What fuzzylite's import implies (docs/formats-fcl.md, "Semantics").
     spec_.out_of_range = OutOfRange::extrapolate;
     spec_.conclusion_hedges = ConclusionHedges::degree;
     spec_.sugeno = SugenoSemantics::rules;
     spec_.sources = {file_};
   }
-
-  struct BlockAccu {
-    std::size_t block;
-    SNorm norm;
-    Token where;
-  };
 
   const std::string& file_;
   Lexer lex_;
@@ -744,12 +773,16 @@ class Reader {
   std::map<std::size_t, Token> output_accu_;
   std::vector<BlockAccu> block_accu_;
   std::vector<PendingRule> rules_;
+  bool compat_ = false;  ///< --compat jfuzzylogic: jFuzzyLogic's readings
+  JflContext jfl_context_;
+  Membership jfl_term_ = Singleton{0.0};
+  double jfl_value_ = 0.0;
 };
 
 }  // namespace
 
-EngineSpec read_fcl(std::string_view text, const std::string& file, const ReadOptions& /*options*/) {
-  EngineSpec spec = Reader(text, file).run();
+EngineSpec read_fcl(std::string_view text, const std::string& file, const ReadOptions& options) {
+  EngineSpec spec = Reader(text, file, options.compat == "jfuzzylogic").run();
   detail::apply_semantics_pragma(text, file, spec);
   return spec;
 }

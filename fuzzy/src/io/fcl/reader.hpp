@@ -2,6 +2,8 @@
 // Private to the FCL reader: its lexer (positions kept for every token), the rules as collected,
 // and the rules step (rules.cpp).
 #include <cstddef>
+#include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -107,6 +109,9 @@ class Lexer {
     throw Error(std::string("unexpected character '") + c + "'", at(line_, col_));
   }
 
+  /// The first jFuzzyLogic /* comment read, if any.
+  const std::optional<Token>& c_comment() const noexcept { return c_comment_; }
+
   Token peek() {
     const State s = state();
     Token t = next();
@@ -127,7 +132,7 @@ class Lexer {
     while (pos_ + n < text_.size()) {
       const char c = text_[pos_ + n];
       if (c == '\n' || c == ';' || c == '#' || text_.substr(pos_ + n, 2) == "//" ||
-          text_.substr(pos_ + n, 2) == "(*")
+          text_.substr(pos_ + n, 2) == "(*" || text_.substr(pos_ + n, 2) == "/*")
         break;
       ++n;
     }
@@ -182,11 +187,16 @@ class Lexer {
         advance(1);
       } else if (c == '#' || text_.substr(pos_, 2) == "//" || (c == '%' && at_line_start())) {
         skip_to_line_end();
-      } else if (text_.substr(pos_, 2) == "(*") {
+      } else if (text_.substr(pos_, 2) == "(*" || text_.substr(pos_, 2) == "/*") {
+        // the standard's (* ... *) and jFuzzyLogic's /* ... */
+        const bool c_style = text_[pos_] == '/';
         const int line = line_, col = col_;
-        const std::size_t close = text_.find("*)", pos_ + 2);
-        if (close == std::string_view::npos)
-          throw Error("comment '(*' is never closed with '*)'", at(line, col));
+        const std::size_t close = text_.find(c_style ? "*/" : "*)", pos_ + 2);
+        if (close == std::string_view::npos) {
+          throw Error(c_style ? "comment '/*' is never closed with '*/'" : "comment '(*' is never closed with '*)'",
+                      at(line, col));
+        }
+        if (c_style && !c_comment_) c_comment_ = Token{Token::Kind::symbol, text_.substr(pos_, 2), pos_, line, col};
         advance(close + 2 - pos_);
       } else {
         return;
@@ -195,6 +205,7 @@ class Lexer {
   }
 
   std::string_view text_;
+  std::optional<Token> c_comment_;
   const std::string& file_;
   std::vector<std::string_view> lines_;
   std::size_t pos_ = 0;
@@ -205,6 +216,35 @@ class Lexer {
 /// A number as FCL files write it: a decimal, or inf / -inf / nan (fuzzylite writes those).
 inline bool parse_number(std::string_view s, double& out) noexcept { return lex::number(s, out) == lex::Number::ok; }
 
+// ------------------------------------------------------------------------------------------------
+// Blocks
+
+struct DeclaredVariable {
+  bool output = false;
+  std::size_t index = 0;
+  Token name;
+  std::optional<Token> block;  ///< its FUZZIFY / DEFUZZIFY
+  std::optional<std::pair<double, double>> range;  ///< jFuzzyLogic's RANGE after the declaration
+  Token range_key{};
+};
+
+struct Span {
+  double min = 0.0, max = 0.0;
+};
+
+inline const char* const block_keywords[] = {"VAR_INPUT", "VAR_OUTPUT", "FUZZIFY",
+                                      "DEFUZZIFY", "RULEBLOCK",  "END_FUNCTION_BLOCK"};
+
+inline bool is_block_keyword(const Token& t) noexcept {
+  for (const char* k : block_keywords)
+    if (t.is(k)) return true;
+  return t.is("VAR") || t.is("OPTION") || t.is("FUNCTION_BLOCK");
+}
+
+inline std::string first_at(const Token& t) {
+  return " (first at line " + std::to_string(t.line) + ")";
+}
+
 /// A rule as collected in its RULEBLOCK, parsed once every variable is known.
 struct PendingRule {
   std::size_t block = 0;
@@ -213,8 +253,61 @@ struct PendingRule {
 };
 
 /// Parses the collected rules (conditions may name outputs: fuzzylite's chained engines) into
-/// spec.rules, errors at their .fcl positions.
-void read_rules(const Lexer& lex, const std::vector<PendingRule>& rules, EngineSpec& spec);
+/// spec.rules, errors at their .fcl positions. Unparenthesised mixed AND and OR: AND binds tighter
+/// (the IEC reading, with a ReadingNote where jFuzzyLogic's left-to-right reading differs), or
+/// left to right when `jfl_order` (--compat jfuzzylogic).
+void read_rules(const Lexer& lex, const std::vector<PendingRule>& rules, EngineSpec& spec, bool jfl_order);
+
+// ------------------------------------------------------------------------------------------------
+// jFuzzyLogic's dialect (jfuzzylogic.cpp)
+
+/// A membership keyword of jFuzzyLogic's grammar, with its parameter count (-1: points) and order.
+struct JflTerm {
+  std::string_view keyword;
+  int count;
+  std::string_view params;
+};
+
+/// jFuzzyLogic's keyword (any case; fuzzylite's exact spelling "Cosine" only when `compat`).
+const JflTerm* find_jfl_term(std::string_view word, bool compat) noexcept;
+/// Our membership function for jFuzzyLogic's keyword and its parameters in its order (for
+/// SINGLETONS: x1 y1 x2 y2 ...). @throws fuzzy::Error (no position) for what has no exact equal.
+Membership jfl_membership(const JflTerm& t, const std::vector<double>& params);
+/// The universe jFuzzyLogic estimates for a term (its estimateUniverse), if it has one.
+std::optional<std::pair<double, double>> jfl_universe(const Membership& mf);
+/// jFuzzyLogic's operator names beyond the standard's and fuzzylite's (the pointer picks the kind).
+std::optional<TNorm> jfl_name(const TNorm*, std::string_view word) noexcept;
+std::optional<SNorm> jfl_name(const SNorm*, std::string_view word) noexcept;
+std::optional<Defuzzifier> jfl_name(const Defuzzifier*, std::string_view word) noexcept;
+
+/// A rule block's last AND or OR statement (jFuzzyLogic sets both operators from it).
+struct BlockOps {
+  bool last = false;
+  bool last_is_and = false;
+  SourceLocation where{};
+};
+
+struct JflContext {
+  std::vector<BlockOps> block_ops;   ///< per block
+  std::set<std::size_t> accumulated; ///< outputs whose ACCU the file names
+};
+
+/// The readings where jFuzzyLogic and the IEC text differ (AND/OR pairs, the default ACCU, COGS
+/// merging equal values): jFuzzyLogic's when `compat`, else the IEC one with a ReadingNote.
+void jfl_readings(EngineSpec& spec, const JflContext& context, bool compat);
+
+/// A RULEBLOCK's ACCU (the standard's place for it).
+struct BlockAccu {
+  std::size_t block;
+  SNorm norm;
+  Token where;
+};
+
+/// Block ACCUs set the aggregation of every output their rules conclude (recorded in
+/// `accumulated`); a contradiction with another ACCU of the output is an error.
+void apply_block_accumulation(const Lexer& lex, const std::vector<BlockAccu>& block_accu,
+                              const std::map<std::size_t, Token>& output_accu, EngineSpec& spec,
+                              std::set<std::size_t>& accumulated);
 
 /// The standard pairs AND and OR by De Morgan (MIN with MAX, PROD with ASUM, BDIF with BSUM): a
 /// block that names one of them and whose rules use the other gets the dual.

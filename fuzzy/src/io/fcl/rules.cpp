@@ -1,4 +1,6 @@
+#include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -20,7 +22,59 @@ struct Native {
   }
 };
 
-Native translate(const Lexer& lex, const PendingRule& r) {
+/// Unparenthesised AND and OR in one group: IEC binds AND tighter, jFuzzyLogic (its grammar's
+/// `condition : subcondition ((AND^|OR^) subcondition)*`) groups left to right. The two differ
+/// when an AND follows an OR. `opens[i]` / `closes[i]`: parentheses to put before token i for the
+/// left-to-right reading; returns the first AND that follows an OR (for the note), if any.
+std::optional<Token> left_to_right(const PendingRule& r, std::vector<int>& opens, std::vector<int>& closes) {
+  const std::vector<Token>& t = r.tokens;
+  opens.assign(t.size() + 1, 0);
+  closes.assign(t.size() + 1, 0);
+  struct Group {
+    std::size_t start;
+    std::vector<std::size_t> ops;
+  };
+  std::vector<Group> groups{{0, {}}};
+  std::optional<Token> differs;
+  auto close = [&](const Group& g) {
+    bool has_and = false, has_or = false, seen_or = false;
+    for (std::size_t i : g.ops) {
+      has_and = has_and || t[i].is("AND");
+      has_or = has_or || t[i].is("OR");
+      if (t[i].is("AND") && seen_or && !differs) differs = t[i];
+      seen_or = seen_or || t[i].is("OR");
+    }
+    if (!has_and || !has_or) return;
+    opens[g.start] += static_cast<int>(g.ops.size()) - 1;
+    for (std::size_t k = 1; k < g.ops.size(); ++k) ++closes[g.ops[k]];
+  };
+  for (std::size_t i = 0; i < t.size() && !t[i].is("THEN"); ++i) {
+    if (t[i].sym("(")) {
+      groups.push_back({i + 1, {}});
+    } else if (t[i].sym(")") && groups.size() > 1) {
+      close(groups.back());
+      groups.pop_back();
+    } else if (t[i].is("AND") || t[i].is("OR")) {
+      groups.back().ops.push_back(i);
+    } else if (t[i].is("IF")) {
+      groups.back().start = i + 1;
+    }
+  }
+  while (!groups.empty()) {
+    close(groups.back());
+    groups.pop_back();
+  }
+  return differs;
+}
+
+Native translate(const Lexer& lex, const PendingRule& r, bool jfl, EngineSpec& spec) {
+  std::vector<int> opens, closes;
+  const std::optional<Token> differs = left_to_right(r, opens, closes);
+  if (differs && !jfl) {
+    spec.notes.push_back({"AND after OR without parentheses: AND binds tighter (IEC 61131-7); jFuzzyLogic "
+                          "reads AND and OR left to right: --compat jfuzzylogic",
+                          lex.at(*differs)});
+  }
   Native out;
   out.placement.start = lex.at(r.tokens.front());
   out.placement.end = lex.after(r.tokens.back());
@@ -30,6 +84,8 @@ Native translate(const Lexer& lex, const PendingRule& r) {
   bool consequent = false;
   for (std::size_t i = 0; i < t.size(); ++i) {
     const Token& tok = t[i];
+    for (int k = 0; jfl && k < closes[i]; ++k) out.add(")", tok);
+    for (int k = 0; jfl && k < opens[i]; ++k) out.add("(", tok);
     if (tok.is("THEN")) consequent = true;
     if (tok.is("NOT") && !consequent && (i == 0 || !t[i - 1].is("IS"))) {
       // The standard's NOT before a condition: NOT (v IS [NOT] t) and NOT v IS [NOT] t.
@@ -81,7 +137,7 @@ std::string rule_text(const PendingRule& r) {
 
 }  // namespace
 
-void read_rules(const Lexer& lex, const std::vector<PendingRule>& rules, EngineSpec& spec) {
+void read_rules(const Lexer& lex, const std::vector<PendingRule>& rules, EngineSpec& spec, bool jfl_order) {
   // Conditions may name outputs (fuzzylite's chained engines): the outputs are offered to the
   // parser as extra inputs after the real ones, and their propositions marked afterwards.
   std::vector<InputVariable> conditions = spec.inputs;
@@ -96,7 +152,7 @@ void read_rules(const Lexer& lex, const std::vector<PendingRule>& rules, EngineS
   }
   const std::size_t n_in = spec.inputs.size();
   for (const PendingRule& r : rules) {
-    const Native n = translate(lex, r);
+    const Native n = translate(lex, r, jfl_order, spec);
     std::vector<Rule> parsed = parse_rules(n.text, n.placement, conditions, spec.outputs);
     if (parsed.size() != 1) lex.fail(r.tokens.front(), "expected one rule 'IF ... THEN ...'");
     Rule rule = std::move(parsed.front());
@@ -110,6 +166,32 @@ void read_rules(const Lexer& lex, const std::vector<PendingRule>& rules, EngineS
     rule.where = lex.at(r.tokens.front());
     rule.text = rule_text(r);
     spec.rules.push_back(std::move(rule));
+  }
+}
+
+/// The standard's ACCU in a RULEBLOCK: the aggregation of every output its rules conclude.
+void apply_block_accumulation(const Lexer& lex, const std::vector<BlockAccu>& block_accu,
+                              const std::map<std::size_t, Token>& output_accu, EngineSpec& spec,
+                              std::set<std::size_t>& accumulated) {
+  std::map<std::size_t, std::pair<SNorm, Token>> from_block;  // output -> (norm, ACCU token)
+  for (const BlockAccu& a : block_accu) {
+    for (const Rule& r : spec.rules) {
+      if (r.block != a.block) continue;
+      for (const Conclusion& c : r.consequent) {
+        OutputVariable& o = spec.outputs[c.variable];
+        if (const auto it = output_accu.find(c.variable); it != output_accu.end() && o.aggregation != a.norm) {
+          lex.fail(a.where, "this ACCU contradicts the ACCU of output '" + o.name + "' at line " +
+                                std::to_string(it->second.line));
+        }
+        if (const auto it = from_block.find(c.variable); it != from_block.end() && it->second.first != a.norm) {
+          lex.fail(a.where, "this ACCU contradicts the ACCU at line " + std::to_string(it->second.second.line) +
+                                " for output '" + o.name + "' (an output accumulates one way)");
+        }
+        from_block.emplace(c.variable, std::make_pair(a.norm, a.where));
+        o.aggregation = a.norm;
+        accumulated.insert(c.variable);
+      }
+    }
   }
 }
 
