@@ -422,3 +422,26 @@ if(TARGET tune)
             "-DOUT3=\n  stopped: global GN_CRS2_LM after [0-9]+ of 12 evaluations: [a-z][^;\n]*; local LN_BOBYQA after [0-9]+ of 8: [a-z][^\n]*\n"
             "-DFILES=${work}/tune_quick/tuned_samson.ini|${work}/tune_quick/tuning.json")
 endif()
+
+# jFuzzyLogic's FCL (docs/formats-fcl.md, "jFuzzyLogic's dialect"): the readings that differ are
+# warned by check and chosen by --compat jfuzzylogic (IEC: max(0.2, min(0.9, 0.1)) / (0.2 + 0.8) =
+# 0.2; jFuzzyLogic: min(max(0.2, 0.9), 0.1) / (0.1 + 0.8) = 1/9); every mode on every format.
+set(wild ${PROJECT_SOURCE_DIR}/tests/data/fcl_wild)
+fuzzy_cli_test(check_fcl_reading "-DARGS=check|${wild}/mixed_and_or.fcl"
+               "-DERR1=mixed_and_or\\.fcl:30:[0-9]+: warning: AND after OR without parentheses"
+               "-DERR2=\\[-Wreading\\]" "-DOUT1=valid, [0-9]+ warnings?")
+fuzzy_cli_test(check_fcl_dialect "-DARGS=check|${wild}/membership_keywords.fcl" "-DOUT1=read as jFuzzyLogic FCL")
+fuzzy_cli_test(eval_fcl_iec "-DARGS=eval|${wild}/mixed_and_or.fcl|${data}/mixed_and_or.csv"
+               "-DOUT1=\n0\\.2,0\\.9,0\\.1,0\\.2\r?\n" "-DERR1=warning: AND after OR")
+fuzzy_cli_test(eval_fcl_compat_jfuzzylogic
+               "-DARGS=eval|${wild}/mixed_and_or.fcl|${data}/mixed_and_or.csv|--compat|jfuzzylogic"
+               "-DOUT1=\n0\\.2,0\\.9,0\\.1,0\\.111111111111111[0-9]*\r?\n")
+# symmetric about 3 in every sampled mode (tests/fuzzy/test_fcl_jfuzzylogic.cpp)
+fuzzy_cli_test(eval_fcl_compat_octave
+               "-DARGS=eval|${wild}/accu_max.fcl|${data}/accu_x.csv|--compat|octave|--resolution|1001"
+               "-DOUT1=\n0\\.5,(3|2\\.99999999[0-9]*|3\\.0000000[0-9]*)\r?\n")
+fuzzy_cli_test(eval_fcl_compat_fuzzylite
+               "-DARGS=eval|${wild}/accu_max.fcl|${data}/accu_x.csv|--compat|fuzzylite|--resolution|1000"
+               "-DOUT1=\n0\\.5,(3|2\\.99999999[0-9]*|3\\.0000000[0-9]*)\r?\n")
+fuzzy_cli_test(eval_ini_compat_jfuzzylogic "-DARGS=eval|${rules}/paper/kp.ini|${data}/kp_points.csv|--compat|jfuzzylogic"
+               "-DOUT1=\n0,0,0\\.66")

@@ -110,7 +110,7 @@ TEST_CASE("No ACCU: MAX by default (IEC), SUM under --compat jfuzzylogic, with a
   const fuzzy::EngineSpec iec = read("accu_default.fcl");
   const fuzzy::EngineSpec jfl = read("accu_default.fcl", "jfuzzylogic");
   const fuzzy::EngineSpec max = read("accu_max.fcl");
-  CHECK(has_note(iec, "names no ACCU", 13));
+  CHECK(has_note(iec, "names no ACCU", 12));
   CHECK(jfl.notes.empty());
   CHECK(jfl.outputs[0].aggregation == fuzzy::SNorm::unbounded_sum);
   for (double x : {0.1, 0.5, 0.75}) {
@@ -126,7 +126,7 @@ TEST_CASE("Unparenthesised AND after OR: AND tighter by default, left to right u
   const std::map<std::string, double> in{{"p", 0.2}, {"q", 0.9}, {"r", 0.1}};
   const fuzzy::EngineSpec iec = read("mixed_and_or.fcl");
   const fuzzy::EngineSpec jfl = read("mixed_and_or.fcl", "jfuzzylogic");
-  CHECK(has_note(iec, "AND after OR", 32));
+  CHECK(has_note(iec, "AND after OR", 30));
   CHECK(jfl.notes.empty());
   CHECK(eval1(iec, in) == Approx(0.2 / 1.0).epsilon(1e-14));
   CHECK(eval1(jfl, in) == Approx(0.1 / 0.9).epsilon(1e-14));
@@ -143,7 +143,7 @@ TEST_CASE("COGS merges rules that conclude the same singleton with ACCU under jf
   const std::map<std::string, double> in{{"p", 0.6}, {"q", 0.5}};
   const fuzzy::EngineSpec iec = read("cogs_merge.fcl");
   const fuzzy::EngineSpec jfl = read("cogs_merge.fcl", "jfuzzylogic");
-  CHECK(has_note(iec, "2 rules conclude the value 1", 16));
+  CHECK(has_note(iec, "2 rules conclude the value 1", 17));
   CHECK(eval1(iec, in) == Approx(1.1 / 1.5).epsilon(1e-14));
   CHECK(eval1(jfl, in) == Approx(0.6).epsilon(1e-14));
 }
@@ -154,7 +154,7 @@ TEST_CASE("jFuzzyLogic's last AND/OR statement sets both operators", "[fcl][jfuz
   const std::map<std::string, double> in{{"p", 0.6}, {"q", 0.5}};
   const fuzzy::EngineSpec iec = read("and_or_pair.fcl");
   const fuzzy::EngineSpec jfl = read("and_or_pair.fcl", "jfuzzylogic");
-  CHECK(has_note(iec, "last AND/OR statement", 28));
+  CHECK(has_note(iec, "last AND/OR statement", 25));
   CHECK(eval1(iec, in) == Approx(0.5 / 0.9).epsilon(1e-14));
   CHECK(eval1(jfl, in) == Approx(0.3 / 0.7).epsilon(1e-14));
   CHECK(jfl.blocks[0].conjunction == fuzzy::TNorm::product);
@@ -168,7 +168,7 @@ TEST_CASE("jFuzzyLogic's operator names and its HAMACHER/EINSTEIN pair", "[fcl][
   CHECK(iec.blocks[0].implication == fuzzy::TNorm::product);
   CHECK(iec.outputs[0].aggregation == fuzzy::SNorm::probabilistic_sum);
   CHECK(iec.blocks[0].disjunction == fuzzy::SNorm::hamacher);  // De Morgan dual
-  CHECK(has_note(iec, "last AND/OR statement", 21));
+  CHECK(has_note(iec, "last AND/OR statement", 22));
   CHECK(jfl.blocks[0].disjunction == fuzzy::SNorm::einstein);  // RuleBlock: HAMACHER with EINSTEIN
 }
 

@@ -1,7 +1,9 @@
 #pragma once
 /// \file io/fcl.hpp
-/// IEC 61131-7 Fuzzy Control Language (.fcl), as the standard writes it and as fuzzylite 6.0's
-/// FclImporter reads and its FclExporter writes it (docs/formats-fcl.md).
+/// IEC 61131-7 Fuzzy Control Language (.fcl), as the standard writes it, as fuzzylite 6.0's
+/// FclImporter reads and its FclExporter writes it, and in jFuzzyLogic's dialect (its membership
+/// keywords, operators and comments; ReadOptions::compat "jfuzzylogic" for its readings where they
+/// differ from the IEC text) (docs/formats-fcl.md).
 ///
 ///     FUNCTION_BLOCK tipper
 ///     VAR_INPUT  service : REAL; END_VAR

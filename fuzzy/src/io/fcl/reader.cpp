@@ -404,7 +404,7 @@ class Reader {
         expect_symbol(",", "between the x and y of a point");
       }
       const Token t = lex_.peek();
-      if (t.kind == Token::Kind::word && !parse_number(t.text, jfl_value_)) {
+      if (double v = 0.0; t.kind == Token::Kind::word && !parse_number(t.text, v)) {
         lex_.fail(t, who + ": a parameter naming a variable ('" + std::string(t.text) +
                          "', jFuzzyLogic's) is not supported; write a number");
       }
@@ -776,7 +776,6 @@ class Reader {
   bool compat_ = false;  ///< --compat jfuzzylogic: jFuzzyLogic's readings
   JflContext jfl_context_;
   Membership jfl_term_ = Singleton{0.0};
-  double jfl_value_ = 0.0;
 };
 
 }  // namespace
