@@ -240,8 +240,10 @@ TEST_CASE("CRLF line endings read as LF", "[fcl][jfuzzylogic]") {
       for (auto& bl : s->blocks) bl.where = {};
       for (auto& v : s->inputs)
         for (auto& t : v.terms) t.where = {};
-      for (auto& v : s->outputs)
+      for (auto& v : s->outputs) {
         for (auto& t : v.terms) t.where = {};
+        if (v.default_value && std::isnan(*v.default_value)) v.default_value = 0.0;  // NaN != NaN
+      }
     }
     CHECK(a == b);
   }

@@ -757,13 +757,13 @@ class Reader {
     read_rules(lex_, rules_, spec_, compat_);
     apply_block_accumulation(lex_, block_accu_, output_accu_, spec_, jfl_context_.accumulated);
     complete_de_morgan(spec_);
-    jfl_readings(spec_, jfl_context_, compat_);
     if (lex_.c_comment()) jfl();
     // What fuzzylite's import implies (docs/formats-fcl.md, "Semantics").
     spec_.out_of_range = OutOfRange::extrapolate;
     spec_.conclusion_hedges = ConclusionHedges::degree;
     spec_.sugeno = SugenoSemantics::rules;
     spec_.sources = {file_};
+    jfl_readings(spec_, jfl_context_, compat_);
   }
 
   const std::string& file_;
