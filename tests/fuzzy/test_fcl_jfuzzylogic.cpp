@@ -207,7 +207,7 @@ TEST_CASE("jFuzzyLogic's sampled centroid (--compat jfuzzylogic) on any engine",
   CHECK(fuzzy::name(fuzzy::Integration::jfuzzylogic) == "jfuzzylogic");
 }
 
-TEST_CASE("--compat fuzzylite and octave evaluate .fcl files", "[fcl][jfuzzylogic][compat]") {
+TEST_CASE("fuzzylite and Octave sampling (--compat) evaluate .fcl files", "[fcl][jfuzzylogic][compat]") {
   // The symmetric case (x = 0.5: both rules 0.5) gives 3 in every mode: Octave's trapezoid rule
   // over 1001 samples including both ends and fuzzylite's midpoint rule over 1000 see samples
   // symmetric about 3.
