@@ -445,3 +445,6 @@ fuzzy_cli_test(eval_fcl_compat_fuzzylite
                "-DOUT1=\n0\\.5,(3|2\\.99999999[0-9]*|3\\.0000000[0-9]*)\r?\n")
 fuzzy_cli_test(eval_ini_compat_jfuzzylogic "-DARGS=eval|${rules}/paper/kp.ini|${data}/kp_points.csv|--compat|jfuzzylogic"
                "-DOUT1=\n0,0,0\\.66")
+fuzzy_cli_test(eval_fis_compat_jfuzzylogic
+               "-DARGS=eval|${data}/dash_names.fis|${data}/dash_names.csv|--compat|jfuzzylogic"
+               "-DOUT1=^Food-Quality,Tip-Amount\r?\n0,0\\.2500000000000[0-9]*\r?\n10,0\\.7(5|49999999999999[0-9]*)\r?\n")
