@@ -265,3 +265,15 @@ TEST_CASE("jFuzzyLogic constructs without an exact equal are refused at their po
   // SINGLETONS with one point of height 1 is a singleton
   CHECK_NOTHROW(fuzzy::read_fcl(wrap(tri, "  TERM s := SINGLETONS (3, 1);", "  RULE 1 : IF x IS lo THEN y IS a;"), "t.fcl"));
 }
+
+TEST_CASE("jFuzzyLogic's defaults and rule layout: no METHOD is COG, THEN on its own line, repeated numbers", "[fcl][jfuzzylogic]") {
+  // x = 0.5 fires the symmetric triangle [1 2 3] at 0.5: centroid 2.
+  const fuzzy::EngineSpec nm = read("no_method.fcl");
+  CHECK(nm.outputs[0].defuzzifier == fuzzy::Defuzzifier::centroid);
+  CHECK(has_note(nm, "names no METHOD", 12));
+  CHECK(eval1(nm, {{"x", 0.5}}) == Approx(2.0).epsilon(1e-14));
+  // p = 0.25: rule 1 fires 0.25 for 1, the second rule 1 fires 0.75 for 0: COGS = 0.25.
+  const fuzzy::EngineSpec rl = read("rule_layout.fcl");
+  REQUIRE(rl.rules.size() == 2);
+  CHECK(eval1(rl, {{"p", 0.25}}) == Approx(0.25).epsilon(1e-14));
+}

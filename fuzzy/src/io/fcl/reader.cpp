@@ -547,7 +547,11 @@ class Reader {
       }
     }
     optional_semicolon();
-    if (!have_method) lex_.fail(*d.block, "DEFUZZIFY '" + v.name + "' has no METHOD (e.g. METHOD : COG;)");
+    if (!have_method) {  // jFuzzyLogic's default (FunctionBlock.fclTreeDefuzzify); the standard names one
+      jfl();
+      v.defuzzifier = Defuzzifier::centroid;
+      spec_.notes.push_back({"output '" + v.name + "' names no METHOD: COG, jFuzzyLogic's default", lex_.at(*d.block)});
+    }
     finish_variable(v, seen, opener, where);
     v.resolution = is_integral(v.defuzzifier) ? fuzzylite_resolution : 0;
   }
@@ -670,7 +674,7 @@ class Reader {
         if (num.kind != Token::Kind::number || ec != std::errc() ||
             ptr != num.text.data() + num.text.size() || n < 0)
           lex_.fail(num, "expected the rule's number after RULE, found " + describe(num));
-        if (const auto it = numbers.find(n); it != numbers.end())
+        if (const auto it = numbers.find(n); it != numbers.end() && spec_.dialect.empty() && !compat_)
           lex_.fail(num,
                     "duplicate rule number " + std::to_string(n) + " in " + where + first_at(it->second));
         numbers.emplace(n, num);
@@ -717,7 +721,9 @@ class Reader {
             (b.kind == Token::Kind::word &&
              (b.is("IF") || b.is("THEN") || b.is("AND") || b.is("OR") || b.is("IS") || b.is("NOT") ||
               b.is("WITH") || b.is("VERY") || b.is("SOMEWHAT") || b.is("EXTREMELY") || b.is("SELDOM")));
-        if (!open || t.is("RULE") || t.is("END_RULEBLOCK") || is_block_keyword(t)) break;
+        // a line that starts with THEN, AND, OR or WITH continues the rule (jFuzzyLogic's rules end at ';')
+        const bool continues = t.is("THEN") || t.is("AND") || t.is("OR") || t.is("WITH");
+        if ((!open && !continues) || t.is("RULE") || t.is("END_RULEBLOCK") || is_block_keyword(t)) break;
         if (t.kind == Token::Kind::word) {  // "AND : MIN" on the next line is a setting, not a continuation
           const Token n = peek_second();
           if (n.sym(":")) break;
