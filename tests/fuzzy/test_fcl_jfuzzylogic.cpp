@@ -277,3 +277,20 @@ TEST_CASE("jFuzzyLogic's defaults and rule layout: no METHOD is COG, THEN on its
   REQUIRE(rl.rules.size() == 2);
   CHECK(eval1(rl, {{"p", 0.25}}) == Approx(0.25).epsilon(1e-14));
 }
+
+TEST_CASE("jFuzzyLogic files written back as FCL evaluate the same", "[fcl][jfuzzylogic]") {
+  for (const char* name : {"membership_keywords.fcl", "accu_sum.fcl", "mixed_and_or.fcl", "declared_range.fcl"}) {
+    INFO(name);
+    const fuzzy::EngineSpec spec = read(name);
+    const fuzzy::EngineSpec back = fuzzy::read_fcl(fuzzy::write_fcl(spec), "back.fcl");
+    const fuzzy::Engine a(spec), b(back);
+    std::vector<double> in(a.input_count(), 0.0), out_a(1), out_b(1);
+    fuzzy::Workspace wa = a.make_workspace(), wb = b.make_workspace();
+    for (double v = 0.05; v < 1.0; v += 0.1) {
+      for (double& x : in) x = v * (name[0] == 'm' && name[1] == 'e' ? 10.0 : 1.0);
+      a.evaluate(in, out_a, wa);
+      b.evaluate(in, out_b, wb);
+      CHECK(((std::isnan(out_a[0]) && std::isnan(out_b[0])) || out_a[0] == out_b[0]));
+    }
+  }
+}
