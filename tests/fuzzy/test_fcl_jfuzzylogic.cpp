@@ -294,3 +294,17 @@ TEST_CASE("jFuzzyLogic files written back as FCL evaluate the same", "[fcl][jfuz
     }
   }
 }
+
+TEST_CASE("Cosine spelled as fuzzylite spells it is fuzzylite's, jFuzzyLogic's under its compat", "[fcl][jfuzzylogic]") {
+  const std::string text = wrap("  RANGE := (0 .. 10);\n  TERM c := Cosine 5 2;", "", "  RULE 1 : IF x IS c THEN y IS a;");
+  const fuzzy::EngineSpec fl_spec = fuzzy::read_fcl(text, "t.fcl");
+  const auto& fl = fl_spec.inputs[0].terms[0].mf;
+  const auto jfl_spec = fuzzy::read_fcl(text, "t.fcl", fuzzy::ReadOptions{"jfuzzylogic", ""});
+  const auto& jfl = jfl_spec.inputs[0].terms[0].mf;
+  const double pi = std::acos(-1.0);
+  // fuzzylite: center 5, width 2; jFuzzyLogic: net_max 5 (half-width), offset 2 (center)
+  CHECK(fuzzy::membership(fl, 5.5) == Approx(0.5 * (1 + std::cos(2.0 / 2.0 * pi * 0.5))).margin(1e-15));
+  CHECK(fuzzy::membership(jfl, 5.5) == Approx((std::cos(3.5 * pi / 5) + 1) / 2).margin(1e-12));
+  CHECK(fuzzy::membership(fl, 0.0) == 0.0);
+  CHECK(fuzzy::membership(jfl, 0.0) == Approx((std::cos(-2 * pi / 5) + 1) / 2).margin(1e-12));
+}
