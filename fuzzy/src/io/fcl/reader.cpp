@@ -1,9 +1,9 @@
 /// \file io/fcl/reader.cpp
-/// IEC 61131-7 Fuzzy Control Language (docs/formats-fcl.md): a reader for the standard and for
-/// the dialect of fuzzylite 6.0 (its FclImporter and FclExporter), and a writer.
+/// IEC 61131-7 Fuzzy Control Language (docs/formats-fcl.md): a reader for the standard, fuzzylite
+/// 6.0's dialect (its FclImporter and FclExporter) and jFuzzyLogic's (jfuzzylogic.cpp); a writer.
 ///
 /// Reading: one lexer over the whole text (keywords case-insensitive, names case-sensitive;
-/// comments `//`, `#`, `(* ... *)` and fuzzylite's `%` lines), one recursive-descent pass over the
+/// comments `//`, `#`, `(* *)`, `/* */` and fuzzylite's `%` lines), one recursive-descent pass over the
 /// blocks recording every position, then the rules. Each rule is translated token by token into
 /// the native rule language (`NOT (a IS b)` and `NOT a IS b` become `a is not b`, `,` between
 /// conclusions becomes `and`) and parsed with fuzzy::parse_rules, given a fuzzy::RulePlacement that
