@@ -58,6 +58,14 @@ struct InputVariable {
   bool operator==(const InputVariable&) const = default;
 };
 
+/// How a weighted_average / weighted_sum output reads a term that is not constant, linear or
+/// function (docs/formats.md "Checks beyond fuzzylite's importer").
+enum class WeightedTerms {
+  invert,            ///< monotonic terms only, inverted at the rule's degree (Tsukamoto); others refused
+  invert_or_degree,  ///< fuzzylite 6.0's Tsukamoto/Automatic: monotonic inverted, any other z = μ(w)
+  degree,            ///< fuzzylite 6.0's TakagiSugeno: every such term gives z = μ(w)
+};
+
 struct OutputVariable {
   std::string name;
   double min = 0.0;
@@ -78,6 +86,9 @@ struct OutputVariable {
   /// Clamp the defuzzified value to [min, max] (fuzzylite's `lock-range`).
   bool lock_range = false;
   std::string label{};  ///< as InputVariable::label
+  /// How a weighted output reads its terms other than constant, linear and function; the .fll
+  /// reader sets the fuzzylite readings for the files fuzzylite reads that way.
+  WeightedTerms weighted_terms = WeightedTerms::invert;
 
   std::optional<std::size_t> find_term(std::string_view term) const noexcept;
   const std::string& display_name() const noexcept { return label.empty() ? name : label; }

@@ -130,13 +130,16 @@ void validate_terms(const EngineSpec& spec) {
     }
     for (const auto& t : o.terms) {
       const bool sugeno = is_sugeno(t.mf);
-      if (weighted && !sugeno && !is_monotonic(t.mf)) {
+      // fuzzylite's readings (WeightedTerms) take μ(w) where a term is not inverted.
+      const bool inverted = weighted && !sugeno && o.weighted_terms != WeightedTerms::degree &&
+                            is_monotonic(t.mf);
+      if (weighted && !sugeno && !is_monotonic(t.mf) && o.weighted_terms == WeightedTerms::invert) {
         throw term_error(t, "output '" + o.name + "' uses " + std::string(name(o.defuzzifier)) +
                                 ", which needs constant, linear or function terms (Takagi-Sugeno) or "
                                 "monotonic ones (Tsukamoto: ramp, sigmoid, sshape, zshape, concave); "
                                 "term '" + t.name + "' is a " + std::string(type_name(t.mf)));
       }
-      if (weighted && !sugeno) {  // Tsukamoto: the term is inverted, which needs a finite shape
+      if (inverted) {  // Tsukamoto: the term is inverted, which needs a finite shape
         for (const double p : parameters(t.mf)) {
           if (!std::isfinite(p)) {
             throw term_error(t, "Tsukamoto term '" + t.name + "' of output '" + o.name +

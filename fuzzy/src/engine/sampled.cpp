@@ -184,6 +184,9 @@ double Engine::Impl::weighted(std::size_t o, Ws& ws, std::size_t n) const noexce
       std::copy(ws.x_.begin(), ws.x_.end(), ws.vars_.begin());
       std::copy(ws.values_.begin(), ws.values_.end(), ws.vars_.begin() + static_cast<std::ptrdiff_t>(ni));
       z[k] = functions[term_function[output_offset[o] + slots[ws.act_slot_[k]].term]].evaluate(ws.vars_);
+    } else if (ov.weighted_terms == WeightedTerms::degree ||
+               (ov.weighted_terms == WeightedTerms::invert_or_degree && !is_monotonic(mf))) {
+      z[k] = membership(mf, w[k], compat ? 1e-6 : 0.0);  // fuzzylite's reading: μ(w)
     } else {
       // A degree above 1 (an unbounded-sum disjunction) reaches the term's top: inverted at 1, not
       // into a NaN (fuzzylite's formulas give NaN there); the weight stays w.

@@ -5,8 +5,19 @@
 #include <system_error>
 
 #include "../text.hpp"
+#include "fuzzy/engine.hpp"
 
 namespace fuzzy::lex {
+
+void refuse_fuzzylite_weighted_terms(const EngineSpec& spec, const std::string& format) {
+  for (const OutputVariable& o : spec.outputs) {
+    if (o.weighted_terms == WeightedTerms::invert) continue;
+    throw Error("cannot write " + format + ": output '" + o.display_name() + "' reads " +
+                (o.weighted_terms == WeightedTerms::degree ? "its terms" : "its non-monotonic terms") +
+                " as fuzzylite 6.0 does (z = μ(w) at the rule's degree), which " + format +
+                " cannot express");
+  }
+}
 
 std::vector<Word> split_words(std::string_view s) {
   std::vector<Word> out;

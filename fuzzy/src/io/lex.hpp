@@ -10,7 +10,16 @@
 
 #include "fuzzy/error.hpp"
 
+namespace fuzzy {
+struct EngineSpec;
+}
+
 namespace fuzzy::lex {
+
+/// For the writers of formats that cannot say how fuzzylite 6.0 reads a term it does not invert
+/// in a weighted output (OutputVariable::weighted_terms): a fuzzy::Error naming the first such
+/// output, "cannot write <format>: ...". Does nothing when every output uses the default reading.
+void refuse_fuzzylite_weighted_terms(const EngineSpec& spec, const std::string& format);
 
 inline bool is_space(char c) noexcept {
   return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';

@@ -27,6 +27,9 @@ g++ -std=c++17 -O2 -o "$tmp/fl_tsukamoto" generate/fl_tsukamoto.cpp -lfuzzylite
 g++ -std=c++17 -O2 -o "$tmp/fl_weighted_custom" generate/fl_weighted_custom.cpp -lfuzzylite
 "$tmp/fl_weighted_custom" > weighted_custom_fuzzylite.csv
 
+# fuzzylite's lenient readings of hand-written .fll files (its command line)
+bash generate/fll_wild.sh  # fll_wild/*.csv
+
 # 3. the paper's engines
 $py generate/paper_reference.py  # paper_points.csv, paper_exact.csv, engines/*.fll, engines/*.fis
 engines="engines/kp.fll=centroid,bisector,mom,som,lom engines/ki.fll=centroid engines/kd.fll=centroid engines/flc.fll=centroid"

@@ -133,6 +133,7 @@ void add_rules(Section& sec, const EngineSpec& spec, std::size_t block, const st
 }
 
 std::vector<Section> sections_of(const EngineSpec& spec, const std::vector<std::string>* files, Format format) {
+  lex::refuse_fuzzylite_weighted_terms(spec, format == Format::ini ? "INI" : format == Format::json ? "JSON" : "XML");
   check_value(spec.name, "the engine name", format);
   std::vector<Section> out;
   Section engine{"engine", "", {}};

@@ -104,6 +104,7 @@ bool plain_name(const std::string& s) {
 }  // namespace
 
 std::string write_fcl(const EngineSpec& spec) {
+  lex::refuse_fuzzylite_weighted_terms(spec, "FCL");
   if (!plain_name(spec.name))
     refuse("engine name '" + spec.name + "' cannot be written after FUNCTION_BLOCK");
   std::ostringstream out;

@@ -200,6 +200,7 @@ std::string fis_name(const Var& v) {
 }  // namespace
 
 std::string write_fis(const EngineSpec& spec) {
+  lex::refuse_fuzzylite_weighted_terms(spec, "a .fis");
   const std::string engine = "engine '" + spec.name + "'";
   if (spec.inputs.empty()) refuse("a .fis needs at least one input", engine);
   if (spec.outputs.empty()) refuse("a .fis needs at least one output", engine);

@@ -8,6 +8,8 @@
 /// whole (Linear arity, Function formulas, term kinds against the defuzzifier, validate()), then
 /// the rules of each block (parsed with the native rule grammar, which is fuzzylite's), then the
 /// operators the rules need.
+#include <cctype>
+
 #include "common.hpp"
 
 namespace fuzzy {
@@ -589,17 +591,23 @@ class Reader {
                         t.where);
           continue;
         }
-        const bool sugeno = is_sugeno_term(t.mf);
-        if (!sugeno && !tsukamoto_term(t.mf))
-          throw Error("term '" + t.name + "' of output '" + o.name + "' is a " + std::string(class_of(t.mf)) +
-                          ": a weighted defuzzifier needs Constant, Linear or Function terms (Takagi-Sugeno) "
-                          "or monotonic ones (Tsukamoto: Ramp, Sigmoid, SShape, ZShape, Concave)",
-                      t.where);
-        if (!sugeno && info.weighted_type == "TakagiSugeno")
-          throw Error("term '" + t.name + "' of output '" + o.name + "' is a " + std::string(class_of(t.mf)) +
-                          " but the defuzzifier says TakagiSugeno, which would evaluate it at the rule's "
-                          "degree; write Automatic or Tsukamoto",
-                      t.where);
+        // fuzzylite 6.0 takes μ(w) as the rule's value for a term it does not invert: any term
+        // under TakagiSugeno, a non-monotonic one under Tsukamoto or Automatic.
+        if (is_sugeno_term(t.mf)) continue;
+        const bool takagi_sugeno = info.weighted_type == "TakagiSugeno";
+        if (!takagi_sugeno && tsukamoto_term(t.mf)) continue;
+        spec_.outputs[i].weighted_terms = takagi_sugeno ? WeightedTerms::degree : WeightedTerms::invert_or_degree;
+        std::string cls(class_of(t.mf));
+        for (auto& ch : cls) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+        spec_.notes.push_back(
+            {"output '" + o.name + "' term '" + t.name + "' is a " + cls + " in a " +
+                 (o.defuzzifier == Defuzzifier::weighted_sum || o.defuzzifier == Defuzzifier::weighted_sum_custom
+                      ? "weighted-sum"
+                      : "weighted-average") +
+                 " output" +
+                 (takagi_sugeno ? " of type TakagiSugeno" : "") +
+                 ": read as fuzzylite 6.0 does, z = μ(w) at the rule's degree",
+             t.where});
       }
       // aggregation: none. Weighted outputs do not aggregate; the integral ones sum (fuzzylite's
       // Aggregated without an SNorm), which is the unbounded sum.

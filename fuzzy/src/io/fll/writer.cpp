@@ -144,7 +144,9 @@ std::string write_fll(const EngineSpec& spec) {
       out += "  aggregation: " + std::string(fll_name(spec.aggregation)) + "\n";
     out += "  defuzzifier: " + std::string(fll_name(v.defuzzifier));
     if (weighted) {
-      out += " Automatic";  // fuzzylite picks Takagi-Sugeno or Tsukamoto per term, as we do
+      // Automatic: fuzzylite picks Takagi-Sugeno or Tsukamoto per term, as we do; TakagiSugeno
+      // takes every term's μ(w) (WeightedTerms::degree).
+      out += v.weighted_terms == WeightedTerms::degree ? " TakagiSugeno" : " Automatic";
     } else {
       const int resolution = v.resolution > 0 ? v.resolution : spec.resolution > 0 ? spec.resolution : 100;
       out += " " + std::to_string(resolution);
@@ -157,7 +159,7 @@ std::string write_fll(const EngineSpec& spec) {
         refuse("term '" + t.name + "' of " + owner + " is a " + std::string(type_name(t.mf)) +
                " in an output defuzzified with " + std::string(fll_name(v.defuzzifier)) +
                " (fuzzylite would read it as a constant membership)");
-      if (weighted && !is_sugeno_term(t.mf) && !tsukamoto_term(t.mf))
+      if (weighted && v.weighted_terms == WeightedTerms::invert && !is_sugeno_term(t.mf) && !tsukamoto_term(t.mf))
         refuse("term '" + t.name + "' of " + owner + " (" + std::string(type_name(t.mf)) +
                ") in a weighted output: fuzzylite would evaluate it at the rule's degree");
       out += term_line(t, owner, n);
