@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "csv_reader.hpp"
@@ -32,14 +33,18 @@ std::vector<double> eval(const fuzzy::Engine& e, double x) {
   return out;
 }
 
-void check_against_fuzzylite(const fuzzy::Engine& e) {
+// `merged`: x → y where Octave's toolkit merges two conclusions with the same z (see below).
+void check_against_fuzzylite(const fuzzy::Engine& e, const std::vector<std::pair<double, double>>& merged = {}) {
   const auto table = fuzzytrack::test::read_csv(data_path(wild + ".csv"));
   REQUIRE(table.rows.size() == 21);
   const char* const names[3] = {"y", "ys", "yt"};
   for (const auto& row : table.rows) {
-    const std::vector<double> got = eval(e, table.number(row, "x"));
+    const double x = table.number(row, "x");
+    const std::vector<double> got = eval(e, x);
     for (std::size_t j = 0; j < 3; ++j) {
-      const double want = table.number(row, names[j]);
+      double want = table.number(row, names[j]);
+      for (const auto& [mx, my] : merged)
+        if (j == 0 && x == mx) want = my;
       INFO(table.where(row) << " output " << names[j]);
       CHECK(std::fabs(got[j] - want) <= 1e-9 * std::max(1.0, std::fabs(want)));
     }
@@ -82,8 +87,13 @@ TEST_CASE("fll leniency: every mode matches fuzzylite 6.0's outputs", "[fll][len
   const fuzzy::Engine exact(fuzzy::read_fll_file(data_path(wild + ".fll")));
   SECTION("exact") { check_against_fuzzylite(exact); }
   SECTION("--compat fuzzylite") { check_against_fuzzylite(exact.emulating(fuzzy::Integration::fuzzylite)); }
-  SECTION("--compat octave evaluates (weighted outputs do not sample)") {
-    check_against_fuzzylite(exact.emulating(fuzzy::Integration::octave));
+  SECTION("--compat octave: fuzzylite's values but where equal z merge") {
+    // Octave's toolkit merges conclusions with the same z by the aggregation (max) before
+    // averaging (docs/defuzzification.md). x = 0.35: (0.65, μ(0.65) = 0.7), (0.35, 7) and the Ramp
+    // inverted at 0.7, z = 7, merge into (0.7, 7): (0.65·0.7 + 0.7·7) / 1.35. x = 0.65: (0.35, 0.7),
+    // (0.65, 7), (0.7, 7): (0.35·0.7 + 0.7·7) / 1.05 = 4.9.
+    check_against_fuzzylite(exact.emulating(fuzzy::Integration::octave),
+                            {{0.34999999999999998, 5.355 / 1.35}, {0.65000000000000002, 4.9}});
   }
 }
 
