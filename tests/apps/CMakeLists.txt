@@ -174,6 +174,18 @@ fuzzy_cli_test(check_no_rules_werror "-DARGS=check|--werror|${data}/no_rules.ini
 fuzzy_cli_test(check_unconcluded_output "-DARGS=check|${data}/unconcluded_output.ini" "-DOUT1=valid, 1 warning\n"
                "-DERR1=unconcluded_output\\.ini:[0-9]+:[0-9]+: warning: output 'w' is concluded by no rule: it is always its default \\(0\\.5\\) \\[-Wunconcluded-output\\]")
 
+# fuzzylite's reading of a triangle in a weighted output: a [-Wreading] warning; a .fis refuses it
+set(fll_wild ${descriptions}/fll_wild/weighted_nonmonotonic.fll)
+fuzzy_cli_test(check_fll_leniency "-DARGS=check|${fll_wild}" "-DOUT1=valid, 3 warnings\n"
+               "-DERR1=weighted_nonmonotonic\\.fll:20:9: warning: output 'y' term 'mid' is a triangle in a weighted-average output: read as fuzzylite 6\\.0 does, z = [^ ]+\\(w\\) at the rule's degree \\[-Wreading\\]"
+               "-DERR2=weighted_nonmonotonic\\.fll:41:9: warning: output 'yt' term 'up' is a ramp in a weighted-average output of type TakagiSugeno")
+fuzzy_cli_test(eval_fll_leniency "-DARGS=eval|--compat|fuzzylite|${fll_wild}" "-DSTDIN=${data}/fll_leniency_point.csv"
+               "-DOUT1=^x,y,ys,yt\r?\n0\\.25,3\\.08333333333333[0-9]*,0\\.84337502132871[0-9]*,0\\.80625\r?\n$"
+               "-DERR1=\\[-Wreading\\]")
+fuzzy_cli_test(convert_fll_leniency_fis "-DARGS=convert|${fll_wild}|${work}/convert_fll/w.fis" -DRC=1
+               "-DCLEAN=${work}/convert_fll" "-DNO_FILES=${work}/convert_fll/w.fis"
+               "-DERR1=cannot write a \\.fis: output 'y' reads its non-monotonic terms as fuzzylite 6\\.0 does \\(z = [^ ]+\\(w\\) at the rule's degree\\), which a \\.fis cannot express")
+
 # CSV data: numbers beyond a double, other separators, binary headers cut and escaped
 fuzzy_cli_test(eval_underflow "-DARGS=eval|${rules}/paper/kp.ini" "-DSTDIN=${data}/underflow.csv" -DRC=1
                "-DERR1=<stdin>:2:5: error: '1e-400' for 'de' is out of range for a double")
