@@ -732,9 +732,16 @@ TEST_CASE("fll: malformed files give file:line:column", "[fll]") {
                        "OutputVariable: z\n  range: 0 1\n  defuzzifier: WeightedAverage\n  term: f Linear 1 "
                        "2 3\nRuleBlock: rules"),
                21, 11, "at most 2");
-  // a Triangle in a weighted output, a Constant in a Centroid output
-  expect_error(replace(base, "defuzzifier: Centroid 200", "defuzzifier: WeightedAverage"), 16, 9,
-               "term 'small' of output 'y'");
+  // a Triangle in a weighted output is read as fuzzylite reads it, with a note at the term
+  // (test_fll_leniency.cpp); a Constant in a Centroid output is an error
+  {
+    const fuzzy::EngineSpec lenient =
+        fuzzy::read_fll(replace(base, "defuzzifier: Centroid 200", "defuzzifier: WeightedAverage"), "t.fll");
+    REQUIRE(lenient.notes.size() == 2);
+    CHECK(lenient.notes[0].where.line == 16);
+    CHECK(lenient.notes[0].where.column == 9);
+    CHECK(lenient.notes[0].message.find("output 'y' term 'small' is a triangle") == 0);
+  }
   expect_error(replace(base, "term: small Triangle 0 0 1", "term: small Constant 0.5"), 16, 9,
                "needs a WeightedAverage");
 }
