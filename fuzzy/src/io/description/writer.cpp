@@ -94,7 +94,7 @@ std::string term_value(const Term& t, const std::string& owner, Format format) {
 /// (rule_name), so that `[input 'far left']` and `term 'Neg.Big' = ...` read back with their labels.
 template <class Named>
 std::string written_name(const Named& x, const std::string& what, Format format) {
-  const std::string n = rule_name(x.display_name());
+  std::string n = rule_name(x.display_name());
   check_value(n, what, format == Format::ini ? Format::json : format);
   if (format == Format::ini && n.find_first_of("]=;#") != std::string::npos)
     throw Error("cannot write " + what + " '" + x.display_name() + "' as INI: it contains ']', '=', ';' or '#'");

@@ -143,7 +143,7 @@ class Reader {
     std::string id = fis_name_alias(name);
     if (std::find(taken.begin(), taken.end(), id) == taken.end()) return id;
     for (int k = 2;; ++k) {
-      const std::string candidate = id + "_" + std::to_string(k);
+      std::string candidate = id + "_" + std::to_string(k);
       if (std::find(taken.begin(), taken.end(), candidate) == taken.end()) return candidate;
     }
   }
