@@ -76,7 +76,9 @@ void make_output_directory(const fs::path& dir, std::string_view what) {
   };
   std::error_code ec;
   if (fs::is_directory(dir, ec)) return;
-  if (fs::exists(dir, ec)) throw fail("it is a file");
+  // Another process may create the folder between two of these checks (the ranks of one
+  // ensemble_mpi run all make it): only a path that exists and is still no folder is a file.
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) throw fail("it is a file");
   // The first ancestor that exists must be a folder.
   for (fs::path p = dir.parent_path(); !p.empty(); p = p.parent_path()) {
     if (fs::exists(p, ec)) {
@@ -86,7 +88,10 @@ void make_output_directory(const fs::path& dir, std::string_view what) {
     if (p == p.parent_path()) break;
   }
   fs::create_directories(dir, ec);
-  if (ec) throw fail(ec == std::errc::permission_denied ? "permission denied" : system_words(ec.value()));
+  if (!ec) return;
+  std::error_code again;
+  if (fs::is_directory(dir, again)) return;  // made by another process meanwhile
+  throw fail(ec == std::errc::permission_denied ? "permission denied" : system_words(ec.value()));
 }
 
 }  // namespace fuzzy
