@@ -159,6 +159,11 @@ TEST_CASE("Tsukamoto engine: weighted average of the inverses", "[tsukamoto]") {
   CHECK_THAT(eval(Engine(s), {0.2, 0.0})[0], WithinAbs(0.2, 1e-15));
   s.outputs[0].terms[0].mf = Triangle{0.0, 0.5, 1.0};
   CHECK_THROWS_WITH(Engine(s), Catch::Contains("monotonic ones (Tsukamoto"));
+  // A flat sigmoid is 0.5 everywhere: no z has μ(z) = w unless w = 0.5, and then every z has.
+  s.outputs[0].terms[0].mf = Sigmoid{0.5, 0.0};
+  CHECK_THROWS_WITH(Engine(s), Catch::Contains("is a sigmoid of slope 0, constant at 0.5, which has no inverse"));
+  s.integration = Integration::fuzzylite;
+  CHECK_THROWS_WITH(Engine(s), Catch::Contains("is a sigmoid of slope 0"));
 }
 
 TEST_CASE("rule blocks: each block's own operators", "[blocks]") {

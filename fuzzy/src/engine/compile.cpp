@@ -150,6 +150,12 @@ void validate_terms(const EngineSpec& spec) {
                                     "' needs finite parameters (it is inverted at each rule's degree)");
           }
         }
+        const auto* g = std::get_if<Sigmoid>(&t.mf);
+        if (g != nullptr && g->slope == 0.0) {
+          throw term_error(t, "Tsukamoto term '" + t.name + "' of output '" + o.name +
+                                  "' is a sigmoid of slope 0, constant at 0.5, which has no inverse "
+                                  "(it is inverted at each rule's degree)");
+        }
       }
       if (!weighted && sugeno) {
         throw term_error(t, std::string(type_name(t.mf)) + " term '" + t.name + "' of output '" +
