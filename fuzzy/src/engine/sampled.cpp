@@ -10,6 +10,21 @@ namespace fuzzy {
 using detail::fuzzylite_eps;
 using detail::nan;
 
+namespace {
+// The mean of the samples at the maximum, sum / count as the peers compute it; where that sum
+// overflows (a range reaching past ±DBL_MAX / count), the sum of x / count, which cannot. A mean of
+// samples between the first and the last, up to rounding.
+template <class EachAtMax>
+double mean_at_maximum(double sum, double count, double first, double last, EachAtMax each_at_max) noexcept {
+  double mean = sum / count;
+  if (!std::isfinite(mean)) {
+    mean = 0.0;
+    each_at_max([&](double x) { mean += x / count; });
+  }
+  return std::clamp(mean, first, last);
+}
+}  // namespace
+
 // fuzzylite 6.0's integral defuzzifiers, sample for sample (midpoint rule, its 1e-6 comparisons).
 double Engine::Impl::sampled_fuzzylite(std::size_t o, const Ws& ws, std::size_t n) const noexcept {
   const OutputVariable& ov = spec.outputs[o];
@@ -157,7 +172,11 @@ double Engine::Impl::sampled_octave(std::size_t o, const Ws& ws, std::size_t n) 
       if (count == 0.0) return fallback(o, ws);  // no sample has a value (NaN memberships)
       if (ov.defuzzifier == Defuzzifier::smallest_of_maximum) return smallest;
       if (ov.defuzzifier == Defuzzifier::largest_of_maximum) return largest;
-      return sum / count;
+      return mean_at_maximum(sum, count, smallest, largest, [&](auto add) {
+        for (int i = 0; i < N; ++i) {
+          if (f(xs(i)) == ymax) add(xs(i));
+        }
+      });
     }
     default: return fallback(o, ws);
   }
@@ -222,7 +241,12 @@ double Engine::Impl::sampled_jfuzzylogic(std::size_t o, const Ws& ws, std::size_
       if (!(ymax > 0.0)) return fallback(o, ws);
       if (ov.defuzzifier == Defuzzifier::smallest_of_maximum) return first;
       if (ov.defuzzifier == Defuzzifier::largest_of_maximum) return last;
-      return sum_at_max / count;
+      return mean_at_maximum(sum_at_max, count, first, last, [&](auto add) {
+        double xi = lo;
+        for (int i = 0; i < N; ++i, xi += step) {
+          if (f(xi) == ymax) add(at(i));
+        }
+      });
     }
     default: return fallback(o, ws);
   }
