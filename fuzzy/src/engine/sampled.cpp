@@ -62,7 +62,11 @@ double Engine::Impl::sampled_fuzzylite(std::size_t o, const Ws& ws, std::size_t 
       }
       // No sample saw the set (a narrow term between samples): the default, as for the centroid.
       if (!(left_area + right_area > 0.0)) return fallback(o, ws);
-      return (left_area * x_right + right_area * x_left) / (left_area + right_area);
+      const double total = left_area + right_area;
+      double x = (left_area * x_right + right_area * x_left) / total;
+      // where the products overflow (a range reaching DBL_MAX): the same mean, as a convex combination
+      if (!std::isfinite(x)) x = x_right * (left_area / total) + x_left * (right_area / total);
+      return std::clamp(x, lo, hi);
     }
     case Defuzzifier::mean_of_maximum: {
       double ymax = -1.0, xs = lo, xl = hi;
@@ -80,7 +84,8 @@ double Engine::Impl::sampled_fuzzylite(std::size_t o, const Ws& ws, std::size_t 
           same = false;
         }
       }
-      return 0.5 * (xl + xs);
+      const double mid = 0.5 * (xl + xs);
+      return std::isfinite(mid) ? mid : 0.5 * xl + 0.5 * xs;  // the sum overflows near DBL_MAX
     }
     case Defuzzifier::smallest_of_maximum: {
       double ymax = -1.0, xs = hi;
@@ -201,7 +206,7 @@ double Engine::Impl::sampled_jfuzzylogic(std::size_t o, const Ws& ws, std::size_
         weighted_sum += x * y;
       }
       if (!(sum > 0.0)) return fallback(o, ws);
-      return weighted_sum / sum;
+      return std::clamp(weighted_sum / sum, lo, ov.max);  // a weighted mean of samples, up to rounding
     }
     case Defuzzifier::bisector: {  // DefuzzifierCenterOfArea: sums from both ends until they meet
       // (the upper end's samples at lo + i·step, which differs from the accumulated x by rounding)
