@@ -2,6 +2,7 @@
 // not piecewise linear, or operators whose aggregate is not piecewise polynomial.
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <limits>
 
 #include "evaluator.hpp"
@@ -17,7 +18,7 @@ using detail::sort_unique;
 template <class G>
 double bisect(double a, double b, double ga, G&& g) noexcept {
   for (int it = 0; it < 200; ++it) {
-    const double m = 0.5 * (a + b);
+    const double m = std::midpoint(a, b);
     if (!(m > a && m < b)) break;
     const double gm = g(m);
     if (gm == 0.0) return m;
@@ -28,7 +29,7 @@ double bisect(double a, double b, double ga, G&& g) noexcept {
       b = m;
     }
   }
-  return 0.5 * (a + b);
+  return std::midpoint(a, b);
 }
 }  // namespace
 
@@ -119,7 +120,7 @@ void Engine::Impl::walk_adaptive(std::size_t o, Ws& ws, std::size_t n, Visitor& 
       if (!(b > a)) continue;
       const GK g = gauss_kronrod(a, b, f);
       const double share = (b - a) / width;
-      const double mid = 0.5 * (a + b);
+      const double mid = std::midpoint(a, b);
       const bool tiny = !(mid > a && mid < b) || (b - a) < 1e-15 * std::max(1.0, scale);
       const bool estimable = std::isfinite(g.err_area) && std::isfinite(g.err_moment);
       if (tiny || !estimable || budget == 0 || sp + 2 >= cap ||

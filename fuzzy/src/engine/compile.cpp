@@ -2,6 +2,7 @@
 // and chooses per output how it is fired and defuzzified (docs/architecture.md, "Engine").
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <optional>
 #include <string>
 #include <utility>
@@ -524,7 +525,7 @@ void plan_fast_output(const EngineSpec& spec, std::size_t o, Plan& m) {
   nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
   using Line = FastOutput::Line;
   for (std::size_t j = 0; j + 1 < nodes.size(); ++j) {
-    const double p = nodes[j], q = nodes[j + 1], mid = 0.5 * (p + q);
+    const double p = nodes[j], q = nodes[j + 1], mid = std::midpoint(p, q);
     FastOutput::Interval iv{p, q, q - p, static_cast<std::uint32_t>(f.lines.size()), 0};
     for (std::size_t s : local_slots) {
       const Shape& sh = m.slots[s].shape;

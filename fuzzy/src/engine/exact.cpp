@@ -4,6 +4,7 @@
 // defuzzifier.
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <limits>
 #include <numbers>
 
@@ -97,7 +98,7 @@ void Engine::Impl::walk_exact(std::size_t o, Ws& ws, std::size_t n, Visitor& v) 
   for (std::size_t j = 0; j + 1 < np; ++j) {
     const double p = P[j], q = P[j + 1];
     if (!(q > p)) continue;
-    const double mid = 0.5 * (p + q);
+    const double mid = std::midpoint(p, q);
     int degree = 0;
     for (std::size_t k = 0; k < n; ++k) {
       const Shape& s = slots[ws.act_slot_[k]].shape;
@@ -228,7 +229,7 @@ double Engine::Impl::integral(std::size_t o, Ws& ws, std::size_t n) const noexce
       AreaVisitor a;
       a.target = 0.5 * c.area;
       walk(a);
-      return std::isnan(a.result) ? ov.max : a.result;
+      return std::isnan(a.result) ? ov.max : std::clamp(a.result, ov.min, ov.max);
     }
     case Defuzzifier::mean_of_maximum:
     case Defuzzifier::smallest_of_maximum:

@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <numeric>
 
 #include "plan.hpp"
 
@@ -73,7 +74,7 @@ inline double qk_error(double diff, double resasc) noexcept {
 
 template <class F>
 GK gauss_kronrod(double a, double b, F&& f) noexcept {
-  const double c = 0.5 * (a + b), h = 0.5 * (b - a);
+  const double c = std::midpoint(a, b), h = 0.5 * (b - a);
   double fv[15], xv[15];
   xv[7] = c;
   fv[7] = f(c);
@@ -146,11 +147,11 @@ struct AreaVisitor {  // bisector, second pass: find where the cumulative area r
     if (cum + piece >= target && piece > 0.0) {
       double lo = a, hi = b;
       for (int it = 0; it < 200; ++it) {
-        const double mid = 0.5 * (lo + hi);
+        const double mid = std::midpoint(lo, hi);
         if (!(mid > lo && mid < hi)) break;
         if (cum + kronrod_area(a, mid, f) < target) lo = mid; else hi = mid;
       }
-      result = 0.5 * (lo + hi);
+      result = std::midpoint(lo, hi);
       done = true;
       return;
     }
@@ -187,11 +188,11 @@ struct AreaVisitor {  // bisector, second pass: find where the cumulative area r
     if (cum + piece >= target && piece > 0.0) {
       double lo = a, hi = b;
       for (int it = 0; it < 200 && hi - lo > 0.0; ++it) {
-        const double mid = 0.5 * (lo + hi);
+        const double mid = std::midpoint(lo, hi);
         if (mid == lo || mid == hi) break;
         if (cum + integral(a, mid) < target) lo = mid; else hi = mid;
       }
-      result = 0.5 * (lo + hi);
+      result = std::midpoint(lo, hi);
       done = true;
       return;
     }
@@ -241,9 +242,9 @@ struct MaxVisitor {  // the set where μ is maximal; values compared with a rela
   void smooth(double a, double b, double, double, F&& f) noexcept {
     // Accepted intervals are small near the kinks, where plateaus begin and end (the kinks
     // themselves are interval ends): sample the ends and the middle.
-    const double fa = f(a), fm = f(0.5 * (a + b)), fb = f(b);
+    const double fa = f(a), fm = f(std::midpoint(a, b)), fb = f(b);
     point(a, fa);
-    point(0.5 * (a + b), fm);
+    point(std::midpoint(a, b), fm);
     point(b, fb);
     if (b > a && at(fa) && at(fm) && at(fb)) flat(a, b);
   }
@@ -252,7 +253,7 @@ struct MaxVisitor {  // the set where μ is maximal; values compared with a rela
     // 1 − Π(1 − f_k) with f_k linear: Π of non-negative linear functions is log-concave, so the
     // maximum of the aggregate on a piece is at one of its ends; it is flat there when the middle
     // is at the height too.
-    const double fa = f(a), fm = f(0.5 * (a + b)), fb = f(b);
+    const double fa = f(a), fm = f(std::midpoint(a, b)), fb = f(b);
     point(a, fa);
     point(b, fb);
     if (b > a && at(fa) && at(fm) && at(fb)) flat(a, b);

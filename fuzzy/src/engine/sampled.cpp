@@ -2,6 +2,7 @@
 // for sample, and the weighted forms (Method::weighted: Takagi-Sugeno and Tsukamoto outputs).
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <limits>
 
 #include "evaluator.hpp"
@@ -84,8 +85,7 @@ double Engine::Impl::sampled_fuzzylite(std::size_t o, const Ws& ws, std::size_t 
           same = false;
         }
       }
-      const double mid = 0.5 * (xl + xs);
-      return std::isfinite(mid) ? mid : 0.5 * xl + 0.5 * xs;  // the sum overflows near DBL_MAX
+      return std::midpoint(xs, xl);  // (xl + xs) / 2, without overflow near DBL_MAX
     }
     case Defuzzifier::smallest_of_maximum: {
       double ymax = -1.0, xs = hi;
