@@ -2,7 +2,8 @@
 /// \file read_options.hpp
 /// How the readers of fuzzy/io read a file beyond its format's own definition: the peer whose
 /// reading wins where a dialect's home tool and the format's text differ (`fuzzy eval --compat`),
-/// and the file's character encoding (`--encoding`). docs/formats.md, "Dialects".
+/// the file's character encoding (`--encoding`), and which of several function blocks an FCL file
+/// holds to read (`--block`). docs/formats.md, "Dialects".
 #include <string>
 
 namespace fuzzy {
@@ -13,6 +14,9 @@ struct ReadOptions {
   std::string compat{};
   /// "" detects the encoding from the content; otherwise the name of the encoding to read.
   std::string encoding{};
+  /// FCL: the name of the FUNCTION_BLOCK to read when the file holds several ("" the first); a
+  /// name the file does not hold is an error listing the blocks it has. Other formats ignore it.
+  std::string function_block{};
 };
 
 }  // namespace fuzzy
