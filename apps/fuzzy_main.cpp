@@ -87,10 +87,13 @@ CLI::Validator non_negative_number() {
 /// reader's notes (EngineSpec::notes) on standard error as warnings; check lists them itself.
 /// --encoding: the character encoding of every engine file read ("" detects it).
 std::string file_encoding;  // NOLINT(cppcoreguidelines-avoid-non-const-global-variables)
+/// --block: the FUNCTION_BLOCK of an .fcl file that holds several ("" the first).
+std::string function_block;  // NOLINT(cppcoreguidelines-avoid-non-const-global-variables)
 
 fuzzy::Engine load_any(const std::string& path, const fuzzy::ReadOptions& options = {}, bool notes = true) {
   fuzzy::ReadOptions read = options;
   if (read.encoding.empty()) read.encoding = file_encoding;
+  if (read.function_block.empty()) read.function_block = function_block;
   fuzzy::EngineSpec spec = fuzzy::read_any_engine(path, read);
   if (notes) {
     for (const fuzzy::ReadingNote& n : spec.notes)
@@ -262,7 +265,7 @@ int run_surface(const std::string& engine_path, int grid, const std::string& out
 // convert
 
 int run_convert(const std::string& in, const std::string& out) {
-  const fuzzy::EngineSpec spec = fuzzy::read_any_engine(in, fuzzy::ReadOptions{"", file_encoding});
+  const fuzzy::EngineSpec spec = fuzzy::read_any_engine(in, fuzzy::ReadOptions{"", file_encoding, function_block});
   try {
     const fuzzy::Engine engine(spec);  // the engine must be valid before it is written anywhere
   } catch (const fuzzy::Error& e) {
@@ -428,6 +431,8 @@ static int run(int argc, char** argv) {  // main without its last catch
               return "unknown encoding '" + name + "' (known: " + join(fuzzy::known_encodings(), ", ") + ")";
             },
             "NAME"));
+    sub->add_option("--block", function_block,
+                    "the FUNCTION_BLOCK to read from an .fcl file that holds several (default: the first)");
   }
 
   if (argc > 1 && argv[1][0] != '-') {

@@ -84,8 +84,6 @@ class BlockReader {
         jfl();
         return *j;
       }
-      if (t.is("COGF"))
-        lex_.fail(t, "METHOD : COGF (jFuzzyLogic's centre of gravity of FUNCTION terms) is not supported");
     }
     lex_.fail(t, "unknown " + std::string(kind) + " " + describe(t) + " in " + std::string(keyword) +
                      (t.kind == Token::Kind::word ? suggest(t.text, names_of(table)) : ""));
@@ -138,6 +136,7 @@ class BlockReader {
   /// jFuzzyLogic's membership keyword and its parameters (numbers, over any lines; SINGLETONS:
   /// points), into jfl_term_.
   void read_jfl_term(const JflTerm& j, const Token& first, const std::string& who);
+  Membership read_jfl_function(const std::string& who);
 
   void jfl() { spec_.dialect = "jFuzzyLogic FCL"; }
 
@@ -183,6 +182,7 @@ class BlockReader {
       v.min = lo;
       v.max = hi;
     }
+    check_dsigm(v.terms, where, v.min, v.max, everywhere(v));
     try {
       validate(v);
     } catch (const Error& e) {
@@ -190,6 +190,18 @@ class BlockReader {
       throw Error(e.message(), v.where);
     }
   }
+
+  /// Where a variable's terms are evaluated beyond its range: an input that is not clamped.
+  static bool everywhere(const InputVariable& v) noexcept { return v.out_of_range != OutOfRange::clamp; }
+  static bool everywhere(const OutputVariable&) noexcept { return false; }
+
+  /// jFuzzyLogic's DSIGM terms of the variable just read (dsigm_) must equal their reading as the
+  /// absolute difference on its domain (jfl_dsigm_exact); clears dsigm_.
+  void check_dsigm(const std::vector<Term>& terms, const std::string& where, double lo, double hi, bool all);
+
+  /// A term parameter that names a variable (jFuzzyLogic's Value of type VAR_REFERENCE) is refused
+  /// at the name: `t` is a word that is not a number.
+  void refuse_variable_parameter(const Token& t, const std::string& who);
 
   void read_ruleblock(const Token& opener);
 
@@ -218,6 +230,7 @@ class BlockReader {
   bool compat_ = false;  ///< --compat jfuzzylogic: jFuzzyLogic's readings
   JflContext jfl_context_;
   Membership jfl_term_ = Singleton{0.0};
+  std::map<std::string, Token> dsigm_;  ///< the DSIGM terms of the variable being read, by name
 };
 
 }  // namespace fuzzy::fcl_format

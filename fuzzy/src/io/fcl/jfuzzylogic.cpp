@@ -52,17 +52,10 @@ Membership jfl_membership(const JflTerm& t, const std::vector<double>& p) {
   }
   if (k == "GBELL" || k == "GENBELL") return make_membership("gbellmf", p);  // same order: a b c
   if (k == "SIGM") return make_membership("sigmf", p);                     // gain t0 = a c
-  if (k == "DSIGM") {
-    // jFuzzyLogic: max(0, sig(a1, c1) - sig(a2, c2)); ours is the absolute difference, equal where
-    // the first sigmoid is never below the second: equal slopes with the first inflection first.
-    const bool ordered = p[0] == p[2] && ((p[0] > 0 && p[1] <= p[3]) || (p[0] < 0 && p[1] >= p[3]));
-    if (!ordered) {
-      throw Error(
-          "jFuzzyLogic's DSIGM clips a negative difference to 0; supported only with a1 == a2 and the "
-          "first sigmoid never below the second (c1 <= c2 for a1 > 0, c1 >= c2 for a1 < 0)");
-    }
-    return SigmoidDifference{p[1], p[0], p[2], p[3]};
-  }
+  // jFuzzyLogic: max(0, sig(a1, c1) - sig(a2, c2)); ours is the absolute difference, equal where
+  // the first sigmoid is not below the second: the reader checks that on the variable's domain
+  // (jfl_dsigm_exact) once its range is known.
+  if (k == "DSIGM") return SigmoidDifference{p[1], p[0], p[2], p[3]};
   if (k == "COSINE") {  // (cos(pi (x - offset) / net_max) + 1) / 2 on |x - offset| <= net_max
     if (!(p[0] > 0)) throw Error("COSINE's net_max (half-width) must be positive");
     return make_membership("cosine", std::vector<double>{p[1], 2.0 * p[0]});
@@ -74,8 +67,19 @@ Membership jfl_membership(const JflTerm& t, const std::vector<double>& p) {
       "(write one singleton term per value: TERM name := value;)");
 }
 
+bool jfl_dsigm_exact(const SigmoidDifference& m, double lo, double hi, bool everywhere) noexcept {
+  // sig1 >= sig2 exactly where a1 (x - c1) >= a2 (x - c2), i.e. (a1 - a2) x >= a1 c1 - a2 c2.
+  const double a1 = m.rising, c1 = m.left, a2 = m.falling, c2 = m.right;
+  const double slope = a1 - a2, offset = a1 * c1 - a2 * c2;
+  if (slope == 0.0) return offset <= 0.0;  // the same sign everywhere
+  if (everywhere) return false;
+  const double cross = offset / slope;  // below it (slope > 0) or above it (slope < 0) sig1 < sig2
+  return slope > 0.0 ? lo >= cross : hi <= cross;
+}
+
 std::optional<std::pair<double, double>> jfl_universe(const Membership& mf) {
   using P = std::pair<double, double>;
+  if (const auto* m = std::get_if<Rectangle>(&mf)) return P{m->start, m->end};  // a point TRIAN / TRAPE
   if (const auto* m = std::get_if<Triangle>(&mf)) return P{m->a, m->c};
   if (const auto* m = std::get_if<Trapezoid>(&mf)) return P{m->a, m->d};
   if (const auto* m = std::get_if<Gaussian>(&mf)) return P{m->mean - 4.0 * m->sigma, m->mean + 4.0 * m->sigma};
@@ -116,7 +120,12 @@ std::optional<SNorm> jfl_name(const SNorm*, std::string_view w) noexcept {
   return std::nullopt;
 }
 
-std::optional<Defuzzifier> jfl_name(const Defuzzifier*, std::string_view) noexcept { return std::nullopt; }
+std::optional<Defuzzifier> jfl_name(const Defuzzifier*, std::string_view w) noexcept {
+  // DefuzzifierCenterOfGravityFunctions computes what DefuzzifierCenterOfGravitySingletons does:
+  // sum x y / sum y over the accumulated (value, degree) pairs.
+  if (iequal(w, "COGF")) return Defuzzifier::weighted_average;
+  return std::nullopt;
+}
 
 namespace {
 
@@ -189,6 +198,21 @@ void jfl_readings(EngineSpec& spec, const JflContext& c, bool compat) {
                  std::string(name(jand)) + ", " + std::string(name(jor)) + "): --compat jfuzzylogic",
              where);
       }
+    }
+  }
+  for (std::size_t o = 0; o < spec.outputs.size(); ++o) {
+    // No DEFAULT: jFuzzyLogic's Variable keeps its value when the defuzzifier gives NaN (nothing
+    // fired; reset() sets the default only when it is not NaN), NaN before any value was computed.
+    OutputVariable& v = spec.outputs[o];
+    if (c.defaulted.count(o) != 0 || v.lock_previous) continue;
+    if (compat) {
+      v.lock_previous = true;
+    } else {
+      note(spec,
+           "output '" + v.name +
+               "' names no DEFAULT: NaN when no rule fires (as fuzzylite reads it); jFuzzyLogic keeps the "
+               "previous value (NaN before the first): --compat jfuzzylogic",
+           v.where);
     }
   }
   for (std::size_t o = 0; o < spec.outputs.size(); ++o) {

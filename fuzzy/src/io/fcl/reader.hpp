@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <optional>
 #include <set>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -273,6 +274,14 @@ const JflTerm* find_jfl_term(std::string_view word, bool compat) noexcept;
 /// Our membership function for jFuzzyLogic's keyword and its parameters in its order (for
 /// SINGLETONS: x1 y1 x2 y2 ...). @throws fuzzy::Error (no position) for what has no exact equal.
 Membership jfl_membership(const JflTerm& t, const std::vector<double>& params);
+/// Whether a DSIGM read as `m` (the absolute difference of its sigmoids) equals jFuzzyLogic's
+/// max(0, sig(a1, c1) - sig(a2, c2)) at every x of [lo, hi] (everywhere when `everywhere`): the
+/// first sigmoid is never below the second there.
+bool jfl_dsigm_exact(const SigmoidDifference& m, double lo, double hi, bool everywhere) noexcept;
+/// jFuzzyLogic's FUNCTION formula (its grammar fun_pm) as the engine's Function language, its
+/// precedences made explicit by parentheses; `variables` are the names it may use.
+/// @throws fuzzy::Error (no position; `error_offset` set to the offset in `text` of the problem).
+std::string jfl_formula(std::string_view text, std::span<const std::string> variables, std::size_t& error_offset);
 /// The universe jFuzzyLogic estimates for a term (its estimateUniverse), if it has one.
 std::optional<std::pair<double, double>> jfl_universe(const Membership& mf);
 /// jFuzzyLogic's operator names beyond the standard's and fuzzylite's (the pointer picks the kind).
@@ -290,10 +299,12 @@ struct BlockOps {
 struct JflContext {
   std::vector<BlockOps> block_ops;   ///< per block
   std::set<std::size_t> accumulated; ///< outputs whose ACCU the file names
+  std::set<std::size_t> defaulted;   ///< outputs whose DEFAULT the file names
 };
 
 /// The readings where jFuzzyLogic and the IEC text differ (AND/OR pairs, the default ACCU, COGS
-/// merging equal values): jFuzzyLogic's when `compat`, else the IEC one with a ReadingNote.
+/// merging equal values, an output without DEFAULT when no rule fires): jFuzzyLogic's when
+/// `compat`, else the IEC one with a ReadingNote.
 void jfl_readings(EngineSpec& spec, const JflContext& context, bool compat);
 
 /// A RULEBLOCK's ACCU (the standard's place for it).

@@ -3,6 +3,7 @@
 /// the standard's points and singletons, fuzzylite's named membership functions, jFuzzyLogic's
 /// keywords.
 #include "block_reader.hpp"
+#include "../point_term.hpp"
 
 namespace fuzzy::fcl_format {
 
@@ -41,8 +42,10 @@ Term BlockReader::read_term(const std::vector<Term>& terms, const std::string& o
     Token close;
     while (lex_.peek().sym("(")) {
       lex_.next();
+      refuse_variable_parameter(lex_.peek(), who);
       params.push_back(expect_number("the x of a point"));
       expect_symbol(",", "between the x and y of a point");
+      refuse_variable_parameter(lex_.peek(), who);
       params.push_back(expect_number("the y of a point"));
       close = expect_symbol(")", "after a point");
     }
@@ -63,7 +66,15 @@ Term BlockReader::read_term(const std::vector<Term>& terms, const std::string& o
     term.mf = jfl_term_;
     return term;
   }
+  if (iequal(first.text, "FUNCTION") && (first.text != "Function" || compat_)) {
+    // jFuzzyLogic's FUNCTION (fuzzylite's class is spelled exactly "Function")
+    jfl();
+    if (!output) lex_.fail(first, who + ": FUNCTION terms are singletons at a computed value and belong to outputs");
+    term.mf = read_jfl_function(who);
+    return term;
+  }
   const TermClass* cls = find_term_class(first.text);
+  if (!cls && declared_.count(std::string(first.text)) != 0) refuse_variable_parameter(first, who);
   if (!cls) {
     std::vector<std::string> known;
     for (const TermClass& c : term_classes) known.emplace_back(c.fcl);
@@ -131,14 +142,12 @@ void BlockReader::read_jfl_term(const JflTerm& j, const Token& first, const std:
   for (int i = 0; j.count < 0 ? lex_.peek().sym("(") : i < j.count; ++i) {
     if (j.count < 0) {
       lex_.next();
+      refuse_variable_parameter(lex_.peek(), who);
       params.push_back(expect_number("the x of a point"));
       expect_symbol(",", "between the x and y of a point");
     }
     const Token t = lex_.peek();
-    if (double v = 0.0; t.kind == Token::Kind::word && !parse_number(t.text, v)) {
-      lex_.fail(t, who + ": a parameter naming a variable ('" + std::string(t.text) +
-                       "', jFuzzyLogic's) is not supported; write a number");
-    }
+    refuse_variable_parameter(t, who);
     if (t.kind != Token::Kind::number && t.kind != Token::Kind::word) {
       lex_.fail(t, who + ": " + std::string(j.keyword) + " takes " + std::to_string(j.count) + " parameters (" +
                        std::string(j.params) + "), found " + describe(t));
@@ -147,12 +156,65 @@ void BlockReader::read_jfl_term(const JflTerm& j, const Token& first, const std:
     last = j.count < 0 ? expect_symbol(")", "after a point") : t;
   }
   if (params.empty()) lex_.fail(first, who + ": SINGLETONS needs points (x, y)");
+  const std::string_view k = j.keyword;
+  if (k == "TRIAN" || k == "TRAPE") {  // MembershipFunctionTriangular / Trapetzoidal at a point
+    if (auto point = detail::point_term(params, k == "TRIAN" ? 3 : 4)) {
+      jfl_term_ = *point;
+      end_statement(last, "the parameters");
+      return;
+    }
+  }
+  if (k == "DSIGM") dsigm_.insert_or_assign(who, first);
   try {
     jfl_term_ = jfl_membership(j, params);
   } catch (const Error& e) {
     lex_.fail(first, who + ": " + e.message());
   }
   end_statement(last, "the parameters");
+}
+
+/// jFuzzyLogic's FUNCTION formula: the rest of the statement, translated (jfl_formula) over the
+/// variables declared so far; errors at the formula's column.
+Membership BlockReader::read_jfl_function(const std::string& who) {
+  const auto [raw, at] = lex_.raw_to_end_of_statement();
+  if (raw.empty()) lex_.fail(at, who + ": FUNCTION needs a formula");
+  std::vector<std::string> variables;
+  for (const InputVariable& v : spec_.inputs) variables.push_back(v.name);
+  for (const OutputVariable& v : spec_.outputs) variables.push_back(v.name);
+  std::size_t offset = 0;
+  std::string formula;
+  try {
+    formula = jfl_formula(raw, variables, offset);
+  } catch (const Error& e) {
+    throw Error(who + ": FUNCTION: " + e.message(), lex_.at(at.line, at.column + static_cast<int>(offset)));
+  }
+  end_statement(at, "the formula");
+  return Function{formula};
+}
+
+void BlockReader::refuse_variable_parameter(const Token& t, const std::string& who) {
+  if (double v = 0.0; t.kind != Token::Kind::word || parse_number(t.text, v)) return;
+  lex_.fail(t, who + ": a parameter naming a variable ('" + std::string(t.text) +
+                   "': jFuzzyLogic moves the term with that variable's value at evaluation time) is not "
+                   "supported: the engine's membership functions have constant parameters; write a number");
+}
+
+void BlockReader::check_dsigm(const std::vector<Term>& terms, const std::string& where, double lo, double hi,
+                              bool all) {
+  for (const Term& t : terms) {
+    const auto it = dsigm_.find("term '" + t.name + "' of " + where);
+    const auto* m = std::get_if<SigmoidDifference>(&t.mf);
+    if (it == dsigm_.end() || !m || jfl_dsigm_exact(*m, lo, hi, all)) continue;
+    lex_.fail(it->second,
+              it->first +
+                  ": jFuzzyLogic's DSIGM is max(0, sig(a1, c1) - sig(a2, c2)), 0 where the second sigmoid is above "
+                  "the first; the engine's difference of sigmoids is the absolute difference, equal only where the "
+                  "first is not below the second, which this term is not on " +
+                  (all ? std::string("the input's values (an input is not clamped to its range without LOCK : RANGE)")
+                       : "[" + format_number(lo) + ", " + format_number(hi) + "]") +
+                  ": not supported");
+  }
+  dsigm_.clear();
 }
 
 }  // namespace fuzzy::fcl_format

@@ -198,6 +198,7 @@ void BlockReader::read_defuzzify(const Token& opener) {
     } else if (t.is("DEFAULT")) {
       once(seen, t, where);
       read_default(v);
+      jfl_context_.defaulted.insert(d.index);
     } else if (t.is("LOCK")) {
       once(seen, t, where);
       const auto [previous, range] = read_lock(true);

@@ -11,6 +11,7 @@
 /// a negative code adds NOT (applied after the hedge), 0 = the variable is not used. fuzzylite
 /// writes `x is any` as 0.99.
 #include "sections.hpp"
+#include "../point_term.hpp"
 
 namespace fuzzy {
 namespace {
@@ -551,12 +552,11 @@ class Reader {
     expect_end(c, e.line);
     site.column = p.open_column;
     const std::string_view ours = mf->ours;
-    if ((ours == "trimf" || ours == "trapmf") && !p.values.empty() &&
-        std::all_of(p.values.begin(), p.values.end(), [&](double v) { return v == p.values.front(); }) &&
-        p.values.size() == (ours == "trimf" ? 3U : 4U) && std::isfinite(p.values.front())) {
-      // A point (trimf [b b b], trapmf [a a a a]): MATLAB's trimf and trapmf give 1 there, 0 elsewhere.
-      t.mf = Rectangle{p.values.front(), p.values.front()};
-      return t;
+    if (ours == "trimf" || ours == "trapmf") {
+      if (auto point = detail::point_term(p.values, ours == "trimf" ? 3 : 4)) {
+        t.mf = *point;
+        return t;
+      }
     }
     try {
       t.mf = make_membership(mf->ours, p.values);
