@@ -43,6 +43,14 @@ bool has_note(const fuzzy::EngineSpec& spec, const std::string& part, int line) 
   return false;
 }
 
+/// The notes other than "names no DEFAULT" (test_fcl_jfuzzylogic_blocks.cpp checks that one).
+std::vector<fuzzy::ReadingNote> notes_besides_default(const fuzzy::EngineSpec& spec) {
+  std::vector<fuzzy::ReadingNote> out;
+  for (const fuzzy::ReadingNote& n : spec.notes)
+    if (n.message.find("names no DEFAULT") == std::string::npos) out.push_back(n);
+  return out;
+}
+
 double sig(double gain, double t0, double x) { return 1.0 / (1.0 + std::exp(-gain * (x - t0))); }
 
 std::string error_of(const std::string& text) {
@@ -102,7 +110,7 @@ TEST_CASE("ACCU : SUM is jFuzzyLogic's unbounded sum", "[fcl][jfuzzylogic]") {
   const fuzzy::EngineSpec spec = read("accu_sum.fcl");
   CHECK(spec.dialect == "jFuzzyLogic FCL");
   CHECK(spec.outputs[0].aggregation == fuzzy::SNorm::unbounded_sum);
-  CHECK(spec.notes.empty());
+  CHECK(notes_besides_default(spec).empty());
   CHECK(eval1(spec, {{"x", 0.75}}) == Approx(37.0 / 11.0).epsilon(1e-12));
 }
 
@@ -134,7 +142,7 @@ TEST_CASE("Unparenthesised AND after OR: AND tighter by default, left to right u
   std::string text = slurp(dir + "mixed_and_or.fcl");
   const std::string from = "IF p IS t OR q IS t AND r IS t";
   text.replace(text.find(from), from.size(), "IF p IS t AND q IS t OR r IS t");
-  CHECK(fuzzy::read_fcl(text, "same.fcl").notes.empty());
+  CHECK(notes_besides_default(fuzzy::read_fcl(text, "same.fcl")).empty());
 }
 
 TEST_CASE("COGS merges rules that conclude the same singleton with ACCU under jfuzzylogic", "[fcl][jfuzzylogic]") {
@@ -253,7 +261,8 @@ TEST_CASE("jFuzzyLogic constructs without an exact equal are refused at their po
   const std::string tri = "  TERM lo := (0, 1) (1, 0);";
   std::string cogf = wrap(tri, "", "  RULE 1 : IF x IS lo THEN y IS a;");
   cogf.replace(cogf.find("METHOD : COG"), 12, "METHOD : COGF");
-  CHECK_THAT(error_of(cogf), Catch::Contains("t.fcl:15:12") && Catch::Contains("COGF") && Catch::Contains("not supported"));
+  // COGF is read (test_fcl_jfuzzylogic_blocks.cpp): jFuzzyLogic's centre of gravity of singletons
+  CHECK(fuzzy::read_fcl(cogf, "t.fcl").outputs.at(0).defuzzifier == fuzzy::Defuzzifier::weighted_average);
   CHECK_THAT(error_of(wrap("  TERM s := SINGLETONS (1, 0.5) (2, 1);", "", "  RULE 1 : IF x IS s THEN y IS a;")),
              Catch::Contains("t.fcl:9:13") && Catch::Contains("SINGLETONS"));
   CHECK_THAT(error_of(wrap("  TERM d := DSIGM 3 6 3 2;", "", "  RULE 1 : IF x IS d THEN y IS a;")),
