@@ -456,6 +456,11 @@ fuzzy_cli_test(check_fcl_reading "-DARGS=check|${fcl_wild}/mixed_and_or.fcl"
                "-DERR1=mixed_and_or\\.fcl:30:[0-9]+: warning: AND after OR without parentheses"
                "-DERR2=\\[-Wreading\\]" "-DOUT1=valid, [0-9]+ warnings?")
 fuzzy_cli_test(check_fcl_dialect "-DARGS=check|${fcl_wild}/membership_keywords.fcl" "-DOUT1=read as jFuzzyLogic FCL")
+# --block: the FUNCTION_BLOCK of a file holding several (v = 3 - 2u: 2.5 at u = 0.25); an unknown one
+fuzzy_cli_test(explain_fcl_block "-DARGS=explain|${fcl_wild}/several_blocks.fcl|u=0.25|--block|second"
+               "-DOUT1=v = 2\\.5" "-DERR1=read 'second', not 'first'")
+fuzzy_cli_test(check_fcl_unknown_block "-DARGS=check|${fcl_wild}/several_blocks.fcl|--block|secnd" -DRC=1
+               "-DERR1=several_blocks\\.fcl: error: no FUNCTION_BLOCK 'secnd'.*did you mean 'second'")
 fuzzy_cli_test(eval_fcl_iec "-DARGS=eval|${fcl_wild}/mixed_and_or.fcl|${data}/mixed_and_or.csv"
                "-DOUT1=\n0\\.2,0\\.9,0\\.1,0\\.2\r?\n" "-DERR1=warning: AND after OR")
 fuzzy_cli_test(eval_fcl_compat_jfuzzylogic

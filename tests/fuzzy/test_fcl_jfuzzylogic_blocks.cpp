@@ -92,7 +92,7 @@ TEST_CASE("Several FUNCTION_BLOCKs: the first by default with a note, another by
 
 TEST_CASE("COGF and FUNCTION terms: jFuzzyLogic's formula grammar, its weighted average", "[fcl][jfuzzylogic]") {
   // DefuzzifierCenterOfGravityFunctions: sum x y / sum y over the (value, degree) pairs; the
-  // rules fire lo(x) = 1 - x and hi(x) = x (AND with 'any' = 1), so z = (1 - x) f1 + x f2 with
+  // rules fire lo(x) = 1 - x and hi(x) = x (AND with 'all' = 1), so z = (1 - x) f1 + x f2 with
   // jFuzzyLogic's f1 = (y^2)^3 - 2x (fun_mp is left-associative) and f2 = ln y + (log10(100) % 3) / 4
   // = ln y + 0.5 (MffLn is Math.log, MffLog Math.log10, MffModulus Java's %).
   for (const std::string compat : {"", "jfuzzylogic"}) {

@@ -168,7 +168,12 @@ class BlockReader {
       // FCL tools do; in jFuzzyLogic's files, the span it estimates for each term (jfl_universe);
       // fuzzylite's named forms need an explicit RANGE.
       double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+      bool formulas = false;  // jFuzzyLogic's FUNCTION terms: their value is known only when evaluated
       for (const Term& t : v.terms) {
+        if (std::holds_alternative<Function>(t.mf) && !spec_.dialect.empty()) {
+          formulas = true;
+          continue;
+        }
         const bool plain = std::holds_alternative<PiecewiseLinear>(t.mf) || std::holds_alternative<Singleton>(t.mf);
         if (const auto u = plain || !spec_.dialect.empty() ? jfl_universe(t.mf) : std::nullopt) {
           lo = std::min(lo, u->first), hi = std::max(hi, u->second);
@@ -177,6 +182,12 @@ class BlockReader {
                                 " has no RANGE (required when terms are not points or singletons: "
                                 "RANGE := (min .. max);)");
         }
+      }
+      if (formulas && !(lo < hi)) {
+        // The weighted average of FUNCTION values does not use the range: a unit one, from the
+        // other terms' lowest value if any.
+        if (!std::isfinite(lo)) lo = 0.0;
+        hi = lo + 1.0;
       }
       if (!(lo < hi)) lex_.fail(opener, where + " has no RANGE and its terms span no interval");
       v.min = lo;
