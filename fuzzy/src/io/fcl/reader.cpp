@@ -112,8 +112,9 @@ EngineSpec choose(std::vector<ReadBlock> blocks, const std::string& name, const 
     if (found == blocks.size()) {
       std::vector<std::string> names;
       for (const ReadBlock& b : blocks) names.push_back(b.spec.name);
+      const std::string hint = suggest(name, names);  // only its "did you mean": the names are listed
       throw Error("no FUNCTION_BLOCK '" + name + "' in this file (it holds " + quoted_names(blocks) + ")" +
-                      suggest(name, names),
+                      (hint.find("did you mean") != std::string::npos ? hint : ""),
                   SourceLocation{file, 0, 0, {}});
     }
     chosen = found;
