@@ -8,6 +8,8 @@
 // DefuzzifierCenterOfGravity{Functions,Singletons}.java), as closed forms derived in the comments.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <limits>
 #include <map>
 #include <string>
@@ -202,4 +204,28 @@ TEST_CASE("No DEFAULT: NaN when no rule fires by default, jFuzzyLogic's kept val
   }
   // A DEFAULT (a value or NC) reads the same both ways: no note.
   CHECK(read("several_blocks.fcl").notes.size() == 1);
+}
+
+TEST_CASE("The files of these constructs read the same with CRLF line endings", "[fcl][jfuzzylogic]") {
+  for (const char* name : {"several_blocks.fcl", "cogf_function.fcl", "point_trian.fcl", "dsigm_domain.fcl", "no_default.fcl"}) {
+    INFO(name);
+    std::ifstream in(dir + name, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    std::string crlf;
+    for (char c : text.str()) {
+      if (c == '\n') crlf += '\r';
+      crlf += c;
+    }
+    const fuzzy::Engine a(fuzzy::read_fcl(text.str(), name)), b(fuzzy::read_fcl(crlf, name));
+    REQUIRE(a.spec().notes.size() == b.spec().notes.size());
+    std::vector<double> x(a.input_count()), ya(a.output_count()), yb(b.output_count());
+    fuzzy::Workspace wa = a.make_workspace(), wb = b.make_workspace();
+    for (double v = 0.0; v <= 3.0; v += 0.125) {
+      for (double& xi : x) xi = v;
+      a.evaluate(x, ya, wa);
+      b.evaluate(x, yb, wb);
+      CHECK(((std::isnan(ya[0]) && std::isnan(yb[0])) || ya[0] == yb[0]));
+    }
+  }
 }

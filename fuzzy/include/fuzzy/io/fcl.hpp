@@ -39,6 +39,9 @@
 namespace fuzzy {
 
 /// Parses FCL text. `file` names the source in diagnostics (and is recorded in spec.sources).
+/// A text of several FUNCTION_BLOCKs (jFuzzyLogic's files) is read whole and gives the block
+/// `options.function_block` names, else the first, with a ReadingNote naming the others; an
+/// unknown name is an error naming the file and its blocks.
 /// @throws fuzzy::Error at the first problem, with file, line and column (1-based), and a
 /// suggestion for unknown names and keywords.
 EngineSpec read_fcl(std::string_view text, const std::string& file, const ReadOptions& options = {});
