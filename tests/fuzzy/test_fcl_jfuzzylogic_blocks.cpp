@@ -123,6 +123,16 @@ TEST_CASE("COGF and FUNCTION terms: jFuzzyLogic's formula grammar, its weighted 
   bad.replace(bad.find("2 * w"), 5, "sqrt(x)");
   CHECK_THAT(error_of(bad), Catch::Contains("t.fcl:12:22") && Catch::Contains("unknown function 'sqrt'"));
   CHECK_THAT(error_of(wrap("  TERM v := FUNCTION 2 * x;")), Catch::Contains("t.fcl:9:13") && Catch::Contains("outputs"));
+  // Formulas past the Function language's nesting are refused, not built (nor a crash).
+  for (const std::string& huge : {std::string(5000, '(') + "x" + std::string(5000, ')'), "x" + [] {
+         std::string t;
+         for (int i = 0; i < 5000; ++i) t += " + 1";
+         return t;
+       }()}) {
+    std::string deep = text;
+    deep.replace(deep.find("2 * w"), 5, huge);
+    CHECK_THAT(error_of(deep), Catch::Contains("t.fcl:12:") && Catch::Contains("limit of nesting"));
+  }
 }
 
 TEST_CASE("A point TRIAN / TRAPE is 1 at its value and 0 elsewhere, as jFuzzyLogic evaluates it", "[fcl][jfuzzylogic]") {

@@ -9,6 +9,7 @@
 #include <string>
 #include <string_view>
 
+#include "fuzzy/expression.hpp"
 #include "reader.hpp"
 
 namespace fuzzy::fcl_format {
@@ -43,13 +44,24 @@ class FormulaTranslator {
   }
   [[noreturn]] void fail(const std::string& message) const { throw Error(message); }
 
+  /// Each operation and parenthesis may nest the translation one level deeper: past the Function
+  /// language's limit of nesting, counted over the whole formula, it is refused before it is built.
+  void deeper() {
+    if (++nesting_ > Expression::max_nesting) {
+      fail("the formula has more than " + std::to_string(Expression::max_nesting) +
+           " operations and parentheses (the Function language's limit of nesting)");
+    }
+  }
+
   // fun_pm: fun_md ((PLUS | MINUS) fun_md)*
   std::string sum() {
     std::string left = product();
     for (;;) {
       if (take('+')) {
+        deeper();
         left = "(" + left + " + " + product() + ")";
       } else if (take('-')) {
+        deeper();
         left = "(" + left + " - " + product() + ")";
       } else {
         return left;
@@ -61,8 +73,10 @@ class FormulaTranslator {
     std::string left = power();
     for (;;) {
       if (take('*')) {
+        deeper();
         left = "(" + left + " * " + power() + ")";
       } else if (take('/')) {
+        deeper();
         left = "(" + left + " / " + power() + ")";
       } else {
         return left;
@@ -74,8 +88,10 @@ class FormulaTranslator {
     std::string left = atom();
     for (;;) {
       if (take('^')) {
+        deeper();
         left = "pow(" + left + ", " + atom() + ")";
       } else if (take('%')) {
+        deeper();
         left = "fmod(" + left + ", " + atom() + ")";
       } else {
         return left;
@@ -88,6 +104,7 @@ class FormulaTranslator {
     if (pos_ >= text_.size()) fail("the formula ends where a number, a variable or '(' was expected");
     const char c = text_[pos_];
     if (c == '(') {
+      deeper();
       ++pos_;
       std::string inner = sum();
       if (!take(')')) fail("expected ')'");
@@ -124,6 +141,7 @@ class FormulaTranslator {
             {"cos", "cos"}, {"tan", "tan"}, {"abs", "fabs"}};
         for (const auto& [jfl, ours] : functions) {
           if (!iequal(word, jfl)) continue;
+          deeper();
           ++pos_;
           std::string inner = sum();
           if (!take(')')) fail("expected ')'");
@@ -143,6 +161,7 @@ class FormulaTranslator {
   std::string_view text_;
   std::span<const std::string> variables_;
   std::size_t pos_ = 0;
+  int nesting_ = 0;
 };
 
 }  // namespace
