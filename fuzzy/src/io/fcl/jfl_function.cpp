@@ -131,7 +131,7 @@ class FormulaTranslator {
       while (pos_ + n < text_.size() &&
              (lex::is_letter(text_[pos_ + n]) || lex::is_digit(text_[pos_ + n]) || text_[pos_ + n] == '_'))
         ++n;
-      const std::string word(text_.substr(pos_, n));
+      std::string word(text_.substr(pos_, n));
       const std::size_t at = pos_;
       pos_ += n;
       skip();

@@ -111,6 +111,7 @@ EngineSpec choose(std::vector<ReadBlock> blocks, const std::string& name, const 
       if (blocks[b].spec.name == name) found = b;
     if (found == blocks.size()) {
       std::vector<std::string> names;
+      names.reserve(blocks.size());
       for (const ReadBlock& b : blocks) names.push_back(b.spec.name);
       const std::string hint = suggest(name, names);  // only its "did you mean": the names are listed
       throw Error("no FUNCTION_BLOCK '" + name + "' in this file (it holds " + quoted_names(blocks) + ")" +
