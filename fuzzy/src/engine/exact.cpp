@@ -15,6 +15,7 @@ namespace fuzzy {
 using detail::AreaVisitor;
 using detail::CentroidVisitor;
 using detail::MaxVisitor;
+using detail::abscissa_scale;
 using detail::partition_cell;
 using detail::kMaxGauss;
 using detail::sort_unique;
@@ -235,7 +236,7 @@ double Engine::Impl::integral(std::size_t o, Ws& ws, std::size_t n) const noexce
     case Defuzzifier::smallest_of_maximum:
     case Defuzzifier::largest_of_maximum: {
       MaxVisitor m;
-      m.scale = MaxVisitor::scale_for(ov.min, ov.max);
+      m.scale = abscissa_scale(ov.min, ov.max);
       walk(m);
       if (!(m.height > 0.0)) return fallback(o, ws);
       if (ov.defuzzifier == Defuzzifier::smallest_of_maximum) return m.smallest;

@@ -200,12 +200,19 @@ struct AreaVisitor {  // bisector, second pass: find where the cumulative area r
   }
 };
 
+/// A power of two to multiply an output's abscissae by in sums of z·dz or z·μ: 1 on every range
+/// within ±2^500, else one that brings |z| below 1 (scaling by 2^k is exact, so the mean divided
+/// back is the same mean, without the overflow).
+inline double abscissa_scale(double lo, double hi) noexcept {
+  const double m = std::max(std::fabs(lo), std::fabs(hi));
+  return m < 0x1p500 ? 1.0 : std::ldexp(1.0, -(std::ilogb(m) + 1));
+}
+
 struct MaxVisitor {  // the set where μ is maximal; values compared with a relative 1e-12 of the height
   double height = -1.0, smallest = nan, largest = nan;
   double length = 0.0, moment = 0.0;    // of the flat pieces at the height (its measure)
   double points = 0.0, point_sum = 0.0; // of the isolated maximisers (when it has no length)
-  /// A power of two multiplying the abscissae in `moment` and `point_sum`: 1 unless the output's
-  /// range is so wide (beyond 2^500) that z·dz would overflow (scaling by 2^k is exact).
+  /// abscissa_scale: multiplies the abscissae in `moment` and `point_sum`.
   double scale = 1.0;
   bool at(double v) const noexcept { return v >= height - 1e-12 * std::fabs(height); }
   void raise(double v) noexcept {
@@ -260,11 +267,6 @@ struct MaxVisitor {  // the set where μ is maximal; values compared with a rela
   }
   /// The mean of the maximising set: of its length where it has some, else of its points.
   double mean() const noexcept { return (length > 0.0 ? moment / length : point_sum / points) / scale; }
-  /// The scale for an output on [lo, hi].
-  static double scale_for(double lo, double hi) noexcept {
-    const double m = std::max(std::fabs(lo), std::fabs(hi));
-    return m < 0x1p500 ? 1.0 : std::ldexp(1.0, -(std::ilogb(m) + 1));
-  }
 };
 
 }  // namespace fuzzy::detail

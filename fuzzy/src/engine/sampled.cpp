@@ -6,9 +6,11 @@
 #include <limits>
 
 #include "evaluator.hpp"
+#include "integrate.hpp"
 
 namespace fuzzy {
 using detail::fuzzylite_eps;
+using detail::abscissa_scale;
 using detail::nan;
 
 namespace {
@@ -37,15 +39,16 @@ double Engine::Impl::sampled_fuzzylite(std::size_t o, const Ws& ws, std::size_t 
   auto eq = [e](double a, double b) { return a == b || std::fabs(a - b) < e; };
   switch (ov.defuzzifier) {
     case Defuzzifier::centroid: {
+      const double s = abscissa_scale(lo, hi);  // 1 unless y·x could overflow
       double area = 0.0, xc = 0.0;
       for (int i = 0; i < N; ++i) {
         const double x = lo + (i + 0.5) * dx;
         const double y = f(x);
-        xc += y * x;
+        xc += y * (x * s);
         area += y;
       }
       if (!(area > 0.0)) return fallback(o, ws);  // no sample saw the set
-      return std::clamp(xc / area, lo, hi);  // a mean of samples in [lo, hi], up to rounding
+      return std::clamp(xc / area / s, lo, hi);  // a mean of samples in [lo, hi], up to rounding
     }
     case Defuzzifier::bisector: {
       int counter = N, left = 0, right = 0;
@@ -125,17 +128,20 @@ double Engine::Impl::sampled_octave(std::size_t o, const Ws& ws, std::size_t n) 
   auto f = [&](double z) { return aggregated(o, ws, n, z); };
   switch (ov.defuzzifier) {
     case Defuzzifier::centroid: {
+      // trapz(x, x·y) / trapz(x, y), the abscissae scaled by a power of two (1 unless the sums
+      // could overflow)
+      const double s = abscissa_scale(lo, hi);
       double num = 0.0, den = 0.0;
-      double xp = xs(0), yp = f(xp);
+      double xp = xs(0) * s, yp = f(xs(0));
       for (int i = 1; i < N; ++i) {
-        const double x = xs(i), y = f(x);
+        const double x = xs(i) * s, y = f(xs(i));
         num += (x - xp) * (x * y + xp * yp);
         den += (x - xp) * (y + yp);
         xp = x;
         yp = y;
       }
       if (!(den > 0.0)) return fallback(o, ws);  // no sample saw the set
-      return std::clamp(num / den, lo, hi);  // a weighted mean of samples in [lo, hi], up to rounding
+      return std::clamp(num / den / s, lo, hi);  // a weighted mean of samples in [lo, hi], up to rounding
     }
     case Defuzzifier::bisector: {
       // The toolkit's bisection over sample indices; it returns the index itself (a bug in 0.4.6),
@@ -199,14 +205,15 @@ double Engine::Impl::sampled_jfuzzylogic(std::size_t o, const Ws& ws, std::size_
   auto at = [&](int i) { return lo + step * i; };
   switch (ov.defuzzifier) {
     case Defuzzifier::centroid: {  // DefuzzifierCenterOfGravity
+      const double s = abscissa_scale(lo, ov.max);  // 1 unless x·y could overflow
       double x = lo, sum = 0.0, weighted_sum = 0.0;
       for (int i = 0; i < N; ++i, x += step) {
         const double y = f(x);
         sum += y;
-        weighted_sum += x * y;
+        weighted_sum += (x * s) * y;
       }
       if (!(sum > 0.0)) return fallback(o, ws);
-      return std::clamp(weighted_sum / sum, lo, ov.max);  // a weighted mean of samples, up to rounding
+      return std::clamp(weighted_sum / sum / s, lo, ov.max);  // a weighted mean of samples, up to rounding
     }
     case Defuzzifier::bisector: {  // DefuzzifierCenterOfArea: sums from both ends until they meet
       // (the upper end's samples at lo + i·step, which differs from the accumulated x by rounding)
