@@ -2,7 +2,8 @@
 // tests (tests/data/engines, tests/data/accepted, tests/data/roundtrip, rules/, and the peers'
 // installed examples when present), written to every format B and read back, then written to its
 // own format A again and read back, gives bit-identical exact-mode outputs on 64 seeded points per
-// file, or B's writer refuses with an error that says what B cannot express.
+// file and the same names as written (display_name(): the CSV columns of `fuzzy eval`), or B's
+// writer refuses with an error that says what B cannot express.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
@@ -51,6 +52,20 @@ std::vector<double> outputs_at_seeded_points(const EngineSpec& spec, const std::
     all.insert(all.end(), out.begin(), out.end());
   }
   return all;
+}
+
+/// The names users see (display_name()) of every variable and term, in order.
+std::vector<std::string> shown_names(const EngineSpec& spec) {
+  std::vector<std::string> out;
+  for (const auto& v : spec.inputs) {
+    out.push_back("input " + v.display_name());
+    for (const auto& t : v.terms) out.push_back(v.display_name() + " term " + t.display_name());
+  }
+  for (const auto& v : spec.outputs) {
+    out.push_back("output " + v.display_name());
+    for (const auto& t : v.terms) out.push_back(v.display_name() + " term " + t.display_name());
+  }
+  return out;
 }
 
 bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
@@ -108,6 +123,7 @@ TEST_CASE("every conversion of every engine file keeps the exact results bit for
       }
       const EngineSpec via = b.read(text);
       CHECK(same_bits(outputs_at_seeded_points(via, path.filename().string()), expected));
+      CHECK(shown_names(via) == shown_names(original));
       std::string again;
       try {
         again = own->write(via);
@@ -116,7 +132,9 @@ TEST_CASE("every conversion of every engine file keeps the exact results bit for
         ++refusals;
         continue;
       }
-      CHECK(same_bits(outputs_at_seeded_points(own->read(again), path.filename().string()), expected));
+      const EngineSpec back = own->read(again);
+      CHECK(same_bits(outputs_at_seeded_points(back, path.filename().string()), expected));
+      CHECK(shown_names(back) == shown_names(original));
       ++conversions;
     }
   }
@@ -152,4 +170,90 @@ TEST_CASE("a Sugeno .fis with AggMethod 'sum' keeps Octave's results through .fl
     }
   }
   CHECK(rows == 22);
+}
+
+TEST_CASE("names with spaces, dots, '*', '/', parentheses and non-ASCII letters survive every format",
+          "[roundtrip][names]") {
+  // names_written.fis (also converted by the test above): every name kept as written, through
+  // every writer and back, the conversions that need identifiers (.fll, .fcl) included.
+  const fs::path data = FUZZYTRACK_DATA_DIR;
+  const EngineSpec fis = read_fis_file((data / "roundtrip" / "names_written.fis").string());
+  const std::vector<std::string> expected = {
+      "input Light Level",       "Light Level term far left", "Light Level term Neg.Big",
+      "Light Level term a*b/(c)", "input Sıcaklık",            "Sıcaklık term Düşük",
+      "Sıcaklık term min",       "output obstacle.pos (m)",   "obstacle.pos (m) term Obsługa",
+      "obstacle.pos (m) term 1st", "output RANGE",            "RANGE term low",
+      "RANGE term high"};
+  REQUIRE(shown_names(fis) == expected);
+  for (const Codec& c : codecs()) {
+    INFO(c.name);
+    const std::string text = c.write(fis);
+    const EngineSpec via = c.read(text);
+    CHECK(shown_names(via) == expected);
+    CHECK(via.notes.empty());
+    const EngineSpec back = read_fis(write_fis(via), "back.fis");
+    CHECK(shown_names(back) == expected);
+    // The identifier stays accepted (the .fis reader's alias).
+    CHECK(via.inputs[0].is_called("Light_Level"));
+  }
+  // What the identifiers are in the files that need them: fuzzylite's names (Op::validName keeps
+  // letters, digits, '_' and '.') and jFuzzyLogic's ID (a letter, then letters, digits and '_',
+  // no keyword: "min" and "RANGE" are its keywords, "_1st" starts with '_').
+  const EngineSpec fll = read_fll(write_fll(fis), "n.fll");
+  CHECK(fll.inputs[0].name == "Light_Level");
+  CHECK(fll.outputs[0].terms[1].name == "_1st");
+  const EngineSpec fcl = read_fcl(write_fcl(fis), "n.fcl");
+  CHECK(fcl.inputs[1].terms[1].name == "min_");
+  CHECK(fcl.outputs[0].terms[1].name == "x_1st");
+  CHECK(fcl.outputs[1].name == "RANGE_");
+  CHECK(fcl.outputs[1].display_name() == "RANGE");
+}
+
+TEST_CASE("a .fll or .fcl file edited after conversion still loads: stale names are ignored with a note",
+          "[roundtrip][names]") {
+  const fs::path data = FUZZYTRACK_DATA_DIR;
+  const EngineSpec fis = read_fis_file((data / "roundtrip" / "names_written.fis").string());
+  for (const std::string format : {"fll", "fcl"}) {
+    INFO(format);
+    const auto read = [&](const std::string& t) { return format == "fll" ? read_fll(t, "e.fll") : read_fcl(t, "e.fcl"); };
+    const std::string text = format == "fll" ? write_fll(fis) : write_fcl(fis);
+    const std::string marker = format == "fll" ? "# fuzzytrack: names" : "// fuzzytrack: names";
+    const std::size_t line = text.find(marker);
+    REQUIRE(line != std::string::npos);
+    const std::size_t line_end = text.find('\n', line);
+
+    // The comment removed: the identifiers are the names, nothing is noted.
+    const EngineSpec bare = read(text.substr(0, line) + text.substr(line_end + 1));
+    CHECK(bare.inputs[0].display_name() == "Light_Level");
+    CHECK(bare.notes.empty());
+    CHECK(same_bits(outputs_at_seeded_points(bare, "edited"), outputs_at_seeded_points(fis, "edited")));
+
+    // A variable renamed by hand (every use of Light_Level): its entries match nothing.
+    std::string renamed = text;
+    for (std::size_t p = renamed.find("Light_Level", line_end); p != std::string::npos;
+         p = renamed.find("Light_Level", p))
+      renamed.replace(p, 11, "brightness");
+    const EngineSpec r = read(renamed);
+    CHECK(r.inputs[0].display_name() == "brightness");
+    CHECK(r.inputs[0].terms[1].display_name() == "Neg_Big");
+    CHECK(r.inputs[1].display_name() == "Sıcaklık");  // the other names are kept
+    REQUIRE(r.notes.size() == 4);  // the variable and its three terms
+    CHECK(r.notes[0].message == "the fuzzytrack names line gives the name 'Light Level' to 'Light_Level', but the "
+                                "file has no variable 'Light_Level': that entry is ignored");
+    CHECK(r.notes[0].where.line == 2);
+    CHECK(r.notes[0].where.column > 20);
+
+    // An entry that would give a variable another variable's name, a malformed entry and a quote
+    // left open: each ignored with a note, the rest applied.
+    std::string clash = text;
+    clash.insert(line_end, " RANGE_='Light Level' junk obstacle_pos_m_='open");
+    if (format == "fll") clash.replace(clash.find("RANGE_='Light Level'"), 6, "RANGE");
+    const EngineSpec c = read(clash);
+    CHECK(c.inputs[0].display_name() == "Light Level");
+    CHECK(c.outputs[1].display_name() == "RANGE");
+    CHECK(c.notes.size() == 3);
+    CHECK(c.notes[0].message.find("another variable is called so") != std::string::npos);
+    CHECK(c.notes[1].message.find("'junk' where identifier='name' is expected") != std::string::npos);
+    CHECK(c.notes[2].message.find("without its closing quote") != std::string::npos);
+  }
 }

@@ -40,7 +40,7 @@ EngineSpec read_any_engine(const std::string& path, const ReadOptions& options) 
   if (std::filesystem::is_directory(path, ec))
     throw Error("cannot read engine description '" + path + "': it is a directory");
   const std::string ext = lowercase(std::filesystem::path(path).extension().string());
-  if (ext == ".ini" || ext == ".json" || ext == ".xml") return read_engine_spec(path);
+  if (ext == ".ini" || ext == ".json" || ext == ".xml") return read_engine_spec(path, options);
   if (ext == ".fis") return read_fis_file(path, options);
   if (ext == ".fll") return read_fll_file(path, options);
   if (ext == ".fcl") return read_fcl_file(path, options);

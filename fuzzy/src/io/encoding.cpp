@@ -12,9 +12,43 @@
 
 #include "fuzzy/error.hpp"
 #include "../text.hpp"
+#include "decode.hpp"
 
 namespace fuzzy {
+
+namespace detail {
+
+// Overlong forms, surrogates and code points above U+10FFFF are not UTF-8.
+std::size_t invalid_utf8(std::string_view s) noexcept {
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const auto b = static_cast<unsigned char>(s[i]);
+    std::size_t n = 0;
+    std::uint32_t c = 0;
+    if (b < 0x80) { ++i; continue; }
+    if (b >= 0xC2 && b <= 0xDF) { n = 1; c = b & 0x1FU; }
+    else if (b >= 0xE0 && b <= 0xEF) { n = 2; c = b & 0x0FU; }
+    else if (b >= 0xF0 && b <= 0xF4) { n = 3; c = b & 0x07U; }
+    else return i;
+    for (std::size_t k = 1; k <= n; ++k) {
+      if (i + k >= s.size()) return i;
+      const auto next = static_cast<unsigned char>(s[i + k]);
+      if ((next & 0xC0U) != 0x80U) return i;
+      c = (c << 6U) | (next & 0x3FU);
+    }
+    if ((n == 2 && (c < 0x800 || (c >= 0xD800 && c <= 0xDFFF))) || (n == 3 && (c < 0x10000 || c > 0x10FFFF)))
+      return i;
+    i += n + 1;
+  }
+  return std::string_view::npos;
+}
+
+}  // namespace detail
+
 namespace {
+
+using detail::invalid_utf8;
+
 
 /// The upper half (bytes 0x80..0xFF) of a Windows code page as Unicode code points; 0: no character.
 using UpperHalf = std::array<std::uint16_t, 128>;
@@ -128,32 +162,6 @@ std::string decode_page(std::string_view bytes, const CodePage& page) {
   return out;
 }
 
-/// The offset of the first byte that breaks UTF-8 (overlong forms, surrogates and code points above
-/// U+10FFFF included), or npos when `s` is valid UTF-8.
-std::size_t invalid_utf8(std::string_view s) noexcept {
-  std::size_t i = 0;
-  while (i < s.size()) {
-    const auto b = static_cast<unsigned char>(s[i]);
-    std::size_t n = 0;
-    std::uint32_t c = 0;
-    if (b < 0x80) { ++i; continue; }
-    if (b >= 0xC2 && b <= 0xDF) { n = 1; c = b & 0x1FU; }
-    else if (b >= 0xE0 && b <= 0xEF) { n = 2; c = b & 0x0FU; }
-    else if (b >= 0xF0 && b <= 0xF4) { n = 3; c = b & 0x07U; }
-    else return i;
-    for (std::size_t k = 1; k <= n; ++k) {
-      if (i + k >= s.size()) return i;
-      const auto next = static_cast<unsigned char>(s[i + k]);
-      if ((next & 0xC0U) != 0x80U) return i;
-      c = (c << 6U) | (next & 0x3FU);
-    }
-    if ((n == 2 && (c < 0x800 || (c >= 0xD800 && c <= 0xDFFF))) || (n == 3 && (c < 0x10000 || c > 0x10FFFF)))
-      return i;
-    i += n + 1;
-  }
-  return std::string_view::npos;
-}
-
 std::string_view without_bom(std::string_view s) noexcept {
   if (s.size() >= 3 && s.substr(0, 3) == "\xEF\xBB\xBF") s.remove_prefix(3);
   return s;
@@ -225,5 +233,25 @@ Decoded decode_text(std::string_view bytes, const std::string& encoding) {
   }
   return out;
 }
+
+namespace detail {
+
+std::string decode_engine_text(std::string_view bytes, const std::string& file, const std::string& encoding,
+                               std::vector<ReadingNote>& notes) {
+  Decoded decoded;
+  try {
+    decoded = decode_text(bytes, encoding);
+  } catch (const Error& e) {
+    throw Error(e.message(), SourceLocation{file, 0, 0, {}});
+  }
+  if (decoded.detected && decoded.encoding != "utf-8") {
+    notes.push_back(ReadingNote{"the file is not UTF-8: read as " + decoded.encoding +
+                                    " (chosen by its letters; --encoding names another)",
+                                SourceLocation{file, 1, 1, {}}});
+  }
+  return std::move(decoded.text);
+}
+
+}  // namespace detail
 
 }  // namespace fuzzy

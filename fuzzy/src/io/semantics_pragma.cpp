@@ -35,6 +35,9 @@ void apply_semantics_pragma(std::string_view text, const std::string& file, Engi
     while (p < line.size() && line[p] == ' ') ++p;
     if (line.substr(p, tag.size()) != tag) continue;
     p += tag.size();
+    while (p < line.size() && line[p] == ' ') ++p;
+    if (line.substr(p, 5) == "names" && (p + 5 == line.size() || line[p + 5] == ' ' || line[p + 5] == '\r'))
+      continue;  // the names as written (written_names.hpp)
     const std::string full(line);
     while (p < line.size()) {
       while (p < line.size() && (line[p] == ' ' || line[p] == '\r')) ++p;

@@ -46,20 +46,22 @@ namespace fuzzy {
 
 /// Reads a description (by extension: .json, .xml, anything else INI) and the rule files it names
 /// into a spec.
+/// The encoding is detected as for every format (`options.encoding` names it instead; a JSON file
+/// must be UTF-8 unless it is named). docs/formats.md, "Encoding".
 /// @throws fuzzy::Error naming the file, line and column of the offending key (INI) or the file and
 /// key path (JSON, XML), with a suggestion for unknown keys and names.
-EngineSpec read_engine_spec(const std::string& path);
+EngineSpec read_engine_spec(const std::string& path, const ReadOptions& options = {});
 
 /// The same from text in memory. `file` names it in diagnostics, gives the default engine name
 /// (its stem) and the directory that rule files named in it are relative to.
-EngineSpec read_ini(std::string_view text, const std::string& file);
-EngineSpec read_json(std::string_view text, const std::string& file);
-EngineSpec read_xml(std::string_view text, const std::string& file);
+EngineSpec read_ini(std::string_view text, const std::string& file, const ReadOptions& options = {});
+EngineSpec read_json(std::string_view text, const std::string& file, const ReadOptions& options = {});
+EngineSpec read_xml(std::string_view text, const std::string& file, const ReadOptions& options = {});
 /// The same on text already in memory; `path` gives the format (extension), the name in messages
 /// and the directory rule files are read from.
 ///
 ///     fuzzy::EngineSpec s = fuzzy::parse_engine_spec(text, "rules/paper/kp.ini");
-EngineSpec parse_engine_spec(std::string_view text, const std::string& path);
+EngineSpec parse_engine_spec(std::string_view text, const std::string& path, const ReadOptions& options = {});
 
 /// read_engine_spec + Engine construction.
 Engine load_engine(const std::string& path);

@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstddef>
 #include <filesystem>
 #include <fstream>
@@ -37,6 +38,7 @@
 #include "../../text.hpp"
 #include "fuzzy/io/file.hpp"
 #include "fuzzy/io/fis.hpp"
+#include "../decode.hpp"
 #include "../lex.hpp"
 #include "document.hpp"
 #include "fuzzy/error.hpp"
@@ -682,31 +684,78 @@ class Interpreter {
   std::vector<LinearTerm> linear_terms_;
 };
 
+/// The 8-bit encoding an XML declaration (`<?xml version="1.0" encoding="windows-1250"?>`) names
+/// when decode_text knows it, else "" (UTF-8 declared or not, the content decides: a file saved
+/// in a code page under a UTF-8 declaration still reads).
+std::string xml_encoding(std::string_view bytes) {
+  if (bytes.rfind("\xEF\xBB\xBF", 0) == 0) bytes.remove_prefix(3);
+  if (bytes.rfind("<?xml", 0) != 0) return {};
+  const std::string_view decl = bytes.substr(0, bytes.find("?>"));
+  const std::size_t key = decl.find("encoding");
+  if (key == std::string_view::npos) return {};
+  const std::size_t open = decl.find_first_of("\"'", key);
+  if (open == std::string_view::npos) return {};
+  const std::size_t close = decl.find(decl[open], open + 1);
+  if (close == std::string_view::npos) return {};
+  const std::string name = canonical_encoding(decl.substr(open + 1, close - open - 1));
+  return name == "utf-8" ? std::string() : name;
+}
+
+/// A description's bytes decoded (docs/formats.md, "Encoding"), parsed and interpreted. JSON is
+/// UTF-8 (RFC 8259): unless `--encoding` names one, bytes that are not UTF-8 are an error at their
+/// line and column, not a guess.
+EngineSpec read_description(std::string_view bytes, const std::string& file, Format format,
+                            const ReadOptions& options) {
+  std::vector<ReadingNote> notes;
+  if (format == Format::json && options.encoding.empty()) {
+    if (const std::size_t bad = detail::invalid_utf8(bytes); bad != std::string_view::npos) {
+      const std::string_view before = bytes.substr(0, bad);
+      const std::size_t line_start = before.rfind('\n');
+      const int line = lex::to_int(static_cast<std::size_t>(std::count(before.begin(), before.end(), '\n')) + 1);
+      const int column = lex::to_int(bad - (line_start == std::string_view::npos ? 0 : line_start + 1) + 1);
+      char byte[8];
+      std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned>(static_cast<unsigned char>(bytes[bad])));
+      throw Error(std::string("byte ") + byte +
+                      " is not UTF-8: a JSON file is UTF-8 (name its encoding with --encoding to read it anyway)",
+                  lex::at(file, lex::split_lines(bytes), line, column));
+    }
+  }
+  std::string text;
+  if (format == Format::json && options.encoding.empty()) {
+    text = std::string(bytes);
+  } else if (const std::string declared = format == Format::xml && options.encoding.empty() ? xml_encoding(bytes) : "";
+             !declared.empty()) {
+    text = detail::decode_engine_text(bytes, file, declared, notes);
+    notes.push_back({"the file is not UTF-8: read as " + declared + " (its XML declaration names it)",
+                    SourceLocation{file, 1, 1, {}}});
+  } else {
+    text = detail::decode_engine_text(bytes, file, options.encoding, notes);
+  }
+  EngineSpec spec = Interpreter(parse_document(file, text, format)).run();
+  spec.notes.insert(spec.notes.begin(), notes.begin(), notes.end());
+  return spec;
+}
+
 }  // namespace
 
-EngineSpec read_engine_spec(const std::string& path) {
-  const Document doc = parse_document(path, read_file(path), format_of(path));
-  return Interpreter(doc).run();
+EngineSpec read_engine_spec(const std::string& path, const ReadOptions& options) {
+  return read_description(read_file(path), path, format_of(path), options);
 }
 
-EngineSpec parse_engine_spec(std::string_view text, const std::string& path) {
-  const Document doc = parse_document(path, std::string(text), format_of(path));
-  return Interpreter(doc).run();
+EngineSpec parse_engine_spec(std::string_view text, const std::string& path, const ReadOptions& options) {
+  return read_description(text, path, format_of(path), options);
 }
 
-EngineSpec read_ini(std::string_view text, const std::string& file) {
-  const Document doc = parse_document(file, std::string(text), Format::ini);
-  return Interpreter(doc).run();
+EngineSpec read_ini(std::string_view text, const std::string& file, const ReadOptions& options) {
+  return read_description(text, file, Format::ini, options);
 }
 
-EngineSpec read_json(std::string_view text, const std::string& file) {
-  const Document doc = parse_document(file, std::string(text), Format::json);
-  return Interpreter(doc).run();
+EngineSpec read_json(std::string_view text, const std::string& file, const ReadOptions& options) {
+  return read_description(text, file, Format::json, options);
 }
 
-EngineSpec read_xml(std::string_view text, const std::string& file) {
-  const Document doc = parse_document(file, std::string(text), Format::xml);
-  return Interpreter(doc).run();
+EngineSpec read_xml(std::string_view text, const std::string& file, const ReadOptions& options) {
+  return read_description(text, file, Format::xml, options);
 }
 
 }  // namespace fuzzy

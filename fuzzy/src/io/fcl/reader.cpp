@@ -13,6 +13,7 @@
 /// Writing: standard FCL where the standard has the construct, fuzzylite's dialect otherwise;
 /// numbers shortest round-trip; a fuzzy::Error for what neither can express.
 #include "reader.hpp"
+#include "../decode.hpp"
 
 namespace fuzzy {
 namespace {
@@ -786,10 +787,10 @@ class Reader {
 
 }  // namespace
 
-EngineSpec read_fcl(std::string_view text, const std::string& file, const ReadOptions& options) {
-  EngineSpec spec = Reader(text, file, options.compat == "jfuzzylogic").run();
-  detail::apply_semantics_pragma(text, file, spec);
-  return spec;
+EngineSpec read_fcl(std::string_view bytes, const std::string& file, const ReadOptions& options) {
+  return detail::read_engine_text(bytes, file, options, [&](const std::string& text) {  // decode.hpp
+    return Reader(text, file, options.compat == "jfuzzylogic").run();
+  });
 }
 
 EngineSpec read_fcl_file(const std::string& path, const ReadOptions& options) {

@@ -2,6 +2,7 @@
 /// FCL written (docs/formats-fcl.md): standard FCL where the standard has the construct,
 /// fuzzylite's dialect otherwise; a fuzzy::Error for what neither can express.
 #include "common.hpp"
+#include "../written_names.hpp"
 
 namespace fuzzy {
 namespace {
@@ -96,6 +97,62 @@ std::string write_rule(const Rule& r, const EngineSpec& spec, std::size_t index)
   return out;
 }
 
+/// The tokens of jFuzzyLogic's lexer (Fcl.g) that read as keywords in any case: a name spelt so is
+/// not an identifier there.
+constexpr std::string_view jfl_keywords[] = {
+    "ACT", "AND", "ASUM", "BDIF", "BSUM", "COA", "COSINE", "COG", "COGS", "COGF", "COS", "DEFAULT", "DEFUZZIFY",
+    "DMAX", "DMIN", "DSIGM", "EINSTEIN", "END_DEFUZZIFY", "END_FUNCTION_BLOCK", "END_FUZZIFY", "END_RULEBLOCK",
+    "END_VAR", "EXP", "HAMACHER", "FUNCTION", "GAUSS", "GAUSS2", "GBELL", "FUNCTION_BLOCK", "FUZZIFY", "IF", "IS",
+    "LM", "LN", "LOG", "MAX", "METHOD", "MIN", "NIPMIN", "NIPMAX", "MM", "NC", "NOT", "NSUM", "OR", "PROBOR", "PROD",
+    "RANGE", "RM", "RULE", "RULEBLOCK", "SIGM", "SIN", "SINGLETONS", "SUM", "TAN", "TERM", "THEN", "TRAPE", "TRIAN",
+    "REAL", "VAR_INPUT", "VAR_OUTPUT", "WITH",
+    // and IEC 61131-7's words that jFuzzyLogic's grammar lacks
+    "ACCU", "LOCK", "PREVIOUS", "VAR"};
+
+bool ascii_letter(char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z'); }
+
+/// jFuzzyLogic's ID: a letter, then letters, digits and '_'; not a keyword.
+bool fcl_identifier(const std::string& s) {
+  if (s.empty() || !ascii_letter(s.front())) return false;
+  for (char c : s)
+    if (!ascii_letter(c) && !lex::is_digit(c) && c != '_') return false;
+  for (std::string_view k : jfl_keywords)
+    if (detail::iequal(s, k)) return false;
+  return true;
+}
+
+/// `items` (variables, or the terms of one) named by identifiers jFuzzyLogic reads: a name that is
+/// not one gets an 'x' before a leading '_' and '_' after it until it is one and unique among the
+/// names, e.g. "_1st" -> x_1st, "min" -> min_. The name users see stays: it becomes the label.
+template <class Items>
+void fcl_names(Items& items, std::vector<std::string>& taken) {
+  for (const auto& x : items) taken.push_back(x.name);
+  for (auto& x : items) {
+    if (fcl_identifier(x.name) || !is_identifier(x.name)) continue;  // a non-identifier is refused later
+    const std::string shown = x.display_name();
+    std::string id = ascii_letter(x.name.front()) ? x.name : "x" + x.name;
+    while (!fcl_identifier(id) || std::find(taken.begin(), taken.end(), id) != taken.end()) id += '_';
+    taken.push_back(id);
+    x.name = id;
+    x.label = shown == id ? std::string() : shown;
+  }
+}
+
+EngineSpec with_fcl_names(EngineSpec spec) {
+  std::vector<std::string> variables;  // FCL declares inputs and outputs in one name space
+  fcl_names(spec.inputs, variables);
+  fcl_names(spec.outputs, variables);
+  for (auto& v : spec.inputs) {
+    std::vector<std::string> terms;
+    fcl_names(v.terms, terms);
+  }
+  for (auto& v : spec.outputs) {
+    std::vector<std::string> terms;
+    fcl_names(v.terms, terms);
+  }
+  return spec;
+}
+
 bool plain_name(const std::string& s) {
   return !s.empty() && s.find_first_of(";\n\r#") == std::string::npos && s.find("//") == std::string::npos &&
          s.find("(*") == std::string::npos && s.front() != ' ' && s.back() != ' ';
@@ -103,12 +160,15 @@ bool plain_name(const std::string& s) {
 
 }  // namespace
 
-std::string write_fcl(const EngineSpec& spec) {
-  lex::refuse_fuzzylite_weighted_terms(spec, "FCL");
+std::string write_fcl(const EngineSpec& original) {
+  lex::refuse_fuzzylite_weighted_terms(original, "FCL");
+  const EngineSpec spec = with_fcl_names(original);
   if (!plain_name(spec.name))
     refuse("engine name '" + spec.name + "' cannot be written after FUNCTION_BLOCK");
   std::ostringstream out;
   out << "// " << detail::semantics_pragma(spec) << "\n";
+  // The names as written, where they are not the identifiers the file uses (written_names.hpp).
+  if (const std::string names = detail::written_names_line(spec); !names.empty()) out << "// " << names << "\n";
   out << "// IEC 61131-7 FCL written by fuzzytrack; named terms, hedges and extra operators in fuzzylite "
          "6.0's dialect.\n\n";
   out << "FUNCTION_BLOCK " << spec.name << "\n\n";

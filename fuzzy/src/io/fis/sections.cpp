@@ -1,6 +1,6 @@
 #include "sections.hpp"
 
-#include "fuzzy/io/encoding.hpp"
+#include "../decode.hpp"
 
 #include <charconv>
 #include <cstdio>
@@ -152,18 +152,7 @@ class Splitter {
 
 std::string decode(std::string_view text, const std::string& file, const std::string& encoding,
                    std::vector<ReadingNote>& notes) {
-  Decoded decoded;
-  try {
-    decoded = decode_text(text, encoding);
-  } catch (const Error& e) {
-    throw Error(e.message(), SourceLocation{file, 0, 0, {}});
-  }
-  if (decoded.detected && decoded.encoding != "utf-8") {
-    notes.push_back(ReadingNote{"the file is not UTF-8: read as " + decoded.encoding +
-                                    " (chosen by its letters; --encoding names another)",
-                                SourceLocation{file, 1, 1, {}}});
-  }
-  return std::move(decoded.text);
+  return detail::decode_engine_text(text, file, encoding, notes);
 }
 
 SourceLocation position(const std::string& file, const std::vector<std::string>& lines, int line, int column) {

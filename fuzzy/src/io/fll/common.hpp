@@ -17,6 +17,7 @@
 
 #include "fuzzy/io/fll.hpp"
 #include "fuzzy/io/file.hpp"
+#include "../decode.hpp"
 #include "../semantics_pragma.hpp"
 #include "fuzzy/number.hpp"
 #include "fuzzy/error.hpp"

@@ -746,10 +746,8 @@ class Reader {
 
 }  // namespace
 
-EngineSpec read_fll(std::string_view text, const std::string& file, const ReadOptions& /*options*/) {
-  EngineSpec spec = Reader(text, file).run();
-  detail::apply_semantics_pragma(text, file, spec);
-  return spec;
+EngineSpec read_fll(std::string_view bytes, const std::string& file, const ReadOptions& options) {
+  return detail::read_engine_text(bytes, file, options, [&](const std::string& text) { return Reader(text, file).run(); });
 }
 
 EngineSpec read_fll_file(const std::string& path, const ReadOptions& options) {

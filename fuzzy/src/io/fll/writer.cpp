@@ -2,6 +2,7 @@
 /// The fuzzylite Language written (docs/formats.md): what fuzzylite 6.0's FllExporter writes,
 /// numbers shortest round-trip, a fuzzy::Error for what .fll cannot express.
 #include "common.hpp"
+#include "../written_names.hpp"
 
 namespace fuzzy {
 namespace {
@@ -108,7 +109,10 @@ std::string write_fll(const EngineSpec& spec) {
   check_text(spec.name, "the engine's name");
   const std::size_t n = spec.inputs.size();
   // The settings .fll has no key for (fuzzylite ignores the comment; our reader applies it).
-  std::string out = "# " + detail::semantics_pragma(spec) + "\nEngine: " + spec.name + "\n";
+  std::string out = "# " + detail::semantics_pragma(spec) + "\n";
+  // The names as written, where they are not the identifiers the file uses (written_names.hpp).
+  if (const std::string names = detail::written_names_line(spec); !names.empty()) out += "# " + names + "\n";
+  out += "Engine: " + spec.name + "\n";
 
   for (const auto& v : spec.inputs) {
     const std::string owner = "input '" + v.name + "'";

@@ -1,0 +1,168 @@
+/// \file io/written_names.cpp
+/// The names as written of an engine in a format that needs identifiers (written_names.hpp).
+#include "written_names.hpp"
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "fuzzy/rule_parser.hpp"
+
+namespace fuzzy::detail {
+namespace {
+
+constexpr std::string_view tag = "fuzzytrack:";
+constexpr std::string_view keyword = "names";
+
+template <class Item>
+void entry(std::string& out, const std::string& key, const Item& x) {
+  if (!x.label.empty() && x.label != x.name) out += " " + key + "=" + rule_name(x.label);
+}
+
+template <class Vars>
+void entries(std::string& out, const Vars& vars) {
+  for (const auto& v : vars) {
+    entry(out, v.name, v);
+    for (const Term& t : v.terms) entry(out, v.name + "." + t.name, t);
+  }
+}
+
+/// Applies one entry `key`=`label` read at `where`.
+class Labeller {
+ public:
+  explicit Labeller(EngineSpec& spec) : spec_(spec) {}
+
+  void apply(std::string_view key, const std::string& label, const SourceLocation& where) {
+    const std::size_t dot = key.find('.');
+    const std::string_view var = key.substr(0, dot);
+    const std::string shown = "'" + label + "'";
+    for (auto& v : spec_.inputs)
+      if (v.name == var) return apply(v, key, dot, label, shown, where);
+    for (auto& v : spec_.outputs)
+      if (v.name == var) return apply(v, key, dot, label, shown, where);
+    ignore("gives the name " + shown + " to '" + std::string(key) + "', but the file has no variable '" +
+               std::string(var) + "'",
+           where);
+  }
+
+ private:
+  template <class Var>
+  void apply(Var& v, std::string_view key, std::size_t dot, const std::string& label, const std::string& shown,
+             const SourceLocation& where) {
+    if (dot == std::string_view::npos) {
+      if (taken_by_variable(&v, label))
+        return ignore("gives the name " + shown + " to '" + v.name + "', but another variable is called so", where);
+      v.label = label == v.name ? std::string() : label;
+      return;
+    }
+    const std::string_view term = key.substr(dot + 1);
+    for (Term& t : v.terms) {
+      if (t.name != term) continue;
+      for (const Term& other : v.terms)
+        if (&other != &t && (other.name == label || other.label == label))
+          return ignore("gives the name " + shown + " to '" + std::string(key) + "', but another term of '" +
+                            v.name + "' is called so",
+                        where);
+      t.label = label == t.name ? std::string() : label;
+      return;
+    }
+    ignore("gives the name " + shown + " to '" + std::string(key) + "', but '" + v.name + "' has no term '" +
+               std::string(term) + "'",
+           where);
+  }
+
+  bool taken_by_variable(const void* self, const std::string& label) const {
+    for (const auto& v : spec_.inputs)
+      if (&v != self && v.is_called(label)) return true;
+    for (const auto& v : spec_.outputs)
+      if (&v != self && v.is_called(label)) return true;
+    return false;
+  }
+
+  void ignore(const std::string& why, const SourceLocation& where) {
+    spec_.notes.push_back({"the fuzzytrack names line " + why + ": that entry is ignored", where});
+  }
+
+  EngineSpec& spec_;
+};
+
+/// The offset after "<marker> fuzzytrack: names" in `line`, or npos when it is not such a line.
+std::size_t names_start(std::string_view line) {
+  std::size_t p = 0;
+  if (line.substr(0, 2) == "//") p = 2;
+  else if (!line.empty() && (line[0] == '#' || line[0] == '%')) p = 1;
+  else return std::string_view::npos;
+  while (p < line.size() && line[p] == ' ') ++p;
+  if (line.substr(p, tag.size()) != tag) return std::string_view::npos;
+  p += tag.size();
+  while (p < line.size() && line[p] == ' ') ++p;
+  if (line.substr(p, keyword.size()) != keyword) return std::string_view::npos;
+  p += keyword.size();
+  if (p < line.size() && line[p] != ' ' && line[p] != '\r') return std::string_view::npos;
+  return p;
+}
+
+}  // namespace
+
+std::string written_names_line(const EngineSpec& spec) {
+  std::string out;
+  entries(out, spec.inputs);
+  entries(out, spec.outputs);
+  return out.empty() ? out : std::string(tag) + " " + std::string(keyword) + out;
+}
+
+void apply_written_names(std::string_view text, const std::string& file, EngineSpec& spec) {
+  Labeller labeller(spec);
+  int line_no = 0;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string_view::npos) end = text.size();
+    const std::string_view line = text.substr(start, end - start);
+    ++line_no;
+    start = end + 1;
+    std::size_t p = names_start(line);
+    if (p == std::string_view::npos) continue;
+    const auto at = [&](std::size_t column) { return SourceLocation{file, line_no, static_cast<int>(column + 1), std::string(line)}; };
+    while (p < line.size()) {
+      while (p < line.size() && (line[p] == ' ' || line[p] == '\r')) ++p;
+      if (p >= line.size()) break;
+      const std::size_t item = p;
+      while (p < line.size() && line[p] != '=' && line[p] != ' ' && line[p] != '\r') ++p;
+      const std::string_view key = line.substr(item, p - item);
+      if (p >= line.size() || line[p] != '=' || key.empty()) {
+        spec.notes.push_back({"the fuzzytrack names line has '" + std::string(key) +
+                                  "' where identifier='name' is expected: that entry is ignored",
+                              at(item)});
+        continue;
+      }
+      ++p;
+      std::string label;
+      if (p < line.size() && (line[p] == '\'' || line[p] == '"')) {
+        const std::size_t close = line.find(line[p], p + 1);
+        if (close == std::string_view::npos) {
+          spec.notes.push_back({"the fuzzytrack names line has a name without its closing quote: the rest of the "
+                                "line is ignored",
+                                at(p)});
+          break;
+        }
+        label = std::string(line.substr(p + 1, close - p - 1));
+        p = close + 1;
+      } else {
+        const std::size_t b = p;
+        while (p < line.size() && line[p] != ' ' && line[p] != '\r') ++p;
+        label = std::string(line.substr(b, p - b));
+      }
+      if (label.empty()) {
+        spec.notes.push_back({"the fuzzytrack names line gives '" + std::string(key) +
+                                  "' an empty name: that entry is ignored",
+                              at(item)});
+        continue;
+      }
+      labeller.apply(key, label, at(item));
+    }
+  }
+}
+
+}  // namespace fuzzy::detail
