@@ -9,10 +9,7 @@
 #include <vector>
 
 #include "fuzzy/fuzzy.hpp"
-
-#ifdef FUZZYTRACK_HAVE_FUZZYLITE
-#include <fl/Headers.h>
-#endif
+#include "spec_names.hpp"
 
 namespace {
 
@@ -20,23 +17,8 @@ const std::string data_dir = std::string(FUZZYTRACK_DATA_DIR) + "/";
 
 std::string bytes_of(const std::string& file) { return fuzzy::read_text_file(data_dir + file, "test file"); }
 
-bool has_note(const fuzzy::EngineSpec& spec, const std::string& part) {
-  return std::any_of(spec.notes.begin(), spec.notes.end(),
-                     [&](const fuzzy::ReadingNote& n) { return n.message.find(part) != std::string::npos; });
-}
-
-std::vector<std::string> shown_names(const fuzzy::EngineSpec& spec) {
-  std::vector<std::string> out;
-  for (const auto& v : spec.inputs) {
-    out.push_back(v.display_name());
-    for (const auto& t : v.terms) out.push_back(t.display_name());
-  }
-  for (const auto& v : spec.outputs) {
-    out.push_back(v.display_name());
-    for (const auto& t : v.terms) out.push_back(t.display_name());
-  }
-  return out;
-}
+using test::has_note;
+using test::shown_names;
 
 struct Page {
   std::string file, encoding;
@@ -45,7 +27,7 @@ struct Page {
 
 const std::vector<Page> pages = {
     {"names_cp1250", "windows-1250", {"Obsługa", "słaba", "dobra", "Napiwek", "mały", "duży"}},
-    {"names_cp1252", "windows-1252", {"Qualité", "médiocre", "élevée", "Résultat", "faible", "très élevé"}},
+    {"names_cp1252", "windows-1252", {"Qualité", "médiocre", "élevée", "Résultat", "faible", "énorme"}},
     {"names_cp1254", "windows-1254", {"Sıcaklık", "Düşük", "Yüksek", "Hız", "yavaş", "hızlı"}},
 };
 
@@ -73,7 +55,7 @@ TEST_CASE("every format detects a Windows code page and decodes the names to UTF
   CHECK(files == 12);
 }
 
-TEST_CASE("--encoding overrides the detection on every format", "[encoding]") {
+TEST_CASE("a named encoding (--encoding) overrides the detection on every format", "[encoding]") {
   // The Polish file read as Western: ł (0xB3 in windows-1250) is ³ in windows-1252.
   fuzzy::ReadOptions western;
   western.encoding = "cp1252";

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "fuzzy/engine.hpp"
+#include "spec_names.hpp"
 #include "fuzzy/io/description.hpp"
 #include "fuzzy/io/encoding.hpp"
 #include "fuzzy/io/fcl.hpp"
@@ -84,23 +85,8 @@ bool bitwise_equal(const std::vector<double>& a, const std::vector<double>& b) {
   return true;
 }
 
-bool has_note(const fuzzy::EngineSpec& spec, const std::string& part) {
-  return std::any_of(spec.notes.begin(), spec.notes.end(),
-                     [&](const fuzzy::ReadingNote& n) { return n.message.find(part) != std::string::npos; });
-}
-
-std::vector<std::string> shown_names(const fuzzy::EngineSpec& spec) {
-  std::vector<std::string> out;
-  for (const auto& v : spec.inputs) {
-    out.push_back(v.display_name());
-    for (const auto& t : v.terms) out.push_back(t.display_name());
-  }
-  for (const auto& v : spec.outputs) {
-    out.push_back(v.display_name());
-    for (const auto& t : v.terms) out.push_back(t.display_name());
-  }
-  return out;
-}
+using test::has_note;
+using test::shown_names;
 
 std::string crlf(const std::string& lf) {
   std::string out;

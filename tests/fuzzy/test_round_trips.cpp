@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <memory>
 #include <random>
 #include <sstream>
 #include <string>
@@ -17,6 +18,11 @@
 
 #include "codecs.hpp"
 #include "fuzzy/fuzzy.hpp"
+#include "spec_names.hpp"
+
+#ifdef FUZZYTRACK_HAVE_FUZZYLITE
+#include <fl/Headers.h>
+#endif
 
 namespace fs = std::filesystem;
 using namespace fuzzy;
@@ -54,19 +60,8 @@ std::vector<double> outputs_at_seeded_points(const EngineSpec& spec, const std::
   return all;
 }
 
-/// The names users see (display_name()) of every variable and term, in order.
-std::vector<std::string> shown_names(const EngineSpec& spec) {
-  std::vector<std::string> out;
-  for (const auto& v : spec.inputs) {
-    out.push_back("input " + v.display_name());
-    for (const auto& t : v.terms) out.push_back(v.display_name() + " term " + t.display_name());
-  }
-  for (const auto& v : spec.outputs) {
-    out.push_back("output " + v.display_name());
-    for (const auto& t : v.terms) out.push_back(v.display_name() + " term " + t.display_name());
-  }
-  return out;
-}
+using test::identifiers;
+using test::shown_names;
 
 bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
   if (a.size() != b.size()) return false;
@@ -178,12 +173,9 @@ TEST_CASE("names with spaces, dots, '*', '/', parentheses and non-ASCII letters 
   // every writer and back, the conversions that need identifiers (.fll, .fcl) included.
   const fs::path data = FUZZYTRACK_DATA_DIR;
   const EngineSpec fis = read_fis_file((data / "roundtrip" / "names_written.fis").string());
-  const std::vector<std::string> expected = {
-      "input Light Level",       "Light Level term far left", "Light Level term Neg.Big",
-      "Light Level term a*b/(c)", "input Sıcaklık",            "Sıcaklık term Düşük",
-      "Sıcaklık term min",       "output obstacle.pos (m)",   "obstacle.pos (m) term Obsługa",
-      "obstacle.pos (m) term 1st", "output RANGE",            "RANGE term low",
-      "RANGE term high"};
+  const std::vector<std::string> expected = {"Light Level", "far left", "Neg.Big", "a*b/(c)", "Sıcaklık",
+                                             "Düşük",       "min",      "obstacle.pos (m)", "Obsługa", "1st",
+                                             "RANGE",       "low",      "high"};
   REQUIRE(shown_names(fis) == expected);
   for (const Codec& c : codecs()) {
     INFO(c.name);
@@ -193,20 +185,40 @@ TEST_CASE("names with spaces, dots, '*', '/', parentheses and non-ASCII letters 
     CHECK(via.notes.empty());
     const EngineSpec back = read_fis(write_fis(via), "back.fis");
     CHECK(shown_names(back) == expected);
-    // The identifier stays accepted (the .fis reader's alias).
-    CHECK(via.inputs[0].is_called("Light_Level"));
+    // The identifiers stay those the .fis reader gives (its aliases, accepted in rules and CSVs).
+    CHECK(identifiers(via) == identifiers(fis));
   }
   // What the identifiers are in the files that need them: fuzzylite's names (Op::validName keeps
   // letters, digits, '_' and '.') and jFuzzyLogic's ID (a letter, then letters, digits and '_',
   // no keyword: "min" and "RANGE" are its keywords, "_1st" starts with '_').
-  const EngineSpec fll = read_fll(write_fll(fis), "n.fll");
-  CHECK(fll.inputs[0].name == "Light_Level");
-  CHECK(fll.outputs[0].terms[1].name == "_1st");
-  const EngineSpec fcl = read_fcl(write_fcl(fis), "n.fcl");
-  CHECK(fcl.inputs[1].terms[1].name == "min_");
-  CHECK(fcl.outputs[0].terms[1].name == "x_1st");
-  CHECK(fcl.outputs[1].name == "RANGE_");
-  CHECK(fcl.outputs[1].display_name() == "RANGE");
+  const std::string fll_text = write_fll(fis), fcl_text = write_fcl(fis);
+  CHECK(fll_text.find("InputVariable: Light_Level\n") != std::string::npos);
+  CHECK(fll_text.find("  term: _1st Triangle") != std::string::npos);
+  CHECK(fcl_text.find("  TERM min_ := Triangle") != std::string::npos);
+  CHECK(fcl_text.find("  TERM x_1st := Triangle") != std::string::npos);
+  CHECK(fcl_text.find("  RANGE_: REAL;") != std::string::npos);
+  CHECK(fcl_text.find("// fuzzytrack: names ") != std::string::npos);
+  // Read back, each element has the identifier the .fis reader gives its name again.
+  for (const EngineSpec& back : {read_fll(fll_text, "n.fll"), read_fcl(fcl_text, "n.fcl")}) {
+    CHECK(identifiers(back) == identifiers(fis));
+    CHECK(back.outputs[0].terms[1].name == "_1st");
+    CHECK(back.inputs[1].terms[1].name == "min");
+    CHECK(back.outputs[1].name == "RANGE");
+    CHECK(back.outputs[1].label.empty());
+  }
+#ifndef FUZZYTRACK_HAVE_FUZZYLITE
+  WARN("skipped: libfuzzylite not found at configure time (apt-get install libfuzzylite-dev)");
+#else
+  // fuzzylite 6.0 reads the written .fll with the identifiers as its names (the comment skipped).
+  const std::unique_ptr<fl::Engine> peer(fl::FllImporter().fromString(write_fll(fis)));
+  REQUIRE(peer->numberOfInputVariables() == 2);
+  CHECK(peer->getInputVariable(0)->getName() == "Light_Level");
+  CHECK(peer->getInputVariable(0)->getTerm(1)->getName() == "Neg_Big");
+  CHECK(peer->getInputVariable(1)->getName() == "S_cakl_k");
+  CHECK(peer->getOutputVariable(0)->getTerm(1)->getName() == "_1st");
+  std::string status;
+  CHECK(peer->isReady(&status));
+#endif
 }
 
 TEST_CASE("a .fll or .fcl file edited after conversion still loads: stale names are ignored with a note",
@@ -252,8 +264,8 @@ TEST_CASE("a .fll or .fcl file edited after conversion still loads: stale names 
     CHECK(c.inputs[0].display_name() == "Light Level");
     CHECK(c.outputs[1].display_name() == "RANGE");
     CHECK(c.notes.size() == 3);
-    CHECK(c.notes[0].message.find("another variable is called so") != std::string::npos);
-    CHECK(c.notes[1].message.find("'junk' where identifier='name' is expected") != std::string::npos);
-    CHECK(c.notes[2].message.find("without its closing quote") != std::string::npos);
+    CHECK(test::has_note(c, "another variable is called so"));
+    CHECK(test::has_note(c, "'junk' where identifier='name' is expected"));
+    CHECK(test::has_note(c, "without its closing quote"));
   }
 }

@@ -2,11 +2,14 @@
 /// The names as written of an engine in a format that needs identifiers (written_names.hpp).
 #include "written_names.hpp"
 
+#include <algorithm>
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "fuzzy/io/fis.hpp"
 #include "fuzzy/rule_parser.hpp"
 
 namespace fuzzy::detail {
@@ -28,48 +31,71 @@ void entries(std::string& out, const Vars& vars) {
   }
 }
 
-/// Applies one entry `key`=`label` read at `where`.
+/// The entries of the names lines, each resolved against the file's identifiers when it is read,
+/// and applied by finish() once every entry is read (so that a renamed variable's terms resolve).
 class Labeller {
  public:
   explicit Labeller(EngineSpec& spec) : spec_(spec) {}
 
-  void apply(std::string_view key, const std::string& label, const SourceLocation& where) {
+  void add(std::string_view key, const std::string& label, const SourceLocation& where) {
     const std::size_t dot = key.find('.');
     const std::string_view var = key.substr(0, dot);
     const std::string shown = "'" + label + "'";
     for (auto& v : spec_.inputs)
-      if (v.name == var) return apply(v, key, dot, label, shown, where);
+      if (v.name == var) return add(v, key, dot, label, shown, where);
     for (auto& v : spec_.outputs)
-      if (v.name == var) return apply(v, key, dot, label, shown, where);
+      if (v.name == var) return add(v, key, dot, label, shown, where);
     ignore("gives the name " + shown + " to '" + std::string(key) + "', but the file has no variable '" +
                std::string(var) + "'",
            where);
   }
 
+  void finish() {
+    for (const auto& apply : pending_) apply();
+  }
+
  private:
   template <class Var>
-  void apply(Var& v, std::string_view key, std::size_t dot, const std::string& label, const std::string& shown,
-             const SourceLocation& where) {
+  void add(Var& v, std::string_view key, std::size_t dot, const std::string& label, const std::string& shown,
+           const SourceLocation& where) {
+    const std::string entry(key);
     if (dot == std::string_view::npos) {
-      if (taken_by_variable(&v, label))
-        return ignore("gives the name " + shown + " to '" + v.name + "', but another variable is called so", where);
-      v.label = label == v.name ? std::string() : label;
+      pending_.emplace_back([this, &v, label, shown, where] {
+        if (taken_by_variable(&v, label))
+          return ignore("gives the name " + shown + " to '" + v.name + "', but another variable is called so", where);
+        rename(v, label, [&](const std::string& id) { return !taken_by_variable(&v, id); });
+      });
       return;
     }
     const std::string_view term = key.substr(dot + 1);
     for (Term& t : v.terms) {
       if (t.name != term) continue;
-      for (const Term& other : v.terms)
-        if (&other != &t && (other.name == label || other.label == label))
-          return ignore("gives the name " + shown + " to '" + std::string(key) + "', but another term of '" +
-                            v.name + "' is called so",
+      pending_.emplace_back([this, &v, &t, entry, label, shown, where] {
+        const auto free = [&](const std::string& id) {
+          return std::none_of(v.terms.begin(), v.terms.end(),
+                              [&](const Term& other) { return &other != &t && (other.name == id || other.label == id); });
+        };
+        if (!free(label))
+          return ignore("gives the name " + shown + " to '" + entry + "', but another term of '" + v.name +
+                            "' is called so",
                         where);
-      t.label = label == t.name ? std::string() : label;
+        rename(t, label, free);
+      });
       return;
     }
-    ignore("gives the name " + shown + " to '" + std::string(key) + "', but '" + v.name + "' has no term '" +
-               std::string(term) + "'",
+    ignore("gives the name " + shown + " to '" + entry + "', but '" + v.name + "' has no term '" + std::string(term) +
+               "'",
            where);
+  }
+
+  /// Gives `x` its name as written, and the identifier the other readers give that name
+  /// (fis_name_alias: `gauss` for the `gauss_` an FCL file needed, `_1st` for `1st`) when it is
+  /// `free`; otherwise it keeps the file's identifier.
+  template <class Item, class Free>
+  static void rename(Item& x, const std::string& label, Free free) {
+    const std::string id = fis_name_alias(label);
+    if (id != x.name && free(id)) x.name = id;
+    x.label = label == x.name ? std::string() : label;
   }
 
   bool taken_by_variable(const void* self, const std::string& label) const {
@@ -85,6 +111,7 @@ class Labeller {
   }
 
   EngineSpec& spec_;
+  std::vector<std::function<void()>> pending_;
 };
 
 /// The offset after "<marker> fuzzytrack: names" in `line`, or npos when it is not such a line.
@@ -160,9 +187,10 @@ void apply_written_names(std::string_view text, const std::string& file, EngineS
                               at(item)});
         continue;
       }
-      labeller.apply(key, label, at(item));
+      labeller.add(key, label, at(item));
     }
   }
+  labeller.finish();
 }
 
 }  // namespace fuzzy::detail

@@ -3,7 +3,7 @@
   <engine>
     <name>tip</name>
     <rule>if 'Qualité' is 'médiocre' then 'Résultat' is 'faible'</rule>
-    <rule>if 'Qualité' is 'élevée' then 'Résultat' is 'très élevé'</rule>
+    <rule>if 'Qualité' is 'élevée' then 'Résultat' is 'énorme'</rule>
   </engine>
   <input name="'Qualité'">
     <range>0 10</range>
@@ -14,6 +14,6 @@
     <range>0 30</range>
     <defuzzifier>centroid</defuzzifier>
     <term name="'faible'">triangle 0 5 10</term>
-    <term name="'très élevé'">triangle 20 25 30</term>
+    <term name="'énorme'">triangle 20 25 30</term>
   </output>
 </fuzzy>

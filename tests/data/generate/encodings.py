@@ -19,7 +19,7 @@ OUT = os.path.join(HERE, "..", "encodings")
 # input, its two terms, output, its two terms
 PAGES = {
     "cp1250": ["Obsługa", "słaba", "dobra", "Napiwek", "mały", "duży"],
-    "cp1252": ["Qualité", "médiocre", "élevée", "Résultat", "faible", "très élevé"],
+    "cp1252": ["Qualité", "médiocre", "élevée", "Résultat", "faible", "énorme"],
     "cp1254": ["Sıcaklık", "Düşük", "Yüksek", "Hız", "yavaş", "hızlı"],
 }
 
@@ -153,8 +153,8 @@ def xml(n, encoding):
 def json(n):
     return f"""{{
   "engine": {{"name": "tip", "rule": ["if '{n[0]}' is '{n[1]}' then '{n[3]}' is '{n[4]}'"]}},
-  "input": {{"'{n[0]}'": {{"range": "0 10", "term": {{"'{n[1]}'": "triangle -10 0 10"}}}}}},
-  "output": {{"'{n[3]}'": {{"range": "0 30", "term": {{"'{n[4]}'": "triangle 0 5 10"}}}}}}
+  "input '{n[0]}'": {{"range": "0 10", "term '{n[1]}'": "triangle -10 0 10"}},
+  "output '{n[3]}'": {{"range": "0 30", "term '{n[4]}'": "triangle 0 5 10"}}
 }}
 """
 
