@@ -2,9 +2,8 @@
 // .fll and .fcl files (docs/formats.md, "Names as written"). The files of tests/data/encodings are
 // written in Windows code pages by tests/data/generate/encodings.py; the expected names are its
 // `PAGES` lists, here in UTF-8.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <string>
 #include <vector>
 
@@ -15,7 +14,9 @@ namespace {
 
 const std::string data_dir = std::string(FUZZYTRACK_DATA_DIR) + "/";
 
-std::string bytes_of(const std::string& file) { return fuzzy::read_text_file(data_dir + file, "test file"); }
+std::string bytes_of(const std::string& file) {
+  return fuzzy::read_text_file(data_dir + file, "test file");
+}
 
 using test::has_note;
 using test::shown_names;
@@ -83,8 +84,9 @@ TEST_CASE("a JSON file that is not UTF-8 is an error at its line and column, unl
     FAIL("read a JSON file that is not UTF-8");
   } catch (const fuzzy::Error& e) {
     // Line 2 is `  "engine": {"name": "tip", "rule": ["if 'Qualité' ...`: é (0xE9) is its 49th byte.
-    CHECK(e.message() == "byte 0xE9 is not UTF-8: a JSON file is UTF-8 (name its encoding with --encoding to read "
-                         "it anyway)");
+    CHECK(e.message() ==
+          "byte 0xE9 is not UTF-8: a JSON file is UTF-8 (name its encoding with --encoding to read "
+          "it anyway)");
     REQUIRE(e.location());
     CHECK(e.location()->line == 2);
     CHECK(e.location()->column == 49);
@@ -102,9 +104,11 @@ TEST_CASE("a JSON file that is not UTF-8 is an error at its line and column, unl
 
 TEST_CASE("a UTF-8 file of every format reads with no encoding note", "[encoding]") {
   const fuzzy::EngineSpec spec = fuzzy::read_any_engine(data_dir + "encodings/names_cp1254.ini");
-  for (const auto& [ext, text] : std::vector<std::pair<std::string, std::string>>{
-           {"fll", fuzzy::write_fll(spec)}, {"fcl", fuzzy::write_fcl(spec)}, {"ini", fuzzy::write_ini(spec)},
-           {"xml", fuzzy::write_xml(spec)}}) {
+  for (const auto& [ext, text] :
+       std::vector<std::pair<std::string, std::string>>{{"fll", fuzzy::write_fll(spec)},
+                                                        {"fcl", fuzzy::write_fcl(spec)},
+                                                        {"ini", fuzzy::write_ini(spec)},
+                                                        {"xml", fuzzy::write_xml(spec)}}) {
     INFO(ext);
     const fuzzy::EngineSpec back = ext == "fll"   ? fuzzy::read_fll(text, "u.fll")
                                    : ext == "fcl" ? fuzzy::read_fcl(text, "u.fcl")

@@ -234,6 +234,11 @@ TEST_CASE("a .fll or .fcl file edited after conversion still loads: stale names 
     REQUIRE(line != std::string::npos);
     const std::size_t line_end = text.find('\n', line);
 
+    // CRLF line ends read the same names.
+    std::string crlf;
+    for (char ch : text) crlf += ch == '\n' ? std::string("\r\n") : std::string(1, ch);
+    CHECK(shown_names(read(crlf)) == shown_names(fis));
+
     // The comment removed: the identifiers are the names, nothing is noted.
     const EngineSpec bare = read(text.substr(0, line) + text.substr(line_end + 1));
     CHECK(bare.inputs[0].display_name() == "Light_Level");
@@ -268,4 +273,13 @@ TEST_CASE("a .fll or .fcl file edited after conversion still loads: stale names 
     CHECK(test::has_note(c, "'junk' where identifier='name' is expected"));
     CHECK(test::has_note(c, "without its closing quote"));
   }
+  // A name a comment line cannot hold is refused by name.
+  EngineSpec both = fis;
+  both.inputs[0].label = "it's \"on\"";
+  CHECK_THROWS_WITH(write_fll(both),
+                    Catch::Contains("cannot write .fll: the name of 'Light_Level': "
+                                    "the name 'it's \"on\"' has both quotes"));
+  CHECK_THROWS_WITH(write_fcl(both),
+                    Catch::Contains("cannot write FCL: the name of 'Light_Level': "
+                                    "the name 'it's \"on\"' has both quotes"));
 }

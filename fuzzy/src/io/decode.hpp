@@ -24,7 +24,8 @@ std::string decode_engine_text(std::string_view bytes, const std::string& file, 
 /// `read(text)` run on the text, then the fuzzytrack comment lines applied (the settings,
 /// semantics_pragma.hpp; the names as written, written_names.hpp) and the decoding's note put first.
 template <class Read>
-EngineSpec read_engine_text(std::string_view bytes, const std::string& file, const ReadOptions& options, Read read) {
+EngineSpec read_engine_text(std::string_view bytes, const std::string& file, const ReadOptions& options,
+                            Read read) {
   std::vector<ReadingNote> notes;
   const std::string text = decode_engine_text(bytes, file, options.encoding, notes);
   EngineSpec spec = read(text);

@@ -18,8 +18,20 @@ std::string semantics_pragma(const EngineSpec& spec) {
   return s;
 }
 
-void apply_semantics_pragma(std::string_view text, const std::string& file, EngineSpec& spec) {
+std::size_t fuzzytrack_comment(std::string_view line) noexcept {
   constexpr std::string_view tag = "fuzzytrack:";
+  std::size_t p = 0;
+  if (line.substr(0, 2) == "//") p = 2;
+  else if (!line.empty() && (line[0] == '#' || line[0] == '%')) p = 1;
+  else return std::string_view::npos;
+  while (p < line.size() && line[p] == ' ') ++p;
+  if (line.substr(p, tag.size()) != tag) return std::string_view::npos;
+  p += tag.size();
+  while (p < line.size() && line[p] == ' ') ++p;
+  return p;
+}
+
+void apply_semantics_pragma(std::string_view text, const std::string& file, EngineSpec& spec) {
   int line_no = 0;
   std::size_t start = 0;
   while (start <= text.size()) {
@@ -28,14 +40,8 @@ void apply_semantics_pragma(std::string_view text, const std::string& file, Engi
     std::string_view line = text.substr(start, end - start);
     ++line_no;
     start = end + 1;
-    std::size_t p = 0;
-    if (line.substr(0, 2) == "//") p = 2;
-    else if (!line.empty() && (line[0] == '#' || line[0] == '%')) p = 1;
-    else continue;
-    while (p < line.size() && line[p] == ' ') ++p;
-    if (line.substr(p, tag.size()) != tag) continue;
-    p += tag.size();
-    while (p < line.size() && line[p] == ' ') ++p;
+    std::size_t p = fuzzytrack_comment(line);
+    if (p == std::string_view::npos) continue;
     if (line.substr(p, 5) == "names" && (p + 5 == line.size() || line[p + 5] == ' ' || line[p + 5] == '\r'))
       continue;  // the names as written (written_names.hpp)
     const std::string full(line);

@@ -8,6 +8,7 @@
 // .fll and .fcl, the Octave toolkit's for .fis). The line keeps a conversion from changing an
 // engine's answers when it is read back here; other programs see a comment. `inputs` lists each
 // input's own out_of_range ("-": the engine's).
+#include <cstddef>
 #include <string>
 #include <string_view>
 
@@ -18,6 +19,10 @@ namespace fuzzy::detail {
 
 /// The line's text after the comment marker: "fuzzytrack: sugeno=... ...".
 std::string semantics_pragma(const EngineSpec& spec);
+
+/// The offset after "<marker> fuzzytrack:" and the blanks after it when `line` starts so (marker
+/// "#", "%" or "//"), else npos.
+std::size_t fuzzytrack_comment(std::string_view line) noexcept;
 
 /// Finds a line "<marker> fuzzytrack: ..." (marker "#", "%" or "//", at the start of a line) in
 /// `text` and applies it to `spec`. @throws fuzzy::Error at the offending word for a malformed line.

@@ -11,6 +11,8 @@
 
 #include "fuzzy/io/fis.hpp"
 #include "fuzzy/rule_parser.hpp"
+#include "lex.hpp"
+#include "semantics_pragma.hpp"
 
 namespace fuzzy::detail {
 namespace {
@@ -20,7 +22,12 @@ constexpr std::string_view keyword = "names";
 
 template <class Item>
 void entry(std::string& out, const std::string& key, const Item& x) {
-  if (!x.label.empty() && x.label != x.name) out += " " + key + "=" + rule_name(x.label);
+  if (x.label.empty() || x.label == x.name) return;
+  try {
+    out += " " + key + "=" + rule_name(x.label);
+  } catch (const Error& e) {
+    throw Error("the name of '" + key + "': " + e.message());
+  }
 }
 
 template <class Vars>
@@ -62,7 +69,8 @@ class Labeller {
     if (dot == std::string_view::npos) {
       pending_.emplace_back([this, &v, label, shown, where] {
         if (taken_by_variable(&v, label))
-          return ignore("gives the name " + shown + " to '" + v.name + "', but another variable is called so", where);
+          return ignore("gives the name " + shown + " to '" + v.name + "', but another variable is called so",
+                        where);
         rename(v, label, [&](const std::string& id) { return !taken_by_variable(&v, id); });
       });
       return;
@@ -72,8 +80,9 @@ class Labeller {
       if (t.name != term) continue;
       pending_.emplace_back([this, &v, &t, entry, label, shown, where] {
         const auto free = [&](const std::string& id) {
-          return std::none_of(v.terms.begin(), v.terms.end(),
-                              [&](const Term& other) { return &other != &t && (other.name == id || other.label == id); });
+          return std::none_of(v.terms.begin(), v.terms.end(), [&](const Term& other) {
+            return &other != &t && (other.name == id || other.label == id);
+          });
         };
         if (!free(label))
           return ignore("gives the name " + shown + " to '" + entry + "', but another term of '" + v.name +
@@ -83,8 +92,8 @@ class Labeller {
       });
       return;
     }
-    ignore("gives the name " + shown + " to '" + entry + "', but '" + v.name + "' has no term '" + std::string(term) +
-               "'",
+    ignore("gives the name " + shown + " to '" + entry + "', but '" + v.name + "' has no term '" +
+               std::string(term) + "'",
            where);
   }
 
@@ -116,15 +125,8 @@ class Labeller {
 
 /// The offset after "<marker> fuzzytrack: names" in `line`, or npos when it is not such a line.
 std::size_t names_start(std::string_view line) {
-  std::size_t p = 0;
-  if (line.substr(0, 2) == "//") p = 2;
-  else if (!line.empty() && (line[0] == '#' || line[0] == '%')) p = 1;
-  else return std::string_view::npos;
-  while (p < line.size() && line[p] == ' ') ++p;
-  if (line.substr(p, tag.size()) != tag) return std::string_view::npos;
-  p += tag.size();
-  while (p < line.size() && line[p] == ' ') ++p;
-  if (line.substr(p, keyword.size()) != keyword) return std::string_view::npos;
+  std::size_t p = fuzzytrack_comment(line);
+  if (p == std::string_view::npos || line.substr(p, keyword.size()) != keyword) return std::string_view::npos;
   p += keyword.size();
   if (p < line.size() && line[p] != ' ' && line[p] != '\r') return std::string_view::npos;
   return p;
@@ -142,16 +144,14 @@ std::string written_names_line(const EngineSpec& spec) {
 void apply_written_names(std::string_view text, const std::string& file, EngineSpec& spec) {
   Labeller labeller(spec);
   int line_no = 0;
-  std::size_t start = 0;
-  while (start < text.size()) {
-    std::size_t end = text.find('\n', start);
-    if (end == std::string_view::npos) end = text.size();
-    const std::string_view line = text.substr(start, end - start);
+  for (const std::string& whole : lex::split_lines(text)) {
+    const std::string_view line = whole;
     ++line_no;
-    start = end + 1;
     std::size_t p = names_start(line);
     if (p == std::string_view::npos) continue;
-    const auto at = [&](std::size_t column) { return SourceLocation{file, line_no, static_cast<int>(column + 1), std::string(line)}; };
+    const auto at = [&](std::size_t column) {
+      return SourceLocation{file, line_no, static_cast<int>(column + 1), std::string(line)};
+    };
     while (p < line.size()) {
       while (p < line.size() && (line[p] == ' ' || line[p] == '\r')) ++p;
       if (p >= line.size()) break;
@@ -169,9 +169,10 @@ void apply_written_names(std::string_view text, const std::string& file, EngineS
       if (p < line.size() && (line[p] == '\'' || line[p] == '"')) {
         const std::size_t close = line.find(line[p], p + 1);
         if (close == std::string_view::npos) {
-          spec.notes.push_back({"the fuzzytrack names line has a name without its closing quote: the rest of the "
-                                "line is ignored",
-                                at(p)});
+          spec.notes.push_back(
+              {"the fuzzytrack names line has a name without its closing quote: the rest of the "
+               "line is ignored",
+               at(p)});
           break;
         }
         label = std::string(line.substr(p + 1, close - p - 1));

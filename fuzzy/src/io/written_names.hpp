@@ -22,9 +22,9 @@ std::string written_names_line(const EngineSpec& spec);
 /// Finds the lines "<marker> fuzzytrack: names ..." (marker "#", "%" or "//" at the start of a
 /// line) in `text` and sets the labels they give. An element whose label is set gets the
 /// identifier the other readers give that name (fis_name_alias: `gauss` for the `gauss_` that an
-/// FCL file needed, `_1st` for `1st`) when no other element has it, else keeps the file's. An entry that names no variable or term of the
-/// spec, that is malformed, or whose name is already another variable's or term's, is ignored
-/// with a ReadingNote (a file edited by a person still loads, with the names it defines).
+/// FCL file needed, `_1st` for `1st`) when no other element has it, else keeps the file's. An entry that
+/// names no variable or term of the spec, that is malformed, or whose name is already another variable's or
+/// term's, is ignored with a ReadingNote (a file edited by a person still loads, with the names it defines).
 void apply_written_names(std::string_view text, const std::string& file, EngineSpec& spec);
 
 }  // namespace fuzzy::detail

@@ -168,7 +168,13 @@ std::string write_fcl(const EngineSpec& original) {
   std::ostringstream out;
   out << "// " << detail::semantics_pragma(spec) << "\n";
   // The names as written, where they are not the identifiers the file uses (written_names.hpp).
-  if (const std::string names = detail::written_names_line(spec); !names.empty()) out << "// " << names << "\n";
+  std::string written;
+  try {
+    written = detail::written_names_line(spec);
+  } catch (const Error& e) {
+    refuse(e.message());
+  }
+  if (!written.empty()) out << "// " << written << "\n";
   out << "// IEC 61131-7 FCL written by fuzzytrack; named terms, hedges and extra operators in fuzzylite "
          "6.0's dialect.\n\n";
   out << "FUNCTION_BLOCK " << spec.name << "\n\n";

@@ -111,7 +111,13 @@ std::string write_fll(const EngineSpec& spec) {
   // The settings .fll has no key for (fuzzylite ignores the comment; our reader applies it).
   std::string out = "# " + detail::semantics_pragma(spec) + "\n";
   // The names as written, where they are not the identifiers the file uses (written_names.hpp).
-  if (const std::string names = detail::written_names_line(spec); !names.empty()) out += "# " + names + "\n";
+  std::string names;
+  try {
+    names = detail::written_names_line(spec);
+  } catch (const Error& e) {
+    refuse(e.message());
+  }
+  if (!names.empty()) out += "# " + names + "\n";
   out += "Engine: " + spec.name + "\n";
 
   for (const auto& v : spec.inputs) {
