@@ -205,6 +205,9 @@ TEST_CASE("names with spaces, dots, '*', '/', parentheses and non-ASCII letters 
     CHECK(back.inputs[1].terms[1].name == "min");
     CHECK(back.outputs[1].name == "RANGE");
     CHECK(back.outputs[1].label.empty());
+    // The rules' texts, which use the file's identifiers, are dropped: explain writes the rules
+    // with the names as written.
+    CHECK(back.rules[0].text.empty());
   }
 #ifndef FUZZYTRACK_HAVE_FUZZYLITE
   WARN("skipped: libfuzzylite not found at configure time (apt-get install libfuzzylite-dev)");
@@ -243,6 +246,7 @@ TEST_CASE("a .fll or .fcl file edited after conversion still loads: stale names 
     const EngineSpec bare = read(text.substr(0, line) + text.substr(line_end + 1));
     CHECK(bare.inputs[0].display_name() == "Light_Level");
     CHECK(bare.notes.empty());
+    CHECK(bare.rules[0].text.find("Light_Level") != std::string::npos);
     CHECK(same_bits(outputs_at_seeded_points(bare, "edited"), outputs_at_seeded_points(fis, "edited")));
 
     // A variable renamed by hand (every use of Light_Level): its entries match nothing.

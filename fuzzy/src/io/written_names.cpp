@@ -57,8 +57,13 @@ class Labeller {
            where);
   }
 
+  /// Applies the entries. When one applied, the rules' texts (with the file's identifiers) are
+  /// dropped, so that `explain` writes each rule with the names as written, as it does for the
+  /// .fis the file was converted from.
   void finish() {
     for (const auto& apply : pending_) apply();
+    if (applied_)
+      for (Rule& r : spec_.rules) r.text.clear();
   }
 
  private:
@@ -101,10 +106,11 @@ class Labeller {
   /// (fis_name_alias: `gauss` for the `gauss_` an FCL file needed, `_1st` for `1st`) when it is
   /// `free`; otherwise it keeps the file's identifier.
   template <class Item, class Free>
-  static void rename(Item& x, const std::string& label, Free free) {
+  void rename(Item& x, const std::string& label, Free free) {
     const std::string id = fis_name_alias(label);
     if (id != x.name && free(id)) x.name = id;
     x.label = label == x.name ? std::string() : label;
+    applied_ = true;
   }
 
   bool taken_by_variable(const void* self, const std::string& label) const {
@@ -121,6 +127,7 @@ class Labeller {
 
   EngineSpec& spec_;
   std::vector<std::function<void()>> pending_;
+  bool applied_ = false;
 };
 
 /// The offset after "<marker> fuzzytrack: names" in `line`, or npos when it is not such a line.
