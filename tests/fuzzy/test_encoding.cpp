@@ -135,3 +135,23 @@ TEST_CASE("an XML declaration that names a code page decides the encoding; one t
   CHECK(u.inputs[0].display_name() == "Obsługa");
   CHECK(has_note(u, "read as windows-1250 (chosen by its letters"));
 }
+
+TEST_CASE("the rule file a description names is decoded the same way", "[encoding]") {
+  // rules_cp1250.ini is UTF-8; its rules (rules_cp1250.rules) are in windows-1250.
+  const fuzzy::EngineSpec spec = fuzzy::read_any_engine(data_dir + "encodings/rules_cp1250.ini");
+  CHECK(shown_names(spec) == pages[0].names);
+  REQUIRE(spec.rules.size() == 2);
+  REQUIRE(spec.notes.size() == 1);
+  CHECK(spec.notes[0].message.find("read as windows-1250") != std::string::npos);
+  CHECK(spec.notes[0].where.file.find("rules_cp1250.rules") != std::string::npos);
+  const fuzzy::Engine engine(spec);
+  fuzzy::Workspace ws = engine.make_workspace();
+  std::vector<double> out(1);
+  engine.evaluate(std::vector<double>{0.0}, out, ws);
+  CHECK(out[0] == Approx(5.0).margin(1e-12));
+  // --encoding names the rule file's encoding too: read as UTF-8 it is refused.
+  fuzzy::ReadOptions utf8;
+  utf8.encoding = "utf-8";
+  CHECK_THROWS_WITH(fuzzy::read_any_engine(data_dir + "encodings/rules_cp1250.ini", utf8),
+                    Catch::Contains("not valid UTF-8"));
+}

@@ -1,7 +1,8 @@
 """Writes tests/data/encodings/*: one small engine per format (.fll, .fcl, .ini, .xml) and per
 Windows code page (1250 Polish, 1252 French, 1254 Turkish), saved in that code page, whose names
-are non-ASCII letters; and names_cp1252.json, a JSON file that is not UTF-8 (JSON is UTF-8 by
-definition: its reader refuses it unless --encoding names the encoding).
+are non-ASCII letters; names_cp1252.json, a JSON file that is not UTF-8 (JSON is UTF-8 by
+definition: its reader refuses it unless --encoding names the encoding); and rules_cp1250.ini, a
+UTF-8 description whose rule file rules_cp1250.rules is in windows-1250.
 
     cd tests/data && /usr/bin/python3 generate/encodings.py
 
@@ -159,8 +160,22 @@ def json(n):
 """
 
 
+def rule_file(n):
+    return f"""# The rules of rules_cp1250.ini, saved in windows-1250.
+if '{n[0]}' is '{n[1]}' then '{n[3]}' is '{n[4]}'
+if '{n[0]}' is '{n[2]}' then '{n[3]}' is '{n[5]}'
+"""
+
+
 def main():
     os.makedirs(OUT, exist_ok=True)
+    polish = PAGES["cp1250"]
+    with open(os.path.join(OUT, "rules_cp1250.ini"), "wb") as f:
+        text = ini(polish).replace("rule = ", "; rule = ", 2).replace("[engine]\n", "[engine]\nrules = rules_cp1250.rules\n")
+        text = text.replace("; An engine saved in a Windows code page", "; A UTF-8 engine whose rule file is in windows-1250", 1)
+        f.write(text.encode("utf-8"))
+    with open(os.path.join(OUT, "rules_cp1250.rules"), "wb") as f:
+        f.write(rule_file(polish).encode("cp1250"))
     for page, names in PAGES.items():
         codec = page.replace("cp", "windows-")
         texts = {"fll": fll(names), "fcl": fcl(names), "ini": ini(names), "xml": xml(names, codec)}

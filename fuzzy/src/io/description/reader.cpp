@@ -157,7 +157,8 @@ std::string where_it_belongs(std::string_view key, std::string_view section) {
 
 class Interpreter {
  public:
-  explicit Interpreter(const Document& doc) : doc_(doc) {}
+  /// `encoding`: the rule files' (decode_text's; "" detects).
+  Interpreter(const Document& doc, std::string encoding) : doc_(doc), encoding_(std::move(encoding)) {}
 
   EngineSpec run() {
     spec_.name = std::filesystem::path(doc_.file).stem().string();
@@ -627,7 +628,9 @@ class Interpreter {
       }
       std::vector<Rule> rules;
       try {
-        rules = read_rules(path, spec_.inputs, spec_.outputs);
+        const std::string text =
+            detail::decode_engine_text(read_text_file(path, "rule file"), path, encoding_, spec_.notes);
+        rules = parse_rules(text, path, spec_.inputs, spec_.outputs);
       } catch (const Error& e) {
         throw relocate(e, ref.node, Part::value, ref.offset);
       }
@@ -674,6 +677,7 @@ class Interpreter {
   };
 
   const Document& doc_;
+  std::string encoding_;
   EngineSpec spec_;
   std::optional<Node> engine_;
   std::optional<Node> first_block_;
@@ -731,7 +735,7 @@ EngineSpec read_description(std::string_view bytes, const std::string& file, For
   } else {
     text = detail::decode_engine_text(bytes, file, options.encoding, notes);
   }
-  EngineSpec spec = Interpreter(parse_document(file, text, format)).run();
+  EngineSpec spec = Interpreter(parse_document(file, text, format), options.encoding).run();
   spec.notes.insert(spec.notes.begin(), notes.begin(), notes.end());
   return spec;
 }
