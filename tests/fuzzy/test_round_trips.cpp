@@ -1,5 +1,5 @@
 // Conversions keep results (docs/interoperability.md, "Conversions"): every engine file of the
-// tests (tests/data/engines, tests/data/accepted, tests/data/roundtrip, rules/, and the peers'
+// tests (tests/data/engines, accepted, roundtrip and fll_names, rules/, and the peers'
 // installed examples when present), written to every format B and read back, then written to its
 // own format A again and read back, gives bit-identical exact-mode outputs on 64 seeded points per
 // file and the same names as written (display_name(): the CSV columns of `fuzzy eval`), or B's
@@ -76,7 +76,7 @@ TEST_CASE("every conversion of every engine file keeps the exact results bit for
           "[roundtrip]") {
   const fs::path source = FUZZYTRACK_SOURCE_DIR, data = FUZZYTRACK_DATA_DIR;
   std::vector<fs::path> files;
-  for (const char* d : {"engines", "accepted", "roundtrip"}) collect(data / d, files);
+  for (const char* d : {"engines", "accepted", "roundtrip", "fll_names"}) collect(data / d, files);
   collect(source / "rules", files);
   const std::size_t ours = files.size();
   collect("/usr/share/doc/fuzzylite/examples", files);

@@ -12,6 +12,8 @@
 
 #include "common.hpp"
 
+#include "fuzzy/io/fis.hpp"
+
 namespace fuzzy {
 namespace {
 
@@ -211,12 +213,10 @@ class Reader {
       blocks_.push_back(info);
       return;
     }
-    const std::string name(l.value);
-    if (name.empty())
+    if (l.value.empty())
       fail(l, l.value_col, "expected the variable's name after '" + std::string(l.key) + ":'");
-    if (!is_identifier(name))
-      fail(l, l.value_col,
-           "invalid variable name '" + name + "': use letters, digits and '_', not starting with a digit");
+    std::string label;
+    const std::string name = fuzzylite_name(l, l.value_col, std::string(l.value), "variable", label);
     for (const auto& v : spec_.inputs)
       if (v.name == name) fail(l, l.value_col, "duplicate variable name '" + name + "' (an input has it)");
     for (const auto& v : spec_.outputs)
@@ -226,6 +226,7 @@ class Reader {
       section_.index = spec_.inputs.size();
       InputVariable v;
       v.name = name;
+      v.label = label;
       v.where = at(l, l.value_col);
       v.out_of_range = OutOfRange::extrapolate;  // fuzzylite's default (lock-range: false)
       spec_.inputs.push_back(std::move(v));
@@ -234,6 +235,7 @@ class Reader {
       section_.index = spec_.outputs.size();
       OutputVariable v;
       v.name = name;
+      v.label = label;
       v.where = at(l, l.value_col);
       v.default_value = std::numeric_limits<double>::quiet_NaN();  // fuzzylite's default
       spec_.outputs.push_back(std::move(v));
@@ -304,11 +306,8 @@ class Reader {
     if (words.size() < 2)
       fail_value(l, "expected 'term: name Class parameters', found '" + std::string(l.value) + "'");
     Term t;
-    t.name = std::string(words[0].text);
+    t.name = fuzzylite_name(l, l.value_col, std::string(words[0].text), "term", t.label);
     t.where = at(l, l.value_col);
-    if (!is_identifier(t.name))
-      fail_value(
-          l, "invalid term name '" + t.name + "': use letters, digits and '_', not starting with a digit");
     const Word& cls = words[1];
     const std::size_t cls_col = l.value_col + cls.offset;
     const TermClass* tc = find_term_class(cls.text);
@@ -651,19 +650,52 @@ class Reader {
     return type;
   }
 
+  /// A name as fuzzylite 6.0 reads it: letters, digits, '_' and '.' (fl::Op::validName keeps
+  /// those). One that is not an identifier ("obstacle.pos", "1st") is known by the identifier
+  /// fis_name_alias gives it (obstacle_pos, _1st), with the name as written as `label`; the words
+  /// of the rules that spell it are read as that identifier.
+  std::string fuzzylite_name(const Line& l, std::size_t column, const std::string& raw, const std::string& what,
+                             std::string& label) {
+    label.clear();
+    if (is_identifier(raw)) return raw;
+    const auto allowed = [](char c) { return lex::is_letter(c) || lex::is_digit(c) || c == '.'; };
+    if (!std::all_of(raw.begin(), raw.end(), allowed))
+      fail(l, column,
+           "invalid " + what + " name '" + raw + "': fuzzylite's names are letters, digits, '_' and '.'");
+    label = raw;
+    const std::string id = fis_name_alias(raw);
+    fuzzylite_names_.emplace_back(raw, id);
+    return id;
+  }
+
+  /// The rule with each word that is a fuzzylite name other than an identifier (fuzzylite_name)
+  /// replaced by its identifier.
+  std::string rule_with_identifiers(std::string_view rule) const {
+    std::string out(rule);
+    if (fuzzylite_names_.empty()) return out;
+    const std::vector<Word> words = split_words(rule);
+    for (auto w = words.rbegin(); w != words.rend(); ++w)
+      for (const auto& [raw, id] : fuzzylite_names_)
+        if (w->text == raw) {
+          out.replace(w->offset, raw.size(), id);
+          break;
+        }
+    return out;
+  }
+
   void finish_rules() {
     for (const PendingRule& pr : rules_) {
       const Line& l = pr.line;
       RulePlacement placement;
       placement.start = at(l, l.value_col);
-      std::vector<Rule> parsed = parse_rules(l.value, placement, spec_.inputs, spec_.outputs);
+      std::vector<Rule> parsed = parse_rules(rule_with_identifiers(l.value), placement, spec_.inputs, spec_.outputs);
       if (parsed.size() != 1)
         fail(l, l.value_col,
              "expected one rule 'if ... then ...' on a 'rule:' line, found " + std::to_string(parsed.size()));
       Rule r = std::move(parsed.front());
       r.block = pr.block;
       r.where = at(l, l.value_col);
-      if (r.text.empty()) r.text = std::string(l.value);
+      r.text = std::string(l.value);
       spec_.rules.push_back(std::move(r));
       rule_lines_.push_back(l);
     }
@@ -742,6 +774,7 @@ class Reader {
   std::vector<Line> rule_lines_;  // per rule of spec_.rules
   std::vector<PendingRule> rules_;
   std::vector<Site> linears_, functions_;
+  std::vector<std::pair<std::string, std::string>> fuzzylite_names_;  ///< (as written, identifier)
 };
 
 }  // namespace
