@@ -15,7 +15,6 @@
 #include "decode.hpp"
 
 namespace fuzzy {
-
 namespace detail {
 
 // Overlong forms, surrogates and code points above U+10FFFF are not UTF-8.
@@ -48,7 +47,6 @@ std::size_t invalid_utf8(std::string_view s) noexcept {
 namespace {
 
 using detail::invalid_utf8;
-
 
 /// The upper half (bytes 0x80..0xFF) of a Windows code page as Unicode code points; 0: no character.
 using UpperHalf = std::array<std::uint16_t, 128>;

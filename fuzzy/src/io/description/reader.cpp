@@ -705,27 +705,29 @@ std::string xml_encoding(std::string_view bytes) {
   return name == "utf-8" ? std::string() : name;
 }
 
-/// A description's bytes decoded (docs/formats.md, "Encoding"), parsed and interpreted. JSON is
-/// UTF-8 (RFC 8259): unless `--encoding` names one, bytes that are not UTF-8 are an error at their
-/// line and column, not a guess.
+/// JSON is UTF-8 (RFC 8259): bytes that are not are an error at their line and column, not a guess.
+void require_utf8_json(std::string_view bytes, const std::string& file) {
+  const std::size_t bad = detail::invalid_utf8(bytes);
+  if (bad == std::string_view::npos) return;
+  const std::string_view before = bytes.substr(0, bad);
+  const std::size_t line_start = before.rfind('\n');
+  const int line = lex::to_int(static_cast<std::size_t>(std::count(before.begin(), before.end(), '\n')) + 1);
+  const int column = lex::to_int(bad - (line_start == std::string_view::npos ? 0 : line_start + 1) + 1);
+  char byte[8];
+  std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned>(static_cast<unsigned char>(bytes[bad])));
+  throw Error(std::string("byte ") + byte +
+                  " is not UTF-8: a JSON file is UTF-8 (name its encoding with --encoding to read it anyway)",
+              lex::at(file, lex::split_lines(bytes), line, column));
+}
+
+/// A description's bytes decoded (docs/formats.md, "Encoding": `--encoding`, else JSON as UTF-8,
+/// an XML declaration's code page, or the detected encoding), parsed and interpreted.
 EngineSpec read_description(std::string_view bytes, const std::string& file, Format format,
                             const ReadOptions& options) {
   std::vector<ReadingNote> notes;
-  if (format == Format::json && options.encoding.empty()) {
-    if (const std::size_t bad = detail::invalid_utf8(bytes); bad != std::string_view::npos) {
-      const std::string_view before = bytes.substr(0, bad);
-      const std::size_t line_start = before.rfind('\n');
-      const int line = lex::to_int(static_cast<std::size_t>(std::count(before.begin(), before.end(), '\n')) + 1);
-      const int column = lex::to_int(bad - (line_start == std::string_view::npos ? 0 : line_start + 1) + 1);
-      char byte[8];
-      std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned>(static_cast<unsigned char>(bytes[bad])));
-      throw Error(std::string("byte ") + byte +
-                      " is not UTF-8: a JSON file is UTF-8 (name its encoding with --encoding to read it anyway)",
-                  lex::at(file, lex::split_lines(bytes), line, column));
-    }
-  }
   std::string text;
   if (format == Format::json && options.encoding.empty()) {
+    require_utf8_json(bytes, file);
     text = std::string(bytes);
   } else if (const std::string declared = format == Format::xml && options.encoding.empty() ? xml_encoding(bytes) : "";
              !declared.empty()) {
