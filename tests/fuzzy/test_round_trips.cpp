@@ -221,6 +221,14 @@ TEST_CASE("names with spaces, dots, '*', '/', parentheses and non-ASCII letters 
   CHECK(peer->getOutputVariable(0)->getTerm(1)->getName() == "_1st");
   std::string status;
   CHECK(peer->isReady(&status));
+  // and the written FCL, with its jFuzzyLogic identifiers (min_, x_1st, RANGE_).
+  const std::unique_ptr<fl::Engine> fcl_peer(fl::FclImporter().fromString(write_fcl(fis)));
+  REQUIRE(fcl_peer->numberOfOutputVariables() == 2);
+  CHECK(fcl_peer->getInputVariable(1)->getTerm(1)->getName() == "min_");
+  CHECK(fcl_peer->getOutputVariable(0)->getTerm(1)->getName() == "x_1st");
+  CHECK(fcl_peer->getOutputVariable(1)->getName() == "RANGE_");
+  CHECK(fcl_peer->numberOfRuleBlocks() == 1);
+  CHECK(fcl_peer->getRuleBlock(0)->numberOfRules() == 4);
 #endif
 }
 
