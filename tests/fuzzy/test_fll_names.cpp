@@ -1,7 +1,6 @@
 // Names in .fll files as fuzzylite 6.0 reads them (docs/formats.md, "Names as written"): letters,
 // digits, '_' and '.' (fl::Op::validName), so "obstacle.pos" and "2nd.zone" are names there.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <memory>
 #include <string>
@@ -23,12 +22,12 @@ const std::string names_dir = std::string(FUZZYTRACK_DATA_DIR) + "/fll_names/";
 TEST_CASE("a .fll name with dots or a leading digit reads as fuzzylite reads it", "[fll][names]") {
   const std::string text = fuzzy::read_text_file(names_dir + "dotted_names.fll", "test file");
   const fuzzy::EngineSpec spec = fuzzy::read_fll(text, "dotted_names.fll");
-  CHECK(test::shown_names(spec) == std::vector<std::string>{"obstacle.pos", "Neg.Big", "2nd.zone", "speed", "low",
-                                                            "high", "turn.rate", "left.hard", "ahead",
+  CHECK(test::shown_names(spec) == std::vector<std::string>{"obstacle.pos", "Neg.Big", "2nd.zone", "speed",
+                                                            "low", "high", "turn.rate", "left.hard", "ahead",
                                                             "right.soft"});
   // Known in the rule language by fis_name_alias's identifiers, as a .fis name is.
-  CHECK(test::identifiers(spec) == std::vector<std::string>{"obstacle_pos", "Neg_Big", "_2nd_zone", "speed", "low",
-                                                            "high", "turn_rate", "left_hard", "ahead",
+  CHECK(test::identifiers(spec) == std::vector<std::string>{"obstacle_pos", "Neg_Big", "_2nd_zone", "speed",
+                                                            "low", "high", "turn_rate", "left_hard", "ahead",
                                                             "right_soft"});
   CHECK(spec.rules.size() == 3);
   CHECK(spec.rules[1].text == "if obstacle.pos is 2nd.zone then turn.rate is right.soft");
@@ -38,9 +37,10 @@ TEST_CASE("a .fll name with dots or a leading digit reads as fuzzylite reads it"
   // A character fuzzylite drops from a name is an error here, at the name.
   std::string spaced = text;
   spaced.replace(spaced.find("InputVariable: speed"), 20, "InputVariable: my speed");
-  CHECK_THROWS_WITH(fuzzy::read_fll(spaced, "spaced.fll"),
-                    Catch::Contains("invalid variable name 'my speed': fuzzylite's names are letters, digits, '_' "
-                                    "and '.'"));
+  CHECK_THROWS_WITH(
+      fuzzy::read_fll(spaced, "spaced.fll"),
+      Catch::Contains("invalid variable name 'my speed': fuzzylite's names are letters, digits, '_' "
+                      "and '.'"));
 
 #ifndef FUZZYTRACK_HAVE_FUZZYLITE
   WARN("skipped: libfuzzylite not found at configure time (apt-get install libfuzzylite-dev)");
