@@ -16,6 +16,7 @@
 #include <algorithm>
 
 #include "block_reader.hpp"
+#include "../decode.hpp"
 
 namespace fuzzy {
 namespace fcl_format {
@@ -136,27 +137,27 @@ EngineSpec choose(std::vector<ReadBlock> blocks, const std::string& name, const 
 
 }  // namespace
 
-EngineSpec read_fcl(std::string_view text, const std::string& file, const ReadOptions& options) {
-  Lexer lex(text, file);
-  Token t = lex.next();
-  if (t.kind == Token::Kind::end) lex.fail(t, "empty file: expected FUNCTION_BLOCK");
-  if (!t.is("FUNCTION_BLOCK")) {
-    lex.fail(t, "expected FUNCTION_BLOCK at the start of the file, found " + describe(t) +
-                    (t.kind == Token::Kind::word ? suggest(t.text, std::vector<std::string>{"FUNCTION_BLOCK"}) : ""));
-  }
-  std::vector<ReadBlock> blocks;
-  for (;;) {
-    blocks.push_back({BlockReader(lex, file, options.compat == "jfuzzylogic").run(t), t});
-    t = lex.next();
-    if (t.kind == Token::Kind::end) break;
+EngineSpec read_fcl(std::string_view bytes, const std::string& file, const ReadOptions& options) {
+  return detail::read_engine_text(bytes, file, options, [&](const std::string& text) {  // decode.hpp
+    Lexer lex(text, file);
+    Token t = lex.next();
+    if (t.kind == Token::Kind::end) lex.fail(t, "empty file: expected FUNCTION_BLOCK");
     if (!t.is("FUNCTION_BLOCK")) {
-      lex.fail(t, "unexpected " + describe(t) + " after END_FUNCTION_BLOCK (expected another FUNCTION_BLOCK or "
-                                                  "the end of the file)");
+      lex.fail(t, "expected FUNCTION_BLOCK at the start of the file, found " + describe(t) +
+                      (t.kind == Token::Kind::word ? suggest(t.text, std::vector<std::string>{"FUNCTION_BLOCK"}) : ""));
     }
-  }
-  EngineSpec spec = choose(std::move(blocks), options.function_block, lex, file);
-  detail::apply_semantics_pragma(text, file, spec);
-  return spec;
+    std::vector<ReadBlock> blocks;
+    for (;;) {
+      blocks.push_back({BlockReader(lex, file, options.compat == "jfuzzylogic").run(t), t});
+      t = lex.next();
+      if (t.kind == Token::Kind::end) break;
+      if (!t.is("FUNCTION_BLOCK")) {
+        lex.fail(t, "unexpected " + describe(t) + " after END_FUNCTION_BLOCK (expected another FUNCTION_BLOCK or "
+                                                    "the end of the file)");
+      }
+    }
+    return choose(std::move(blocks), options.function_block, lex, file);
+  });
 }
 
 EngineSpec read_fcl_file(const std::string& path, const ReadOptions& options) {
