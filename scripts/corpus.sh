@@ -14,6 +14,8 @@
 #                        (default: ${TMPDIR:-/tmp}/corpus-details.txt)
 #   CORPUS_JOBS=N        files run at once (default 2)
 #   CORPUS_POINTS=N      points per file (default 64)
+#   CORPUS_OCTAVE_SECONDS=S  a file whose first 8 points take Octave more than 8/N of S seconds
+#                        is compared with Octave on those 8 only (default 10)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 dir="${1:?usage: corpus.sh DIR [BUILD_DIR]}"
@@ -34,6 +36,10 @@ POINTS = int(os.environ.get("CORPUS_POINTS", "64"))
 FORMATS = ["fis", "fcl", "fll", "ini", "json", "xml"]
 TOL = 1e-9
 TMP = tempfile.mkdtemp(prefix="corpus-")
+OCTAVE_SECONDS = {}
+# Octave's evalfis is slow on large engines (minutes for an ANFIS one): a file whose first 8 points
+# take more than this share of CORPUS_OCTAVE_SECONDS is compared on those 8 points only.
+OCTAVE_BUDGET = float(os.environ.get("CORPUS_OCTAVE_SECONDS", "10"))
 
 
 def run(args, timeout=60):
@@ -124,20 +130,33 @@ def compare_peer(ours, theirs):
 
 
 def octave_eval(jobs):
-    """jobs: [(fis, points.csv, out.csv)]; Octave's readfis + evalfis, one process for all."""
+    """jobs: [(fis, points.csv, out.csv)]; Octave's readfis + evalfis, CORPUS_JOBS processes."""
     if not jobs or shutil.which("octave-cli") is None:
         return {}
-    script = os.path.join(TMP, "octave_corpus.m")
+    chunks = [jobs[i::JOBS] for i in range(JOBS)]
+    with concurrent.futures.ThreadPoolExecutor(JOBS) as pool:
+        list(pool.map(octave_run, range(JOBS), chunks))
+    return octave_results(jobs)
+
+
+def octave_run(index, jobs):
+    script = os.path.join(TMP, "octave_corpus_%d.m" % index)
     with open(script, "w") as m:
-        m.write("pkg load fuzzy-logic-toolkit\n")
+        m.write("pkg load fuzzy-logic-toolkit\nOCTAVE_BUDGET = %g;\n" % OCTAVE_BUDGET)
         for fis, pts, out in jobs:
             q = lambda s: "'" + s.replace("'", "''") + "'"
-            m.write("try\n  fis = readfis(%s);\n  x = dlmread(%s, ',', 1, 0);\n"
-                    "  y = evalfis(x, fis);\n  f = fopen(%s, 'w');\n"
+            m.write("tic;\ntry\n  fis = readfis(%s);\n  x = dlmread(%s, ',', 1, 0);\n"
+                    "  y = evalfis(x(1:8, :), fis);\n"
+                    "  if toc < OCTAVE_BUDGET * 8 / rows(x)\n    y = [y; evalfis(x(9:end, :), fis)];\n  end\n"
+                    "  f = fopen(%s, 'w');\n"
                     "  for i = 1:rows(y)\n    s = sprintf('%%.17g,', y(i, :)); fprintf(f, '%%s\\n', s(1:end-1));\n  end\n"
                     "  fclose(f);\ncatch err\n  f = fopen(%s, 'w'); fprintf(f, 'error: %%s\\n', err.message); fclose(f);\nend\n"
-                    % (q(fis), q(pts), q(out), q(out + ".err")))
+                    "f = fopen(%s, 'w'); fprintf(f, '%%.1f', toc); fclose(f);\n"
+                    % (q(fis), q(pts), q(out), q(out + ".err"), q(out + ".seconds")))
     run(["octave-cli", "--quiet", "--no-gui", script], timeout=1800)
+
+
+def octave_results(jobs):
     result = {}
     for fis, pts, out in jobs:
         if os.path.exists(out):
@@ -148,6 +167,9 @@ def octave_eval(jobs):
                 result[fis] = ("error", f.read().strip().replace("\n", " "))
         else:
             result[fis] = ("error", "octave wrote nothing")
+        if os.path.exists(out + ".seconds"):
+            with open(out + ".seconds") as f:
+                OCTAVE_SECONDS[fis] = float(f.read() or 0)
     return result
 
 
@@ -254,7 +276,15 @@ def compare_with(r, name, status, peer, path, pts, n):
     if rc != 0:
         r["details"].append("--compat %s eval fails: %s" % (compat, first_error(err)))
         return "OURS FAILS"
-    worst, where = compare_peer(outputs(ours, n), peer)
+    ours = outputs(ours, n)
+    if name == "Octave" and 0 < len(peer) < len(ours):
+        r["details"].append("Octave compared on the first %d points only (its time budget)" % len(peer))
+        ours = ours[:len(peer)]
+    if all(math.isnan(float(v)) for row in peer for v in row) and \
+            not all(math.isnan(float(v)) for row in ours for v in row):
+        r["details"].append("%s gives NaN at every point: it did not evaluate the file" % name)
+        return "n/a"
+    worst, where = compare_peer(ours, peer)
     if worst is not None and worst > 0 and name == "Octave" and "defuzzifier bisector" in r["summary"]:
         # The toolkit's bisector returns a sample index, not a position (docs/defuzzification.md).
         r["details"].append("Octave differs by design (its bisector is a sample index): " + where)
@@ -281,6 +311,8 @@ for r in results:
     if path in octave:
         status, peer = octave[path]
         r["peers"]["Octave"] = compare_with(r, "Octave", status, peer, path, r["points"], len(r["inputs"]))
+        if OCTAVE_SECONDS.get(path, 0) >= 10:
+            r["details"].append("Octave took %.0f s" % OCTAVE_SECONDS[path])
 
 width = max([len(r["file"]) for r in results] + [4])
 print("%-*s  %-4s  %-5s  %-22s  %5s  %-20s  %s" % (width, "file", "fmt", "loads", "dialect", "notes",
