@@ -4,10 +4,10 @@
 # (docs/corpus.md). For each file: `fuzzy check` (does it load, which dialect, how many reading
 # notes), `fuzzy eval` on 64 seeded points inside the input ranges, `fuzzy convert` to every other
 # format and back (each converted file and each file converted back evaluated on the same points
-# and compared bit for bit with the original, or the refusal recorded), and the peer of the home
-# format: Octave's readfis/evalfis for .fis (against `--compat octave`), the fuzzylite 6.0 binary
-# for .fll (against `--compat fuzzylite`), agreeing within 1e-9 x max(1, |y|) where the peer loads
-# the file. Not part of ctest: the files are not in the repository.
+# and compared bit for bit with the original, or the refusal recorded), and the peers: Octave's
+# readfis/evalfis for .fis (against `--compat octave`) and the fuzzylite 6.0 binary, which imports
+# .fll, .fis and .fcl (against `--compat fuzzylite`), agreeing within 1e-9 x max(1, |y|) where the
+# peer loads the file. Not part of ctest: the files are not in the repository.
 #
 # Usage: bash scripts/corpus.sh DIR [BUILD_DIR]
 #   CORPUS_DETAILS=FILE  where the messages (errors, refusals, differences) go, one line each
@@ -26,7 +26,7 @@ fuzzy="$build/apps/fuzzy"
 export CORPUS_FUZZY="$fuzzy" CORPUS_DIR="$dir"
 export CORPUS_DETAILS="${CORPUS_DETAILS:-${TMPDIR:-/tmp}/corpus-details.txt}"
 exec /usr/bin/python3 - <<'PY'
-import concurrent.futures, hashlib, json, math, os, random, re, shutil, subprocess, sys, tempfile, time
+import concurrent.futures, hashlib, json, math, os, random, re, shutil, subprocess, tempfile, time
 
 FUZZY = os.environ["CORPUS_FUZZY"]
 DIR = os.environ["CORPUS_DIR"]
