@@ -4,13 +4,16 @@
 /// (docs/reliability.md): the status is nan_input exactly when an input is NaN, out_of_range exactly
 /// when out_of_range = error and an input is outside its range; then every output is NaN.
 /// Otherwise each output is inside its range or equals the output's default (NaN only when the
-/// default is NaN), except weighted_sum, which is a sum of rule degrees times values, and finite.
+/// default is NaN), except the weighted outputs, which are not bounded by the range and are NaN only
+/// where the default is or a linear term's value is not finite.
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <optional>
 #include <span>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "fuzzy/engine.hpp"
@@ -94,6 +97,23 @@ std::vector<fuzzy::Hedge> random_hedges(Bytes& in, bool allow_any) {
     else x = fuzzy::Hedge(static_cast<fuzzy::Hedge::Kind>(k));
   }
   return h;
+}
+
+/// Whether a linear term of `v` is not finite at the inputs (as the engine sees them: clamped
+/// under out_of_range = clamp).
+bool linear_overflows(const fuzzy::EngineSpec& spec, const fuzzy::OutputVariable& v, std::span<const double> x) {
+  for (const fuzzy::Term& t : v.terms) {
+    const auto* lin = std::get_if<fuzzy::Linear>(&t.mf);
+    if (lin == nullptr) continue;
+    double acc = lin->coefficients.size() > x.size() ? lin->coefficients[x.size()] : 0.0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const fuzzy::InputVariable& in = spec.inputs[i];
+      const double xi = spec.out_of_range == fuzzy::OutOfRange::clamp ? std::clamp(x[i], in.min, in.max) : x[i];
+      acc += lin->coefficients[i] * xi;
+    }
+    if (!std::isfinite(acc)) return true;
+  }
+  return false;
 }
 
 }  // namespace
@@ -187,8 +207,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           v.defuzzifier == fuzzy::Defuzzifier::weighted_average) {
         // Takagi-Sugeno values are not bounded by the output's range (a linear term c·x, a
         // constant outside it: fuzzylite and MATLAB return them as they are); only never NaN,
-        // unless the default is (huge random coefficients may overflow to ±inf, which IEEE gives).
-        FUZZ_CHECK(is_default || !std::isnan(y[o]));
+        // unless the default is, or a linear term's value is not finite (huge coefficients or an
+        // infinite input under extrapolate: ±inf, and inf − inf in the average is NaN, as IEEE gives).
+        FUZZ_CHECK(is_default || !std::isnan(y[o]) || linear_overflows(spec, v, x));
       } else {
         FUZZ_CHECK(is_default || (y[o] >= v.min && y[o] <= v.max));
       }
