@@ -423,7 +423,8 @@ static int run(int argc, char** argv) {  // main without its last catch
   for (CLI::App* sub : {eval, check, explain, surface, convert, compile}) {
     sub->set_version_flag("--version", version);
     sub->add_option("--encoding", file_encoding,
-                    "character encoding of the engine file: utf-8, windows-1250, windows-1252 or windows-1254 "
+                    "character encoding of the engine file: utf-8, windows-1250, windows-1252, windows-1254 or "
+                    "windows-1251 "
                     "(default: detected)")
         ->check(CLI::Validator(
             [](std::string& name) -> std::string {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "fuzzy/fuzzy.hpp"
+#include "fuzzy/io/encoding.hpp"
 #include "spec_names.hpp"
 
 namespace {
@@ -30,6 +31,7 @@ const std::vector<Page> pages = {
     {"names_cp1250", "windows-1250", {"Obsługa", "słaba", "dobra", "Napiwek", "mały", "duży"}},
     {"names_cp1252", "windows-1252", {"Qualité", "médiocre", "élevée", "Résultat", "faible", "énorme"}},
     {"names_cp1254", "windows-1254", {"Sıcaklık", "Düşük", "Yüksek", "Hız", "yavaş", "hızlı"}},
+    {"names_cp1251", "windows-1251", {"Скорость", "низкая", "высокая", "Тяга", "малая", "большая"}},
 };
 
 }  // namespace
@@ -53,7 +55,7 @@ TEST_CASE("every format detects a Windows code page and decodes the names to UTF
       ++files;
     }
   }
-  CHECK(files == 12);
+  CHECK(files == 16);
 }
 
 TEST_CASE("a named encoding (--encoding) overrides the detection on every format", "[encoding]") {
@@ -69,6 +71,17 @@ TEST_CASE("a named encoding (--encoding) overrides the detection on every format
     CHECK(forced.inputs[0].display_name() == "Obs³uga");
     CHECK_FALSE(has_note(forced, "read as"));
     CHECK_THROWS_WITH(fuzzy::read_any_engine(path, utf8), Catch::Contains("not valid UTF-8"));
+  }
+  // The Russian file named as Cyrillic, and the Polish one read as Cyrillic (ł, 0xB3, is і).
+  fuzzy::ReadOptions cyrillic;
+  cyrillic.encoding = "windows-1251";
+  for (const char* ext : {".fll", ".fcl", ".ini", ".xml"}) {
+    INFO(ext);
+    const fuzzy::EngineSpec russian = fuzzy::read_any_engine(data_dir + "encodings/names_cp1251" + ext, cyrillic);
+    CHECK(shown_names(russian) == pages.back().names);
+    CHECK_FALSE(has_note(russian, "read as"));
+    CHECK(fuzzy::read_any_engine(data_dir + "encodings/names_cp1250" + ext, cyrillic).inputs[0].display_name() ==
+          "Obsіuga");
   }
   fuzzy::ReadOptions unknown;
   unknown.encoding = "latin9";
@@ -154,4 +167,22 @@ TEST_CASE("the rule file a description names is decoded the same way", "[encodin
   utf8.encoding = "utf-8";
   CHECK_THROWS_WITH(fuzzy::read_any_engine(data_dir + "encodings/rules_cp1250.ini", utf8),
                     Catch::Contains("not valid UTF-8"));
+}
+
+TEST_CASE("Cyrillic text in windows-1251 is told from the Latin pages by its words", "[encoding]") {
+  // Every byte from 0xC0 up is a letter on 1250, 1252, 1254 and 1251 alike (docs/formats-fis.md,
+  // "Encoding"): Низко is Íčçęî on 1250, which scores 10 against 1251's 15.
+  const fuzzy::Decoded low = fuzzy::decode_text("MF1='\xCD\xE8\xE7\xEA\xEE'", "");
+  CHECK(low.encoding == "windows-1251");
+  CHECK(low.text == "MF1='Низко'");
+  CHECK(fuzzy::decode_text("\xC7\xE0\xE2\xE8\xF1\xE0\xED\xE8\xE5 \xE8 \xC2\xFB\xF1\xEE\xEA\xEE", "").text ==
+        "Зависание и Высоко");
+  // Accented letters between ASCII ones are Latin text: the same bytes, in words, stay on their page.
+  CHECK(fuzzy::decode_text("Obs\xB3uga dobra", "").encoding == "windows-1250");
+  CHECK(fuzzy::decode_text("r\xE9sultat \xE9lev\xE9", "").encoding == "windows-1252");
+  CHECK(fuzzy::decode_text("S\xFD" "cakl\xFD" "k", "").encoding == "windows-1254");
+  // 0x98 has no character on 1251; named, it decodes as the table says.
+  CHECK(fuzzy::decode_text("\xB8\xA8\xB3\xB2\xBF\xAF\xBA\xAA\xB4\xA5", "cp1251").text == "ёЁіІїЇєЄґҐ");
+  CHECK_THROWS_WITH(fuzzy::decode_text("\x98", "windows-1251"), Catch::Contains("byte 0x98 has no character in windows-1251"));
+  CHECK(fuzzy::canonical_encoding("CP1251") == "windows-1251");
 }

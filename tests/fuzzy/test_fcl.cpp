@@ -1141,8 +1141,6 @@ TEST_CASE("fcl: malformed inputs name the line and column", "[fcl]") {
       {replaced(g, "  RANGE := (0 .. 1);\n", "  RANGE := (0 .. 1); TERM a := 1; RANGE := (0 .. 2);\n"), 9, 35,
        "duplicate RANGE in input 'x' (first at line 9)"},
       {replaced(g, "ACCU : MAX;", "ACCU : MAX TERM"), 18, 14, "expected ';' after ACCU, found 'TERM'"},
-      {replaced(g, "  RULE 2 :", "  RULE 1 :"), 25, 8,
-       "duplicate rule number 1 in RULEBLOCK 'rules' (first at line 24)"},
       {replaced(g, "FUZZIFY x\n", "DEFUZZIFY x\n"), 8, 11,
        "x is declared in VAR_INPUT (line 3): use FUZZIFY"},
       {replaced(g, "  x : REAL;", "  x : BOOL;"), 3, 7, "unsupported type 'BOOL' (fuzzy variables are REAL)"},

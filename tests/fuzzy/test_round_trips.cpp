@@ -232,6 +232,39 @@ TEST_CASE("names with spaces, dots, '*', '/', parentheses and non-ASCII letters 
 #endif
 }
 
+TEST_CASE("names that differ only in non-ASCII letters keep distinct identifiers through every format",
+          "[roundtrip][names]") {
+  // names_nonascii.fis (also converted by the first test): every name's alias is '_' before
+  // numbering; each reader numbers the collisions (_, __2, __3) the same way, so a term is never
+  // taken for another ("duplicate term '_'") and every format reads the rules back.
+  const fs::path data = FUZZYTRACK_DATA_DIR;
+  const EngineSpec fis = read_fis_file((data / "roundtrip" / "names_nonascii.fis").string());
+  const std::vector<std::string> expected = {"Высота", "Низко",  "Высоко",  "Скорость", "Низко",
+                                             "Высоко", "Тяга",   "Малая",   "Средняя",  "Большая"};
+  REQUIRE(shown_names(fis) == expected);
+  const std::vector<std::string> ids = {"_", "_", "__2", "__2", "_", "__2", "__3", "_", "__2", "__3"};
+  CHECK(identifiers(fis) == ids);
+  const std::vector<double> results = outputs_at_seeded_points(fis, "names_nonascii");
+  for (const Codec& c : codecs()) {
+    INFO(c.name);
+    const EngineSpec via = c.read(c.write(fis));
+    CHECK(shown_names(via) == expected);
+    CHECK(identifiers(via) == ids);
+    CHECK(via.notes.empty());
+    CHECK(same_bits(outputs_at_seeded_points(via, "names_nonascii"), results));
+    const EngineSpec back = read_fis(write_fis(via), "back.fis");
+    CHECK(shown_names(back) == expected);
+    CHECK(same_bits(outputs_at_seeded_points(back, "names_nonascii"), results));
+  }
+  // Two different names as written are never one element: a term named twice is still refused.
+  std::string twice = write_ini(fis);
+  const std::size_t at = twice.find("term 'Высоко'");
+  REQUIRE(at != std::string::npos);
+  twice.replace(at, std::string("term 'Высоко'").size(), "term 'Низко'");
+  CHECK_THROWS_WITH(read_ini(twice, "twice.ini"),
+                    Catch::Contains("duplicate term 'Низко'"));
+}
+
 TEST_CASE("a .fll or .fcl file edited after conversion still loads: stale names are ignored with a note",
           "[roundtrip][names]") {
   const fs::path data = FUZZYTRACK_DATA_DIR;

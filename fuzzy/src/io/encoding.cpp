@@ -84,6 +84,17 @@ constexpr UpperHalf cp1254 = {
     0x011F, 0x00F1, 0x00F2, 0x00F3, 0x00F4, 0x00F5, 0x00F6, 0x00F7, 0x00F8, 0x00F9, 0x00FA, 0x00FB, 0x00FC, 0x0131, 0x015F, 0x00FF,
 };
 
+constexpr UpperHalf cp1251 = {
+    0x0402, 0x0403, 0x201A, 0x0453, 0x201E, 0x2026, 0x2020, 0x2021, 0x20AC, 0x2030, 0x0409, 0x2039, 0x040A, 0x040C, 0x040B, 0x040F,
+    0x0452, 0x2018, 0x2019, 0x201C, 0x201D, 0x2022, 0x2013, 0x2014, 0x0000, 0x2122, 0x0459, 0x203A, 0x045A, 0x045C, 0x045B, 0x045F,
+    0x00A0, 0x040E, 0x045E, 0x0408, 0x00A4, 0x0490, 0x00A6, 0x00A7, 0x0401, 0x00A9, 0x0404, 0x00AB, 0x00AC, 0x00AD, 0x00AE, 0x0407,
+    0x00B0, 0x00B1, 0x0406, 0x0456, 0x0491, 0x00B5, 0x00B6, 0x00B7, 0x0451, 0x2116, 0x0454, 0x00BB, 0x0458, 0x0405, 0x0455, 0x0457,
+    0x0410, 0x0411, 0x0412, 0x0413, 0x0414, 0x0415, 0x0416, 0x0417, 0x0418, 0x0419, 0x041A, 0x041B, 0x041C, 0x041D, 0x041E, 0x041F,
+    0x0420, 0x0421, 0x0422, 0x0423, 0x0424, 0x0425, 0x0426, 0x0427, 0x0428, 0x0429, 0x042A, 0x042B, 0x042C, 0x042D, 0x042E, 0x042F,
+    0x0430, 0x0431, 0x0432, 0x0433, 0x0434, 0x0435, 0x0436, 0x0437, 0x0438, 0x0439, 0x043A, 0x043B, 0x043C, 0x043D, 0x043E, 0x043F,
+    0x0440, 0x0441, 0x0442, 0x0443, 0x0444, 0x0445, 0x0446, 0x0447, 0x0448, 0x0449, 0x044A, 0x044B, 0x044C, 0x044D, 0x044E, 0x044F,
+};
+
 /// A code page with the letters its languages use most: `typical` letters score 3 (they are what
 /// tells the page apart), `common` ones 2 (docs/formats-fis.md, "Encoding").
 struct CodePage {
@@ -91,35 +102,57 @@ struct CodePage {
   const UpperHalf* table;
   std::u16string_view typical;
   std::u16string_view common;
+  bool cyrillic = false;  ///< its letters are scored by the words they make (score)
 };
 
 // Western (windows-1252): French, German, Spanish, Portuguese, Italian, Scandinavian letters.
 // Central European (windows-1250): Polish, Czech, Slovak, Hungarian, Slovene, Croatian, Romanian.
 // Turkish (windows-1254): the dotless i, the dotted capital I, s and g with cedilla and breve.
+// Cyrillic (windows-1251): Russian letters, then Ukrainian and Belarusian ones.
 constexpr CodePage pages[] = {
     {"windows-1252", &cp1252, u"", u"àáâãäåæçèéêëìíîïñòóôõöøùúûüÿßœÀÁÂÃÄÅÆÇÈÉÊËÌÍÎÏÑÒÓÔÕÖØÙÚÛÜŒ"},
     {"windows-1250", &cp1250, u"ąćęłńśźżčďěňřťůőűăĄĆĘŁŃŚŹŻČĎĚŇŘŤŮŐŰĂľĺŕĽĹŔ", u"áäéíóôöúüýšžÁÄÉÍÓÔÖÚÜÝŠŽ"},
     {"windows-1254", &cp1254, u"ıİşŞğĞ", u"çÇöÖüÜâÂîÎûÛ"},
+    {"windows-1251", &cp1251,
+     u"абвгдеёжзийклмнопрстуфхцчшщъыьэюяАБВГДЕЁЖЗИЙКЛМНОПРСТУФХЦЧШЩЪЫЬЭЮЯ", u"іїєґўІЇЄҐЎ", true},
 };
 
 bool is_letter(std::uint16_t c) noexcept {
-  return (c >= 0xC0 && c <= 0x24F && c != 0xD7 && c != 0xF7) || c == 0x192;
+  return (c >= 0xC0 && c <= 0x24F && c != 0xD7 && c != 0xF7) || c == 0x192 || (c >= 0x400 && c <= 0x4FF);
 }
+
+bool is_ascii_letter(unsigned char b) noexcept { return (b >= 'A' && b <= 'Z') || (b >= 'a' && b <= 'z'); }
 
 /// How well `bytes` read as text of the page's languages: per byte above 0x7F, 3 for a typical
 /// letter, 2 for a common one, 1 for another letter, -1 for a symbol; -1 overall when a byte has
-/// no character on the page.
+/// no character on the page. On a Cyrillic page every byte above 0x7F is a letter of other pages
+/// too, so the words decide: a letter next to an ASCII letter scores -1 (a word of Cyrillic text
+/// does not mix scripts, where Latin text puts its accented letters between ASCII ones) and a
+/// lone one 1 (as likely a Latin page's single-letter word, e.g. French "à").
 long score(std::string_view bytes, const CodePage& page) {
   long total = 0;
-  for (const char ch : bytes) {
-    const auto b = static_cast<unsigned char>(ch);
+  for (std::size_t i = 0; i < bytes.size(); ++i) {
+    const auto b = static_cast<unsigned char>(bytes[i]);
     if (b < 0x80) continue;
     const std::uint16_t c = (*page.table)[b - 0x80];
     if (c == 0) return -1;
     const char16_t u = static_cast<char16_t>(c);
+    const bool letter = is_letter(c);
+    if (page.cyrillic && letter) {
+      const auto prev = static_cast<unsigned char>(i > 0 ? bytes[i - 1] : '\0');
+      const auto next = static_cast<unsigned char>(i + 1 < bytes.size() ? bytes[i + 1] : '\0');
+      if (is_ascii_letter(prev) || is_ascii_letter(next)) {
+        total -= 1;
+        continue;
+      }
+      if (prev < 0x80 && next < 0x80) {
+        total += 1;
+        continue;
+      }
+    }
     if (page.typical.find(u) != std::u16string_view::npos) total += 3;
     else if (page.common.find(u) != std::u16string_view::npos) total += 2;
-    else if (is_letter(c)) total += 1;
+    else if (letter) total += 1;
     else total -= 1;
   }
   return total + static_cast<long>(bytes.size());  // keeps every decodable page >= 0
@@ -221,7 +254,7 @@ Decoded decode_text(std::string_view bytes, const std::string& encoding) {
     if (best < 0)
       throw Error("the text is neither UTF-8 (byte " + hex(static_cast<unsigned char>(body[bad])) + " at offset " +
                   std::to_string(bad + (bytes.size() - body.size())) +
-                  ") nor windows-1250, -1252 or -1254 (name the encoding with --encoding)");
+                  ") nor windows-1250, -1252, -1254 or -1251 (name the encoding with --encoding)");
   }
   for (const CodePage& p : pages) {
     if (p.name == name) {

@@ -15,6 +15,17 @@
 #include "semantics_pragma.hpp"
 
 namespace fuzzy::detail {
+
+std::string distinct_alias(const std::string& name, const std::vector<std::string>& taken) {
+  const std::string id = fis_name_alias(name);
+  const auto free = [&taken](const std::string& c) { return std::find(taken.begin(), taken.end(), c) == taken.end(); };
+  if (free(id)) return id;
+  for (int k = 2;; ++k) {
+    std::string candidate = id + "_" + std::to_string(k);
+    if (free(candidate)) return candidate;
+  }
+}
+
 namespace {
 
 constexpr std::string_view tag = "fuzzytrack:";
@@ -103,12 +114,15 @@ class Labeller {
   }
 
   /// Gives `x` its name as written, and the identifier the other readers give that name
-  /// (fis_name_alias: `gauss` for the `gauss_` an FCL file needed, `_1st` for `1st`) when it is
-  /// `free`; otherwise it keeps the file's identifier.
+  /// (distinct_alias: `gauss` for the `gauss_` an FCL file needed, `_1st` for `1st`, `__2` for the
+  /// second of two names whose alias is `_`): the first of fis_name_alias's spelling, then it
+  /// numbered _2, _3, ..., that is `free` or already x's.
   template <class Item, class Free>
   void rename(Item& x, const std::string& label, Free free) {
-    const std::string id = fis_name_alias(label);
-    if (id != x.name && free(id)) x.name = id;
+    const std::string alias = fis_name_alias(label);
+    std::string id = alias;
+    for (int k = 2; id != x.name && !free(id); ++k) id = alias + "_" + std::to_string(k);
+    x.name = id;
     x.label = label == x.name ? std::string() : label;
     applied_ = true;
   }

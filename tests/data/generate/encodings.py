@@ -1,5 +1,5 @@
 """Writes tests/data/encodings/*: one small engine per format (.fll, .fcl, .ini, .xml) and per
-Windows code page (1250 Polish, 1252 French, 1254 Turkish), saved in that code page, whose names
+Windows code page (1250 Polish, 1252 French, 1254 Turkish, 1251 Russian), saved in that code page, whose names
 are non-ASCII letters; names_cp1252.json, a JSON file that is not UTF-8 (JSON is UTF-8 by
 definition: its reader refuses it unless --encoding names the encoding); and rules_cp1250.ini, a
 UTF-8 description whose rule file rules_cp1250.rules is in windows-1250.
@@ -22,16 +22,30 @@ PAGES = {
     "cp1250": ["Obsługa", "słaba", "dobra", "Napiwek", "mały", "duży"],
     "cp1252": ["Qualité", "médiocre", "élevée", "Résultat", "faible", "énorme"],
     "cp1254": ["Sıcaklık", "Düşük", "Yüksek", "Hız", "yavaş", "hızlı"],
+    "cp1251": ["Скорость", "низкая", "высокая", "Тяга", "малая", "большая"],
 }
 
 
-def ident(name):
+def ident(name, taken=()):
     out = re.sub(r"[^A-Za-z0-9_]+", "_", name)
-    return out if not out[0].isdigit() else "_" + out
+    out = out if not out[0].isdigit() else "_" + out
+    k, candidate = 2, out
+    while candidate in taken:  # distinct, as the readers number them (written_names.hpp)
+        candidate, k = f"{out}_{k}", k + 1
+    return candidate
+
+
+def idents(n):
+    """The identifiers of the two variables and of the terms of each, distinct within each."""
+    i = [ident(x) for x in n]
+    i[2] = ident(n[2], [i[1]])
+    i[3] = ident(n[3], [i[0]])
+    i[5] = ident(n[5], [i[4]])
+    return i
 
 
 def fll(n):
-    i = [ident(x) for x in n]
+    i = idents(n)
     names = " ".join(
         [f"{i[0]}='{n[0]}'", f"{i[0]}.{i[1]}='{n[1]}'", f"{i[0]}.{i[2]}='{n[2]}'",
          f"{i[3]}='{n[3]}'", f"{i[3]}.{i[4]}='{n[4]}'", f"{i[3]}.{i[5]}='{n[5]}'"])
@@ -66,7 +80,7 @@ RuleBlock: rules
 
 
 def fcl(n):
-    i = [ident(x) for x in n]
+    i = idents(n)
     names = " ".join(
         [f"{i[0]}='{n[0]}'", f"{i[0]}.{i[1]}='{n[1]}'", f"{i[0]}.{i[2]}='{n[2]}'",
          f"{i[3]}='{n[3]}'", f"{i[3]}.{i[4]}='{n[4]}'", f"{i[3]}.{i[5]}='{n[5]}'"])

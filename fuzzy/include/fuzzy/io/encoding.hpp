@@ -13,7 +13,7 @@ namespace fuzzy {
 
 struct Decoded {
   std::string text;      ///< UTF-8, without a byte order mark
-  std::string encoding;  ///< "utf-8", "windows-1250", "windows-1252" or "windows-1254"
+  std::string encoding;  ///< "utf-8", "windows-1250", "windows-1252", "windows-1254" or "windows-1251"
   bool detected = true;  ///< false when the caller named the encoding
 };
 
@@ -21,8 +21,8 @@ struct Decoded {
 std::vector<std::string> known_encodings();
 
 /// `bytes` decoded to UTF-8. `encoding` "" detects: valid UTF-8 (with or without a byte order mark)
-/// is UTF-8; otherwise the Windows code page among 1250, 1252 and 1254 whose reading of the bytes
-/// scores best as letters of its languages (ties: 1252, then 1250, then 1254). A named encoding
+/// is UTF-8; otherwise the Windows code page among 1250, 1252, 1254 and 1251 whose reading of the
+/// bytes scores best as letters of its languages (ties: 1252, then 1250, 1254, 1251). A named encoding
 /// ("utf-8", "windows-1250", "cp1250", "1250", ... in any case) is used as it is. A UTF-8 byte
 /// order mark at the start is dropped whatever the encoding.
 /// @throws fuzzy::Error "unknown encoding 'X' (known: ...)"; "the text is not valid UTF-8 ..."

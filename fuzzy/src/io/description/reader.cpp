@@ -262,7 +262,8 @@ class Interpreter {
       throw error(sec, Part::key, 0, "section [" + kind + "] needs one variable name, as in [" + kind + " NAME]");
     }
     std::string label;
-    const std::string name = written_name(std::string(trim(std::string_view(sec.key).substr(words[1].offset))), label);
+    const std::string name =
+        written_name(std::string(trim(std::string_view(sec.key).substr(words[1].offset))), label, variable_ids_);
     if (label.empty() && words.size() != 2) {
       throw error(sec, Part::name, 0, "section [" + kind + "] needs one variable name, as in [" + kind + " NAME]");
     }
@@ -272,10 +273,12 @@ class Interpreter {
           "variable name '" + name + "' is not an identifier (a letter or '_', then letters, digits or '_'; "
           "quote any other name: [" + kind + " 'far left'])");
     }
-    if (const auto it = variables_.find(name); it != variables_.end()) {
-      throw error(sec, Part::name, 0, "variable '" + name + "' is already defined" + first_on(it->second));
+    const std::string as_written = label.empty() ? name : label;
+    if (const auto it = variables_.find(as_written); it != variables_.end()) {
+      throw error(sec, Part::name, 0, "variable '" + as_written + "' is already defined" + first_on(it->second));
     }
-    variables_.emplace(name, sec);
+    variables_.emplace(as_written, sec);
+    variable_ids_.push_back(name);
     if (kind == "input") {
       InputVariable v;
       read_variable(sec, name, v, false);
@@ -317,17 +320,17 @@ class Interpreter {
   }
 
   /// A variable's or term's name from a key: a quoted name ('far left', "it's") is the name as
-  /// written, returned as its identifier (fis_name_alias) with `label` set to it when they differ;
-  /// anything else is returned as it is, with `label` empty.
-  static std::string written_name(const std::string& text, std::string& label) {
+  /// written, returned as its identifier (distinct_alias, distinct from `taken`) with `label` set
+  /// to it when they differ; anything else is returned as it is, with `label` empty.
+  static std::string written_name(const std::string& text, std::string& label, const std::vector<std::string>& taken) {
     label.clear();
     if (text.size() < 3 || (text.front() != '\'' && text.front() != '"') || text.back() != text.front() ||
         text.find(text.front(), 1) != text.size() - 1)
       return text;
     const std::string as_written = text.substr(1, text.size() - 2);
-    std::string id = fis_name_alias(as_written);
-    if (id != as_written) label = as_written;
-    return id;
+    if (fis_name_alias(as_written) == as_written) return as_written;
+    label = as_written;
+    return detail::distinct_alias(as_written, taken);
   }
 
   void read_engine(const Node& sec) {
@@ -460,7 +463,8 @@ class Interpreter {
     v.name = name;
     v.where = where(sec, Part::name);
     std::map<std::string, Node> seen;
-    std::map<std::string, Node> terms;
+    std::map<std::string, Node> terms;  ///< by name as written
+    std::vector<std::string> term_ids;
     bool have_range = false;
     for (const auto& [key, value] : *sec.tree) {
       const Node n{&value, key, sec.path + "." + key};
@@ -468,17 +472,23 @@ class Interpreter {
       const std::string k = key_name(n, output ? output_keys : input_keys, sec.key, &term);
       if (k == "term") {
         std::string label;
-        term = written_name(term, label);
+        term = written_name(term, label, term_ids);
         if (label.empty() && !is_identifier(term)) {
           throw error(
               n, Part::name, 0,
               "term name '" + term + "' is not an identifier (a letter or '_', then letters, digits or '_')");
         }
-        if (const auto it = terms.find(term); it != terms.end()) {
+        const std::string as_written = label.empty() ? term : label;
+        if (const auto it = terms.find(as_written); it != terms.end()) {
           throw error(n, Part::name, 0,
-                      "duplicate term '" + term + "' in " + kind + " '" + name + "'" + first_on(it->second));
+                      "duplicate term '" + as_written + "' in " + kind + " '" + name + "'" + first_on(it->second));
         }
-        terms.emplace(term, n);
+        if (std::find(term_ids.begin(), term_ids.end(), term) != term_ids.end()) {
+          throw error(n, Part::name, 0,
+                      "term '" + term + "' in " + kind + " '" + name + "' is the identifier of a term named before it");
+        }
+        terms.emplace(as_written, n);
+        term_ids.push_back(term);
         v.terms.push_back(read_term(n, term, kind + " '" + name + "'"));
         v.terms.back().label = label;
         continue;
@@ -682,7 +692,8 @@ class Interpreter {
   std::optional<Node> engine_;
   std::optional<Node> first_block_;
   std::vector<Node> engine_rule_keys_;  ///< `rules` and `rule` keys of [engine]
-  std::map<std::string, Node> variables_;
+  std::map<std::string, Node> variables_;  ///< by name as written
+  std::vector<std::string> variable_ids_;
   std::vector<RuleFileRef> rule_files_;
   std::vector<InlineRule> inline_rules_;
   std::vector<LinearTerm> linear_terms_;

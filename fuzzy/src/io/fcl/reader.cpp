@@ -25,7 +25,14 @@ EngineSpec BlockReader::run(const Token& start) {
   Token t = start;
   {
     const auto [raw, where] = lex_.raw_to_end_of_statement();
-    spec_.name = raw.empty() ? std::filesystem::path(file_).stem().string() : std::string(raw);
+    spec_.name = std::string(raw);
+    // The name may stand on a later line (jFuzzyLogic's `FUNCTION_BLOCK (ID)? (declaration)*`):
+    // a word that does not start a block.
+    if (const Token n = lex_.peek(); raw.empty() && n.kind == Token::Kind::word && !is_block_keyword(n)) {
+      lex_.next();
+      spec_.name = std::string(n.text);
+    }
+    if (spec_.name.empty()) spec_.name = std::filesystem::path(file_).stem().string();
     if (spec_.name.empty()) spec_.name = "engine";
     optional_semicolon();
   }

@@ -60,9 +60,12 @@ void BlockReader::read_ruleblock(const Token& opener) {
       if (num.kind != Token::Kind::number || ec != std::errc() ||
           ptr != num.text.data() + num.text.size() || n < 0)
         lex_.fail(num, "expected the rule's number after RULE, found " + describe(num));
-      if (const auto it = numbers.find(n); it != numbers.end() && spec_.dialect.empty() && !compat_)
-        lex_.fail(num,
-                  "duplicate rule number " + std::to_string(n) + " in " + where + first_at(it->second));
+      if (const auto it = numbers.find(n); it != numbers.end()) {
+        // jFuzzyLogic keeps a block's rules in a list (RuleBlock.rules) and evaluates every one.
+        spec_.notes.push_back({"duplicate rule number " + std::to_string(n) + " in " + where + first_at(it->second) +
+                                   ": both rules are read, as jFuzzyLogic reads them",
+                               lex_.at(num)});
+      }
       numbers.emplace(n, num);
       expect_symbol(":", "after the rule's number");
       read_rule(t, index);

@@ -49,6 +49,15 @@ Term BlockReader::read_term(const std::vector<Term>& terms, const std::string& o
       params.push_back(expect_number("the y of a point"));
       close = expect_symbol(")", "after a point");
     }
+    if (params.size() == 2) {
+      // One point (jFuzzyLogic's `(points)+`): MembershipFunctionPieceWiseLinear gives its y at
+      // every x (y[0] up to x[0], y[n-1] beyond); the same function as two points at x.
+      spec_.notes.push_back({who + " has one point: read as " + format_number(params[1]) +
+                                 " everywhere, as jFuzzyLogic evaluates it (written as two points at x = " +
+                                 format_number(params[0]) + ")",
+                             lex_.at(first)});
+      params.insert(params.end(), {params[0], params[1]});
+    }
     make("points", params, first);
     end_statement(close, "the points");
     return term;

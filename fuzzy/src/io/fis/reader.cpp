@@ -12,6 +12,7 @@
 /// writes `x is any` as 0.99.
 #include "sections.hpp"
 #include "../point_term.hpp"
+#include "../written_names.hpp"
 
 namespace fuzzy {
 namespace {
@@ -141,12 +142,7 @@ class Reader {
   /// fis_name_to_identifier spelling, or for a name with other characters (spaces, dots, '*', '/',
   /// parentheses, non-ASCII letters) fis_name_alias's, made distinct from `taken`.
   static std::string identifier(const std::string& name, const std::vector<std::string>& taken) {
-    std::string id = fis_name_alias(name);
-    if (std::find(taken.begin(), taken.end(), id) == taken.end()) return id;
-    for (int k = 2;; ++k) {
-      std::string candidate = id + "_" + std::to_string(k);
-      if (std::find(taken.begin(), taken.end(), candidate) == taken.end()) return candidate;
-    }
+    return detail::distinct_alias(name, taken);  // written_names.hpp
   }
 
   // ---------------------------------------------------------------------------- [System]
