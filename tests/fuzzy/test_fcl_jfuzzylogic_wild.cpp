@@ -50,13 +50,13 @@ TEST_CASE("The FUNCTION_BLOCK's name may stand on the line after the keyword", "
   // No name: the next word is a block's keyword, and the engine is named after the file.
   const std::string anonymous =
       "FUNCTION_BLOCK\nVAR_INPUT\n  x : REAL;\nEND_VAR\nVAR_OUTPUT\n  y : REAL;\nEND_VAR\nFUZZIFY x\n"
-      "  TERM low := (0, 1) (10, 0);\nEND_FUZZIFY\nDEFUZZIFY y\n  TERM a := 2;\n  METHOD : COGS;\n"
+      "  TERM low := (0, 1) (10, 0);\nEND_FUZZIFY\nDEFUZZIFY y\n  TERM a := 2;\n  TERM b := 6;\n  METHOD : COGS;\n"
       "  DEFAULT := 0;\nEND_DEFUZZIFY\nRULEBLOCK No1\n  RULE 1 : IF x IS low THEN y IS a;\nEND_RULEBLOCK\n"
       "END_FUNCTION_BLOCK\n";
   const fuzzy::EngineSpec spec = fuzzy::read_fcl(anonymous, "dir/anonymous.fcl");
   CHECK(spec.name == "anonymous");
   CHECK(spec.inputs.at(0).name == "x");
-  CHECK(eval1(spec, 5.0) == Approx(2.0).epsilon(1e-15));
+  CHECK(eval1(spec, 5.0) == Approx(2.0).epsilon(1e-15));  // only a fires
 }
 
 TEST_CASE("A piecewise-linear term of one point (x, y) is y everywhere, as jFuzzyLogic evaluates it", "[fcl][jfuzzylogic]") {

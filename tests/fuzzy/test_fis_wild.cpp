@@ -179,7 +179,7 @@ TEST_CASE("fis wild: encodings are detected and names decoded to UTF-8", "[fis][
   fuzzy::ReadOptions bad;
   bad.encoding = "latin9";
   CHECK_THROWS_WITH(fuzzy::read_fis(bytes_of("names_utf8.fis"), "u.fis", bad),
-                    Catch::Contains("unknown encoding 'latin9' (known: utf-8, windows-1252, windows-1250, windows-1254)"));
+                    Catch::Contains("unknown encoding 'latin9' (known: utf-8, windows-1252, windows-1250, windows-1254, windows-1251)"));
 }
 
 TEST_CASE("fis wild: decode_text's detection and tables", "[fis][wild][encoding]") {
