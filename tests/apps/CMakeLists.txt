@@ -444,7 +444,7 @@ fuzzy_cli_test(encoding_detected "-DARGS=check|${wild}/names_cp1250.fis" "-DOUT1
 fuzzy_cli_test(encoding_named "-DARGS=check|${wild}/names_cp1250.fis|--encoding|cp1252" "-DOUT1=input  Obs³uga on"
                "-DNO_OUT=Obsługa")
 fuzzy_cli_test(encoding_unknown "-DARGS=eval|${wild}/names_cp1250.fis|--encoding|latin9" -DRC=2
-               "-DERR1=--encoding: unknown encoding 'latin9' \\(known: utf-8, windows-1252, windows-1250, windows-1254\\)")
+               "-DERR1=--encoding: unknown encoding 'latin9' \\(known: utf-8, windows-1252, windows-1250, windows-1254, windows-1251\\)")
 fuzzy_cli_test(names_as_written "-DARGS=eval|${wild}/names_ascii.fis|${wild}/names_ascii.csv"
                "-DOUT1=^far left,obstacle\\.pos,Light Level\n5,0\\.5,68\\.4959171574672[56]")
 
