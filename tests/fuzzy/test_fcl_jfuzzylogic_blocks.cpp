@@ -217,7 +217,8 @@ TEST_CASE("No DEFAULT: NaN when no rule fires by default, jFuzzyLogic's kept val
 }
 
 TEST_CASE("The files of these constructs read the same with CRLF line endings", "[fcl][jfuzzylogic]") {
-  for (const char* name : {"several_blocks.fcl", "cogf_function.fcl", "point_trian.fcl", "dsigm_domain.fcl", "no_default.fcl"}) {
+  for (const char* name : {"several_blocks.fcl", "cogf_function.fcl", "point_trian.fcl", "dsigm_domain.fcl", "no_default.fcl",
+                           "name_next_line.fcl", "one_point.fcl", "duplicate_rule_numbers.fcl"}) {
     INFO(name);
     std::ifstream in(dir + name, std::ios::binary);
     std::ostringstream text;
