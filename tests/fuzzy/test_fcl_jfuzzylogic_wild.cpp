@@ -57,6 +57,11 @@ TEST_CASE("The FUNCTION_BLOCK's name may stand on the line after the keyword", "
   CHECK(spec.name == "anonymous");
   CHECK(spec.inputs.at(0).name == "x");
   CHECK(eval1(spec, 5.0) == Approx(2.0).epsilon(1e-15));  // only a fires
+  // A misspelt keyword there is not taken for the name: the error suggests the keyword.
+  std::string misspelt = anonymous;
+  misspelt.replace(misspelt.find("VAR_INPUT"), 9, "VAR_INPT");
+  CHECK_THROWS_WITH(fuzzy::read_fcl(misspelt, "t.fcl"),
+                    Catch::Contains("t.fcl:2:1:") && Catch::Contains("did you mean 'VAR_INPUT'?"));
 }
 
 TEST_CASE("A piecewise-linear term of one point (x, y) is y everywhere, as jFuzzyLogic evaluates it", "[fcl][jfuzzylogic]") {

@@ -27,8 +27,14 @@ EngineSpec BlockReader::run(const Token& start) {
     const auto [raw, where] = lex_.raw_to_end_of_statement();
     spec_.name = std::string(raw);
     // The name may stand on a later line (jFuzzyLogic's `FUNCTION_BLOCK (ID)? (declaration)*`):
-    // a word that does not start a block.
-    if (const Token n = lex_.peek(); raw.empty() && n.kind == Token::Kind::word && !is_block_keyword(n)) {
+    // a word that does not start a block, followed by one that does (a misspelt VAR_INPUT is
+    // left to the error that suggests the keyword).
+    const auto names_block = [this](const Token& n) {
+      if (n.kind != Token::Kind::word || is_block_keyword(n)) return false;
+      const Token after = peek_second();
+      return is_block_keyword(after) || after.sym(";") || after.kind == Token::Kind::end;
+    };
+    if (const Token n = lex_.peek(); raw.empty() && names_block(n)) {
       lex_.next();
       spec_.name = std::string(n.text);
     }
