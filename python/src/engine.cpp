@@ -136,13 +136,14 @@ fuzzy::EngineSpec read_naming(const std::string& file, F&& read) {
   }
 }
 
-fuzzy::EngineSpec read_text(const std::string& text, std::string format, const std::string& file) {
+fuzzy::EngineSpec read_text(const std::string& text, std::string format, const std::string& file,
+                            const fuzzy::ReadOptions& options) {
   std::transform(format.begin(), format.end(), format.begin(), [](unsigned char c) { return std::tolower(c); });
   if (!format.empty() && format.front() == '.') format.erase(0, 1);
   if (format == "ini") return fuzzy::read_ini(text, file);
   if (format == "json") return fuzzy::read_json(text, file);
   if (format == "xml") return fuzzy::read_xml(text, file);
-  if (format == "fis") return fuzzy::read_fis(text, file);
+  if (format == "fis") return fuzzy::read_fis(text, file, options);
   if (format == "fll") return fuzzy::read_fll(text, file);
   if (format == "fcl") return fuzzy::read_fcl(text, file);
   const std::vector<std::string> known{"ini", "json", "xml", "fis", "fll", "fcl"};
@@ -320,7 +321,7 @@ rule blocks in a .fis) and when a file cannot be written.)doc");
   m.def(
       "load",
       [](const std::string& path, const std::optional<std::string>& compat) {
-        return build(read_naming(path, [&] { return fuzzy::read_any_engine(path); }), path, compat);
+        return build(read_naming(path, [&] { return fuzzy::read_any_engine(path, fuzzy::ReadOptions{compat.value_or(""), ""}); }), path, compat);
       },
       py::arg("path"), py::arg("compat") = py::none(), R"doc(load(path, compat=None) -> Engine
 
@@ -337,7 +338,7 @@ e.file is the path when the file cannot be read.)doc");
       "loads",
       [](const std::string& text, const std::string& format, const std::optional<std::string>& compat,
          const std::string& file) {
-        return build(read_naming(file, [&] { return read_text(text, format, file); }), file, compat);
+        return build(read_naming(file, [&] { return read_text(text, format, file, fuzzy::ReadOptions{compat.value_or(""), ""}); }), file, compat);
       },
       py::arg("text"), py::arg("format"), py::arg("compat") = py::none(), py::arg("file") = "<string>", R"doc(loads(text, format, compat=None, file='<string>') -> Engine
 

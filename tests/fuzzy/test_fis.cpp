@@ -388,7 +388,8 @@ TEST_CASE("fis: the toolkit's six demos parse as their text says", "[fis][peers]
   for (const std::string& demo : demos) {
     const std::string path = toolkit_dir + "/" + demo + ".fis";
     INFO(path);
-    const fuzzy::EngineSpec spec = fuzzy::read_fis_file(path);
+    // Octave's reading (--compat octave); the default one is MATLAB's (test_fis_readings.cpp).
+    const fuzzy::EngineSpec spec = fuzzy::read_fis_file(path, fuzzy::ReadOptions{"octave", ""});
     check_against_text(spec, slurp(path));
     CHECK(spec.sugeno == fuzzy::SugenoSemantics::locations);
     CHECK(spec.conclusion_hedges == fuzzy::ConclusionHedges::reshape);

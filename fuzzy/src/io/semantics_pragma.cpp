@@ -1,5 +1,7 @@
 #include "semantics_pragma.hpp"
 
+#include <algorithm>
+#include <limits>
 #include <vector>
 
 namespace fuzzy::detail {
@@ -75,9 +77,23 @@ void apply_semantics_pragma(std::string_view text, const std::string& file, Engi
             if (parts[i] == "-") spec.inputs[i].out_of_range.reset();
             else spec.inputs[i].out_of_range = parse_out_of_range(parts[i]);
           }
+        } else if (key == "defaults") {
+          // The .fis writer's: the outputs whose value when no rule fires is NaN ("nan"), where
+          // its reader would otherwise take MATLAB's midpoint of the range ("-": as read).
+          std::size_t b = 0, o = 0;
+          for (; b <= value.size(); ++o) {
+            const std::size_t c = std::min(value.find(',', b), value.size());
+            const std::string_view part = value.substr(b, c - b);
+            if (o >= spec.outputs.size() || (part != "nan" && part != "-"))
+              throw Error("defaults= must list 'nan' or '-' for each of the " + std::to_string(spec.outputs.size()) + " outputs");
+            if (part == "nan") spec.outputs[o].default_value = std::numeric_limits<double>::quiet_NaN();
+            b = c + 1;
+          }
+          if (o != spec.outputs.size())
+            throw Error("defaults= must list 'nan' or '-' for each of the " + std::to_string(spec.outputs.size()) + " outputs");
         } else {
           throw Error("unknown key '" + std::string(key) +
-                      "' in the fuzzytrack line (sugeno, conclusion_hedges, out_of_range, inputs)");
+                      "' in the fuzzytrack line (sugeno, conclusion_hedges, out_of_range, inputs, defaults)");
         }
       } catch (const Error& e) {
         throw Error(e.message(), at);

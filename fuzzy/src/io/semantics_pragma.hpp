@@ -5,9 +5,10 @@
 //
 // These formats have no key for what the engine's settings say about Sugeno averaging, conclusion
 // hedges and inputs out of range; each format's reader implies its tool's reading (fuzzylite's for
-// .fll and .fcl, the Octave toolkit's for .fis). The line keeps a conversion from changing an
+// .fll and .fcl, MATLAB's for .fis). The line keeps a conversion from changing an
 // engine's answers when it is read back here; other programs see a comment. `inputs` lists each
-// input's own out_of_range ("-": the engine's).
+// input's own out_of_range ("-": the engine's). The .fis writer adds `defaults=nan,-` when an
+// output returns NaN where no rule fires (its reader's default is MATLAB's midpoint of the range).
 #include <cstddef>
 #include <string>
 #include <string_view>

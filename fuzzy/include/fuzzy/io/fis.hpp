@@ -29,10 +29,14 @@
 ///     fuzzy::EngineSpec spec = fuzzy::read_fis_file("tipper.fis");
 ///     std::string text = fuzzy::write_fis(spec);
 ///
-/// The reader applies the Octave fuzzy-logic-toolkit's reading of the file: Sugeno outputs merge
-/// rule outputs at the same location first (SugenoSemantics::locations), hedges on conclusions
-/// reshape the output term (ConclusionHedges::reshape), an input outside its range is an error
-/// (OutOfRange::error), an output where no rule fires is NaN (default_value = NaN).
+/// The reader applies MATLAB's documented reading of the file: a Sugeno output averages every
+/// rule's (degree, value) (SugenoSemantics::rules), hedges on conclusions reshape the output term
+/// (ConclusionHedges::reshape), an input outside its range is evaluated where it is
+/// (OutOfRange::extrapolate), an output where no rule fires is the midpoint of its range
+/// (default_value unset). ReadOptions::compat "octave" gives the Octave fuzzy-logic-toolkit's
+/// reading instead (SugenoSemantics::locations, OutOfRange::error, default_value = NaN), and
+/// "fuzzylite" fuzzylite's FisImporter's (rules, ConclusionHedges::degree, extrapolate, NaN).
+/// docs/formats-fis.md, "Semantics chosen by the reader".
 #include <string>
 #include <string_view>
 

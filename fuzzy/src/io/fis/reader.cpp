@@ -10,6 +10,7 @@
 /// (get_mf_index_and_hedge.m): |code| = term index + hedge / 10 with hedge = round(100·frac) / 10,
 /// a negative code adds NOT (applied after the hedge), 0 = the variable is not used. fuzzylite
 /// writes `x is any` as 0.99.
+#include "reading.hpp"
 #include "sections.hpp"
 #include "../point_term.hpp"
 
@@ -23,17 +24,15 @@ using namespace fis_format;  // NOLINT(google-build-using-namespace)
 
 class Reader {
  public:
-  Reader(std::string_view text, const std::string& file, bool octave)
-      : file_(file), lines_(split_lines(text)), octave_(octave) {}
+  Reader(std::string_view text, const std::string& file, Reading reading)
+      : file_(file), lines_(split_lines(text)), reading_(reading) {}
 
   EngineSpec run() {
     sections_ = read_sections(file_, lines_);
     spec_.name = std::filesystem::path(file_).stem().string();  // unless [System] has a Name
     if (spec_.name.empty()) spec_.name = "engine";
     spec_.sources.push_back(file_);
-    spec_.sugeno = SugenoSemantics::locations;
-    spec_.conclusion_hedges = ConclusionHedges::reshape;
-    spec_.out_of_range = OutOfRange::error;
+    set_reading(spec_, reading_);
     read_system();
     read_variables();
     read_rules();
@@ -413,7 +412,7 @@ class Reader {
       }
     }
     if constexpr (std::is_same_v<Var, OutputVariable>) {
-      v.default_value = std::numeric_limits<double>::quiet_NaN();
+      set_no_rule_value(v, reading_);
       if (k[4] != nullptr) {
         if (double nan = 0.0; !(lex::special_number(k[4]->value, nan) && std::isnan(nan))) v.default_value = number_at(k[4]->value, k[4]->line, k[4]->value_column, false, "Default");
       }
@@ -617,7 +616,7 @@ class Reader {
       const auto declared = static_cast<std::size_t>(count_value(*num_rules_, 0));
       if (declared != count) {
         // MATLAB's readfis reads the rules the file has; Octave's the first NumRules of them.
-        const bool first = octave_ && declared < count;
+        const bool first = reading_ == Reading::octave && declared < count;
         spec_.notes.push_back(ReadingNote{
             "NumRules = " + std::to_string(declared) + " but " +
                 (rules == nullptr ? std::string("the file has no [Rules] section")
@@ -775,7 +774,7 @@ class Reader {
   std::string type_ = "mamdani";
   Defuzzifier defuzzifier_ = Defuzzifier::centroid;
   std::vector<std::vector<TermSite>> output_sites_;
-  bool octave_ = false;                    ///< --compat octave: Octave's reading where MATLAB's differs
+  Reading reading_ = Reading::matlab;      ///< whose reading where MATLAB's and the peers' differ
   std::vector<std::string> variable_ids_;  ///< the identifiers given to the variables so far
 };
 
@@ -786,9 +785,11 @@ class Reader {
 EngineSpec read_fis(std::string_view text, const std::string& file, const ReadOptions& options) {
   std::vector<ReadingNote> notes;
   const std::string decoded = decode(text, file, options.encoding, notes);
-  EngineSpec spec = Reader(decoded, file, options.compat == "octave").run();
+  const fis_format::Reading reading = fis_format::reading_of(options.compat);
+  EngineSpec spec = Reader(decoded, file, reading).run();
   spec.notes.insert(spec.notes.begin(), notes.begin(), notes.end());
   detail::apply_semantics_pragma(decoded, file, spec);
+  fis_format::note_octave_differences(spec, reading);
   return spec;
 }
 

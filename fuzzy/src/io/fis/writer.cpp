@@ -351,7 +351,15 @@ std::string write_fis(const EngineSpec& spec) {
 
   std::ostringstream os;
   // The settings a .fis has no key for (MATLAB, Octave and fuzzylite skip the comment).
-  os << "% " << detail::semantics_pragma(spec) << "\n";
+  os << "% " << detail::semantics_pragma(spec);
+  // An output that returns NaN when no rule fires, where the reader's default is MATLAB's
+  // midpoint of the range (a `Default=` key would stop Octave's readfis).
+  std::string defaults;
+  for (const OutputVariable& v : spec.outputs) {
+    defaults += std::string(defaults.empty() ? "" : ",") + (v.default_value && std::isnan(*v.default_value) ? "nan" : "-");
+  }
+  if (defaults.find("nan") != std::string::npos) os << " defaults=" << defaults;
+  os << "\n";
   os << "[System]\n";
   os << "Name=" << fis_string(spec.name, engine) << "\n";
   os << "Type='" << type << "'\n";
