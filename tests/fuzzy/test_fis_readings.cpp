@@ -65,6 +65,31 @@ std::vector<Row> octave_rows(const std::string& file) {
   return out;
 }
 
+/// The default (MATLAB) reading of `file` at each (x, closed-form y).
+void check_matlab(const std::string& file, const std::vector<std::pair<double, double>>& points) {
+  const fuzzy::Engine engine(read(file));
+  for (const auto& [x, y] : points) {
+    INFO(file << " at x = " << x);
+    const auto [status, got] = at(engine, x);
+    CHECK(status == fuzzy::Status::ok);
+    check_value(got, y, 1e-12);
+  }
+}
+
+/// The --compat octave reading of `file`, computed as the toolkit (Integration::octave), against
+/// its `rows` rows of octave.csv: an "error" row is Status::out_of_range with NaN.
+void check_octave(const std::string& file, std::size_t rows, double tol) {
+  const fuzzy::Engine engine = fuzzy::Engine(read(file, "octave")).emulating(fuzzy::Integration::octave);
+  const std::vector<Row> want = octave_rows(file);
+  REQUIRE(want.size() == rows);
+  for (const Row& r : want) {
+    INFO(file << " at x = " << r.x);
+    const auto [status, got] = at(engine, r.x);
+    CHECK(status == (r.error ? fuzzy::Status::out_of_range : fuzzy::Status::ok));
+    check_value(got, r.error ? nan : r.y, tol);
+  }
+}
+
 bool has_note(const fuzzy::EngineSpec& spec, const std::string& part) {
   return std::any_of(spec.notes.begin(), spec.notes.end(),
                      [&](const fuzzy::ReadingNote& n) { return n.message.find(part) != std::string::npos; });
@@ -99,24 +124,9 @@ TEST_CASE("fis readings: two Sugeno rules concluding the same constant", "[fis][
   // lo(x) = 1 - x/10, hi(x) = x/10 on [0, 10]; rules lo -> 10, hi -> 10, hi -> 90.
   // MATLAB (every rule's (w, z) averaged): y = (10 lo + 10 hi + 90 hi) / (lo + 2 hi)
   //   = (10 + 9x) / (1 + x/10): x = 0: 10, 2: 28/1.2, 5: 55/1.5, 8: 82/1.8, 10: 50.
-  const fuzzy::Engine matlab(read("sugeno_same_value"));
-  for (const auto& [x, y] : std::vector<std::pair<double, double>>{
-           {0, 10.0}, {2, 28.0 / 1.2}, {5, 55.0 / 1.5}, {8, 82.0 / 1.8}, {10, 50.0}}) {
-    INFO("x = " << x);
-    const auto [status, got] = at(matlab, x);
-    CHECK(status == fuzzy::Status::ok);
-    check_value(got, y, 1e-12);
-  }
+  check_matlab("sugeno_same_value", {{0, 10.0}, {2, 28.0 / 1.2}, {5, 55.0 / 1.5}, {8, 82.0 / 1.8}, {10, 50.0}});
   // Octave: the two at 10 merged by max first: (10 max(lo, hi) + 90 hi) / (max(lo, hi) + hi).
-  const fuzzy::Engine octave = fuzzy::Engine(read("sugeno_same_value", "octave")).emulating(fuzzy::Integration::octave);
-  const std::vector<Row> rows = octave_rows("sugeno_same_value");
-  REQUIRE(rows.size() == 5);
-  for (const Row& r : rows) {
-    INFO("x = " << r.x);
-    const auto [status, got] = at(octave, r.x);
-    CHECK(status == fuzzy::Status::ok);
-    check_value(got, r.y, 1e-12);
-  }
+  check_octave("sugeno_same_value", 5, 1e-12);
   // The readings differ at x = 2 (23.33 and 26): the default reading says so, the octave one not.
   CHECK(has_note(read("sugeno_same_value"), "rules 1 and 2 conclude the same value of output 'z'"));
   CHECK_FALSE(has_note(read("sugeno_same_value", "octave"), "conclude the same value"));
@@ -129,23 +139,8 @@ TEST_CASE("fis readings: no rule fires", "[fis][fis_readings]") {
   // trimf [6 8 10] on [0, 10]. A clipped symmetric triangle's centroid is its peak: 2 for x < 5,
   // 8 for x > 8. For 5 <= x <= 8 no rule fires: MATLAB's evalfis returns the midpoint of the
   // output range, (0 + 10) / 2 = 5 (evalfisOptions, "no rules fire"); Octave's toolkit NaN.
-  const fuzzy::Engine matlab(read("mamdani_no_rule"));
-  for (const auto& [x, y] : std::vector<std::pair<double, double>>{
-           {0, 2.0}, {2.5, 2.0}, {5, 5.0}, {6, 5.0}, {8, 5.0}, {9, 8.0}, {10, 8.0}}) {
-    INFO("x = " << x);
-    const auto [status, got] = at(matlab, x);
-    CHECK(status == fuzzy::Status::ok);
-    check_value(got, y, 1e-12);
-  }
-  const fuzzy::Engine octave = fuzzy::Engine(read("mamdani_no_rule", "octave")).emulating(fuzzy::Integration::octave);
-  const std::vector<Row> rows = octave_rows("mamdani_no_rule");
-  REQUIRE(rows.size() == 7);
-  for (const Row& r : rows) {
-    INFO("x = " << r.x);
-    const auto [status, got] = at(octave, r.x);
-    CHECK(status == fuzzy::Status::ok);
-    check_value(got, r.y, 1e-9);
-  }
+  check_matlab("mamdani_no_rule", {{0, 2.0}, {2.5, 2.0}, {5, 5.0}, {6, 5.0}, {8, 5.0}, {9, 8.0}, {10, 8.0}});
+  check_octave("mamdani_no_rule", 7, 1e-9);
 }
 
 TEST_CASE("fis readings: an input outside its range", "[fis][fis_readings]") {
@@ -153,29 +148,9 @@ TEST_CASE("fis readings: an input outside its range", "[fis][fis_readings]") {
   // MATLAB evaluates the membership functions where the input is (evalfisOptions: out-of-range
   // inputs only warn): y = 100 hi / (lo + hi). x = -4: lo 0.8, hi 0.3: 300/11; x = 12: lo 0.4,
   // hi 0.9: 900/13 (a clamped x = 10 would give 200/3).
-  const fuzzy::Engine matlab(read("out_of_range"));
-  for (const auto& [x, y] : std::vector<std::pair<double, double>>{
-           {-4, 300.0 / 11.0}, {0, 100.0 / 3.0}, {5, 50.0}, {10, 200.0 / 3.0}, {12, 900.0 / 13.0}}) {
-    INFO("x = " << x);
-    const auto [status, got] = at(matlab, x);
-    CHECK(status == fuzzy::Status::ok);
-    check_value(got, y, 1e-12);
-  }
+  check_matlab("out_of_range", {{-4, 300.0 / 11.0}, {0, 100.0 / 3.0}, {5, 50.0}, {10, 200.0 / 3.0}, {12, 900.0 / 13.0}});
   // Octave's evalfis stops with an error outside the range: Status::out_of_range, NaN.
-  const fuzzy::Engine octave = fuzzy::Engine(read("out_of_range", "octave")).emulating(fuzzy::Integration::octave);
-  const std::vector<Row> rows = octave_rows("out_of_range");
-  REQUIRE(rows.size() == 5);
-  for (const Row& r : rows) {
-    INFO("x = " << r.x);
-    const auto [status, got] = at(octave, r.x);
-    if (r.error) {
-      CHECK(status == fuzzy::Status::out_of_range);
-      CHECK(std::isnan(got));
-    } else {
-      CHECK(status == fuzzy::Status::ok);
-      check_value(got, r.y, 1e-12);
-    }
-  }
+  check_octave("out_of_range", 5, 1e-12);
 }
 
 TEST_CASE("fis readings: write_fis keeps either reading", "[fis][fis_readings]") {
