@@ -330,7 +330,8 @@ Reads an engine file of any format the fuzzy program reads, by extension: .ini, 
 
 compat: None (compute as the file says: exact by default), 'fuzzylite' or 'octave' (compute as
 that program would if it read this engine, as `fuzzy eval --compat`: its sampling, tolerances,
-Sugeno averaging, conclusion hedges and out-of-range rule), or 'exact'.
+Sugeno averaging, conclusion hedges and out-of-range rule), or 'exact'. The reader gets it too:
+a .fis is read as MATLAB documents it by default, as Octave's toolkit reads it under 'octave'.
 
 Raises fuzzytrack.Error with e.file, e.line, e.column pointing into the file (or its rule file);
 e.file is the path when the file cannot be read.)doc");
