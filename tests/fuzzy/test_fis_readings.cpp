@@ -147,8 +147,10 @@ TEST_CASE("fis readings: an input outside its range", "[fis][fis_readings]") {
   // lo = trimf [-20 0 20], hi = trimf [-10 10 30] on the range [0, 10]; lo -> 0, hi -> 100.
   // MATLAB evaluates the membership functions where the input is (evalfisOptions: out-of-range
   // inputs only warn): y = 100 hi / (lo + hi). x = -4: lo 0.8, hi 0.3: 300/11; x = 12: lo 0.4,
-  // hi 0.9: 900/13 (a clamped x = 10 would give 200/3).
-  check_matlab("out_of_range", {{-4, 300.0 / 11.0}, {0, 100.0 / 3.0}, {5, 50.0}, {10, 200.0 / 3.0}, {12, 900.0 / 13.0}});
+  // hi 0.9: 900/13 (a clamped x = 10 would give 200/3). x = 30: lo 0, hi 0, no rule fires: the
+  // midpoint of the output range, 50, for a Sugeno output too.
+  check_matlab("out_of_range", {{-4, 300.0 / 11.0}, {0, 100.0 / 3.0}, {5, 50.0}, {10, 200.0 / 3.0},
+                                {12, 900.0 / 13.0}, {30, 50.0}});
   // Octave's evalfis stops with an error outside the range: Status::out_of_range, NaN.
   check_octave("out_of_range", 5, 1e-12);
 }
