@@ -14,6 +14,7 @@
 
 using namespace fuzzy;
 using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
 using Catch::Matchers::WithinULP;
 
 namespace {
@@ -111,6 +112,42 @@ TEST_CASE("power hedges: μ^e in conditions, NOT applied after the power", "[hed
   CHECK(to_string(s.rules[0], s.inputs, s.outputs) == "if a is not power(3) hi then z is p");
   CHECK_THROWS_WITH(parse_rules("if a is power(0) hi then z is p", "r", s.inputs, s.outputs),
                     Catch::Contains("r:1:15: error: the exponent of 'power(...)' must be a finite number > 0"));
+}
+
+TEST_CASE("Huge output ranges: the exact modes refused beyond 2^500, the sampled ones in the range", "[range]") {
+  EngineSpec s = two_inputs({});
+  OutputVariable z;
+  z.name = "z";
+  z.min = -4.0;
+  z.max = std::numeric_limits<double>::max();
+  z.terms = {{"t", Gaussian{1e308, 1e307}, {}}};
+  s.outputs = {z};
+  s.rules = parse_rules("if a is hi then z is t\n", "<t>", s.inputs, s.outputs);
+  for (const Defuzzifier d : {Defuzzifier::centroid, Defuzzifier::bisector, Defuzzifier::mean_of_maximum}) {
+    s.outputs[0].defuzzifier = d;
+    CHECK_THROWS_WITH(Engine(s), Catch::Contains("needs a range within ±2^500"));
+  }
+  for (const Integration i : {Integration::octave, Integration::fuzzylite, Integration::jfuzzylogic}) {
+    s.integration = i;
+    for (const Defuzzifier d : {Defuzzifier::centroid, Defuzzifier::bisector, Defuzzifier::mean_of_maximum}) {
+      s.outputs[0].defuzzifier = d;
+      const double y = eval(Engine(s), {1.0, 0.0})[0];
+      INFO(name(d) << " = " << y);
+      CHECK(y >= s.outputs[0].min);
+      CHECK(y <= s.outputs[0].max);
+    }
+  }
+  s.integration = Integration::exact;
+  s.outputs[0].defuzzifier = Defuzzifier::centroid;
+  s.outputs[0].max = 0x1p500;  // the bound itself is accepted
+  const double sigma = 0x1p497;  // the range's upper end 2^500 is 8σ
+  s.outputs[0].terms[0].mf = Gaussian{6.0 * sigma, sigma};
+  // a = 1: the term unclipped on [-4, 8σ], its mean 6σ from the lower end and 2σ from the upper:
+  // the truncated gaussian's mean 6σ + σ(e^(-18) - e^(-2)) / (√(π/2)(erf(2/√2) + erf(6/√2)))
+  // (the -4 is 2^-495 σ: nothing at this scale).
+  const double mean = sigma * (6.0 + (std::exp(-18.0) - std::exp(-2.0)) /
+                                         (std::sqrt(M_PI / 2.0) * (std::erf(std::sqrt(2.0)) + std::erf(std::sqrt(18.0)))));
+  CHECK_THAT(eval(Engine(s), {1.0, 0.0})[0], WithinRel(mean, 1e-12));
 }
 
 TEST_CASE("Tsukamoto: the exact inverse of each monotonic term", "[tsukamoto]") {

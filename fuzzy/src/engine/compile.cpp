@@ -9,6 +9,7 @@
 
 #include "plan.hpp"
 #include "fuzzy/error.hpp"
+#include "fuzzy/number.hpp"
 #include "fuzzy/rule_parser.hpp"
 #include "../rule_lowering.hpp"
 
@@ -439,6 +440,16 @@ void plan_outputs(const EngineSpec& spec, Plan& m) {
                 : spec.integration == Integration::jfuzzylogic ? Method::sampled_jfuzzylogic
                 : exact                                       ? Method::exact
                                                               : Method::adaptive;
+    // The exact and adaptive integrals' moments ∫z·μ(z)dz (which also steer the adaptive
+    // refinement) stay below DBL_MAX for |z| ≤ 2^500; the sampled modes scale their abscissae
+    // instead (abscissa_scale).
+    if ((oi.method == Method::exact || oi.method == Method::adaptive) &&
+        std::max(std::fabs(ov.min), std::fabs(ov.max)) > 0x1p500) {
+      Error e("output '" + ov.name + "' has the range [" + format_number(ov.min) + ", " + format_number(ov.max) +
+              "]: its exact " + std::string(name(ov.defuzzifier)) + " needs a range within ±2^500 (about " +
+              "±3.27e150), where the moment ∫z·μ(z)dz cannot overflow (the --compat modes accept any range)");
+      throw (ov.where.line > 0 ? e.at(ov.where) : e);
+    }
   }
   if (m.max_active > kMaxGauss * 2 - 3) {
     for (OutputPlan& oi : m.outputs) {  // polynomial degree too high for the Gauss table

@@ -15,7 +15,6 @@ namespace fuzzy {
 using detail::AreaVisitor;
 using detail::CentroidVisitor;
 using detail::MaxVisitor;
-using detail::abscissa_scale;
 using detail::partition_cell;
 using detail::kMaxGauss;
 using detail::sort_unique;
@@ -236,7 +235,6 @@ double Engine::Impl::integral(std::size_t o, Ws& ws, std::size_t n) const noexce
     case Defuzzifier::smallest_of_maximum:
     case Defuzzifier::largest_of_maximum: {
       MaxVisitor m;
-      m.scale = abscissa_scale(ov.min, ov.max);
       walk(m);
       if (!(m.height > 0.0)) return fallback(o, ws);
       if (ov.defuzzifier == Defuzzifier::smallest_of_maximum) return m.smallest;

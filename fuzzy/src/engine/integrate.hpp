@@ -200,9 +200,10 @@ struct AreaVisitor {  // bisector, second pass: find where the cumulative area r
   }
 };
 
-/// A power of two to multiply an output's abscissae by in sums of z·dz or z·μ: 1 on every range
-/// within ±2^500, else one that brings |z| below 1 (scaling by 2^k is exact, so the mean divided
-/// back is the same mean, without the overflow).
+/// A power of two to multiply an output's abscissae by in the sampled modes' sums of z·μ: 1 on
+/// every range within ±2^500, else one that brings |z| below 1 (scaling by 2^k is exact, so the
+/// mean divided back is the same mean, without the overflow). The exact and adaptive modes accept
+/// only ranges within ±2^500 (compile.cpp), where z·dz cannot overflow.
 inline double abscissa_scale(double lo, double hi) noexcept {
   const double m = std::max(std::fabs(lo), std::fabs(hi));
   return m < 0x1p500 ? 1.0 : std::ldexp(1.0, -(std::ilogb(m) + 1));
@@ -212,8 +213,6 @@ struct MaxVisitor {  // the set where μ is maximal; values compared with a rela
   double height = -1.0, smallest = nan, largest = nan;
   double length = 0.0, moment = 0.0;    // of the flat pieces at the height (its measure)
   double points = 0.0, point_sum = 0.0; // of the isolated maximisers (when it has no length)
-  /// abscissa_scale: multiplies the abscissae in `moment` and `point_sum`.
-  double scale = 1.0;
   bool at(double v) const noexcept { return v >= height - 1e-12 * std::fabs(height); }
   void raise(double v) noexcept {
     if (v > height + 1e-12 * std::fabs(height)) {
@@ -234,11 +233,11 @@ struct MaxVisitor {  // the set where μ is maximal; values compared with a rela
     if (z == last) return;
     last = z;
     points += 1.0;
-    point_sum += z * scale;
+    point_sum += z;
   }
   void flat(double a, double b) noexcept {  // [a, b] lies at the height
     length += b - a;
-    moment += 0.5 * (a * scale + b * scale) * (b - a);
+    moment += 0.5 * (a + b) * (b - a);
   }
   void linear(double a, double b, double fa, double fb) noexcept {
     point(a, fa);
@@ -266,7 +265,7 @@ struct MaxVisitor {  // the set where μ is maximal; values compared with a rela
     if (b > a && at(fa) && at(fm) && at(fb)) flat(a, b);
   }
   /// The mean of the maximising set: of its length where it has some, else of its points.
-  double mean() const noexcept { return (length > 0.0 ? moment / length : point_sum / points) / scale; }
+  double mean() const noexcept { return length > 0.0 ? moment / length : point_sum / points; }
 };
 
 }  // namespace fuzzy::detail
