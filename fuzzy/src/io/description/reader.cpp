@@ -327,7 +327,7 @@ class Interpreter {
     if (text.size() < 3 || (text.front() != '\'' && text.front() != '"') || text.back() != text.front() ||
         text.find(text.front(), 1) != text.size() - 1)
       return text;
-    const std::string as_written = text.substr(1, text.size() - 2);
+    std::string as_written = text.substr(1, text.size() - 2);
     if (fis_name_alias(as_written) == as_written) return as_written;
     label = as_written;
     return detail::distinct_alias(as_written, taken);
