@@ -17,7 +17,7 @@
 namespace fuzzy::detail {
 
 std::string distinct_alias(const std::string& name, const std::vector<std::string>& taken) {
-  const std::string id = fis_name_alias(name);
+  std::string id = fis_name_alias(name);
   const auto free = [&taken](const std::string& c) { return std::find(taken.begin(), taken.end(), c) == taken.end(); };
   if (free(id)) return id;
   for (int k = 2;; ++k) {

@@ -663,7 +663,7 @@ class Reader {
       fail(l, column,
            "invalid " + what + " name '" + raw + "': fuzzylite's names are letters, digits, '_' and '.'");
     label = raw;
-    const std::string id = fis_name_alias(raw);
+    std::string id = fis_name_alias(raw);
     fuzzylite_names_.emplace_back(raw, id);
     return id;
   }
