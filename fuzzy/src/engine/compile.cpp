@@ -404,6 +404,9 @@ void lower_rules(const EngineSpec& spec, Plan& m) {
   for (std::size_t o = 0; o < spec.outputs.size(); ++o) {
     m.outputs[o].implication = output_implication[o].value_or(spec.implication);
   }
+  // The table conjoins with the one conjunction every rule has: a single block's (a file whose
+  // operators are all in its one rule block) evaluates as the same engine with them at its top.
+  m.table_conjunction = m.rules.empty() ? spec.conjunction : m.rules.front().conjunction;
 }
 
 // --- outputs and fast paths ---------------------------------------------------------------
@@ -458,13 +461,14 @@ void plan_outputs(const EngineSpec& spec, Plan& m) {
   }
 }
 
-// The rule table, when every rule is a plain conjunction naming each input exactly once (and the
-// engine's conjunction): keys are the tuples of the rules' terms. Returns whether it applies.
+// The rule table, when every rule is a plain conjunction naming each input exactly once, all with
+// one conjunction (table_conjunction): keys are the tuples of the rules' terms. Returns whether it
+// applies.
 bool plan_table(const EngineSpec& spec, Plan& m) {
   std::size_t keys = 1;
   bool ok = !m.rules.empty() && !m.chained && !m.degree_hedges &&
             std::all_of(m.rules.begin(), m.rules.end(),
-                        [&](const LoweredRule& cr) { return cr.conjunction == spec.conjunction; });
+                        [&](const LoweredRule& cr) { return cr.conjunction == m.table_conjunction; });
   RuleTable& table = m.table;
   table.stride.assign(spec.inputs.size(), 0);
   for (std::size_t i = spec.inputs.size(); i-- > 0;) {
@@ -572,7 +576,7 @@ void plan_fast_output(const EngineSpec& spec, std::size_t o, Plan& m) {
 bool plan_grid(const EngineSpec& spec, Plan& m) {
   Grid& g = m.grid;
   const std::size_t ni = spec.inputs.size();
-  const bool ok = m.path == Path::table_direct && m.table.single && spec.conjunction == TNorm::minimum &&
+  const bool ok = m.path == Path::table_direct && m.table.single && m.table_conjunction == TNorm::minimum &&
                   m.fire == 0.0 && m.eps == 0.0 && spec.outputs.size() == 1 && ni >= 1 &&
                   ni <= Grid::max_inputs && m.slots.size() <= Grid::max_slots && !m.chained &&
                   !m.degree_hedges &&

@@ -257,10 +257,10 @@ Status Engine::Impl::fuzzify_and_fire(std::span<const double> in, Ws& ws) const 
       if (direct) walk_table<true>(ws, conj);
       else walk_table<false>(ws, conj);
     };
-    switch (spec.conjunction) {
+    switch (table_conjunction) {
       case TNorm::minimum: run(ConjMin{}); break;
       case TNorm::product: run(ConjProd{}); break;
-      default: run(ConjAny{spec.conjunction}); break;
+      default: run(ConjAny{table_conjunction}); break;
     }
     return Status::ok;
   }

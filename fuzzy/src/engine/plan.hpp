@@ -221,6 +221,7 @@ struct Plan {
   bool degree_hedges = false;                 // some conclusion has degree hedges
   bool cumulative = false;                    // ConclusionHedges::degree: they carry over
   bool chained = false;                       // some condition names an output
+  TNorm table_conjunction = TNorm::minimum;   // the rule table's: every rule's (one block's or the engine's)
   bool stateful = false;                      // lock_previous: the workspace carries values
 
   // Outputs.

@@ -226,10 +226,9 @@ std::string write_fcl(const EngineSpec& original) {
              " has no FCL form (fuzzylite's FCL reader samples at 100)");
     }
     std::optional<SNorm> accu = v.aggregation;
-    // A Takagi-Sugeno output aggregates too where equal values are merged (sugeno=locations).
-    if (!accu && (is_integral(v.defuzzifier) || spec.sugeno == SugenoSemantics::locations) &&
-        (explicit_all || spec.aggregation != defaults.aggregation))
-      accu = spec.aggregation;
+    // Written for a Takagi-Sugeno output too: it merges equal values (sugeno=locations), and the
+    // engine's plan for it (its order of summation, so the last bits) depends on the aggregation.
+    if (!accu && (explicit_all || spec.aggregation != defaults.aggregation)) accu = spec.aggregation;
     if (accu) out << "  ACCU : " << code_of(names::snorms, *accu) << ";\n";
     out << "  DEFAULT := " << num(v.fallback());
     if (v.lock_previous && !v.lock_range) out << " | NC";
