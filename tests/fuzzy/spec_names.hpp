@@ -1,6 +1,6 @@
 #pragma once
 // What the name and note tests look at in a read spec (test_encoding.cpp, test_fis_wild.cpp,
-// test_round_trips.cpp).
+// test_round_trips.cpp, test_fcl_jfuzzylogic*.cpp).
 #include <algorithm>
 #include <string>
 #include <vector>
@@ -13,6 +13,13 @@ namespace test {
 inline bool has_note(const fuzzy::EngineSpec& spec, const std::string& part) {
   return std::any_of(spec.notes.begin(), spec.notes.end(),
                      [&](const fuzzy::ReadingNote& n) { return n.message.find(part) != std::string::npos; });
+}
+
+/// Whether a reading note of `spec` at line `line` contains `part`.
+inline bool has_note(const fuzzy::EngineSpec& spec, const std::string& part, int line) {
+  return std::any_of(spec.notes.begin(), spec.notes.end(), [&](const fuzzy::ReadingNote& n) {
+    return n.message.find(part) != std::string::npos && n.where.line == line;
+  });
 }
 
 /// `name_of(x)` for every input, its terms, every output and its terms, in order.

@@ -17,6 +17,7 @@
 #include "fuzzy/error.hpp"
 #include "fuzzy/io/fcl.hpp"
 #include "fuzzy/membership.hpp"
+#include "spec_names.hpp"
 
 namespace {
 
@@ -37,11 +38,7 @@ double eval1(const fuzzy::EngineSpec& spec, const std::map<std::string, double>&
   return fuzzy::Engine(spec).evaluate(in).begin()->second;
 }
 
-bool has_note(const fuzzy::EngineSpec& spec, const std::string& part, int line) {
-  for (const fuzzy::ReadingNote& n : spec.notes)
-    if (n.message.find(part) != std::string::npos && n.where.line == line) return true;
-  return false;
-}
+using test::has_note;
 
 /// The notes other than "names no DEFAULT" (test_fcl_jfuzzylogic_blocks.cpp checks that one).
 std::vector<fuzzy::ReadingNote> notes_besides_default(const fuzzy::EngineSpec& spec) {

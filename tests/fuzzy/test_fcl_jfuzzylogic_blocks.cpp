@@ -20,6 +20,7 @@
 #include "fuzzy/error.hpp"
 #include "fuzzy/io/fcl.hpp"
 #include "fuzzy/membership.hpp"
+#include "spec_names.hpp"
 
 namespace {
 
@@ -33,11 +34,7 @@ double eval1(const fuzzy::EngineSpec& spec, const std::map<std::string, double>&
   return fuzzy::Engine(spec).evaluate(in).begin()->second;
 }
 
-bool has_note(const fuzzy::EngineSpec& spec, const std::string& part, int line) {
-  for (const fuzzy::ReadingNote& n : spec.notes)
-    if (n.message.find(part) != std::string::npos && n.where.line == line) return true;
-  return false;
-}
+using test::has_note;
 
 std::string error_of(const std::string& text, const fuzzy::ReadOptions& options = {}) {
   try {

@@ -16,6 +16,7 @@
 #include "fuzzy/error.hpp"
 #include "fuzzy/io/fcl.hpp"
 #include "fuzzy/membership.hpp"
+#include "spec_names.hpp"
 
 namespace {
 
@@ -29,11 +30,7 @@ double eval1(const fuzzy::EngineSpec& spec, double x) {
   return fuzzy::Engine(spec).evaluate(std::map<std::string, double>{{"x", x}}).begin()->second;
 }
 
-bool has_note(const fuzzy::EngineSpec& spec, const std::string& part, int line) {
-  for (const fuzzy::ReadingNote& n : spec.notes)
-    if (n.message.find(part) != std::string::npos && n.where.line == line) return true;
-  return false;
-}
+using test::has_note;
 
 }  // namespace
 
