@@ -5,9 +5,11 @@
 //   general*.cpp  every other plan the exact mode evaluates, in double;
 //   scalar*.cpp   float, q15 and q31, with the certified error bound written into the header.
 // c_text.cpp holds the C spellings of numbers and names that every backend uses.
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "fuzzy/codegen.hpp"
 #include "../engine/plan.hpp"
@@ -31,6 +33,23 @@ struct Context {
 // (the last finite value per output; float for --scalar float), set to NaN by NAME_init, which the driver writes.
 std::string emit_grid(const Context& c);     // Path::grid, double
 std::string emit_general(const Context& c);  // any other exact-mode plan, double
+
+// --- the general backend's pieces (general*.cpp) --------------------------------------------
+// Terms and hedges in C (general_terms.cpp). emit_term_support writes the static functions the
+// expressions below call, only those the plan's terms and hedges use.
+std::string emit_term_support(const Context& c);
+/// A C expression (type double) of the membership of `mf` at `x`, the value
+/// fuzzy::membership(mf, x, c.plan.eps) computes; `x` is a side-effect-free C expression of type double.
+/// @throws fuzzy::Error for a term the generator does not admit (Function).
+std::string c_membership(const Context& c, const Membership& mf, std::string_view x);
+/// `mu` with `hedges` applied as Engine::Impl::slot_membership applies them (the last first).
+std::string c_hedged(const Context& c, const std::vector<Hedge>& hedges, std::string_view mu);
+// Defuzzification of one Mamdani output (general_defuzzify*.cpp): the definition of
+//   static double NAME_defuzzify_<o>(size_t n, const size_t slot[], const double degree[])
+// returning what Engine::Impl::defuzzify(o, ws) returns when gather(o, ws) has left the n
+// activated (consequent set, degree) pairs in slot[] and degree[] (Method fast_centroid, exact,
+// adaptive; scratch arrays are block-local, sized from the plan).
+std::string emit_defuzzify(const Context& c, std::size_t o);
 
 // What the header says for float / q15 / q31, and the source (scalar.cpp).
 struct ScalarHeader {
