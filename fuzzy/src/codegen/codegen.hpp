@@ -44,6 +44,16 @@ std::string emit_term_support(const Context& c);
 std::string c_membership(const Context& c, const Membership& mf, std::string_view x);
 /// `mu` with `hedges` applied as Engine::Impl::slot_membership applies them (the last first).
 std::string c_hedged(const Context& c, const std::vector<Hedge>& hedges, std::string_view mu);
+/// `mu` with one hedge applied (hedge.hpp's apply), or its inverse (apply_inverse).
+std::string c_hedge(const Context& c, Hedge h, std::string_view mu, bool inverse);
+/// apply(t, a, b), apply(s, a, b) and implicate(t, mu, degree) of norms.hpp as C expressions; the
+/// operands are side-effect-free C expressions (implicate's `degree` may appear twice).
+std::string c_tnorm(const Context& c, TNorm t, std::string_view a, std::string_view b);
+std::string c_snorm(const Context& c, SNorm s, std::string_view a, std::string_view b);
+std::string c_implicate(const Context& c, TNorm t, std::string_view mu, std::string_view degree);
+/// Tsukamoto's z where the monotonic term `mf` reaches `w` (fuzzy::tsukamoto, or
+/// tsukamoto_fuzzylite under Integration::fuzzylite), given the output range; "NAN" for others.
+std::string c_tsukamoto(const Context& c, const Membership& mf, std::string_view w, double lo, double hi);
 // Defuzzification of one Mamdani output (general_defuzzify*.cpp): the definition of
 //   static double NAME_defuzzify_<o>(size_t n, const size_t slot[], const double degree[])
 // returning what Engine::Impl::defuzzify(o, ws) returns when gather(o, ws) has left the n
