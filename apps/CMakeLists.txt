@@ -19,7 +19,7 @@ add_library(fuzzy_csv_eval STATIC csv_eval.cpp)
 target_include_directories(fuzzy_csv_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fuzzy_csv_eval PUBLIC fuzzy::fuzzy PRIVATE fuzzytrack_warnings)
 
-add_executable(fuzzy_cli fuzzy_main.cpp)
+add_executable(fuzzy_cli fuzzy_main.cpp fuzzy_codegen.cpp)
 set_target_properties(fuzzy_cli PROPERTIES OUTPUT_NAME fuzzy)
 target_link_libraries(fuzzy_cli PRIVATE fuzzy_csv_eval app_common fuzzy::fuzzy CLI11::CLI11
                                 fuzzytrack_warnings)

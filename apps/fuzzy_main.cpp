@@ -8,6 +8,7 @@
 ///     fuzzy surface rules/paper/kp.ini --out plots/
 ///     fuzzy convert rules/paper/kp.ini kp.json         # between formats, by extension
 ///     fuzzy compile rules/paper/kp.ini --grid 33 --out kp_table.h   # certified C lookup table
+///     fuzzy codegen rules/paper/kp.ini --out gen/     # the engine as C99: gen/kp.h, gen/kp.c
 ///
 /// Exit codes: 0 success, 1 error (engine, data, I/O; or warnings with check --werror), 2 usage.
 #include <CLI/CLI.hpp>
@@ -30,6 +31,7 @@
 
 #include "common.hpp"
 #include "csv_eval.hpp"
+#include "fuzzy_codegen.hpp"
 #include "fuzzy/analysis.hpp"
 #include "fuzzy/fuzzy.hpp"
 #include "fuzzy/io/encoding.hpp"
@@ -420,7 +422,21 @@ static int run(int argc, char** argv) {  // main without its last catch
   compile->add_option("--name", compile_name, "C name of the function (default OUTPUT_table)");
   compile->add_option("--out", compile_out, "header file to write (default: standard output)");
 
-  for (CLI::App* sub : {eval, check, explain, surface, convert, compile}) {
+  CLI::App* codegen = app.add_subcommand(
+      "codegen", "generate the engine as dependency-free C99, DIR/NAME.h and DIR/NAME.c (docs/codegen.md)");
+  std::string codegen_out, codegen_name, codegen_scalar = "double";
+  codegen->add_option("ENGINE", engine_path, "engine description (.ini, .json, .xml, .fll, .fis, .fcl)")->required();
+  codegen->add_option("--out", codegen_out, "directory for NAME.h and NAME.c (created if needed)")->required();
+  codegen->add_option("--name", codegen_name, "prefix of the C identifiers (default: the engine file's stem)")
+      ->check(CLI::Validator(
+          [](std::string& n) -> std::string {
+            return fuzzy_cli::codegen_default_name(n) == n ? "" : "'" + fuzzy_cli::printable(n) + "' is not a C identifier";
+          },
+          "C_IDENTIFIER"));
+  codegen->add_option("--scalar", codegen_scalar, "arithmetic of the generated code: double (default), float, q15, q31")
+      ->check(CLI::IsMember({"double", "float", "q15", "q31"}));
+
+  for (CLI::App* sub : {eval, check, explain, surface, convert, compile, codegen}) {
     sub->set_version_flag("--version", version);
     sub->add_option("--encoding", file_encoding,
                     "character encoding of the engine file: utf-8, windows-1250, windows-1252, windows-1254 or "
@@ -437,7 +453,7 @@ static int run(int argc, char** argv) {  // main without its last catch
   }
 
   if (argc > 1 && argv[1][0] != '-') {
-    const std::vector<std::string> commands{"eval", "check", "explain", "surface", "convert", "compile"};
+    const std::vector<std::string> commands{"eval", "check", "explain", "surface", "convert", "compile", "codegen"};
     if (std::find(commands.begin(), commands.end(), argv[1]) == commands.end()) {
       std::cerr << "fuzzy: error: unknown command '" << argv[1] << "'" << fuzzy::suggest(argv[1], commands)
                 << "\nRun with --help for more information.\n";
@@ -455,6 +471,8 @@ static int run(int argc, char** argv) {  // main without its last catch
     if (explain->parsed()) return run_explain(engine_path, assignments, compat, resolution, width, height);
     if (surface->parsed()) return run_surface(engine_path, grid, out_dir);
     if (convert->parsed()) return run_convert(engine_path, convert_out);
+    if (codegen->parsed())
+      return fuzzy_cli::run_codegen(load_any(engine_path), engine_path, codegen_out, codegen_name, codegen_scalar);
     if (compile->parsed()) {
       return run_compile(engine_path, compile_output, compile_grid, compile_placement, compile_tolerance, compile_name,
                          compile_out);

@@ -34,6 +34,22 @@ add_executable(fuzzy_bench fuzzy_bench.cpp)
 target_link_libraries(fuzzy_bench PRIVATE fuzzy::fuzzy benchmark::benchmark fuzzytrack_warnings)
 target_compile_definitions(fuzzy_bench PRIVATE FUZZYTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# K_P/generated: rules/paper/kp.ini as C99 by `fuzzy codegen` at build time (docs/codegen.md),
+# compiled as C (its own library: the project's warning flags are C++ ones).
+if(TARGET fuzzy_cli)
+  enable_language(C)
+  set(kp_generated_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
+  add_custom_command(OUTPUT ${kp_generated_dir}/kp.h ${kp_generated_dir}/kp.c
+                     COMMAND fuzzy_cli codegen ${PROJECT_SOURCE_DIR}/rules/paper/kp.ini --out ${kp_generated_dir}
+                     DEPENDS fuzzy_cli ${PROJECT_SOURCE_DIR}/rules/paper/kp.ini ${PROJECT_SOURCE_DIR}/rules/paper/kp.rules
+                     COMMENT "fuzzy codegen rules/paper/kp.ini" VERBATIM)
+  add_library(kp_generated STATIC ${kp_generated_dir}/kp.c ${kp_generated_dir}/kp.h)
+  target_include_directories(kp_generated PUBLIC ${kp_generated_dir})
+  target_compile_options(kp_generated PRIVATE -std=c99 -pedantic -Wall -Wextra -Wconversion -ffp-contract=off)
+  target_link_libraries(fuzzy_bench PRIVATE kp_generated)
+  target_compile_definitions(fuzzy_bench PRIVATE FUZZY_BENCH_HAVE_GENERATED=1)
+endif()
+
 if(TARGET fuzzylite::fuzzylite)
   message(STATUS "fuzzy_bench: fuzzylite found (${FUZZYLITE_LIBRARY})")
   target_link_libraries(fuzzy_bench PRIVATE fuzzylite::fuzzylite)

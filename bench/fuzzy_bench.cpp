@@ -12,6 +12,8 @@
 //   343rules/...     3 inputs x 7 terms, a generated 343-rule table (built in code)
 //   gaussian/...     K_P with gaussian output terms (our centroid is integrated adaptively)
 //   K_P/specialised  a hand-written evaluator of the K_P table only (the floor)
+//   K_P/generated    the C that `fuzzy codegen rules/paper/kp.ini` writes (docs/codegen.md), compiled
+//                    as C99 into this binary (kp.h, kp.c, generated at build time)
 //   K_P/table33, K_P/table65, K_P/table33-uniform  the compiled control surface of K_P
 //                    (fuzzy::SurfaceTable, bilinear on 33x33 and 65x65 graded nodes, 33x33 uniform
 //                    ones), with its certified maximum error
@@ -39,6 +41,9 @@
 // Defaults added before the user's arguments (so the user's win): --benchmark_repetitions=5,
 // --benchmark_enable_random_interleaving=true. Times are CPU times (the benchmark thread's).
 #include <benchmark/benchmark.h>
+#ifdef FUZZY_BENCH_HAVE_GENERATED
+#include "kp.h"
+#endif
 #include <unistd.h>
 
 #include <algorithm>
@@ -364,6 +369,17 @@ struct SpecialisedKP {
   double operator()(const Point& p) const noexcept { return specialised::kp(p[0], p[1]); }
 };
 
+#ifdef FUZZY_BENCH_HAVE_GENERATED
+// The generated K_P (kp.h declares it extern "C").
+struct GeneratedKP {
+  double operator()(const Point& p) const noexcept {
+    double out[KP_OUTPUTS];
+    kp_evaluate(p.data(), out);
+    return out[0];
+  }
+};
+#endif
+
 // The compiled control surface (fuzzy/surface_table.hpp).
 struct Table {
   fuzzy::SurfaceTable t;
@@ -375,6 +391,9 @@ struct World {
   std::map<std::string, std::unique_ptr<Ours>> ours;  // by key
   std::array<std::unique_ptr<Ours>, 3> sched;          // kp, ki, kd
   SpecialisedKP specialised;
+#ifdef FUZZY_BENCH_HAVE_GENERATED
+  GeneratedKP generated;
+#endif
   std::vector<std::pair<std::string, std::unique_ptr<Table>>> tables;  // (name suffix, table)
   Sum3<Ours> sched_ours;
 #ifdef FUZZY_BENCH_HAVE_FUZZYLITE
@@ -618,6 +637,19 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
+#ifdef FUZZY_BENCH_HAVE_GENERATED
+  // The generated code computes what the engine computes, to the bit (docs/codegen.md).
+  {
+    Ours& kp = *g.ours["K_P"];
+    std::size_t differ = 0;
+    for (const Point& p : points()) differ += g.generated(p) == kp(p) ? 0 : 1;
+    std::printf("generated K_P (C99) vs fuzzy::Engine: %zu of %zu points differ (must be 0)\n", differ, points().size());
+    if (differ != 0) {
+      std::fprintf(stderr, "fuzzy_bench: the generated K_P disagrees with the engine\n");
+      return 1;
+    }
+  }
+#endif
 
   // The compiled K_P surfaces: certified when built; their error on the points as well.
   std::vector<std::string> table_lines;
@@ -692,6 +724,9 @@ int main(int argc, char** argv) {
     add_case(c.key + "/ours", g.ours[c.key].get());
     if (c.key == "K_P") {
       add_case("K_P/specialised", &g.specialised);
+#ifdef FUZZY_BENCH_HAVE_GENERATED
+      add_case("K_P/generated", &g.generated);
+#endif
       for (auto& [suffix, t] : g.tables) add_case("K_P/table" + suffix, t.get());
     }
 #ifdef FUZZY_BENCH_HAVE_FUZZYLITE
@@ -883,6 +918,9 @@ int main(int argc, char** argv) {
         gb_line += "  " + label + " vs " + other + " " + ratio_text(*gthem / *gours) + "\n";
       }
     }
+  }
+  if (const auto spec = median_of("K_P/specialised"), gen = median_of("K_P/generated"); spec && gen && *gen > 0.0) {
+    std::printf("speedup K_P generated vs specialised: %s\n", ratio_text(*spec / *gen).c_str());
   }
 #ifndef FUZZY_BENCH_HAVE_FUZZYLITE
   std::printf("fuzzylite ratios: none (fuzzylite was not found when this binary was configured)\n");
