@@ -51,6 +51,12 @@ std::vector<Listed> listed_engines() {
   return out;
 }
 
+fuzzy::CodegenOptions named(const std::string& name) {
+  fuzzy::CodegenOptions o;
+  o.name = name;
+  return o;
+}
+
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 constexpr double inf = std::numeric_limits<double>::infinity();
 
@@ -89,7 +95,7 @@ bool agrees(double generated, double engine) {
 // Returns how many rows gave each status (0, 1, 2) in the engine.
 std::vector<std::size_t> check_engine(const fuzzy::Engine& e, const std::string& tag, std::size_t points) {
   const std::string name = "gen";
-  const fuzzy::GeneratedC g = fuzzy::generate_c(e, {name});
+  const fuzzy::GeneratedC g = fuzzy::generate_c(e, named(name));
   std::vector<double> rows = codegen_test::seeded_points(e, points, 20261218);
   const std::vector<double> special = special_rows(e);
   rows.insert(rows.end(), special.begin(), special.end());
@@ -183,7 +189,7 @@ TEST_CASE("general backend: every membership type is generated", "[codegen][gene
     for (const auto& t : v.terms) seen.insert(t.mf.index());
   for (const auto& v : e.spec().outputs)
     for (const auto& t : v.terms) seen.insert(t.mf.index());
-  const fuzzy::GeneratedC g = fuzzy::generate_c(e, {"gen"});
+  const fuzzy::GeneratedC g = fuzzy::generate_c(e, named("gen"));
   for (std::size_t k = 0; k < std::variant_size_v<fuzzy::Membership>; ++k) {
     if (k == fuzzy::Membership(fuzzy::Function{"x"}).index()) continue;
     INFO("variant alternative " << k);
@@ -204,9 +210,9 @@ TEST_CASE("general backend: Function terms are refused with a clear message", "[
                            "term low = ramp 1 0\n[output y]\nrange = 0 2\ndefuzzifier = weighted_average\n"
                            "term f = function x * x + 1\n");
   const fuzzy::Engine e = fuzzy::load_engine((dir / "f.ini").string());
-  REQUIRE_THROWS_AS(fuzzy::generate_c(e, {"f"}), fuzzy::Error);
+  REQUIRE_THROWS_AS(fuzzy::generate_c(e, named("f")), fuzzy::Error);
   try {
-    (void)fuzzy::generate_c(e, {"f"});
+    (void)fuzzy::generate_c(e, named("f"));
   } catch (const fuzzy::Error& err) {
     const std::string what = err.what();
     INFO(what);

@@ -4,7 +4,6 @@
 // some of them, and an unused static function must not warn.
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <set>
 #include <string>
 #include <variant>
@@ -55,6 +54,108 @@ std::vector<const PiecewiseLinear*> all_points(const Plan& p) {
     for (const Term& t : v.terms) add(t.mf);
   return out;
 }
+
+// A C function of the support code: its name (for a membership function, the type's name), its
+// parameters and its body, '$' standing for the prefix NAME_.
+struct CFunction {
+  const char* type;
+  const char* params;
+  const char* body;
+};
+
+std::string expand(std::string_view body, const std::string& prefix) {
+  std::string s;
+  for (char ch : body) {
+    if (ch == '$') s += prefix;
+    else s += ch;
+  }
+  return s;
+}
+
+// membership.cpp's Evaluator, type by type (each calls only the functions above it).
+constexpr CFunction membership_functions[] = {
+    {"triangle", "double x, double a, double b, double c",
+     "  if ($lt(x, a) || $gt(x, c)) return 0.0;\n"
+     "  if ($eq(x, b)) return 1.0;\n"
+     "  if ($lt(x, b)) return a == -HUGE_VAL ? 1.0 : (x - a) / (b - a);\n"
+     "  return c == HUGE_VAL ? 1.0 : (c - x) / (c - b);\n"},
+    {"trapezoid", "double x, double a, double b, double c, double d",
+     "  if ($lt(x, a) || $gt(x, d)) return 0.0;\n"
+     "  if ($lt(x, b)) return a == -HUGE_VAL ? 1.0 : $min(1.0, (x - a) / (b - a));\n"
+     "  if ($le(x, c)) return 1.0;\n"
+     "  if ($lt(x, d)) return d == HUGE_VAL ? 1.0 : (d - x) / (d - c);\n"
+     "  return d == HUGE_VAL ? 1.0 : 0.0;\n"},
+    {"rectangle", "double x, double start, double end", "  return $ge(x, start) && $le(x, end) ? 1.0 : 0.0;\n"},
+    {"gaussian", "double x, double mean, double sigma",
+     "  const double t = x - mean;\n  return exp(-(t * t) / (2.0 * sigma * sigma));\n"},
+    {"gaussian2", "double x, double mean1, double sigma1, double mean2, double sigma2",
+     "  double a = 1.0, b = 1.0;\n"
+     "  if (x < mean1) {\n    const double t = x - mean1;\n    a = exp(-(t * t) / (2.0 * sigma1 * sigma1));\n  }\n"
+     "  if (x > mean2) {\n    const double t = x - mean2;\n    b = exp(-(t * t) / (2.0 * sigma2 * sigma2));\n  }\n"
+     "  return a * b;\n"},
+    {"bell", "double x, double center, double width, double slope",
+     "  return 1.0 / (1.0 + pow(fabs((x - center) / width), 2.0 * slope));\n"},
+    {"sigmoid", "double x, double inflection, double slope", "  return 1.0 / (1.0 + exp(-slope * (x - inflection)));\n"},
+    {"dsigmoid", "double x, double left, double rising, double falling, double right",
+     "  return fabs($mf_sigmoid(x, left, rising) - $mf_sigmoid(x, right, falling));\n"},
+    {"psigmoid", "double x, double left, double rising, double falling, double right",
+     "  return $mf_sigmoid(x, left, rising) * $mf_sigmoid(x, right, falling);\n"},
+    {"sshape", "double x, double start, double end",
+     "  double t;\n  if ($le(x, start)) return 0.0;\n"
+     "  if ($le(x, 0.5 * (start + end))) {\n    t = (x - start) / (end - start);\n    return 2.0 * t * t;\n  }\n"
+     "  if ($lt(x, end)) {\n    t = (x - end) / (end - start);\n    return 1.0 - 2.0 * t * t;\n  }\n"
+     "  return 1.0;\n"},
+    {"zshape", "double x, double start, double end",
+     "  double t;\n  if ($le(x, start)) return 1.0;\n"
+     "  if ($le(x, 0.5 * (start + end))) {\n    t = (x - start) / (end - start);\n    return 1.0 - 2.0 * t * t;\n  }\n"
+     "  if ($lt(x, end)) {\n    t = (x - end) / (end - start);\n    return 2.0 * t * t;\n  }\n"
+     "  return 0.0;\n"},
+    {"pishape", "double x, double bl, double tl, double tr, double br",
+     "  return $mf_sshape(x, bl, tl) * $mf_zshape(x, tr, br);\n"},
+    {"ramp", "double x, double start, double end",
+     "  if ($eq(start, end)) return 0.0;\n"
+     "  if (start < end) {\n"
+     "    if ($le(x, start)) return 0.0;\n    if ($ge(x, end)) return 1.0;\n"
+     "    return (x - start) / (end - start);\n  }\n"
+     "  if ($ge(x, start)) return 0.0;\n  if ($le(x, end)) return 1.0;\n"
+     "  return (start - x) / (start - end);\n"},
+    // 0x1.921fb54442d18p+1 is std::numbers::pi.
+    {"cosine", "double x, double center, double width",
+     "  if ($lt(x, center - 0.5 * width) || $gt(x, center + 0.5 * width)) return 0.0;\n"
+     "  return 0.5 * (1.0 + cos(2.0 / width * 0x1.921fb54442d18p+1 * (x - center)));\n"},
+    {"concave", "double x, double inflection, double end",
+     "  if ($le(inflection, end)) {\n"
+     "    if ($lt(x, end)) return (end - inflection) / (2.0 * end - inflection - x);\n"
+     "  } else if ($gt(x, end)) {\n"
+     "    return (inflection - end) / (inflection - 2.0 * end + x);\n  }\n"
+     "  return 1.0;\n"},
+    {"spike", "double x, double center, double width", "  return exp(-fabs(10.0 / width * (x - center)));\n"},
+    {"binary", "double x, double start, double direction",
+     "  if (direction > start && $ge(x, start)) return 1.0;\n"
+     "  if (direction < start && $le(x, start)) return 1.0;\n  return 0.0;\n"},
+    {"singleton", "double x, double value", "  return $eq(x, value) ? 1.0 : 0.0;\n"},
+};
+
+// hedge.hpp's apply (not, any and power are written inline) and the t-norms and s-norms of
+// norms.hpp other than min, max, product and sum.
+constexpr CFunction operator_functions[] = {
+    {"h_very", "double mu", "  return mu * mu;\n"},
+    {"h_somewhat", "double mu", "  return sqrt(mu);\n"},
+    {"h_extremely", "double mu", "  return mu <= 0.5 ? 2.0 * mu * mu : 1.0 - 2.0 * (1.0 - mu) * (1.0 - mu);\n"},
+    {"h_seldom", "double mu", "  return mu <= 0.5 ? sqrt(0.5 * mu) : 1.0 - sqrt(0.5 * (1.0 - mu));\n"},
+    {"t_bounded_difference", "double a, double b", "  return $max(0.0, a + b - 1.0);\n"},
+    {"t_drastic", "double a, double b", "  return $max(a, b) == 1.0 ? $min(a, b) : 0.0;\n"},
+    {"t_einstein", "double a, double b", "  return (a * b) / (2.0 - (a + b - a * b));\n"},
+    {"t_hamacher", "double a, double b", "  return a + b == 0.0 ? 0.0 : (a * b) / (a + b - a * b);\n"},
+    {"t_nilpotent_minimum", "double a, double b", "  return a + b > 1.0 ? $min(a, b) : 0.0;\n"},
+    {"s_probabilistic_sum", "double a, double b", "  return a + b - a * b;\n"},
+    {"s_bounded_sum", "double a, double b", "  return $min(1.0, a + b);\n"},
+    {"s_drastic", "double a, double b", "  return $min(a, b) == 0.0 ? $max(a, b) : 1.0;\n"},
+    {"s_einstein", "double a, double b", "  return (a + b) / (1.0 + a * b);\n"},
+    {"s_hamacher", "double a, double b", "  return a * b == 1.0 ? 1.0 : (a + b - 2.0 * a * b) / (1.0 - a * b);\n"},
+    {"s_nilpotent_maximum", "double a, double b", "  return a + b < 1.0 ? $max(a, b) : 1.0;\n"},
+    {"s_normalized_sum", "double a, double b", "  return (a + b) / $max(1.0, a + b);\n"},
+};
 
 std::string tsukamoto_support(const Context& c, const std::set<std::string>& types) {
   const std::string n = c.name + "_";
@@ -157,106 +258,9 @@ std::string emit_term_support(const Context& c) {
   s += head(c, "int", "gt", "double a, double b") + " { return !" + n + "eq(a, b) && a > b; }\n";
   s += head(c, "int", "ge", "double a, double b") + " { return " + n + "eq(a, b) || a > b; }\n";
 
-  if (has("triangle")) {
-    s += head(c, "double", "mf_triangle", "double x, double a, double b, double c") +
-         " {\n  if (" + n + "lt(x, a) || " + n + "gt(x, c)) return 0.0;\n"
-         "  if (" + n + "eq(x, b)) return 1.0;\n"
-         "  if (" + n + "lt(x, b)) return a == -HUGE_VAL ? 1.0 : (x - a) / (b - a);\n"
-         "  return c == HUGE_VAL ? 1.0 : (c - x) / (c - b);\n}\n";
-  }
-  if (has("trapezoid")) {
-    s += head(c, "double", "mf_trapezoid", "double x, double a, double b, double c, double d") +
-         " {\n  if (" + n + "lt(x, a) || " + n + "gt(x, d)) return 0.0;\n"
-         "  if (" + n + "lt(x, b)) return a == -HUGE_VAL ? 1.0 : " + n + "min(1.0, (x - a) / (b - a));\n"
-         "  if (" + n + "le(x, c)) return 1.0;\n"
-         "  if (" + n + "lt(x, d)) return d == HUGE_VAL ? 1.0 : (d - x) / (d - c);\n"
-         "  return d == HUGE_VAL ? 1.0 : 0.0;\n}\n";
-  }
-  if (has("rectangle")) {
-    s += head(c, "double", "mf_rectangle", "double x, double start, double end") + " {\n  return " + n +
-         "ge(x, start) && " + n + "le(x, end) ? 1.0 : 0.0;\n}\n";
-  }
-  if (has("gaussian")) {
-    s += head(c, "double", "mf_gaussian", "double x, double mean, double sigma") +
-         " {\n  const double t = x - mean;\n  return exp(-(t * t) / (2.0 * sigma * sigma));\n}\n";
-  }
-  if (has("gaussian2")) {
-    s += head(c, "double", "mf_gaussian2", "double x, double mean1, double sigma1, double mean2, double sigma2") +
-         " {\n  double a = 1.0, b = 1.0;\n"
-         "  if (x < mean1) {\n    const double t = x - mean1;\n    a = exp(-(t * t) / (2.0 * sigma1 * sigma1));\n  }\n"
-         "  if (x > mean2) {\n    const double t = x - mean2;\n    b = exp(-(t * t) / (2.0 * sigma2 * sigma2));\n  }\n"
-         "  return a * b;\n}\n";
-  }
-  if (has("bell")) {
-    s += head(c, "double", "mf_bell", "double x, double center, double width, double slope") +
-         " {\n  return 1.0 / (1.0 + pow(fabs((x - center) / width), 2.0 * slope));\n}\n";
-  }
-  if (has("sigmoid")) {
-    s += head(c, "double", "mf_sigmoid", "double x, double inflection, double slope") +
-         " {\n  return 1.0 / (1.0 + exp(-slope * (x - inflection)));\n}\n";
-  }
-  if (has("dsigmoid")) {
-    s += head(c, "double", "mf_dsigmoid", "double x, double left, double rising, double falling, double right") +
-         " {\n  return fabs(" + n + "mf_sigmoid(x, left, rising) - " + n + "mf_sigmoid(x, right, falling));\n}\n";
-  }
-  if (has("psigmoid")) {
-    s += head(c, "double", "mf_psigmoid", "double x, double left, double rising, double falling, double right") +
-         " {\n  return " + n + "mf_sigmoid(x, left, rising) * " + n + "mf_sigmoid(x, right, falling);\n}\n";
-  }
-  // The S and Z splines: (lo_value, hi_value) 0 -> 1 for S, 1 -> 0 for Z.
-  for (const char* t : {"sshape", "zshape"}) {
-    if (!has(t)) continue;
-    const bool sh = t[0] == 's';
-    s += head(c, "double", std::string("mf_") + t, "double x, double start, double end") +
-         " {\n  double t;\n"
-         "  if (" + n + "le(x, start)) return " + (sh ? "0.0" : "1.0") + ";\n"
-         "  if (" + n + "le(x, 0.5 * (start + end))) {\n    t = (x - start) / (end - start);\n    return " +
-         (sh ? "2.0 * t * t" : "1.0 - 2.0 * t * t") + ";\n  }\n"
-         "  if (" + n + "lt(x, end)) {\n    t = (x - end) / (end - start);\n    return " +
-         (sh ? "1.0 - 2.0 * t * t" : "2.0 * t * t") + ";\n  }\n"
-         "  return " + (sh ? "1.0" : "0.0") + ";\n}\n";
-  }
-  if (has("pishape")) {
-    s += head(c, "double", "mf_pishape", "double x, double bl, double tl, double tr, double br") + " {\n  return " +
-         n + "mf_sshape(x, bl, tl) * " + n + "mf_zshape(x, tr, br);\n}\n";
-  }
-  if (has("ramp")) {
-    s += head(c, "double", "mf_ramp", "double x, double start, double end") +
-         " {\n  if (" + n + "eq(start, end)) return 0.0;\n"
-         "  if (start < end) {\n"
-         "    if (" + n + "le(x, start)) return 0.0;\n"
-         "    if (" + n + "ge(x, end)) return 1.0;\n"
-         "    return (x - start) / (end - start);\n  }\n"
-         "  if (" + n + "ge(x, start)) return 0.0;\n"
-         "  if (" + n + "le(x, end)) return 1.0;\n"
-         "  return (start - x) / (start - end);\n}\n";
-  }
-  if (has("cosine")) {
-    s += head(c, "double", "mf_cosine", "double x, double center, double width") +
-         " {\n  if (" + n + "lt(x, center - 0.5 * width) || " + n + "gt(x, center + 0.5 * width)) return 0.0;\n"
-         "  return 0.5 * (1.0 + cos(2.0 / width * " + c_double(std::numbers::pi) + " * (x - center)));\n}\n";
-  }
-  if (has("concave")) {
-    s += head(c, "double", "mf_concave", "double x, double inflection, double end") +
-         " {\n  if (" + n + "le(inflection, end)) {\n"
-         "    if (" + n + "lt(x, end)) return (end - inflection) / (2.0 * end - inflection - x);\n"
-         "  } else if (" + n + "gt(x, end)) {\n"
-         "    return (inflection - end) / (inflection - 2.0 * end + x);\n  }\n"
-         "  return 1.0;\n}\n";
-  }
-  if (has("spike")) {
-    s += head(c, "double", "mf_spike", "double x, double center, double width") +
-         " {\n  return exp(-fabs(10.0 / width * (x - center)));\n}\n";
-  }
-  if (has("binary")) {
-    s += head(c, "double", "mf_binary", "double x, double start, double direction") +
-         " {\n  if (direction > start && " + n + "ge(x, start)) return 1.0;\n"
-         "  if (direction < start && " + n + "le(x, start)) return 1.0;\n"
-         "  return 0.0;\n}\n";
-  }
-  if (has("singleton")) {
-    s += head(c, "double", "mf_singleton", "double x, double value") + " {\n  return " + n +
-         "eq(x, value) ? 1.0 : 0.0;\n}\n";
+  // The membership functions, in an order where each calls only those above it.
+  for (const CFunction& f : membership_functions) {
+    if (has(f.type)) s += head(c, "double", std::string("mf_") + f.type, f.params) + " {\n" + expand(f.body, n) + "}\n";
   }
   const std::vector<const PiecewiseLinear*> pts = all_points(p);
   if (!pts.empty()) {
@@ -277,40 +281,11 @@ std::string emit_term_support(const Context& c) {
     }
   }
   s += tsukamoto_support(c, tsu);
-  // The hedges (hedge.hpp's apply): not, any and power are written inline.
-  s += head(c, "double", "h_very", "double mu") + " { return mu * mu; }\n";
-  bool roots = false;
-  for (const Hedge& h : p.hedges) roots = roots || h.kind() != Hedge::not_;
-  for (const Slot& sl : p.slots)
-    for (const Hedge& h : sl.hedges) roots = roots || h.kind() != Hedge::not_;
-  if (roots) {  // sqrt: only when some hedge may need it
-    s += head(c, "double", "h_somewhat", "double mu") + " { return sqrt(mu); }\n";
-    s += head(c, "double", "h_seldom", "double mu") +
-         " { return mu <= 0.5 ? sqrt(0.5 * mu) : 1.0 - sqrt(0.5 * (1.0 - mu)); }\n";
+  // The hedges (hedge.hpp's apply; not, any and power are written inline) and the t-norms and
+  // s-norms of norms.hpp other than min, max, product and sum.
+  for (const CFunction& f : operator_functions) {
+    s += head(c, "double", f.type, f.params) + " {\n" + expand(f.body, n) + "}\n";
   }
-  s += head(c, "double", "h_extremely", "double mu") +
-       " { return mu <= 0.5 ? 2.0 * mu * mu : 1.0 - 2.0 * (1.0 - mu) * (1.0 - mu); }\n";
-  // The t-norms and s-norms (norms.hpp) other than min, max, product and sum.
-  s += head(c, "double", "t_bounded_difference", "double a, double b") + " { return " + n +
-       "max(0.0, a + b - 1.0); }\n";
-  s += head(c, "double", "t_drastic", "double a, double b") + " { return " + n + "max(a, b) == 1.0 ? " + n +
-       "min(a, b) : 0.0; }\n";
-  s += head(c, "double", "t_einstein", "double a, double b") + " { return (a * b) / (2.0 - (a + b - a * b)); }\n";
-  s += head(c, "double", "t_hamacher", "double a, double b") +
-       " { return a + b == 0.0 ? 0.0 : (a * b) / (a + b - a * b); }\n";
-  s += head(c, "double", "t_nilpotent_minimum", "double a, double b") + " { return a + b > 1.0 ? " + n +
-       "min(a, b) : 0.0; }\n";
-  s += head(c, "double", "s_probabilistic_sum", "double a, double b") + " { return a + b - a * b; }\n";
-  s += head(c, "double", "s_bounded_sum", "double a, double b") + " { return " + n + "min(1.0, a + b); }\n";
-  s += head(c, "double", "s_drastic", "double a, double b") + " { return " + n + "min(a, b) == 0.0 ? " + n +
-       "max(a, b) : 1.0; }\n";
-  s += head(c, "double", "s_einstein", "double a, double b") + " { return (a + b) / (1.0 + a * b); }\n";
-  s += head(c, "double", "s_hamacher", "double a, double b") +
-       " { return a * b == 1.0 ? 1.0 : (a + b - 2.0 * a * b) / (1.0 - a * b); }\n";
-  s += head(c, "double", "s_nilpotent_maximum", "double a, double b") + " { return a + b < 1.0 ? " + n +
-       "max(a, b) : 1.0; }\n";
-  s += head(c, "double", "s_normalized_sum", "double a, double b") + " { return (a + b) / " + n +
-       "max(1.0, a + b); }\n";
   s += "\n";
   return s;
 }
