@@ -342,7 +342,7 @@ std::string c_membership(const Context& c, const Membership& mf, std::string_vie
 }
 
 std::string c_hedge(const Context& c, Hedge h, std::string_view mu, bool inverse) {
-  const std::string m(mu);
+  std::string m(mu);
   const std::string n = c.name + "_";
   switch (h.kind()) {
     case Hedge::not_: return "(1.0 - " + m + ")";
