@@ -21,10 +21,6 @@ namespace {
 
 // --- the support, chunk by chunk (each starts with its own identifier) ------------------------
 
-constexpr const char* kMinMax = R"(static double @dz_min(double a, double b) { return b < a ? b : a; }
-static double @dz_max(double a, double b) { return a < b ? b : a; }
-)";
-constexpr const char* kAbs = "static double @dz_abs(double a) { return a < 0.0 ? -a : a; }\n";
 // std::clamp; std::midpoint within the +-2^500 that exact and adaptive outputs are limited to.
 constexpr const char* kClamp = "static double @dz_clamp(double v, double lo, double hi) { return v < lo ? lo : hi < v ? hi : v; }\n";
 constexpr const char* kMid = "static double @dz_mid(double a, double b) { return (a + b) / 2; }\n";
@@ -63,7 +59,7 @@ constexpr const char* kCell = R"(static void @dz_cell(double A, double B, double
   const double moment_a = 0.5 * A * c * c + A * A * (3.0 - 2.0 * A) * $SIXTH;
   const double area_b = B - 0.5 * B * B;
   const double moment_b = B * B * B * $THIRD + 0.5 * B * (1.0 - B * B);
-  const double t = @dz_min(@dz_min(A, B), 0.5);
+  const double t = @min(@min(A, B), 0.5);
   const double area_m = t - t * t;
   out[0] = area_a + area_b - area_m;
   out[1] = moment_a + moment_b - 0.5 * area_m;
@@ -81,7 +77,7 @@ typedef struct @dz_line {
 static double @dz_z(double p, double q, double w, double t) { return t == 0.0 ? p : t == 1.0 ? q : p + w * t; }
 static double @dz_val(int clip, const double *a0, const double *a1, const double *dd, size_t k, double t) {
   const double g = a0[k] + (a1[k] - a0[k]) * t;
-  return clip ? @dz_min(dd[k], g) : dd[k] * g;
+  return clip ? @min(dd[k], g) : dd[k] * g;
 }
 )";
 // Shape::ends.
@@ -111,9 +107,9 @@ static void @dz_vis_init(@dz_vis *v, int kind) {
 }
 )";
 // MaxVisitor's pieces.
-constexpr const char* kMaxPieces = R"(static int @dz_at(const @dz_vis *v, double y) { return y >= v->height - $TOL * @dz_abs(v->height); }
+constexpr const char* kMaxPieces = R"(static int @dz_at(const @dz_vis *v, double y) { return y >= v->height - $TOL * @abs(v->height); }
 static void @dz_point(@dz_vis *v, double z, double y) {
-  if (y > v->height + $TOL * @dz_abs(v->height)) {
+  if (y > v->height + $TOL * @abs(v->height)) {
     v->height = y;
     v->smallest = v->largest = NAN;
     v->length = v->moment = v->points = v->point_sum = 0.0;
@@ -122,8 +118,8 @@ static void @dz_point(@dz_vis *v, double z, double y) {
     v->height = y;
   }
   if (!@dz_at(v, y)) return;
-  v->largest = v->largest != v->largest ? z : @dz_max(v->largest, z);
-  v->smallest = v->smallest != v->smallest ? z : @dz_min(v->smallest, z);
+  v->largest = v->largest != v->largest ? z : @max(v->largest, z);
+  v->smallest = v->smallest != v->smallest ? z : @min(v->smallest, z);
   if (z == v->last) return;
   v->last = z;
   v->points += 1.0;
@@ -141,11 +137,11 @@ constexpr const char* kAreaLinear = R"(static void @dz_area_linear(@dz_vis *v, d
   const double piece = 0.5 * w * (fa + fb);
   if (v->done) return;
   if (v->cum + piece >= v->target && piece > 0.0) {
-    const double top = @dz_max(fa, fb);
+    const double top = @max(fa, fb);
     const double sc = top > 0.0 ? ldexp(1.0, -ilogb(top)) : 1.0;
     const double ga = fa * sc, r = (v->target - v->cum) * sc;
     const double k = (fb * sc - ga) / (2.0 * w);
-    const double disc = @dz_max(0.0, ga * ga + 4.0 * k * r);
+    const double disc = @max(0.0, ga * ga + 4.0 * k * r);
     const double u = (ga + sqrt(disc)) > 0.0 ? 2.0 * r / (ga + sqrt(disc)) : 0.0;
     v->result = a + @dz_clamp(u, 0.0, w);
     v->done = 1;
@@ -355,8 +351,8 @@ std::string emit_fast(const Context& c, std::size_t o) {
         const double tb = T[s], zb = @dz_z(p, q, w, tb);
         const double vb0 = own[s] == 0 ? dd[0] : @dz_val(clip, a0, a1, dd, 0, tb);
         const double vb1 = own[s] == 1 ? dd[1] : @dz_val(clip, a0, a1, dd, 1, tb);
-        const double fa = @dz_max(@dz_max(0.0, va0), va1);
-        const double fb = @dz_max(@dz_max(0.0, vb0), vb1);
+        const double fa = @max(@max(0.0, va0), va1);
+        const double fb = @max(@max(0.0, vb0), vb1);
         const double da = va0 - va1, db = vb0 - vb1;
         int cross = 0;
         double u = 0.0;
@@ -365,7 +361,7 @@ std::string emit_fast(const Context& c, std::size_t o) {
           cross = u > 0.0 && u < 1.0;
         }
         if (cross) {
-          const double f1 = @dz_max(@dz_max(0.0, va0 + (vb0 - va0) * u), va1 + (vb1 - va1) * u);
+          const double f1 = @max(@max(0.0, va0 + (vb0 - va0) * u), va1 + (vb1 - va1) * u);
           const double t1 = ta + (tb - ta) * u;
           const double z1 = @dz_z(p, q, w, t1);
           @dz_centroid_linear(acc, za, z1, fa, f1);
@@ -414,8 +410,8 @@ std::string emit_fast(const Context& c, std::size_t o) {
         for (kk = 0; kk < m; ++kk) {
           va[kk] = own[s] == kk ? dd[kk] : @dz_val(clip, a0, a1, dd, kk, ta);
           vb[kk] = own[s + 1] == kk ? dd[kk] : @dz_val(clip, a0, a1, dd, kk, tb);
-          fa = @dz_max(fa, va[kk]);
-          fb = @dz_max(fb, vb[kk]);
+          fa = @max(fa, va[kk]);
+          fb = @max(fb, vb[kk]);
         }
         for (a = 0; a < m; ++a) {
           for (b = a + 1; b < m; ++b) {
@@ -434,7 +430,7 @@ std::string emit_fast(const Context& c, std::size_t o) {
           if (cc < nx) {
             u1 = X[cc];
             f1 = 0.0;
-            for (kk = 0; kk < m; ++kk) f1 = @dz_max(f1, va[kk] + (vb[kk] - va[kk]) * u1);
+            for (kk = 0; kk < m; ++kk) f1 = @max(f1, va[kk] + (vb[kk] - va[kk]) * u1);
           }
           t0 = u0 == 0.0 ? ta : ta + (tb - ta) * u0;
           t1 = u1 == 1.0 ? tb : ta + (tb - ta) * u1;
@@ -491,10 +487,10 @@ std::string emit_walk_exact(const Context& c, std::size_t o) {
   s << "      @dz_ends(x, yl, yr, i, p, q, &gp, &gq);\n";
   if (clip) {
     s << "      {\n        const double ulps = " << c_double(4.0 * DBL_EPSILON) << ";\n        const double y0 = yr[i];\n";
-    s << "        if (@dz_abs(gp - dk) <= ulps * (@dz_abs(y0) + @dz_abs(gp - y0))) gp = dk;\n";
-    s << "        if (@dz_abs(gq - dk) <= ulps * (@dz_abs(y0) + @dz_abs(gq - y0))) gq = dk;\n      }\n";
-    s << "      L[k] = @dz_min(dk, gp);\n      R[k] = @dz_min(dk, gq);\n";
-    s << "      if (@dz_crosses(gp, gq, dk)) {\n        if (@dz_abs(dk - gp) >= @dz_abs(gq - dk)) R[k] = dk; else L[k] = dk;\n      }\n";
+    s << "        if (@abs(gp - dk) <= ulps * (@abs(y0) + @abs(gp - y0))) gp = dk;\n";
+    s << "        if (@abs(gq - dk) <= ulps * (@abs(y0) + @abs(gq - y0))) gq = dk;\n      }\n";
+    s << "      L[k] = @min(dk, gp);\n      R[k] = @min(dk, gq);\n";
+    s << "      if (@dz_crosses(gp, gq, dk)) {\n        if (@abs(dk - gp) >= @abs(gq - dk)) R[k] = dk; else L[k] = dk;\n      }\n";
   } else {
     s << "      L[k] = dk * gp;\n      R[k] = dk * gq;\n";
   }
@@ -515,14 +511,14 @@ std::string emit_walk_exact(const Context& c, std::size_t o) {
         }
       }
       nc = @dz_sort_unique(X, nc);
-      for (k = 0; k < n; ++k) fa = @dz_max(fa, L[k]);
+      for (k = 0; k < n; ++k) fa = @max(fa, L[k]);
       for (cc = 0; cc <= nc; ++cc) {
         const double tb = cc < nc ? X[cc] : 1.0;
         double fb = 0.0, za, zb;
         if (cc < nc) {
-          for (k = 0; k < n; ++k) fb = @dz_max(fb, L[k] + (R[k] - L[k]) * tb);
+          for (k = 0; k < n; ++k) fb = @max(fb, L[k] + (R[k] - L[k]) * tb);
         } else {
-          for (k = 0; k < n; ++k) fb = @dz_max(fb, R[k]);
+          for (k = 0; k < n; ++k) fb = @max(fb, R[k]);
         }
         za = ta == 0.0 ? p : p + (q - p) * ta;
         zb = cc < nc ? p + (q - p) * tb : q;
@@ -539,10 +535,10 @@ std::string emit_walk_exact(const Context& c, std::size_t o) {
       if (oi.aggregation == SNorm::bounded_sum) {
         s << R"(      if ((s0 - 1.0) * (s1 - 1.0) < 0.0) {
         const double z = p + (q - p) * (1.0 - s0) / (s1 - s0);
-        @dz_linear(v, p, z, @dz_min(1.0, s0), 1.0);
-        @dz_linear(v, z, q, 1.0, @dz_min(1.0, s1));
+        @dz_linear(v, p, z, @min(1.0, s0), 1.0);
+        @dz_linear(v, z, q, 1.0, @min(1.0, s1));
       } else {
-        @dz_linear(v, p, q, @dz_min(1.0, s0), @dz_min(1.0, s1));
+        @dz_linear(v, p, q, @min(1.0, s0), @min(1.0, s1));
       }
 )";
       } else {
@@ -648,12 +644,15 @@ std::string emit_integral(const Context& c, std::size_t o, const std::string& wa
 }
 
 std::string dz_text(const Context& c, std::string text) {
-  const std::string prefix = c.name + "_";
+  // Every file-scope static is marked as general_terms.cpp marks its functions (NAME_MAYBE_UNUSED):
+  // the chunks are kept whole, and a chunk's other functions may go unused.
+  const std::string prefix = c.name + "_", unused = c.upper + "_MAYBE_UNUSED ";
   std::string out;
   out.reserve(text.size() + text.size() / 8);
-  for (const char ch : text) {
-    if (ch == '@') out += prefix;
-    else out += ch;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if ((i == 0 || text[i - 1] == '\n') && text.compare(i, 7, "static ") == 0) out += unused;
+    if (text[i] == '@') out += prefix;
+    else out += text[i];
   }
   return out;
 }
@@ -694,7 +693,7 @@ std::string emit_defuzzify(const Context& c, std::size_t o) {
   }
   // Each chunk with the identifiers it defines, in dependency order (a chunk uses only earlier ones).
   std::vector<std::pair<std::string, std::string>> chunks = {
-      {"@dz_min @dz_max", kMinMax}, {"@dz_abs", kAbs}, {"@dz_clamp", kClamp}, {"@dz_mid", kMid},
+      {"@dz_clamp", kClamp}, {"@dz_mid", kMid},
       {"@dz_crosses", kCrosses}, {"@dz_sort_unique", kSortUnique}, {"@dz_centroid_linear", kCentroidLinear},
       {"@dz_cell", kCell}, {"@dz_iv @dz_line @dz_z @dz_val", kFastTypes}, {"@dz_ends", kEnds}};
   if (walk) {

@@ -45,34 +45,6 @@ std::size_t adaptive_points(const Plan& plan, std::size_t o) {
   return std::min(cap, initial + 16 * (initial - 1) * functions);
 }
 
-std::string tnorm_body(TNorm t) {
-  switch (t) {
-    case TNorm::minimum: return "return @dz_min(a, b);";
-    case TNorm::product: return "return a * b;";
-    case TNorm::bounded_difference: return "return @dz_max(0.0, a + b - 1.0);";
-    case TNorm::drastic: return "if (@dz_max(a, b) == 1.0) return @dz_min(a, b);\n  return 0.0;";
-    case TNorm::einstein: return "return (a * b) / (2.0 - (a + b - a * b));";
-    case TNorm::hamacher: return "if (a + b == 0.0) return 0.0;\n  return (a * b) / (a + b - a * b);";
-    case TNorm::nilpotent_minimum: return "if (a + b > 1.0) return @dz_min(a, b);\n  return 0.0;";
-  }
-  return "return @dz_min(a, b);";
-}
-
-std::string snorm_body(SNorm s) {
-  switch (s) {
-    case SNorm::maximum: return "return @dz_max(a, b);";
-    case SNorm::probabilistic_sum: return "return a + b - a * b;";
-    case SNorm::bounded_sum: return "return @dz_min(1.0, a + b);";
-    case SNorm::drastic: return "if (@dz_min(a, b) == 0.0) return @dz_max(a, b);\n  return 1.0;";
-    case SNorm::einstein: return "return (a + b) / (1.0 + a * b);";
-    case SNorm::hamacher: return "if (a * b == 1.0) return 1.0;\n  return (a + b - 2.0 * a * b) / (1.0 - a * b);";
-    case SNorm::nilpotent_maximum: return "if (a + b < 1.0) return @dz_max(a, b);\n  return 1.0;";
-    case SNorm::normalized_sum: return "return (a + b) / @dz_max(1.0, a + b);";
-    case SNorm::unbounded_sum: return "return a + b;";
-  }
-  return "return @dz_max(a, b);";
-}
-
 // The integrands: `f` of the set it is called with (aggregated, a clipped set minus its degree,
 // the difference of two implied sets), over the activated list.
 constexpr const char* kSet = R"(typedef struct @dz_set {
@@ -92,8 +64,8 @@ static const double @dz_wgk[8] = {$WGK};
 static const double @dz_wg[4] = {$WG};
 static double @dz_wk(int i) { return @dz_wgk[i < 7 ? i : (i == 7 ? 7 : 14 - i)]; }
 static double @dz_qk_error(double diff, double resasc) {
-  double err = @dz_abs(diff);
-  if (resasc != 0.0 && err != 0.0) err = resasc * @dz_min(1.0, pow(200.0 * err / resasc, 1.5));
+  double err = @abs(diff);
+  if (resasc != 0.0 && err != 0.0) err = resasc * @min(1.0, pow(200.0 * err / resasc, 1.5));
   return err;
 }
 static @dz_gk @dz_kronrod(double a, double b, const @dz_set *f) {
@@ -123,8 +95,8 @@ static @dz_gk @dz_kronrod(double a, double b, const @dz_set *f) {
   mean_a = 0.5 * ka;
   mean_m = 0.5 * km;
   for (i = 0; i < 15; ++i) {
-    asc_a += @dz_wk(i) * @dz_abs(fv[i] - mean_a);
-    asc_m += @dz_wk(i) * @dz_abs(fv[i] * xv[i] - mean_m);
+    asc_a += @dz_wk(i) * @abs(fv[i] - mean_a);
+    asc_m += @dz_wk(i) * @abs(fv[i] * xv[i] - mean_m);
   }
   r.area = ka * h;
   r.moment = km * h;
@@ -238,10 +210,10 @@ static void @dz_walk_adaptive(@dz_vis *v, const @dz_adaptive *o, size_t n, const
   for (j = 0; j + 1 < np; ++j) {
     const @dz_gk g = @dz_kronrod(P[j], P[j + 1], &f);
     area0 += g.area;
-    moment0 += @dz_abs(g.moment);
+    moment0 += @abs(g.moment);
   }
-  tol_area = $TOL * @dz_max(area0, $FLOOR);
-  tol_moment = $TOL * @dz_max(moment0 + area0 * o->scale, $FLOOR);
+  tol_area = $TOL * @max(area0, $FLOOR);
+  tol_moment = $TOL * @max(moment0 + area0 * o->scale, $FLOOR);
   budget = (size_t)1 << 17;
   budget /= 15 * (n > 1 ? n : 1);
   if (budget < 64) budget = 64;
@@ -365,10 +337,8 @@ std::string emit_adaptive(const Context& c, std::size_t o) {
   }
   s << "    default: break;\n  }\n  return 0.0;\n}\n";
   // implicate() and apply(SNorm) of the output's operators.
-  s << "static double " << d << "imp(double a, double b) {\n";
-  if (oi.implication == TNorm::einstein) s << "  if (b > 1.0) b = 1.0;\n";
-  s << "  " << tnorm_body(oi.implication) << "\n}\n";
-  s << "static double " << d << "snorm(double a, double b) {\n  " << snorm_body(oi.aggregation) << "\n}\n";
+  s << "static double " << d << "imp(double a, double b) { return " << c_implicate(c, oi.implication, "a", "b") << "; }\n";
+  s << "static double " << d << "snorm(double a, double b) { return " << c_snorm(c, oi.aggregation, "a", "b") << "; }\n";
   // aggregated(), a clipped set minus its degree, and the difference of two implied sets.
   s << "static double " << d << "agg(const @dz_set *f, double z) {\n  double acc = 0.0;\n  size_t k;\n"
     << "  for (k = 0; k < f->n; ++k) acc = " << d << "snorm(acc, " << d << "imp(" << d
