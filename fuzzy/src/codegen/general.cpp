@@ -283,6 +283,8 @@ std::string emit_general(const Context& c) {
       s += indented;
     } else {
       s += "    v = " + n + "defuzzify_" + num(o) + "(n, sl, dg);\n";
+      // NaN: its sets enclose no area (fallback() there too); a lock_previous output's previous value.
+      if (ov.lock_previous && c.stateful) s += "    if (v != v) v = " + fallback + ";\n";
     }
     s += "  }\n";
     if (ov.lock_range) {

@@ -8,12 +8,13 @@
 // The C uses `@` for the engine's prefix (NAME_) while it is assembled here; dz_text() puts it in.
 // The support functions shared by the outputs (@dz_*) are written once, with the first output,
 // and only those the engine's outputs call (an unused static function or table is a warning).
+#include "general_defuzzify.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cfloat>
 #include <sstream>
 
-#include "general_defuzzify.hpp"
 #include "../engine/integrate.hpp"
 
 namespace fuzzy::detail::codegen {
@@ -22,9 +23,11 @@ namespace {
 // --- the support, chunk by chunk (each starts with its own identifier) ------------------------
 
 // std::clamp; std::midpoint within the +-2^500 that exact and adaptive outputs are limited to.
-constexpr const char* kClamp = "static double @dz_clamp(double v, double lo, double hi) { return v < lo ? lo : hi < v ? hi : v; }\n";
+constexpr const char* kClamp =
+    "static double @dz_clamp(double v, double lo, double hi) { return v < lo ? lo : hi < v ? hi : v; }\n";
 constexpr const char* kMid = "static double @dz_mid(double a, double b) { return (a + b) / 2; }\n";
-constexpr const char* kCrosses = R"(static int @dz_crosses(double ya, double yb, double d) { return (ya < d && yb > d) || (ya > d && yb < d); }
+constexpr const char* kCrosses =
+    R"(static int @dz_crosses(double ya, double yb, double d) { return (ya < d && yb > d) || (ya > d && yb < d); }
 )";
 // sort_unique (integrate.hpp): insertion sort, then std::unique's "keep the first of equal runs".
 constexpr const char* kSortUnique = R"(static size_t @dz_sort_unique(double *p, size_t n) {
@@ -45,8 +48,25 @@ constexpr const char* kSortUnique = R"(static size_t @dz_sort_unique(double *p, 
   return k + 1;
 }
 )";
+// Where two of m lines (from va[k] at 0 to vb[k] at 1) cross strictly inside (0, 1), pair by pair.
+constexpr const char* kCrossings =
+    R"(static size_t @dz_crossings(const double *va, const double *vb, size_t m, double *X) {
+  size_t nx = 0, a, b;
+  for (a = 0; a < m; ++a) {
+    for (b = a + 1; b < m; ++b) {
+      const double da = va[a] - va[b], db = vb[a] - vb[b];
+      if ((da < 0.0 && db > 0.0) || (da > 0.0 && db < 0.0)) {
+        const double u = da / (da - db);
+        if (u > 0.0 && u < 1.0) X[nx++] = u;
+      }
+    }
+  }
+  return nx;
+}
+)";
 // CentroidVisitor::linear.
-constexpr const char* kCentroidLinear = R"(static void @dz_centroid_linear(double acc[2], double a, double b, double fa, double fb) {
+constexpr const char* kCentroidLinear =
+    R"(static void @dz_centroid_linear(double acc[2], double a, double b, double fa, double fb) {
   const double w = b - a;
   acc[0] += 0.5 * w * (fa + fb);
   acc[1] += w * (a * (2.0 * fa + fb) + b * (fa + 2.0 * fb)) * $SIXTH;
@@ -81,7 +101,8 @@ static double @dz_val(int clip, const double *a0, const double *a1, const double
 }
 )";
 // Shape::ends.
-constexpr const char* kEnds = R"(static void @dz_ends(const double *x, const double *yl, const double *yr, size_t i, double p, double q,
+constexpr const char* kEnds =
+    R"(static void @dz_ends(const double *x, const double *yl, const double *yr, size_t i, double p, double q,
                     double *gp, double *gq) {
   const double x0 = x[i], x1 = x[i + 1], y0 = yr[i], y1 = yl[i + 1];
   const double slope = x1 > x0 ? (y1 - y0) / (x1 - x0) : 0.0;
@@ -107,7 +128,8 @@ static void @dz_vis_init(@dz_vis *v, int kind) {
 }
 )";
 // MaxVisitor's pieces.
-constexpr const char* kMaxPieces = R"(static int @dz_at(const @dz_vis *v, double y) { return y >= v->height - $TOL * @abs(v->height); }
+constexpr const char* kMaxPieces =
+    R"(static int @dz_at(const @dz_vis *v, double y) { return y >= v->height - $TOL * @abs(v->height); }
 static void @dz_point(@dz_vis *v, double z, double y) {
   if (y > v->height + $TOL * @abs(v->height)) {
     v->height = y;
@@ -132,7 +154,8 @@ static void @dz_flat(@dz_vis *v, double a, double b) {
 static double @dz_max_mean(const @dz_vis *v) { return v->length > 0.0 ? v->moment / v->length : v->point_sum / v->points; }
 )";
 // AreaVisitor::linear, solved with the values scaled by a power of two towards 1.
-constexpr const char* kAreaLinear = R"(static void @dz_area_linear(@dz_vis *v, double a, double b, double fa, double fb) {
+constexpr const char* kAreaLinear =
+    R"(static void @dz_area_linear(@dz_vis *v, double a, double b, double fa, double fb) {
   const double w = b - a;
   const double piece = 0.5 * w * (fa + fb);
   if (v->done) return;
@@ -178,7 +201,8 @@ static void @dz_gauss(double a, double b, int degree, const @dz_pf *f, double ac
   }
 }
 )";
-constexpr const char* kAreaPoly = R"(static void @dz_area_poly(@dz_vis *v, double a, double b, int degree, const @dz_pf *f) {
+constexpr const char* kAreaPoly =
+    R"(static void @dz_area_poly(@dz_vis *v, double a, double b, int degree, const @dz_pf *f) {
   double whole[2] = {0.0, 0.0};
   if (v->done) return;
   @dz_gauss(a, b, degree, f, whole);
@@ -203,7 +227,8 @@ constexpr const char* kAreaPoly = R"(static void @dz_area_poly(@dz_vis *v, doubl
 bool uses(const std::string& text, const std::string& id) {
   for (std::size_t at = text.find(id); at != std::string::npos; at = text.find(id, at + 1)) {
     const std::size_t end = at + id.size();
-    if (end >= text.size() || (std::isalnum(static_cast<unsigned char>(text[end])) == 0 && text[end] != '_')) return true;
+    if (end >= text.size() || (std::isalnum(static_cast<unsigned char>(text[end])) == 0 && text[end] != '_'))
+      return true;
   }
   return false;
 }
@@ -218,17 +243,22 @@ bool mine(const Plan& plan, std::size_t o) {
 std::string vis_dispatch(bool area, bool max, bool poly) {
   std::string s = "static void @dz_linear(@dz_vis *v, double a, double b, double fa, double fb) {\n";
   s += "  if (v->kind == 0) {\n    double acc[2];\n    acc[0] = v->area;\n    acc[1] = v->moment;\n"
-       "    @dz_centroid_linear(acc, a, b, fa, fb);\n    v->area = acc[0];\n    v->moment = acc[1];\n    return;\n  }\n";
+       "    @dz_centroid_linear(acc, a, b, fa, fb);\n    v->area = acc[0];\n    v->moment = acc[1];\n    "
+       "return;\n  }\n";
   if (area) s += "  if (v->kind == 1) {\n    @dz_area_linear(v, a, b, fa, fb);\n    return;\n  }\n";
-  if (max) s += "  @dz_point(v, a, fa);\n  @dz_point(v, b, fb);\n  if (b > a && @dz_at(v, fa) && @dz_at(v, fb)) @dz_flat(v, a, b);\n";
+  if (max)
+    s += "  @dz_point(v, a, fa);\n  @dz_point(v, b, fb);\n  if (b > a && @dz_at(v, fa) && @dz_at(v, fb)) "
+         "@dz_flat(v, a, b);\n";
   s += "}\n";
   if (!poly) return s;
   s += "static void @dz_poly(@dz_vis *v, double a, double b, int degree, const @dz_pf *f) {\n";
   s += "  if (v->kind == 0) {\n    double acc[2];\n    acc[0] = v->area;\n    acc[1] = v->moment;\n"
-       "    @dz_gauss(a, b, degree, f, acc);\n    v->area = acc[0];\n    v->moment = acc[1];\n    return;\n  }\n";
+       "    @dz_gauss(a, b, degree, f, acc);\n    v->area = acc[0];\n    v->moment = acc[1];\n    return;\n  "
+       "}\n";
   if (area) s += "  if (v->kind == 1) {\n    @dz_area_poly(v, a, b, degree, f);\n    return;\n  }\n";
   if (max) {
-    s += "  {\n    const double fa = @dz_pf_at(f, a), fm = @dz_pf_at(f, @dz_mid(a, b)), fb = @dz_pf_at(f, b);\n"
+    s += "  {\n    const double fa = @dz_pf_at(f, a), fm = @dz_pf_at(f, @dz_mid(a, b)), fb = @dz_pf_at(f, "
+         "b);\n"
          "    @dz_point(v, a, fa);\n    @dz_point(v, b, fb);\n"
          "    if (b > a && @dz_at(v, fa) && @dz_at(v, fm) && @dz_at(v, fb)) @dz_flat(v, a, b);\n  }\n";
   }
@@ -239,8 +269,10 @@ std::string vis_dispatch(bool area, bool max, bool poly) {
 // The Gauss-Legendre table (exact.cpp's GaussTable) up to the rule the outputs' degrees reach.
 std::string gauss_table(int rows) {
   const GaussTable& g = gauss();
-  std::string node = "static const double @dz_gnode[" + std::to_string(rows + 1) + "][" + std::to_string(rows) + "] = {\n";
-  std::string weight = "static const double @dz_gweight[" + std::to_string(rows + 1) + "][" + std::to_string(rows) + "] = {\n";
+  std::string node =
+      "static const double @dz_gnode[" + std::to_string(rows + 1) + "][" + std::to_string(rows) + "] = {\n";
+  std::string weight =
+      "static const double @dz_gweight[" + std::to_string(rows + 1) + "][" + std::to_string(rows) + "] = {\n";
   for (int n = 0; n <= rows; ++n) {
     node += "  {";
     weight += "  {";
@@ -266,13 +298,15 @@ std::string emit_fast(const Context& c, std::size_t o) {
   std::ostringstream s;
   s << "static const @dz_iv " << d << "iv[" << std::max<std::size_t>(f.intervals.size(), 1) << "] = {\n";
   for (const auto& iv : f.intervals) {
-    s << "  {" << c_double(iv.p) << ", " << c_double(iv.q) << ", " << c_double(iv.w) << ", " << iv.begin << "u, "
-      << iv.end << "u, " << (iv.pair ? 1 : 0) << "u, " << iv.falling << "u, " << iv.rising << "u},\n";
+    s << "  {" << c_double(iv.p) << ", " << c_double(iv.q) << ", " << c_double(iv.w) << ", " << iv.begin
+      << "u, " << iv.end << "u, " << (iv.pair ? 1 : 0) << "u, " << iv.falling << "u, " << iv.rising
+      << "u},\n";
   }
   if (f.intervals.empty()) s << "  {0.0, 0.0, 0.0, 0u, 0u, 0u, 0u, 0u}\n";
   s << "};\n";
   s << "static const @dz_line " << d << "ln[" << std::max<std::size_t>(f.lines.size(), 1) << "] = {\n";
-  for (const auto& ln : f.lines) s << "  {" << c_double(ln.gp) << ", " << c_double(ln.gq) << ", " << ln.slot << "u},\n";
+  for (const auto& ln : f.lines)
+    s << "  {" << c_double(ln.gp) << ", " << c_double(ln.gq) << ", " << ln.slot << "u},\n";
   if (f.lines.empty()) s << "  {0.0, 0.0, 0u}\n";
   s << "};\n";
   s << "static double @defuzzify_" << o << "(size_t n, const size_t slot[], const double degree[]) {\n";
@@ -406,22 +440,14 @@ std::string emit_fast(const Context& c, std::size_t o) {
       for (s = 0; s + 1 < nt; ++s) {
         const double ta = T[s], tb = T[s + 1];
         double va[8], vb[8], X[28], fa = 0.0, fb = 0.0, u0, f0;
-        size_t nx = 0, a, b, cc;
+        size_t nx, cc;
         for (kk = 0; kk < m; ++kk) {
           va[kk] = own[s] == kk ? dd[kk] : @dz_val(clip, a0, a1, dd, kk, ta);
           vb[kk] = own[s + 1] == kk ? dd[kk] : @dz_val(clip, a0, a1, dd, kk, tb);
           fa = @max(fa, va[kk]);
           fb = @max(fb, vb[kk]);
         }
-        for (a = 0; a < m; ++a) {
-          for (b = a + 1; b < m; ++b) {
-            const double da = va[a] - va[b], db = vb[a] - vb[b];
-            if ((da < 0.0 && db > 0.0) || (da > 0.0 && db < 0.0)) {
-              const double u = da / (da - db);
-              if (u > 0.0 && u < 1.0) X[nx++] = u;
-            }
-          }
-        }
+        nx = @dz_crossings(va, vb, m, X);
         if (nx > 1) nx = @dz_sort_unique(X, nx);
         u0 = 0.0;
         f0 = fa;
@@ -463,14 +489,18 @@ std::string emit_walk_exact(const Context& c, std::size_t o) {
   if (oi.aggregation == SNorm::maximum) s << "  double X[" << b.pairs << "];\n";
   s << "  P[np++] = " << c_double(ov.min) << ";\n  P[np++] = " << c_double(ov.max) << ";\n";
   s << "  for (k = 0; k < n; ++k) {\n";
-  s << "    const size_t sl = slot[k], cnt = " << d << "cnt[sl], first = " << d << "first[sl], last = " << d << "last[sl];\n";
+  s << "    const size_t sl = slot[k], cnt = " << d << "cnt[sl], first = " << d << "first[sl], last = " << d
+    << "last[sl];\n";
   s << "    const double *x = " << d << "x + " << d << "off[sl];\n    size_t i;\n";
-  if (clip) s << "    const double *yl = " << d << "yl + " << d << "off[sl], *yr = " << d << "yr + " << d << "off[sl];\n"
-                 "    const double dk = degree[k];\n";
+  if (clip)
+    s << "    const double *yl = " << d << "yl + " << d << "off[sl], *yr = " << d << "yr + " << d
+      << "off[sl];\n"
+         "    const double dk = degree[k];\n";
   s << "    for (i = first > 1 ? first : 1; i <= last && i + 1 < cnt; ++i) P[np++] = x[i];\n";
   if (clip) {
     s << "    for (i = first; i < last; ++i) {\n      const double y0 = yr[i], y1 = yl[i + 1];\n"
-         "      if (@dz_crosses(y0, y1, dk)) P[np++] = x[i] + (dk - y0) / (y1 - y0) * (x[i + 1] - x[i]);\n    }\n";
+         "      if (@dz_crosses(y0, y1, dk)) P[np++] = x[i] + (dk - y0) / (y1 - y0) * (x[i + 1] - x[i]);\n   "
+         " }\n";
   }
   s << "  }\n  np = @dz_sort_unique(P, np);\n  for (k = 0; k < n; ++k) cursor[k] = 0;\n";
   s << "  for (j = 0; j + 1 < np; ++j) {\n    const double p = P[j], q = P[j + 1];\n    double mid;\n";
@@ -478,19 +508,23 @@ std::string emit_walk_exact(const Context& c, std::size_t o) {
   if (poly) s << "    int pieces = 0;\n";
   s << "    if (!(q > p)) continue;\n    mid = @dz_mid(p, q);\n";
   s << "    for (k = 0; k < n; ++k) {\n";
-  s << "      const size_t sl = slot[k], cnt = " << d << "cnt[sl], first = " << d << "first[sl], last = " << d << "last[sl];\n";
-  s << "      const double *x = " << d << "x + " << d << "off[sl], *yl = " << d << "yl + " << d << "off[sl], *yr = " << d
-    << "yr + " << d << "off[sl];\n";
+  s << "      const size_t sl = slot[k], cnt = " << d << "cnt[sl], first = " << d << "first[sl], last = " << d
+    << "last[sl];\n";
+  s << "      const double *x = " << d << "x + " << d << "off[sl], *yl = " << d << "yl + " << d
+    << "off[sl], *yr = " << d << "yr + " << d << "off[sl];\n";
   s << "      const double dk = degree[k];\n      double gp, gq;\n      size_t i;\n";
-  s << "      if (mid < x[first] || mid > x[last]) {\n        L[k] = R[k] = 0.0;\n        continue;\n      }\n";
+  s << "      if (mid < x[first] || mid > x[last]) {\n        L[k] = R[k] = 0.0;\n        continue;\n      "
+       "}\n";
   s << "      i = cursor[k];\n      while (i + 2 < cnt && x[i + 1] <= mid) ++i;\n      cursor[k] = i;\n";
   s << "      @dz_ends(x, yl, yr, i, p, q, &gp, &gq);\n";
   if (clip) {
-    s << "      {\n        const double ulps = " << c_double(4.0 * DBL_EPSILON) << ";\n        const double y0 = yr[i];\n";
+    s << "      {\n        const double ulps = " << c_double(4.0 * DBL_EPSILON)
+      << ";\n        const double y0 = yr[i];\n";
     s << "        if (@abs(gp - dk) <= ulps * (@abs(y0) + @abs(gp - y0))) gp = dk;\n";
     s << "        if (@abs(gq - dk) <= ulps * (@abs(y0) + @abs(gq - y0))) gq = dk;\n      }\n";
     s << "      L[k] = @min(dk, gp);\n      R[k] = @min(dk, gq);\n";
-    s << "      if (@dz_crosses(gp, gq, dk)) {\n        if (@abs(dk - gp) >= @abs(gq - dk)) R[k] = dk; else L[k] = dk;\n      }\n";
+    s << "      if (@dz_crosses(gp, gq, dk)) {\n        if (@abs(dk - gp) >= @abs(gq - dk)) R[k] = dk; else "
+         "L[k] = dk;\n      }\n";
   } else {
     s << "      L[k] = dk * gp;\n      R[k] = dk * gq;\n";
   }
@@ -499,18 +533,9 @@ std::string emit_walk_exact(const Context& c, std::size_t o) {
   switch (oi.aggregation) {
     case SNorm::maximum:
       s << R"(    {
-      size_t nc = 0, a, b, cc;
+      size_t nc, cc;
       double ta = 0.0, fa = 0.0;
-      for (a = 0; a < n; ++a) {
-        for (b = a + 1; b < n; ++b) {
-          const double da = L[a] - L[b], db = R[a] - R[b];
-          if ((da < 0.0 && db > 0.0) || (da > 0.0 && db < 0.0)) {
-            const double t = da / (da - db);
-            if (t > 0.0 && t < 1.0) X[nc++] = t;
-          }
-        }
-      }
-      nc = @dz_sort_unique(X, nc);
+      nc = @dz_sort_unique(X, @dz_crossings(L, R, n, X));
       for (k = 0; k < n; ++k) fa = @max(fa, L[k]);
       for (cc = 0; cc <= nc; ++cc) {
         const double tb = cc < nc ? X[cc] : 1.0;
@@ -531,7 +556,8 @@ std::string emit_walk_exact(const Context& c, std::size_t o) {
       break;
     case SNorm::unbounded_sum:
     case SNorm::bounded_sum:
-      s << "    {\n      double s0 = 0.0, s1 = 0.0;\n      for (k = 0; k < n; ++k) {\n        s0 += L[k];\n        s1 += R[k];\n      }\n";
+      s << "    {\n      double s0 = 0.0, s1 = 0.0;\n      for (k = 0; k < n; ++k) {\n        s0 += L[k];\n  "
+           "      s1 += R[k];\n      }\n";
       if (oi.aggregation == SNorm::bounded_sum) {
         s << R"(      if ((s0 - 1.0) * (s1 - 1.0) < 0.0) {
         const double z = p + (q - p) * (1.0 - s0) / (s1 - s0);
@@ -547,7 +573,8 @@ std::string emit_walk_exact(const Context& c, std::size_t o) {
       s << "    }\n";
       break;
     default:
-      s << "    {\n      @dz_pf f;\n      f.L = L;\n      f.R = R;\n      f.n = n;\n      f.p = p;\n      f.w = q - p;\n"
+      s << "    {\n      @dz_pf f;\n      f.L = L;\n      f.R = R;\n      f.n = n;\n      f.p = p;\n      "
+           "f.w = q - p;\n"
            "      @dz_poly(v, p, q, pieces > 1 ? pieces : 1, &f);\n    }\n";
       break;
   }
@@ -603,11 +630,11 @@ std::string shape_tables(const Plan& plan, std::size_t o, const std::string& d) 
   }
   if (at == 0) x = yl = yr = "0.0";
   const std::string n = std::to_string(std::max<std::size_t>(at, 1)), ns = std::to_string(plan.slots.size());
-  return "static const double " + d + "x[" + n + "] = {" + x + "};\n" +  //
-         "static const double " + d + "yl[" + n + "] = {" + yl + "};\n" +  //
-         "static const double " + d + "yr[" + n + "] = {" + yr + "};\n" +  //
-         "static const size_t " + d + "off[" + ns + "] = {" + off + "};\n" +  //
-         "static const size_t " + d + "cnt[" + ns + "] = {" + cnt + "};\n" +  //
+  return "static const double " + d + "x[" + n + "] = {" + x + "};\n" +           //
+         "static const double " + d + "yl[" + n + "] = {" + yl + "};\n" +         //
+         "static const double " + d + "yr[" + n + "] = {" + yr + "};\n" +         //
+         "static const size_t " + d + "off[" + ns + "] = {" + off + "};\n" +      //
+         "static const size_t " + d + "cnt[" + ns + "] = {" + cnt + "};\n" +      //
          "static const size_t " + d + "first[" + ns + "] = {" + first + "};\n" +  //
          "static const size_t " + d + "last[" + ns + "] = {" + last + "};\n";
 }
@@ -626,17 +653,22 @@ std::string emit_integral(const Context& c, std::size_t o, const std::string& wa
       if (ov.defuzzifier == Defuzzifier::centroid) {
         s << "  return @dz_clamp(v.moment / v.area, " << lo << ", " << hi << ");\n";
       } else {
-        s << "  {\n    const double half = 0.5 * v.area;\n    @dz_vis_init(&v, 1);\n    v.target = half;\n  }\n";
+        s << "  {\n    const double half = 0.5 * v.area;\n    @dz_vis_init(&v, 1);\n    v.target = half;\n  "
+             "}\n";
         s << "  " << walk << "(&v, n, slot, degree);\n";
-        s << "  return v.result != v.result ? " << hi << " : @dz_clamp(v.result, " << lo << ", " << hi << ");\n";
+        s << "  return v.result != v.result ? " << hi << " : @dz_clamp(v.result, " << lo << ", " << hi
+          << ");\n";
       }
       break;
     default:
       s << "  @dz_vis_init(&v, 2);\n  " << walk << "(&v, n, slot, degree);\n";
       s << "  if (!(v.height > 0.0)) return " << fb << ";\n";
-      if (ov.defuzzifier == Defuzzifier::smallest_of_maximum) s << "  return v.smallest;\n";
-      else if (ov.defuzzifier == Defuzzifier::largest_of_maximum) s << "  return v.largest;\n";
-      else s << "  return @dz_max_mean(&v);\n";
+      if (ov.defuzzifier == Defuzzifier::smallest_of_maximum)
+        s << "  return v.smallest;\n";
+      else if (ov.defuzzifier == Defuzzifier::largest_of_maximum)
+        s << "  return v.largest;\n";
+      else
+        s << "  return @dz_max_mean(&v);\n";
       break;
   }
   s << "}\n";
@@ -651,21 +683,27 @@ std::string dz_text(const Context& c, std::string text) {
   out.reserve(text.size() + text.size() / 8);
   for (std::size_t i = 0; i < text.size(); ++i) {
     if ((i == 0 || text[i - 1] == '\n') && text.compare(i, 7, "static ") == 0) out += unused;
-    if (text[i] == '@') out += prefix;
-    else out += text[i];
+    if (text[i] == '@')
+      out += prefix;
+    else
+      out += text[i];
   }
   return out;
 }
 
 std::string emit_output_body(const Context& c, std::size_t o) {
   switch (c.plan.outputs[o].method) {
-    case Method::fast_centroid: return emit_fast(c, o);
-    case Method::exact: return emit_walk_exact(c, o) + emit_integral(c, o, "@walk_" + std::to_string(o));
-    case Method::adaptive: return emit_adaptive(c, o);
-    default: break;
+    case Method::fast_centroid:
+      return emit_fast(c, o);
+    case Method::exact:
+      return emit_walk_exact(c, o) + emit_integral(c, o, "@walk_" + std::to_string(o));
+    case Method::adaptive:
+      return emit_adaptive(c, o);
+    default:
+      break;
   }
-  throw Error("cannot generate: output '" + c.plan.spec.outputs[o].name + "' is not defuzzified by an integral (" +
-              std::string(name(c.plan.outputs[o].method)) + ")");
+  throw Error("cannot generate: output '" + c.plan.spec.outputs[o].name +
+              "' is not defuzzified by an integral (" + std::string(name(c.plan.outputs[o].method)) + ")");
 }
 
 std::string emit_defuzzify(const Context& c, std::size_t o) {
@@ -688,14 +726,20 @@ std::string emit_defuzzify(const Context& c, std::size_t o) {
     max = max || (df != Defuzzifier::centroid && df != Defuzzifier::bisector);
     if (plan.outputs[k].method == Method::exact && plan.outputs[k].aggregation == SNorm::probabilistic_sum) {
       poly = true;
-      gauss_rows = std::max(gauss_rows, std::min(kMaxGauss, (static_cast<int>(bounds_of(plan, k).active) + 3) / 2));
+      gauss_rows =
+          std::max(gauss_rows, std::min(kMaxGauss, (static_cast<int>(bounds_of(plan, k).active) + 3) / 2));
     }
   }
   // Each chunk with the identifiers it defines, in dependency order (a chunk uses only earlier ones).
-  std::vector<std::pair<std::string, std::string>> chunks = {
-      {"@dz_clamp", kClamp}, {"@dz_mid", kMid},
-      {"@dz_crosses", kCrosses}, {"@dz_sort_unique", kSortUnique}, {"@dz_centroid_linear", kCentroidLinear},
-      {"@dz_cell", kCell}, {"@dz_iv @dz_line @dz_z @dz_val", kFastTypes}, {"@dz_ends", kEnds}};
+  std::vector<std::pair<std::string, std::string>> chunks = {{"@dz_clamp", kClamp},
+                                                             {"@dz_mid", kMid},
+                                                             {"@dz_crosses", kCrosses},
+                                                             {"@dz_sort_unique", kSortUnique},
+                                                             {"@dz_crossings", kCrossings},
+                                                             {"@dz_centroid_linear", kCentroidLinear},
+                                                             {"@dz_cell", kCell},
+                                                             {"@dz_iv @dz_line @dz_z @dz_val", kFastTypes},
+                                                             {"@dz_ends", kEnds}};
   if (walk) {
     chunks.emplace_back("@dz_vis @dz_vis_init", kVisType);
     if (max) chunks.emplace_back("@dz_at @dz_point @dz_flat @dz_max_mean", kMaxPieces);
@@ -719,7 +763,8 @@ std::string emit_defuzzify(const Context& c, std::size_t o) {
     if (!used) continue;
     std::string text = it->second;
     const auto put = [&](const std::string& key, const std::string& value) {
-      for (std::size_t at = text.find(key); at != std::string::npos; at = text.find(key, at)) text.replace(at, key.size(), value);
+      for (std::size_t at = text.find(key); at != std::string::npos; at = text.find(key, at))
+        text.replace(at, key.size(), value);
     };
     put("$SIXTH", c_double(1.0 / 6.0));
     put("$THIRD", c_double(1.0 / 3.0));

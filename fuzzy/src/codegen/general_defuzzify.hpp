@@ -29,7 +29,8 @@ Bounds bounds_of(const Plan& plan, std::size_t o);
 std::string shape_tables(const Plan& plan, std::size_t o, const std::string& d);
 
 /// NAME_defuzzify_<o> for an exact or adaptive output: the defuzzifier's passes (integral() in
-/// exact.cpp) over `walk`, a C function void walk(@dz_vis *, size_t n, const size_t slot[], const double degree[]).
+/// exact.cpp) over `walk`, a C function void walk(@dz_vis *, size_t n, const size_t slot[], const double
+/// degree[]).
 std::string emit_integral(const Context& c, std::size_t o, const std::string& walk);
 
 /// The adaptive output's tables, functions and NAME_defuzzify_<o> (general_defuzzify_adaptive.cpp).

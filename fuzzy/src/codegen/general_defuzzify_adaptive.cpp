@@ -12,8 +12,8 @@
 #include <limits>
 #include <sstream>
 
-#include "general_defuzzify.hpp"
 #include "../engine/integrate.hpp"
+#include "general_defuzzify.hpp"
 
 namespace fuzzy::detail::codegen {
 namespace {
@@ -107,7 +107,8 @@ static @dz_gk @dz_kronrod(double a, double b, const @dz_set *f) {
 )";
 
 // AreaVisitor::smooth's search of the bisector inside an accepted interval.
-constexpr const char* kAreaSmooth = R"(static void @dz_area_smooth(@dz_vis *v, double a, double b, double piece, const @dz_set *f) {
+constexpr const char* kAreaSmooth =
+    R"(static void @dz_area_smooth(@dz_vis *v, double a, double b, double piece, const @dz_set *f) {
   if (v->done) return;
   if (v->cum + piece >= v->target && piece > 0.0) {
     double lo = a, hi = b;
@@ -252,8 +253,11 @@ static void @dz_walk_adaptive(@dz_vis *v, const @dz_adaptive *o, size_t n, const
 )";
 
 std::string smooth_dispatch(bool area, bool max) {
-  std::string s = "static void @dz_smooth(@dz_vis *v, double a, double b, double piece_area, double piece_moment, const @dz_set *f) {\n";
-  s += "  if (v->kind == 0) {\n    v->area += piece_area;\n    v->moment += piece_moment;\n    return;\n  }\n";
+  std::string s =
+      "static void @dz_smooth(@dz_vis *v, double a, double b, double piece_area, double piece_moment, const "
+      "@dz_set *f) {\n";
+  s +=
+      "  if (v->kind == 0) {\n    v->area += piece_area;\n    v->moment += piece_moment;\n    return;\n  }\n";
   if (area) s += "  if (v->kind == 1) {\n    @dz_area_smooth(v, a, b, piece_area, f);\n    return;\n  }\n";
   if (max) {
     s += "  {\n    const double fa = f->f(f, a), fm = f->f(f, @dz_mid(a, b)), fb = f->f(f, b);\n"
@@ -286,7 +290,8 @@ std::vector<std::pair<std::string, std::string>> adaptive_support(const Context&
   if (!any) return {};
   std::string walk = kWalk, kronrod = kKronrod;
   const auto put = [](std::string& text, const std::string& key, const std::string& value) {
-    for (std::size_t at = text.find(key); at != std::string::npos; at = text.find(key, at)) text.replace(at, key.size(), value);
+    for (std::size_t at = text.find(key); at != std::string::npos; at = text.find(key, at))
+      text.replace(at, key.size(), value);
   };
   put(kronrod, "$XGK", literals(kXgk));
   put(kronrod, "$WGK", literals(kWgk));
@@ -299,7 +304,8 @@ std::vector<std::pair<std::string, std::string>> adaptive_support(const Context&
   put(walk, "$TOL", c_double(1e-14));
   put(walk, "$FLOOR", c_double(std::numeric_limits<double>::denorm_min()));
   std::vector<std::pair<std::string, std::string>> chunks = {
-      {"@dz_set @dz_finite", kSet}, {"@dz_gk @dz_xgk @dz_wgk @dz_wg @dz_wk @dz_qk_error @dz_kronrod", kronrod}};
+      {"@dz_set @dz_finite", kSet},
+      {"@dz_gk @dz_xgk @dz_wgk @dz_wg @dz_wk @dz_qk_error @dz_kronrod", kronrod}};
   if (area) chunks.emplace_back("@dz_area_smooth", kAreaSmooth);
   chunks.emplace_back("@dz_smooth", smooth_dispatch(area, max));
   chunks.emplace_back("@dz_adaptive @dz_bisect @dz_kinks @dz_walk_adaptive", walk);
@@ -332,30 +338,37 @@ std::string emit_adaptive(const Context& c, std::size_t o) {
   for (std::size_t k = 0; k < plan.slots.size(); ++k) {
     const Slot& sl = plan.slots[k];
     if (sl.output != o) continue;
-    s << "    case " << k << ": {\n      const double m = " << c_membership(c, ov.terms[sl.term].mf, "z") << ";\n";
+    s << "    case " << k << ": {\n      const double m = " << c_membership(c, ov.terms[sl.term].mf, "z")
+      << ";\n";
     s << "      return " << c_hedged(c, sl.hedges, "m") << ";\n    }\n";
   }
   s << "    default: break;\n  }\n  return 0.0;\n}\n";
   // implicate() and apply(SNorm) of the output's operators.
-  s << "static double " << d << "imp(double a, double b) { return " << c_implicate(c, oi.implication, "a", "b") << "; }\n";
-  s << "static double " << d << "snorm(double a, double b) { return " << c_snorm(c, oi.aggregation, "a", "b") << "; }\n";
+  s << "static double " << d << "imp(double a, double b) { return "
+    << c_implicate(c, oi.implication, "a", "b") << "; }\n";
+  s << "static double " << d << "snorm(double a, double b) { return " << c_snorm(c, oi.aggregation, "a", "b")
+    << "; }\n";
   // aggregated(), a clipped set minus its degree, and the difference of two implied sets.
   s << "static double " << d << "agg(const @dz_set *f, double z) {\n  double acc = 0.0;\n  size_t k;\n"
     << "  for (k = 0; k < f->n; ++k) acc = " << d << "snorm(acc, " << d << "imp(" << d
     << "mu(f->slot[k], z), f->degree[k]));\n  return acc;\n}\n";
   const bool clip = oi.implication == TNorm::minimum;
-  if (clip) s << "static double " << d << "kink(const @dz_set *f, double z) { return " << d << "mu(f->slot[f->k], z) - f->degree[f->k]; }\n";
+  if (clip)
+    s << "static double " << d << "kink(const @dz_set *f, double z) { return " << d
+      << "mu(f->slot[f->k], z) - f->degree[f->k]; }\n";
   const bool max_agg = oi.aggregation == SNorm::maximum;
   if (max_agg) {
     s << "static double " << d << "pair(const @dz_set *f, double z) {\n  return " << d << "imp(" << d
-      << "mu(f->slot[f->k], z), f->degree[f->k]) - " << d << "imp(" << d << "mu(f->slot[f->l], z), f->degree[f->l]);\n}\n";
+      << "mu(f->slot[f->k], z), f->degree[f->k]) - " << d << "imp(" << d
+      << "mu(f->slot[f->l], z), f->degree[f->l]);\n}\n";
   }
   const double scale = std::max(std::fabs(ov.min), std::fabs(ov.max));
   const std::size_t cap = std::min(engine_points(plan), adaptive_points(plan, o));
   s << "static const @dz_adaptive " << d << "plan = {" << c_double(ov.min) << ", " << c_double(ov.max) << ", "
-    << c_double(scale) << ", " << c_double(ov.max - ov.min) << ", " << c_double(1e-15 * std::max(1.0, scale)) << ", "
-    << (clip ? 1 : 0) << ", " << (max_agg ? 1 : 0) << ", " << cap << ", " << d << "soff, " << d << "scnt, " << d
-    << "split, " << d << "agg, " << (clip ? d + "kink" : "0") << ", " << (max_agg ? d + "pair" : "0") << "};\n";
+    << c_double(scale) << ", " << c_double(ov.max - ov.min) << ", " << c_double(1e-15 * std::max(1.0, scale))
+    << ", " << (clip ? 1 : 0) << ", " << (max_agg ? 1 : 0) << ", " << cap << ", " << d << "soff, " << d
+    << "scnt, " << d << "split, " << d << "agg, " << (clip ? d + "kink" : "0") << ", "
+    << (max_agg ? d + "pair" : "0") << "};\n";
   s << "static void @walk_" << o << "(@dz_vis *v, size_t n, const size_t slot[], const double degree[]) {\n"
     << "  @dz_walk_adaptive(v, &" << d << "plan, n, slot, degree);\n}\n";
   s << emit_integral(c, o, "@walk_" + std::to_string(o));
