@@ -12,8 +12,8 @@
 #include <limits>
 #include <sstream>
 
-#include "general_defuzzify.hpp"
 #include "../engine/integrate.hpp"
+#include "general_defuzzify.hpp"
 
 namespace fuzzy::detail::codegen {
 namespace {
@@ -45,34 +45,6 @@ std::size_t adaptive_points(const Plan& plan, std::size_t o) {
   return std::min(cap, initial + 16 * (initial - 1) * functions);
 }
 
-std::string tnorm_body(TNorm t) {
-  switch (t) {
-    case TNorm::minimum: return "return @dz_min(a, b);";
-    case TNorm::product: return "return a * b;";
-    case TNorm::bounded_difference: return "return @dz_max(0.0, a + b - 1.0);";
-    case TNorm::drastic: return "if (@dz_max(a, b) == 1.0) return @dz_min(a, b);\n  return 0.0;";
-    case TNorm::einstein: return "return (a * b) / (2.0 - (a + b - a * b));";
-    case TNorm::hamacher: return "if (a + b == 0.0) return 0.0;\n  return (a * b) / (a + b - a * b);";
-    case TNorm::nilpotent_minimum: return "if (a + b > 1.0) return @dz_min(a, b);\n  return 0.0;";
-  }
-  return "return @dz_min(a, b);";
-}
-
-std::string snorm_body(SNorm s) {
-  switch (s) {
-    case SNorm::maximum: return "return @dz_max(a, b);";
-    case SNorm::probabilistic_sum: return "return a + b - a * b;";
-    case SNorm::bounded_sum: return "return @dz_min(1.0, a + b);";
-    case SNorm::drastic: return "if (@dz_min(a, b) == 0.0) return @dz_max(a, b);\n  return 1.0;";
-    case SNorm::einstein: return "return (a + b) / (1.0 + a * b);";
-    case SNorm::hamacher: return "if (a * b == 1.0) return 1.0;\n  return (a + b - 2.0 * a * b) / (1.0 - a * b);";
-    case SNorm::nilpotent_maximum: return "if (a + b < 1.0) return @dz_max(a, b);\n  return 1.0;";
-    case SNorm::normalized_sum: return "return (a + b) / @dz_max(1.0, a + b);";
-    case SNorm::unbounded_sum: return "return a + b;";
-  }
-  return "return @dz_max(a, b);";
-}
-
 // The integrands: `f` of the set it is called with (aggregated, a clipped set minus its degree,
 // the difference of two implied sets), over the activated list.
 constexpr const char* kSet = R"(typedef struct @dz_set {
@@ -92,8 +64,8 @@ static const double @dz_wgk[8] = {$WGK};
 static const double @dz_wg[4] = {$WG};
 static double @dz_wk(int i) { return @dz_wgk[i < 7 ? i : (i == 7 ? 7 : 14 - i)]; }
 static double @dz_qk_error(double diff, double resasc) {
-  double err = @dz_abs(diff);
-  if (resasc != 0.0 && err != 0.0) err = resasc * @dz_min(1.0, pow(200.0 * err / resasc, 1.5));
+  double err = @abs(diff);
+  if (resasc != 0.0 && err != 0.0) err = resasc * @min(1.0, pow(200.0 * err / resasc, 1.5));
   return err;
 }
 static @dz_gk @dz_kronrod(double a, double b, const @dz_set *f) {
@@ -123,8 +95,8 @@ static @dz_gk @dz_kronrod(double a, double b, const @dz_set *f) {
   mean_a = 0.5 * ka;
   mean_m = 0.5 * km;
   for (i = 0; i < 15; ++i) {
-    asc_a += @dz_wk(i) * @dz_abs(fv[i] - mean_a);
-    asc_m += @dz_wk(i) * @dz_abs(fv[i] * xv[i] - mean_m);
+    asc_a += @dz_wk(i) * @abs(fv[i] - mean_a);
+    asc_m += @dz_wk(i) * @abs(fv[i] * xv[i] - mean_m);
   }
   r.area = ka * h;
   r.moment = km * h;
@@ -135,7 +107,8 @@ static @dz_gk @dz_kronrod(double a, double b, const @dz_set *f) {
 )";
 
 // AreaVisitor::smooth's search of the bisector inside an accepted interval.
-constexpr const char* kAreaSmooth = R"(static void @dz_area_smooth(@dz_vis *v, double a, double b, double piece, const @dz_set *f) {
+constexpr const char* kAreaSmooth =
+    R"(static void @dz_area_smooth(@dz_vis *v, double a, double b, double piece, const @dz_set *f) {
   if (v->done) return;
   if (v->cum + piece >= v->target && piece > 0.0) {
     double lo = a, hi = b;
@@ -238,10 +211,10 @@ static void @dz_walk_adaptive(@dz_vis *v, const @dz_adaptive *o, size_t n, const
   for (j = 0; j + 1 < np; ++j) {
     const @dz_gk g = @dz_kronrod(P[j], P[j + 1], &f);
     area0 += g.area;
-    moment0 += @dz_abs(g.moment);
+    moment0 += @abs(g.moment);
   }
-  tol_area = $TOL * @dz_max(area0, $FLOOR);
-  tol_moment = $TOL * @dz_max(moment0 + area0 * o->scale, $FLOOR);
+  tol_area = $TOL * @max(area0, $FLOOR);
+  tol_moment = $TOL * @max(moment0 + area0 * o->scale, $FLOOR);
   budget = (size_t)1 << 17;
   budget /= 15 * (n > 1 ? n : 1);
   if (budget < 64) budget = 64;
@@ -280,8 +253,11 @@ static void @dz_walk_adaptive(@dz_vis *v, const @dz_adaptive *o, size_t n, const
 )";
 
 std::string smooth_dispatch(bool area, bool max) {
-  std::string s = "static void @dz_smooth(@dz_vis *v, double a, double b, double piece_area, double piece_moment, const @dz_set *f) {\n";
-  s += "  if (v->kind == 0) {\n    v->area += piece_area;\n    v->moment += piece_moment;\n    return;\n  }\n";
+  std::string s =
+      "static void @dz_smooth(@dz_vis *v, double a, double b, double piece_area, double piece_moment, const "
+      "@dz_set *f) {\n";
+  s +=
+      "  if (v->kind == 0) {\n    v->area += piece_area;\n    v->moment += piece_moment;\n    return;\n  }\n";
   if (area) s += "  if (v->kind == 1) {\n    @dz_area_smooth(v, a, b, piece_area, f);\n    return;\n  }\n";
   if (max) {
     s += "  {\n    const double fa = f->f(f, a), fm = f->f(f, @dz_mid(a, b)), fb = f->f(f, b);\n"
@@ -314,7 +290,8 @@ std::vector<std::pair<std::string, std::string>> adaptive_support(const Context&
   if (!any) return {};
   std::string walk = kWalk, kronrod = kKronrod;
   const auto put = [](std::string& text, const std::string& key, const std::string& value) {
-    for (std::size_t at = text.find(key); at != std::string::npos; at = text.find(key, at)) text.replace(at, key.size(), value);
+    for (std::size_t at = text.find(key); at != std::string::npos; at = text.find(key, at))
+      text.replace(at, key.size(), value);
   };
   put(kronrod, "$XGK", literals(kXgk));
   put(kronrod, "$WGK", literals(kWgk));
@@ -327,7 +304,8 @@ std::vector<std::pair<std::string, std::string>> adaptive_support(const Context&
   put(walk, "$TOL", c_double(1e-14));
   put(walk, "$FLOOR", c_double(std::numeric_limits<double>::denorm_min()));
   std::vector<std::pair<std::string, std::string>> chunks = {
-      {"@dz_set @dz_finite", kSet}, {"@dz_gk @dz_xgk @dz_wgk @dz_wg @dz_wk @dz_qk_error @dz_kronrod", kronrod}};
+      {"@dz_set @dz_finite", kSet},
+      {"@dz_gk @dz_xgk @dz_wgk @dz_wg @dz_wk @dz_qk_error @dz_kronrod", kronrod}};
   if (area) chunks.emplace_back("@dz_area_smooth", kAreaSmooth);
   chunks.emplace_back("@dz_smooth", smooth_dispatch(area, max));
   chunks.emplace_back("@dz_adaptive @dz_bisect @dz_kinks @dz_walk_adaptive", walk);
@@ -360,32 +338,37 @@ std::string emit_adaptive(const Context& c, std::size_t o) {
   for (std::size_t k = 0; k < plan.slots.size(); ++k) {
     const Slot& sl = plan.slots[k];
     if (sl.output != o) continue;
-    s << "    case " << k << ": {\n      const double m = " << c_membership(c, ov.terms[sl.term].mf, "z") << ";\n";
+    s << "    case " << k << ": {\n      const double m = " << c_membership(c, ov.terms[sl.term].mf, "z")
+      << ";\n";
     s << "      return " << c_hedged(c, sl.hedges, "m") << ";\n    }\n";
   }
   s << "    default: break;\n  }\n  return 0.0;\n}\n";
   // implicate() and apply(SNorm) of the output's operators.
-  s << "static double " << d << "imp(double a, double b) {\n";
-  if (oi.implication == TNorm::einstein) s << "  if (b > 1.0) b = 1.0;\n";
-  s << "  " << tnorm_body(oi.implication) << "\n}\n";
-  s << "static double " << d << "snorm(double a, double b) {\n  " << snorm_body(oi.aggregation) << "\n}\n";
+  s << "static double " << d << "imp(double a, double b) { return "
+    << c_implicate(c, oi.implication, "a", "b") << "; }\n";
+  s << "static double " << d << "snorm(double a, double b) { return " << c_snorm(c, oi.aggregation, "a", "b")
+    << "; }\n";
   // aggregated(), a clipped set minus its degree, and the difference of two implied sets.
   s << "static double " << d << "agg(const @dz_set *f, double z) {\n  double acc = 0.0;\n  size_t k;\n"
     << "  for (k = 0; k < f->n; ++k) acc = " << d << "snorm(acc, " << d << "imp(" << d
     << "mu(f->slot[k], z), f->degree[k]));\n  return acc;\n}\n";
   const bool clip = oi.implication == TNorm::minimum;
-  if (clip) s << "static double " << d << "kink(const @dz_set *f, double z) { return " << d << "mu(f->slot[f->k], z) - f->degree[f->k]; }\n";
+  if (clip)
+    s << "static double " << d << "kink(const @dz_set *f, double z) { return " << d
+      << "mu(f->slot[f->k], z) - f->degree[f->k]; }\n";
   const bool max_agg = oi.aggregation == SNorm::maximum;
   if (max_agg) {
     s << "static double " << d << "pair(const @dz_set *f, double z) {\n  return " << d << "imp(" << d
-      << "mu(f->slot[f->k], z), f->degree[f->k]) - " << d << "imp(" << d << "mu(f->slot[f->l], z), f->degree[f->l]);\n}\n";
+      << "mu(f->slot[f->k], z), f->degree[f->k]) - " << d << "imp(" << d
+      << "mu(f->slot[f->l], z), f->degree[f->l]);\n}\n";
   }
   const double scale = std::max(std::fabs(ov.min), std::fabs(ov.max));
   const std::size_t cap = std::min(engine_points(plan), adaptive_points(plan, o));
   s << "static const @dz_adaptive " << d << "plan = {" << c_double(ov.min) << ", " << c_double(ov.max) << ", "
-    << c_double(scale) << ", " << c_double(ov.max - ov.min) << ", " << c_double(1e-15 * std::max(1.0, scale)) << ", "
-    << (clip ? 1 : 0) << ", " << (max_agg ? 1 : 0) << ", " << cap << ", " << d << "soff, " << d << "scnt, " << d
-    << "split, " << d << "agg, " << (clip ? d + "kink" : "0") << ", " << (max_agg ? d + "pair" : "0") << "};\n";
+    << c_double(scale) << ", " << c_double(ov.max - ov.min) << ", " << c_double(1e-15 * std::max(1.0, scale))
+    << ", " << (clip ? 1 : 0) << ", " << (max_agg ? 1 : 0) << ", " << cap << ", " << d << "soff, " << d
+    << "scnt, " << d << "split, " << d << "agg, " << (clip ? d + "kink" : "0") << ", "
+    << (max_agg ? d + "pair" : "0") << "};\n";
   s << "static void @walk_" << o << "(@dz_vis *v, size_t n, const size_t slot[], const double degree[]) {\n"
     << "  @dz_walk_adaptive(v, &" << d << "plan, n, slot, degree);\n}\n";
   s << emit_integral(c, o, "@walk_" + std::to_string(o));
