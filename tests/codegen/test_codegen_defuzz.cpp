@@ -133,7 +133,8 @@ TEST_CASE("emit_defuzzify alone computes the evaluator's defuzzified values", "[
         for (std::size_t o : outs)
           ++tally.methods[std::string(fuzzy::detail::name(plan.outputs[o].method)) + " " +
                           std::string(fuzzy::name(d))];
-        const fuzzy::CodegenOptions opt{"dz"};
+        fuzzy::CodegenOptions opt;
+        opt.name = "dz";
         const Context c{plan, opt, "dz", "DZ", false};
         std::string src =
             "#include <math.h>\n#include <stdint.h>\n#include <stddef.h>\n#include <stdio.h>\n#include "
@@ -254,7 +255,9 @@ TEST_CASE("generated Mamdani engines agree with fuzzy::Engine under every defuzz
             adaptive = adaptive || plan.outputs[o].method == fuzzy::detail::Method::adaptive;
           }
           const std::size_t points = adaptive ? 1000 : 10000;
-          const fuzzy::GeneratedC g = fuzzy::generate_c(engine, {"gen"});
+          fuzzy::CodegenOptions gen;
+          gen.name = "gen";
+          const fuzzy::GeneratedC g = fuzzy::generate_c(engine, gen);
           const std::vector<double> rows =
               codegen_test::seeded_points(engine, points, 20261218 + static_cast<unsigned>(k));
           const std::vector<codegen_test::Row> want = codegen_test::engine_rows(engine, rows);
