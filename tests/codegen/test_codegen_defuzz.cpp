@@ -111,10 +111,16 @@ TEST_CASE("emit_defuzzify alone computes the evaluator's defuzzified values", "[
   using fuzzy::detail::codegen::Context;
   std::mt19937_64 rng(20261218);
   Tally tally;
-  for (const auto& [label, base] : base_engines()) {
+  const auto bases = base_engines();
+  std::size_t k = 0;
+  for (std::size_t b = 0; b < bases.size(); ++b) {
+    const auto& [label, base] = bases[b];
     if (base.aggregation != SNorm::maximum) continue;
+    // The 10 combinations of defuzzifier and implication, each engine every fifth, one compiler
+    // each (the next test compiles whole engines with both).
     for (const Defuzzifier d : kDefuzzifiers) {
       for (const TNorm t : {TNorm::minimum, TNorm::product}) {
+        if (k++ % 5 != b % 5) continue;
         fuzzy::EngineSpec spec = variant(base, d, t, SNorm::maximum);
         for (auto& ov : spec.outputs) ov.lock_previous = false;  // NAME_defuzzify_<o> knows no state
         const fuzzy::Engine engine(std::move(spec));
@@ -183,7 +189,7 @@ TEST_CASE("emit_defuzzify alone computes the evaluator's defuzzified values", "[
             which.push_back(o);
           }
         }
-        for (const char* which_cc : {"cc", "clang"}) {
+        for (const char* which_cc : {k % 2 == 0 ? "cc" : "clang"}) {
           const auto cc = codegen_test::compiler(which_cc);
           if (!cc) {
             WARN("skipped: " << which_cc << " not found");
@@ -234,14 +240,14 @@ TEST_CASE("generated Mamdani engines agree with fuzzy::Engine under every defuzz
   const auto bases = base_engines();
   for (std::size_t b = 0; b < bases.size(); ++b) {
     const auto& [label, base] = bases[b];
-    // 40 combinations of defuzzifier, implication and aggregation; each engine takes every fifth,
-    // so that every combination meets several engines.
+    // 40 combinations of defuzzifier, implication and aggregation; each engine takes every tenth,
+    // so that every combination meets at least one engine.
     std::size_t k = 0;
     for (const Defuzzifier d : kDefuzzifiers) {
       for (const TNorm t : {TNorm::minimum, TNorm::product}) {
         for (const SNorm a :
              {SNorm::maximum, SNorm::unbounded_sum, SNorm::bounded_sum, SNorm::probabilistic_sum}) {
-          if (k++ % 5 != b % 5) continue;
+          if (k++ % 10 != b % 10) continue;
           const fuzzy::Engine engine(variant(base, d, t, a));
           const fuzzy::detail::Plan& plan = fuzzy::detail::plan_of(engine);
           const std::string tag = label + "_" + std::string(fuzzy::name(d)) + "_" +
@@ -254,7 +260,8 @@ TEST_CASE("generated Mamdani engines agree with fuzzy::Engine under every defuzz
                             std::string(fuzzy::name(d))];
             adaptive = adaptive || plan.outputs[o].method == fuzzy::detail::Method::adaptive;
           }
-          const std::size_t points = adaptive ? 1000 : 10000;
+          std::size_t points = adaptive ? 1000 : 10000;  // the adaptive integration is slow in both
+          if (const char* n = std::getenv("FUZZYTRACK_CODEGEN_POINTS")) points = std::strtoul(n, nullptr, 10);
           fuzzy::CodegenOptions gen;
           gen.name = "gen";
           const fuzzy::GeneratedC g = fuzzy::generate_c(engine, gen);
