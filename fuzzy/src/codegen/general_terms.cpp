@@ -157,60 +157,51 @@ constexpr CFunction operator_functions[] = {
     {"s_normalized_sum", "double a, double b", "  return (a + b) / $max(1.0, a + b);\n"},
 };
 
+// Tsukamoto's inverses (membership.cpp's tsukamoto, then tsukamoto_fuzzylite), type by type.
+// fuzzylite's sigmoid inverse: w within eps of 1 (0) is the end the sigmoid rises to (from); the
+// exact mode keeps the inverse inside the output range.
+constexpr const char* sigmoid_inverse =
+    "  double v;\n"
+    "  if ($eq(w, 1.0)) v = slope >= 0.0 ? hi : lo;\n"
+    "  else if ($eq(w, 0.0)) v = slope >= 0.0 ? lo : hi;\n"
+    "  else v = inflection + log(1.0 / w - 1.0) / -slope;\n";
+constexpr const char* sigmoid_params = "double w, double inflection, double slope, double lo, double hi";
+const CFunction exact_inverses[] = {
+    {"ramp", "double w, double start, double end", "  return (end - start) * w + start;\n"},
+    {"sigmoid", sigmoid_params, nullptr},
+    {"sshape", "double w, double start, double end",
+     "  const double d = end - start;\n"
+     "  return w <= 0.5 ? start + d * sqrt(0.5 * w) : end - d * sqrt(0.5 * (1.0 - w));\n"},
+    {"zshape", "double w, double start, double end",
+     "  const double d = end - start;\n"
+     "  return w >= 0.5 ? start + d * sqrt(0.5 * (1.0 - w)) : end - d * sqrt(0.5 * w);\n"},
+    {"concave", "double w, double inflection, double end", "  return 2.0 * end - inflection + (inflection - end) / w;\n"},
+};
+const CFunction fuzzylite_inverses[] = {
+    exact_inverses[0],
+    {"sigmoid", sigmoid_params, nullptr},
+    {"sshape", "double w, double start, double end",
+     "  const double d = end - start;\n"
+     "  const double a = start + sqrt(0.5 * w * d * d);\n"
+     "  const double b = end + sqrt(-0.5 * (w - 1.0) * d * d);\n"
+     "  return fabs(w - $mf_sshape(a, start, end)) < fabs(w - $mf_sshape(b, start, end)) ? a : b;\n"},
+    {"zshape", "double w, double start, double end",
+     "  const double d = end - start;\n"
+     "  const double a = start + sqrt(-0.5 * (w - 1.0) * d * d);\n"
+     "  const double b = end + sqrt(0.5 * w * d * d);\n"
+     "  return fabs(w - $mf_zshape(a, start, end)) < fabs(w - $mf_zshape(b, start, end)) ? a : b;\n"},
+    {"concave", "double w, double inflection, double end",
+     "  return (inflection - end) / $mf_concave(w, inflection, end) + 2.0 * end - inflection;\n"},
+};
+
 std::string tsukamoto_support(const Context& c, const std::set<std::string>& types) {
-  const std::string n = c.name + "_";
   const bool compat = c.plan.spec.integration == Integration::fuzzylite;
   std::string s;
-  if (types.count("ramp") != 0) {
-    s += head(c, "double", "tsu_ramp", "double w, double start, double end") +
-         " {\n  return (end - start) * w + start;\n}\n";
-  }
-  if (types.count("sigmoid") != 0) {
-    // fuzzylite's inverse: w within eps of 1 (0) is the end the sigmoid rises to (from); the
-    // exact mode keeps the inverse inside the output range.
-    s += head(c, "double", "tsu_sigmoid", "double w, double inflection, double slope, double lo, double hi") +
-         " {\n  double v;\n"
-         "  if (" + n + "eq(w, 1.0)) v = slope >= 0.0 ? hi : lo;\n"
-         "  else if (" + n + "eq(w, 0.0)) v = slope >= 0.0 ? lo : hi;\n"
-         "  else v = inflection + log(1.0 / w - 1.0) / -slope;\n" +
-         (compat ? "  (void)lo;\n  (void)hi;\n  return v;\n}\n" : "  return v < lo ? lo : hi < v ? hi : v;\n}\n");
-  }
-  if (compat) {
-    if (types.count("sshape") != 0) {
-      s += head(c, "double", "tsu_sshape", "double w, double start, double end") +
-           " {\n  const double d = end - start;\n"
-           "  const double a = start + sqrt(0.5 * w * d * d);\n"
-           "  const double b = end + sqrt(-0.5 * (w - 1.0) * d * d);\n"
-           "  return fabs(w - " + n + "mf_sshape(a, start, end)) < fabs(w - " + n +
-           "mf_sshape(b, start, end)) ? a : b;\n}\n";
-    }
-    if (types.count("zshape") != 0) {
-      s += head(c, "double", "tsu_zshape", "double w, double start, double end") +
-           " {\n  const double d = end - start;\n"
-           "  const double a = start + sqrt(-0.5 * (w - 1.0) * d * d);\n"
-           "  const double b = end + sqrt(0.5 * w * d * d);\n"
-           "  return fabs(w - " + n + "mf_zshape(a, start, end)) < fabs(w - " + n +
-           "mf_zshape(b, start, end)) ? a : b;\n}\n";
-    }
-    if (types.count("concave") != 0) {
-      s += head(c, "double", "tsu_concave", "double w, double inflection, double end") +
-           " {\n  return (inflection - end) / " + n + "mf_concave(w, inflection, end) + 2.0 * end - inflection;\n}\n";
-    }
-    return s;
-  }
-  if (types.count("sshape") != 0) {
-    s += head(c, "double", "tsu_sshape", "double w, double start, double end") +
-         " {\n  const double d = end - start;\n"
-         "  return w <= 0.5 ? start + d * sqrt(0.5 * w) : end - d * sqrt(0.5 * (1.0 - w));\n}\n";
-  }
-  if (types.count("zshape") != 0) {
-    s += head(c, "double", "tsu_zshape", "double w, double start, double end") +
-         " {\n  const double d = end - start;\n"
-         "  return w >= 0.5 ? start + d * sqrt(0.5 * (1.0 - w)) : end - d * sqrt(0.5 * w);\n}\n";
-  }
-  if (types.count("concave") != 0) {
-    s += head(c, "double", "tsu_concave", "double w, double inflection, double end") +
-         " {\n  return 2.0 * end - inflection + (inflection - end) / w;\n}\n";
+  for (const CFunction& f : compat ? fuzzylite_inverses : exact_inverses) {
+    if (types.count(f.type) == 0) continue;
+    std::string body = f.body != nullptr ? f.body : std::string(sigmoid_inverse) +
+        (compat ? "  (void)lo;\n  (void)hi;\n  return v;\n" : "  return v < lo ? lo : hi < v ? hi : v;\n");
+    s += head(c, "double", std::string("tsu_") + f.type, f.params) + " {\n" + expand(body, c.name + "_") + "}\n";
   }
   return s;
 }
@@ -363,22 +354,22 @@ std::string c_hedged(const Context& c, const std::vector<Hedge>& hedges, std::st
   return e;
 }
 
+namespace {
+// `(a op b)` for an operator written inline (op not null), else the call NAME_fn(a, b).
+std::string c_binary(const Context& c, const std::string& fn, const char* op, std::string_view a, std::string_view b) {
+  if (op != nullptr) return "(" + str(a) + " " + op + " " + str(b) + ")";
+  return c.name + "_" + fn + "(" + str(a) + ", " + str(b) + ")";
+}
+}  // namespace
+
 std::string c_tnorm(const Context& c, TNorm t, std::string_view a, std::string_view b) {
-  const std::string x(a), y(b);
-  switch (t) {
-    case TNorm::minimum: return c.name + "_min(" + x + ", " + y + ")";
-    case TNorm::product: return "(" + x + " * " + y + ")";
-    default: return c.name + "_t_" + str(name(t)) + "(" + x + ", " + y + ")";
-  }
+  if (t == TNorm::minimum) return c_binary(c, "min", nullptr, a, b);
+  return c_binary(c, "t_" + str(name(t)), t == TNorm::product ? "*" : nullptr, a, b);
 }
 
 std::string c_snorm(const Context& c, SNorm s, std::string_view a, std::string_view b) {
-  const std::string x(a), y(b);
-  switch (s) {
-    case SNorm::maximum: return c.name + "_max(" + x + ", " + y + ")";
-    case SNorm::unbounded_sum: return "(" + x + " + " + y + ")";
-    default: return c.name + "_s_" + str(name(s)) + "(" + x + ", " + y + ")";
-  }
+  if (s == SNorm::maximum) return c_binary(c, "max", nullptr, a, b);
+  return c_binary(c, "s_" + str(name(s)), s == SNorm::unbounded_sum ? "+" : nullptr, a, b);
 }
 
 std::string c_implicate(const Context& c, TNorm t, std::string_view mu, std::string_view degree) {
