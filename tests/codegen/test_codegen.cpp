@@ -192,3 +192,162 @@ TEST_CASE("sha256_hex gives FIPS 180-4's example digests", "[codegen]") {
   CHECK(fuzzy::sha256_hex(std::string(1000000, 'a')) ==
         "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
 }
+
+namespace {
+
+// Generates `engine` as `name`, checks that the grid backend wrote it, compiles it with cc and
+// compares it with the engine on `count` seeded points (inputs widened by `widen`) within 1 ulp.
+void check_grid_variant(const fuzzy::Engine& engine, const std::string& name, double widen) {
+  const auto cc = compiler("cc");
+  if (!cc) {
+    WARN("skipped: cc not found");
+    return;
+  }
+  const fuzzy::GeneratedC g = fuzzy::generate_c(engine, options(name));
+  REQUIRE(g.header.find("path grid") != std::string::npos);
+  REQUIRE(g.source.find(name + "_cell(") != std::string::npos);  // the grid backend's code
+  const fs::path dir = fresh_dir(name);
+  write_generated(dir, name, g);
+  DriverOptions o{name};
+  o.stateful = g.header.find(name + "_state *state") != std::string::npos;
+  const fs::path exe = build_driver(*cc, dir, o);
+  const std::vector<double> rows = with_nan_rows(seeded_points(engine, 30000, 29, widen), engine.input_count());
+  const std::vector<Row> got = run_driver(exe, dir, rows, engine.input_count(), engine.output_count());
+  const std::size_t differ = compare(got, engine_rows(engine, rows), 1, rows, engine.input_count());
+  WARN(name << ": " << differ << " of " << got.size() << " outputs differ from the engine (all within 1 ulp)");
+}
+
+// `ni` inputs of `nt` triangles each (a partition of [0, nt - 1]), an output partition of `no`
+// triangles over [0, 1], and a rule for every key: a rule table the grid path takes.
+fuzzy::EngineSpec grid_spec(std::size_t ni, std::size_t nt, std::size_t no) {
+  fuzzy::EngineSpec spec;
+  spec.name = "grid";
+  for (std::size_t i = 0; i < ni; ++i) {
+    fuzzy::InputVariable v{"x" + std::to_string(i), 0.0, static_cast<double>(nt - 1), {}};
+    for (std::size_t k = 0; k < nt; ++k) {
+      const double b = static_cast<double>(k);
+      v.terms.push_back({"t" + std::to_string(k), fuzzy::Triangle{b - 1, b, b + 1}});
+    }
+    spec.inputs.push_back(v);
+  }
+  fuzzy::OutputVariable y{"y", 0.0, 1.0, {}};
+  const double h = 1.0 / static_cast<double>(no - 1);
+  for (std::size_t k = 0; k < no; ++k) {
+    const double b = static_cast<double>(k) * h;
+    y.terms.push_back({"o" + std::to_string(k), fuzzy::Triangle{b - h, b, b + h}});
+  }
+  spec.outputs.push_back(y);
+  std::string text;
+  std::vector<std::size_t> odo(ni, 0);
+  for (std::size_t key = 0;; ++key) {
+    text += "if ";
+    std::size_t sum = 0;
+    for (std::size_t i = 0; i < ni; ++i) {
+      text += (i ? " and x" : "x") + std::to_string(i) + " is t" + std::to_string(odo[i]);
+      sum += (i + 1) * odo[i];
+    }
+    text += " then y is o" + std::to_string((sum * 7 + key) % no) + "\n";
+    std::size_t i = ni;
+    while (i > 0 && ++odo[i - 1] == nt) odo[--i] = 0;
+    if (i == 0) break;
+  }
+  spec.rules = fuzzy::parse_rules(text, "<grid>", spec.inputs, spec.outputs);
+  return spec;
+}
+
+}  // namespace
+
+TEST_CASE("grid variants: weights, lock_previous and lock_range, extrapolation, three inputs", "[codegen][grid]") {
+  SECTION("rule weights") {
+    fuzzy::EngineSpec spec = paper("kp").spec();
+    for (std::size_t r = 0; r < spec.rules.size(); ++r) spec.rules[r].weight = r % 3 == 0 ? 0.5 : r % 3 == 1 ? 0.9 : 1.0;
+    check_grid_variant(fuzzy::Engine(spec), "kpw", 0.1);
+  }
+  SECTION("lock_previous and lock_range, inputs extrapolated beyond the outer feet (nothing fires)") {
+    fuzzy::EngineSpec spec = paper("kp").spec();
+    spec.out_of_range = fuzzy::OutOfRange::extrapolate;
+    spec.outputs[0].lock_previous = true;
+    spec.outputs[0].lock_range = true;
+    spec.outputs[0].default_value = std::numeric_limits<double>::quiet_NaN();
+    check_grid_variant(fuzzy::Engine(spec), "kpstate", 0.5);
+  }
+  SECTION("extrapolation with a default and no state") {
+    fuzzy::EngineSpec spec = paper("kd").spec();
+    spec.out_of_range = fuzzy::OutOfRange::extrapolate;
+    check_grid_variant(fuzzy::Engine(spec), "kdx", 0.5);
+  }
+  SECTION("three inputs") { check_grid_variant(fuzzy::Engine(grid_spec(3, 4, 5)), "three", 0.1); }
+  SECTION("five inputs and 17 output terms (the sets' degrees through memory)") {
+    check_grid_variant(fuzzy::Engine(grid_spec(5, 2, 17)), "five", 0.1);
+  }
+}
+
+namespace {
+
+// `fuzzy ARGS` run from `dir`.
+Result fuzzy_cli(const std::string& args, const fs::path& dir) {
+  return run("cd " + quote(dir.string()) + " && " + quote(FUZZYTRACK_FUZZY_CLI) + " " + args, dir);
+}
+
+}  // namespace
+
+TEST_CASE("fuzzy codegen writes NAME.h and NAME.c that compile; the default name; exit codes", "[codegen][cli]") {
+  const fs::path dir = fresh_dir("cli");
+  const std::string kp = quote(source_path("rules/paper/kp.ini").string());
+  const Result r = fuzzy_cli("codegen " + kp + " --out gen", dir);
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  CHECK(r.output == "wrote gen/kp.h and gen/kp.c\n");
+  CHECK(read_file(dir / "gen/kp.c") == fuzzy::generate_c(paper("kp"), [] {
+          fuzzy::CodegenOptions o = options("kp");
+          o.source = "kp.ini";
+          o.source_sha256 = fuzzy::sha256_hex(read_file(source_path("rules/paper/kp.ini")));
+          return o;
+        }()).source);
+  CHECK(read_file(dir / "gen/kp.h").find(fuzzy::sha256_hex(read_file(source_path("rules/paper/kp.ini")))) !=
+        std::string::npos);
+  if (const auto cc = compiler("cc")) {
+    const Result c = run("cd " + quote(dir.string()) + " && " + quote(*cc) + " -std=c99 -c gen/kp.c -o gen/kp.o", dir);
+    INFO(c.output);
+    CHECK(c.status == 0);
+  } else {
+    WARN("skipped: cc not found");
+  }
+
+  // The default name: the stem as a C identifier.
+  fs::copy_file(source_path("rules/paper/kp.ini"), dir / "2-kp.v1.ini");
+  fs::copy_file(source_path("rules/paper/kp.rules"), dir / "kp.rules");
+  const Result named = fuzzy_cli("codegen 2-kp.v1.ini --out gen2", dir);
+  INFO(named.output);
+  CHECK(named.status == 0);
+  CHECK(fs::exists(dir / "gen2/_2_kp_v1.h"));
+  CHECK(read_file(dir / "gen2/_2_kp_v1.h").find("int _2_kp_v1_evaluate(const double in[], double out[]);") !=
+        std::string::npos);
+  const Result explicit_name = fuzzy_cli("codegen 2-kp.v1.ini --out gen3 --name gain", dir);
+  CHECK(explicit_name.status == 0);
+  CHECK(fs::exists(dir / "gen3/gain.c"));
+
+  // Exit code 1: an engine that cannot be generated, a missing file.
+  write_file(dir / "function.fll",
+             "Engine: f\nInputVariable: x\n  range: 0.000 1.000\n  term: lo Triangle -1.000 0.000 1.000\n"
+             "OutputVariable: y\n  range: 0.000 2.000\n  defuzzifier: WeightedAverage\n  default: nan\n"
+             "  term: twice Function 2*x\nRuleBlock:\n  activation: General\n  rule: if x is lo then y is twice\n");
+  const Result refused = fuzzy_cli("codegen function.fll --out gen4", dir);
+  CHECK(refused.status == 1);
+  CHECK_THAT(refused.output, Catch::Contains("fuzzy: error: cannot generate engine 'f': output 'y' term 'twice' is a "
+                                             "Function (\"2*x\")"));
+  CHECK_FALSE(fs::exists(dir / "gen4"));
+  const Result missing = fuzzy_cli("codegen missing.ini --out gen5", dir);
+  CHECK(missing.status == 1);
+  CHECK_THAT(missing.output, Catch::Contains("missing.ini"));
+
+  // Exit code 2: usage.
+  for (const std::string& args : {"codegen " + kp, "codegen " + kp + " --out g --scalar half",
+                                 "codegen " + kp + " --out g --name 2kp"}) {
+    const Result u = fuzzy_cli(args, dir);
+    INFO(args << "\n" << u.output);
+    CHECK(u.status == 2);
+  }
+  CHECK_THAT(fuzzy_cli("codegen " + kp + " --out g --name 2kp", dir).output,
+             Catch::Contains("'2kp' is not a C identifier"));
+}

@@ -7,7 +7,7 @@
 //     same cell as the engine's guess-and-correct search) and the two degrees of the cell;
 //   - the min of every corner of the block of cells, input 0 the most significant bit;
 //   - the rule table as one consequent set per key (and a weight when not all are 1), the sets'
-//     degrees merged by max;
+//     degrees merged by max (selects in registers for small blocks: max is exact in any order);
 //   - the area and moment of each output cell (partition_cell), the centroid, its clamp to the
 //     output's range, the fallback (the default, or lock_previous's last value), lock_range.
 // std::min(a, b) is spelled b < a ? b : a, std::max(a, b) a < b ? b : a and std::clamp(v, lo, hi)
@@ -66,39 +66,59 @@ std::string grid_data(const Context& c) {
   return s;
 }
 
-// Input i: the clamp, the cell and its degrees lo_i, hi_i, and its part of the key.
+// Input i: the clamp, the cell and its degrees lo_i, hi_i, and its part of the key. The width of
+// an interior cell, pk[h] - pk[h - 1], is a literal when every cell has the same (the subtraction
+// gives that double whatever h is); then a power-of-two width divides as a multiplication, exactly.
+// With the clamp, a range inside the outer peaks leaves no x below the first peak (above the last).
 std::string fuzzify_input(const Context& c, std::size_t i) {
   const InputPlan& in = c.plan.input[i];
-  const std::string I = std::to_string(i), x = "x" + I, pk = c.name + "_peak_" + I;
+  const std::string I = std::to_string(i), pk = c.name + "_peak_" + I;
   const double* peak = c.plan.peak.data() + in.off;
+  const double b = peak[in.nt - 1];
+  bool uniform = true;
+  for (std::size_t k = 2; k < in.nt; ++k) uniform = uniform && peak[k] - peak[k - 1] == peak[1] - peak[0];
+  const bool clamped = in.oor == OutOfRange::clamp;
+  const bool below = !(clamped && in.lo >= peak[0]), above = !(clamped && in.hi < b);
   std::string s = "  /* input " + I + ": " + c_comment(c.plan.spec.inputs[i].display_name()) + " */\n";
   s += "  x = in[" + I + "];\n";
-  if (in.oor == OutOfRange::clamp) {
+  if (clamped) {
     s += "  x = x < " + lit(in.lo) + " ? " + lit(in.lo) + " : " + lit(in.hi) + " < x ? " + lit(in.hi) + " : x;\n";
   }
-  s += "  h = (size_t)(";
-  for (std::size_t k = 0; k < in.nt; ++k) s += std::string(k ? " + " : "") + "(x >= " + lit(peak[k]) + ")";
+  // Peaks at or below the clamped range's low end count without a comparison.
+  std::size_t sure = 0;
+  while (clamped && sure < in.nt && peak[sure] <= in.lo) ++sure;
+  s += "  h = (size_t)(" + std::to_string(sure);
+  for (std::size_t k = sure; k < in.nt; ++k) s += " + (x >= " + lit(peak[k]) + ")";
   s += ");\n";
   const std::string nt = std::to_string(in.nt);
-  s += "  if (h > 0 && h < " + nt + ") {\n";
-  s += "    const double w = " + pk + "[h] - " + pk + "[h - 1];\n";
+  const std::string w = uniform ? lit(peak[1] - peak[0]) : "w";
+  // Every x in an interior cell: no test.
+  s += below || above ? "  if (" + std::string(below ? "h > 0 && " : "") + "h < " + nt + ") {\n" : "  {\n";
+  if (!uniform) s += "    const double w = " + pk + "[h] - " + pk + "[h - 1];\n";
   s += "    k = h - 1;\n";
-  s += "    lo" + I + " = (" + pk + "[h] - x) / w;\n";
-  s += "    hi" + I + " = (x - " + pk + "[h - 1]) / w;\n";
-  s += "  } else if (h == 0) {\n";
-  s += "    k = 0;\n";
-  s += "    lo" + I + " = x < " + lit(in.a0) + " ? 0.0 : (x - " + lit(in.a0) + ") / " + lit(peak[0] - in.a0) + ";\n";
-  s += "    hi" + I + " = 0.0;\n";
-  s += "  } else {\n";
-  s += "    k = " + std::to_string(in.nt - 2) + ";\n";
-  s += "    lo" + I + " = 0.0;\n";
-  const double b = peak[in.nt - 1];
-  s += "    hi" + I + " = x > " + lit(in.cl) + " ? 0.0 : x == " + lit(b) + " ? 1.0 : (" + lit(in.cl) + " - x) / " +
-       lit(in.cl - b) + ";\n";
+  s += "    lo" + I + " = (" + pk + "[h] - x) / " + w + ";\n";
+  s += "    hi" + I + " = (x - " + pk + "[h - 1]) / " + w + ";\n";
+  if (below) {
+    s += "  } else if (h == 0) {\n";
+    s += "    k = 0;\n";
+    s += "    lo" + I + " = x < " + lit(in.a0) + " ? 0.0 : (x - " + lit(in.a0) + ") / " + lit(peak[0] - in.a0) + ";\n";
+    s += "    hi" + I + " = 0.0;\n";
+  }
+  if (above || below) {
+    s += "  } else {\n";
+    s += "    k = " + std::to_string(in.nt - 2) + ";\n";
+    s += "    lo" + I + " = 0.0;\n";
+    s += "    hi" + I + " = x > " + lit(in.cl) + " ? 0.0 : x == " + lit(b) + " ? 1.0 : (" + lit(in.cl) + " - x) / " +
+         lit(in.cl - b) + ";\n";
+  }
   s += "  }\n";
   s += "  key += k * " + std::to_string(in.stride) + "u;\n";
   return s;
 }
+
+// The sets' degrees by selects (corners x sets of them) when that is small, else by max into an
+// array indexed by the corners' sets (its last entry the scratch one of keys without a rule).
+bool selects(const Grid& g) { return (std::size_t{1} << g.n) * g.slots <= 256; }
 
 }  // namespace
 
@@ -112,7 +132,8 @@ std::string emit_grid(const Context& c) {
                   : "int " + c.name + "_evaluate(const double in[], double out[]) {\n";
   s += "  double x, area = 0.0, moment = 0.0, v;\n  size_t h, k, key = 0;\n";
   for (std::size_t i = 0; i < n; ++i) s += "  double lo" + std::to_string(i) + ", hi" + std::to_string(i) + ";\n";
-  s += "  double sd[" + std::to_string(g.slots + 1) + "] = {0.0};\n";
+  s += selects(g) ? "  double sd[" + std::to_string(g.slots) + "];\n"
+                  : "  double sd[" + std::to_string(g.slots + 1) + "] = {0.0};\n";
   // The statuses, as fuzzify gives them: NaN anywhere first, then `error` inputs out of range.
   s += "  if (";
   for (std::size_t i = 0; i < n; ++i) s += std::string(i ? " || " : "") + "in[" + std::to_string(i) + "] != in[" + std::to_string(i) + "]";
@@ -139,12 +160,27 @@ std::string emit_grid(const Context& c) {
     }
   }
   const std::string last = "c" + std::to_string(n - 1) + "_";
-  for (std::size_t j = 0; j < (std::size_t{1} << n); ++j) {
-    const std::string at = "key + " + std::to_string(g.corner[j]) + "u";
-    const std::string slot = c.name + "_slot[" + at + "]";
-    const std::string d = g.unit ? last + std::to_string(j) : last + std::to_string(j) + " * " + c.name + "_weight[" + at + "]";
-    s += "    {\n      const double d = " + d + ";\n      double *t = &sd[" + slot + "];\n";
-    s += "      *t = *t < d ? d : *t;\n    }\n";
+  const std::size_t corners = std::size_t{1} << n;
+  for (std::size_t j = 0; j < corners; ++j) {
+    const std::string J = std::to_string(j), at = "key + " + std::to_string(g.corner[j]) + "u";
+    s += "    const unsigned s" + J + " = " + c.name + "_slot[" + at + "];\n";
+    s += "    const double d" + J + " = " + last + J + (g.unit ? "" : " * " + c.name + "_weight[" + at + "]") + ";\n";
+  }
+  if (selects(g)) {
+    // Each set's degree: the max of the corners' degrees that name it (0 for the others), in
+    // registers rather than through memory; max is exact, so the order does not matter.
+    s += "    unsigned j;\n    for (j = 0; j < " + std::to_string(g.slots) + "u; ++j) {\n";
+    s += "      double v = s0 == j ? d0 : 0.0, u;\n";
+    for (std::size_t j = 1; j < corners; ++j) {
+      const std::string J = std::to_string(j);
+      s += "      u = s" + J + " == j ? d" + J + " : 0.0;\n      v = v < u ? u : v;\n";
+    }
+    s += "      sd[j] = v;\n    }\n";
+  } else {
+    for (std::size_t j = 0; j < corners; ++j) {
+      const std::string J = std::to_string(j);
+      s += "    sd[s" + J + "] = sd[s" + J + "] < d" + J + " ? d" + J + " : sd[s" + J + "];\n";
+    }
   }
   s += "  }\n";
   // The output cells: area and moment summed in the order of the plan's cells.
@@ -152,7 +188,10 @@ std::string emit_grid(const Context& c) {
     s += "  {\n    double a, m;\n    " + c.name + "_cell(sd[" + std::to_string(cl.falling) + "], sd[" +
          std::to_string(cl.rising) + "], &a, &m);\n";
     s += "    area += " + lit(cl.w) + " * a;\n";
-    s += "    moment += " + lit(cl.w) + " * (" + lit(cl.p) + " * a + " + lit(cl.w) + " * m);\n  }\n";
+    // p = 0: p * a is a zero and w * m plus a zero is w * m but for the sign of a zero, which
+    // moment (from +0) never keeps.
+    const std::string pa = cl.p == 0.0 ? "" : lit(cl.p) + " * a + ";
+    s += "    moment += " + lit(cl.w) + " * (" + pa + lit(cl.w) + " * m);\n  }\n";
   }
   const std::string fallback =
       ov.lock_previous ? "(state->previous[0] == state->previous[0] ? state->previous[0] : " + lit(ov.fallback()) + ")"
