@@ -9,9 +9,10 @@
 //     codegen_test::write_generated(dir, "kp", fuzzy::generate_c(engine, {"kp"}));
 //     const auto exe = codegen_test::build_driver(*cc, dir, {"kp"});   // REQUIREs a clean compile
 //     const auto rows = codegen_test::run_driver(exe, dir, points, 2); // status and outputs per row
-#include <catch2/catch.hpp>
+#include <sys/wait.h>
 
 #include <bit>
+#include <catch2/catch.hpp>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
@@ -24,7 +25,6 @@
 #include <sstream>
 #include <string>
 #include <string_view>
-#include <sys/wait.h>
 #include <vector>
 
 #include "fuzzy/codegen.hpp"
@@ -42,7 +42,8 @@ namespace codegen_test {
 namespace fs = std::filesystem;
 
 /// The flags every generated file must compile cleanly with (docs/codegen.md).
-inline const std::string strict_flags = "-std=c99 -pedantic -Wall -Wextra -Wconversion -Werror -ffp-contract=off";
+inline const std::string strict_flags =
+    "-std=c99 -pedantic -Wall -Wextra -Wconversion -Werror -ffp-contract=off";
 
 /// The path of a C compiler found at configure time: "cc" (gcc) or "clang"; nullopt when it was not found.
 inline std::optional<std::string> compiler(std::string_view which) {
@@ -52,7 +53,9 @@ inline std::optional<std::string> compiler(std::string_view which) {
 }
 
 /// The source directory's file (engines, the driver).
-inline fs::path source_path(const std::string& relative) { return fs::path(FUZZYTRACK_SOURCE_DIR) / relative; }
+inline fs::path source_path(const std::string& relative) {
+  return fs::path(FUZZYTRACK_SOURCE_DIR) / relative;
+}
 
 /// An empty directory for one test's files under the build tree (removed first if it exists).
 inline fs::path fresh_dir(const std::string& tag) {
@@ -89,7 +92,7 @@ inline std::string quote(const std::string& s) {
 }
 
 struct Result {
-  int status = -1;  ///< the command's exit status (-1: did not run or was killed)
+  int status = -1;     ///< the command's exit status (-1: did not run or was killed)
   std::string output;  ///< its standard output and error together
 };
 
@@ -106,10 +109,10 @@ inline Result run(const std::string& command, const fs::path& dir) {
 
 /// How to build the driver of one generated engine.
 struct DriverOptions {
-  std::string name;              ///< the generated name (NAME.h, NAME.c in the directory)
-  std::string type = "double";   ///< CG_T: double, float, int16_t, int32_t
-  bool stateful = false;         ///< lock_previous: NAME_evaluate takes a state
-  std::string extra = "";        ///< more flags, e.g. "-DCG_FROM_DOUBLE=KP_FROM_DOUBLE -O0"
+  std::string name;             ///< the generated name (NAME.h, NAME.c in the directory)
+  std::string type = "double";  ///< CG_T: double, float, int16_t, int32_t
+  bool stateful = false;        ///< lock_previous: NAME_evaluate takes a state
+  std::string extra = "";       ///< more flags, e.g. "-DCG_FROM_DOUBLE=KP_FROM_DOUBLE -O0"
   std::string optimise = "-O2";
   std::vector<std::string> more_sources{};  ///< other C files to compile in (paths)
 };
@@ -156,8 +159,8 @@ inline std::vector<Row> run_driver(const fs::path& exe, const fs::path& dir, con
     }
     write_file(in, text);
   }
-  const std::string cmd = (runner.empty() ? "" : runner + " ") + quote(exe.string()) + " " + quote(in.string()) +
-                          " > " + quote(out.string());
+  const std::string cmd = (runner.empty() ? "" : runner + " ") + quote(exe.string()) + " " +
+                          quote(in.string()) + " > " + quote(out.string());
   const Result r = run(cmd, dir);
   INFO(cmd << "\n" << r.output);
   REQUIRE(r.status == 0);

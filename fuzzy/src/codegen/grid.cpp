@@ -20,9 +20,13 @@
 namespace fuzzy::detail::codegen {
 namespace {
 
-std::string lit(double v) { return c_double(v); }
+std::string lit(double v) {
+  return c_double(v);
+}
 
-std::string min_of(const std::string& a, const std::string& b) { return b + " < " + a + " ? " + b + " : " + a; }
+std::string min_of(const std::string& a, const std::string& b) {
+  return b + " < " + a + " ? " + b + " : " + a;
+}
 
 // The static const data: each input's peaks and the rule table.
 std::string grid_data(const Context& c) {
@@ -32,15 +36,18 @@ std::string grid_data(const Context& c) {
   for (std::size_t i = 0; i < g.n; ++i) {
     const InputPlan& in = p.input[i];
     s += "/* The peaks of input " + std::to_string(i) + "'s triangles, ascending. */\n";
-    s += "static const double " + c.name + "_peak_" + std::to_string(i) + "[" + std::to_string(in.nt) + "] = {";
+    s += "static const double " + c.name + "_peak_" + std::to_string(i) + "[" + std::to_string(in.nt) +
+         "] = {";
     for (std::size_t k = 0; k < in.nt; ++k) s += (k ? ", " : "") + lit(p.peak[in.off + k]);
     s += "};\n";
   }
   s += "/* The rule table: per key (sum of term index times stride), the consequent set of its rule\n"
-       " * (" + std::to_string(g.slots) + ": no rule)";
+       " * (" +
+       std::to_string(g.slots) + ": no rule)";
   s += g.unit ? ". */\n" : " and the rule's weight. */\n";
   const char* type = g.slots < 255 ? "unsigned char" : "unsigned short";
-  s += "static const " + std::string(type) + " " + c.name + "_slot[" + std::to_string(g.by_key.size()) + "] = {";
+  s += "static const " + std::string(type) + " " + c.name + "_slot[" + std::to_string(g.by_key.size()) +
+       "] = {";
   for (std::size_t k = 0; k < g.by_key.size(); ++k) s += (k ? ", " : "") + std::to_string(g.by_key[k].slot);
   s += "};\n";
   if (!g.unit) {
@@ -82,7 +89,8 @@ std::string fuzzify_input(const Context& c, std::size_t i) {
   std::string s = "  /* input " + I + ": " + c_comment(c.plan.spec.inputs[i].display_name()) + " */\n";
   s += "  x = in[" + I + "];\n";
   if (clamped) {
-    s += "  x = x < " + lit(in.lo) + " ? " + lit(in.lo) + " : " + lit(in.hi) + " < x ? " + lit(in.hi) + " : x;\n";
+    s += "  x = x < " + lit(in.lo) + " ? " + lit(in.lo) + " : " + lit(in.hi) + " < x ? " + lit(in.hi) +
+         " : x;\n";
   }
   // Peaks at or below the clamped range's low end count without a comparison.
   std::size_t sure = 0;
@@ -101,15 +109,16 @@ std::string fuzzify_input(const Context& c, std::size_t i) {
   if (below) {
     s += "  } else if (h == 0) {\n";
     s += "    k = 0;\n";
-    s += "    lo" + I + " = x < " + lit(in.a0) + " ? 0.0 : (x - " + lit(in.a0) + ") / " + lit(peak[0] - in.a0) + ";\n";
+    s += "    lo" + I + " = x < " + lit(in.a0) + " ? 0.0 : (x - " + lit(in.a0) + ") / " +
+         lit(peak[0] - in.a0) + ";\n";
     s += "    hi" + I + " = 0.0;\n";
   }
   if (above || below) {
     s += "  } else {\n";
     s += "    k = " + std::to_string(in.nt - 2) + ";\n";
     s += "    lo" + I + " = 0.0;\n";
-    s += "    hi" + I + " = x > " + lit(in.cl) + " ? 0.0 : x == " + lit(b) + " ? 1.0 : (" + lit(in.cl) + " - x) / " +
-         lit(in.cl - b) + ";\n";
+    s += "    hi" + I + " = x > " + lit(in.cl) + " ? 0.0 : x == " + lit(b) + " ? 1.0 : (" + lit(in.cl) +
+         " - x) / " + lit(in.cl - b) + ";\n";
   }
   s += "  }\n";
   s += "  key += k * " + std::to_string(in.stride) + "u;\n";
@@ -118,7 +127,9 @@ std::string fuzzify_input(const Context& c, std::size_t i) {
 
 // The sets' degrees by selects (corners x sets of them) when that is small, else by max into an
 // array indexed by the corners' sets (its last entry the scratch one of keys without a rule).
-bool selects(const Grid& g) { return (std::size_t{1} << g.n) * g.slots <= 256; }
+bool selects(const Grid& g) {
+  return (std::size_t{1} << g.n) * g.slots <= 256;
+}
 
 }  // namespace
 
@@ -128,22 +139,25 @@ std::string emit_grid(const Context& c) {
   const OutputVariable& ov = p.spec.outputs[0];
   const std::size_t n = g.n;
   std::string s = grid_data(c);
-  s += c.stateful ? "int " + c.name + "_evaluate(" + c.name + "_state *state, const double in[], double out[]) {\n"
-                  : "int " + c.name + "_evaluate(const double in[], double out[]) {\n";
+  s += c.stateful
+           ? "int " + c.name + "_evaluate(" + c.name + "_state *state, const double in[], double out[]) {\n"
+           : "int " + c.name + "_evaluate(const double in[], double out[]) {\n";
   s += "  double x, area = 0.0, moment = 0.0, v;\n  size_t h, k, key = 0;\n";
-  for (std::size_t i = 0; i < n; ++i) s += "  double lo" + std::to_string(i) + ", hi" + std::to_string(i) + ";\n";
+  for (std::size_t i = 0; i < n; ++i)
+    s += "  double lo" + std::to_string(i) + ", hi" + std::to_string(i) + ";\n";
   s += selects(g) ? "  double sd[" + std::to_string(g.slots) + "];\n"
                   : "  double sd[" + std::to_string(g.slots + 1) + "] = {0.0};\n";
   // The statuses, as fuzzify gives them: NaN anywhere first, then `error` inputs out of range.
   s += "  if (";
-  for (std::size_t i = 0; i < n; ++i) s += std::string(i ? " || " : "") + "in[" + std::to_string(i) + "] != in[" + std::to_string(i) + "]";
+  for (std::size_t i = 0; i < n; ++i)
+    s += std::string(i ? " || " : "") + "in[" + std::to_string(i) + "] != in[" + std::to_string(i) + "]";
   s += ") {\n    out[0] = NAN;\n    return 1;\n  }\n";
   std::string err;
   for (std::size_t i = 0; i < n; ++i) {
     if (p.input[i].oor != OutOfRange::error) continue;
     const std::string I = std::to_string(i);
-    err += std::string(err.empty() ? "" : " || ") + "in[" + I + "] < " + lit(p.input[i].lo) + " || in[" + I + "] > " +
-           lit(p.input[i].hi);
+    err += std::string(err.empty() ? "" : " || ") + "in[" + I + "] < " + lit(p.input[i].lo) + " || in[" + I +
+           "] > " + lit(p.input[i].hi);
   }
   if (!err.empty()) s += "  if (" + err + ") {\n    out[0] = NAN;\n    return 2;\n  }\n";
   for (std::size_t i = 0; i < n; ++i) s += fuzzify_input(c, i);
@@ -164,7 +178,8 @@ std::string emit_grid(const Context& c) {
   for (std::size_t j = 0; j < corners; ++j) {
     const std::string J = std::to_string(j), at = "key + " + std::to_string(g.corner[j]) + "u";
     s += "    const unsigned s" + J + " = " + c.name + "_slot[" + at + "];\n";
-    s += "    const double d" + J + " = " + last + J + (g.unit ? "" : " * " + c.name + "_weight[" + at + "]") + ";\n";
+    s += "    const double d" + J + " = " + last + J +
+         (g.unit ? "" : " * " + c.name + "_weight[" + at + "]") + ";\n";
   }
   if (selects(g)) {
     // Each set's degree: the max of the corners' degrees that name it (0 for the others), in
@@ -194,14 +209,16 @@ std::string emit_grid(const Context& c) {
     s += "    moment += " + lit(cl.w) + " * (" + pa + lit(cl.w) + " * m);\n  }\n";
   }
   const std::string fallback =
-      ov.lock_previous ? "(state->previous[0] == state->previous[0] ? state->previous[0] : " + lit(ov.fallback()) + ")"
-                       : lit(ov.fallback());
+      ov.lock_previous
+          ? "(state->previous[0] == state->previous[0] ? state->previous[0] : " + lit(ov.fallback()) + ")"
+          : lit(ov.fallback());
   s += "  if (area > 0.0) {\n    v = moment / area;\n";
-  s += "    v = v < " + lit(g.out_lo) + " ? " + lit(g.out_lo) + " : " + lit(g.out_hi) + " < v ? " + lit(g.out_hi) + " : v;\n";
+  s += "    v = v < " + lit(g.out_lo) + " ? " + lit(g.out_lo) + " : " + lit(g.out_hi) + " < v ? " +
+       lit(g.out_hi) + " : v;\n";
   s += "  } else {\n    v = " + fallback + ";\n  }\n";
   if (g.lock_range) {
-    s += "  if (v == v) v = v < " + lit(g.out_lo) + " ? " + lit(g.out_lo) + " : " + lit(g.out_hi) + " < v ? " +
-         lit(g.out_hi) + " : v;\n";
+    s += "  if (v == v) v = v < " + lit(g.out_lo) + " ? " + lit(g.out_lo) + " : " + lit(g.out_hi) +
+         " < v ? " + lit(g.out_hi) + " : v;\n";
   }
   if (c.stateful) s += "  if (v - v == 0.0) state->previous[0] = v;\n";
   s += "  out[0] = v;\n  return 0;\n}\n";
