@@ -268,7 +268,7 @@ fuzzy::EngineSpec grid_spec(std::size_t ni, std::size_t nt, std::size_t no) {
 
 }  // namespace
 
-TEST_CASE("grid variants: weights, lock_previous and lock_range, extrapolation, three inputs",
+TEST_CASE("grid variants: weights, lock_previous and lock_range, extrapolation, three and five inputs",
           "[codegen][grid]") {
   SECTION("rule weights") {
     fuzzy::EngineSpec spec = paper("kp").spec();
@@ -306,7 +306,7 @@ Result fuzzy_cli(const std::string& args, const fs::path& dir) {
 
 }  // namespace
 
-TEST_CASE("fuzzy codegen writes NAME.h and NAME.c that compile; the default name; exit codes",
+TEST_CASE("fuzzy codegen writes NAME.h and NAME.c that compile, the default name, exit codes 1 and 2",
           "[codegen][cli]") {
   const fs::path dir = fresh_dir("cli");
   const std::string kp = quote(source_path("rules/paper/kp.ini").string());
