@@ -51,6 +51,27 @@ if(FUZZYTRACK_BUILD_APPS)
   add_subdirectory(conformance)
 endif()
 
+# The C code generator (docs/codegen.md): generated C compiled at test time with the C compilers
+# found here (gcc as `cc`, and clang) and run against fuzzy::Engine; a missing one is skipped.
+if(FUZZYTRACK_BUILD_APPS)
+  find_program(FUZZYTRACK_CC_PROGRAM NAMES cc gcc)
+  find_program(FUZZYTRACK_CLANG_PROGRAM NAMES clang clang-16 clang-15 clang-14)
+  foreach(var FUZZYTRACK_CC_PROGRAM FUZZYTRACK_CLANG_PROGRAM)
+    if(NOT ${var})
+      set(${var} "")
+    endif()
+  endforeach()
+  file(GLOB codegen_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/codegen/*.cpp)
+  add_executable(codegen_tests main.cpp ${codegen_test_sources})
+  target_link_libraries(codegen_tests PRIVATE fuzzy::fuzzy Catch2::Catch2 fuzzytrack_warnings)
+  target_compile_definitions(codegen_tests PRIVATE FUZZYTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             FUZZYTRACK_CC="${FUZZYTRACK_CC_PROGRAM}" FUZZYTRACK_CLANG="${FUZZYTRACK_CLANG_PROGRAM}"
+                             FUZZYTRACK_FUZZY_CLI="$<TARGET_FILE:fuzzy_cli>"
+                             FUZZYTRACK_CODEGEN_WORK="${CMAKE_CURRENT_BINARY_DIR}/codegen-work")
+  add_dependencies(codegen_tests fuzzy_cli)
+  catch_discover_tests(codegen_tests TEST_PREFIX "codegen:" PROPERTIES SKIP_REGULAR_EXPRESSION "skipped: ")
+endif()
+
 # Checks of the tree itself (docs/reliability.md): every skip message of a test starts with
 # "skipped: ", and no source file under fuzzy/, robot/, apps/ has more than 800 lines.
 add_test(NAME check:skip_messages COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-skip-messages.sh
