@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -97,14 +98,15 @@ struct Check {
 
 // Compiles the generated files with `cc` (C compiler command) and runs them on `rows`.
 Check check_against_engine(const fuzzy::Engine& engine, const Files& f, const std::string& name, fuzzy::CScalar scalar,
-                           const std::string& cc, const std::vector<std::vector<double>>& rows) {
+                           const std::string& cc, const std::vector<std::vector<double>>& rows,
+                           const std::string& fp = "-ffp-contract=off") {
   const bool fixed = scalar != fuzzy::CScalar::float_;
   const std::string type = scalar == fuzzy::CScalar::float_ ? "float" : scalar == fuzzy::CScalar::q15 ? "int16_t" : "int32_t";
-  const fs::path dir = scratch(name + "_" + cc);
+  const fs::path dir = scratch(name + "_" + std::to_string(std::hash<std::string>{}(cc + fp)));
   write(dir / (name + ".h"), f.header);
   write(dir / (name + ".c"), f.source);
   write(dir / "driver.c", driver_c(name, type, fixed, engine.input_count()));
-  const std::string flags = "-std=c99 -pedantic -Wall -Wextra -Wconversion -Werror -O2 -ffp-contract=off";
+  const std::string flags = "-std=c99 -pedantic -Wall -Wextra -Wconversion -Werror -O2 " + fp;
   const std::string obj = (dir / (name + ".o")).string(), exe = (dir / "driver").string();
   INFO(cc << " on " << name << ".c");
   REQUIRE(run(cc + " " + flags + " -c " + (dir / (name + ".c")).string() + " -o " + obj) == 0);
@@ -213,6 +215,16 @@ std::vector<std::string> compilers() {
   return c;
 }
 
+// Whether this machine's processor fuses multiply-adds (x86-64 `fma`), so that code compiled with
+// -mfma -ffp-contract=fast runs here.
+bool have_fma() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string word;
+  while (in >> word)
+    if (word == "fma") return true;
+  return false;
+}
+
 // A one-input engine: x in [0, 1] with two terms crossing, y's two sets forming one cell.
 fuzzy::Engine two_term_engine(const std::string& input_term) {
   const fs::path dir = scratch("one");
@@ -249,6 +261,12 @@ TEST_CASE("the paper's gain schedulers in float, q15 and q31 stay within the cer
                     cc.c_str(), f.bound, k.max_err, 100.0 * k.max_err / f.bound, k.points,
                     m.fixed ? (", output quantum " + std::to_string(quantum)).c_str() : "");
         CHECK(k.points >= 100000);
+        if (scalar == fuzzy::CScalar::float_ && cc == ccs.front() && have_fma()) {
+          // The bound holds with contraction too (each fused operation drops a rounding).
+          const Check fused = check_against_engine(engine, f, name, scalar, cc, rows, "-mfma -ffp-contract=fast");
+          std::printf("%s float %s -mfma -ffp-contract=fast: worst observed %.3e\n", name.c_str(), cc.c_str(), fused.max_err);
+          CHECK(fused.max_err <= f.bound);
+        }
         CHECK(k.max_err <= f.bound);
         if (scalar == fuzzy::CScalar::float_) {
           CHECK(f.bound <= 1e-4 * range);

@@ -381,7 +381,6 @@ ScalarHeader scalar_header(const Context& c) {
 
 std::string emit_scalar(const Context& c) {
   const Model m = scalar::build_model(c);
-  const scalar::Bound b = scalar::certify(c, m);
   const Plan& plan = c.plan;
   const Grid& g = plan.grid;
   const std::string& n = c.name;
@@ -500,8 +499,8 @@ std::string emit_scalar(const Context& c) {
     s += "    v = " + c_int(static_cast<std::int64_t>(std::ldexp(m.zref, m.out_frac))) + " + (" + num + " + den / 2) / den;\n";
     s += "    if (v < " + c_int(m.out_qlo) + ") v = " + c_int(m.out_qlo) + ";\n";
     s += "    if (v > " + c_int(m.out_qhi) + ") v = " + c_int(m.out_qhi) + ";\n";
-    s += "  } else {\n    v = " + (std::isnan(m.fallback) ? c.upper + "_Q_NAN" : c_int(fb)) + ";" +
-         (b.fallback_reached ? "" : " /* not reached: some rule fires for every input */") + "\n  }\n";
+    // A NaN default is refused by scalar_header unless the analysis shows it is never reached.
+    s += "  } else {\n    v = " + (std::isnan(m.fallback) ? c.upper + "_Q_NAN" : c_int(fb)) + ";\n  }\n";
     s += "  out[0] = (" + m.c_type + ")v;\n  return 0;\n}\n";
   } else {
     const std::string lo = c_float(static_cast<float>(m.out_lo)), hi = c_float(static_cast<float>(m.out_hi));

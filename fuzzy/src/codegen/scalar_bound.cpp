@@ -8,7 +8,8 @@
 //   a constant: |its value in the code - its real value|.
 // Fusing a product into an addition (FMA) drops one rounding, so the bound holds either way.
 // |generated - exact| <= e_generated + e_evaluator on the sub-box; the bound is the maximum over
-// the sub-boxes, the subdivision refined while it improves.
+// the sub-boxes, each branch of the cell search cut into 1, 2, 4, ... parts until no sub-box leaves
+// open whether the code falls back and a finer cut gains less than 5%.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -334,7 +335,7 @@ Bound certify(const Context& c, const Model& m) {
       while (i-- > 0 && ++idx[i] == axes[i].size()) idx[i] = 0;
       if (i == static_cast<std::size_t>(-1)) break;
     }
-    const bool improved = worst < 0.99 * best.value;
+    const bool improved = worst < 0.95 * best.value;
     if (worst < best.value) best = {worst, boxes, fallback};
     if (!improved && parts >= 4 && !open) break;
   }
