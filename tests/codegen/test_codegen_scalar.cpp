@@ -56,7 +56,7 @@ Files generate(const fuzzy::Engine& engine, const std::string& name, fuzzy::CSca
 }
 
 fs::path scratch(const std::string& tag) {
-  const fs::path dir = fs::temp_directory_path() / ("fuzzytrack_cg_scalar_" + tag + "_" + std::to_string(::getpid()));
+  fs::path dir = fs::temp_directory_path() / ("fuzzytrack_cg_scalar_" + tag + "_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   return dir;
 }
