@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "codegen_harness.hpp"
 #include "fuzzy/codegen.hpp"
 #include "fuzzy/engine.hpp"
 #include "fuzzy/error.hpp"
@@ -30,56 +31,25 @@ namespace cg = fuzzy::detail::codegen;
 namespace fs = std::filesystem;
 const std::string source_dir = FUZZYTRACK_SOURCE_DIR;
 
+// The generated files (generate_c) and the bound their header states.
 struct Files {
-  std::string header, source;
+  fuzzy::GeneratedC c;
   double bound;
 };
 
-// NAME.h and NAME.c from the scalar backend, with the preamble generate_c writes around it.
 Files generate(const fuzzy::Engine& engine, const std::string& name, fuzzy::CScalar scalar) {
   fuzzy::CodegenOptions opt;
   opt.name = name;
   opt.scalar = scalar;
+  Files f{fuzzy::generate_c(engine, opt), 0.0};
   std::string upper = name;
-  std::transform(upper.begin(), upper.end(), upper.begin(), [](unsigned char ch) { return static_cast<char>(std::toupper(ch)); });
-  const fuzzy::detail::Plan& plan = fuzzy::detail::plan_of(engine);
-  const cg::Context c{plan, opt, name, upper, plan.stateful};
-  const cg::ScalarHeader h = cg::scalar_header(c);
-  Files f;
-  f.bound = h.bound;
-  f.header = "#ifndef " + upper + "_H\n#define " + upper + "_H\n#include <stdint.h>\n#define " + upper + "_INPUTS " +
-             std::to_string(plan.spec.inputs.size()) + "\n#define " + upper + "_OUTPUTS 1\n" + h.declarations +
-             "int " + name + "_evaluate(const " + h.c_type + " in[], " + h.c_type + " out[]);\n#endif\n";
-  f.source = "#if defined(__clang__)\n#pragma STDC FP_CONTRACT OFF\n#endif\n#include \"" + name +
-             ".h\"\n#include <math.h>\n#include <stdint.h>\n#include <stddef.h>\n" + cg::emit_scalar(c);
+  for (char& ch : upper) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+  const std::string key = "#define " + upper + "_ERROR_BOUND ";
+  const std::size_t at = f.c.header.find(key);
+  REQUIRE(at != std::string::npos);
+  f.bound = std::strtod(f.c.header.c_str() + at + key.size(), nullptr);
+  REQUIRE(f.bound > 0.0);
   return f;
-}
-
-fs::path scratch(const std::string& tag) {
-  fs::path dir = fs::temp_directory_path() / ("fuzzytrack_cg_scalar_" + tag + "_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir;
-}
-
-void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
-
-int run(const std::string& cmd) { return std::system((cmd + " > /dev/null 2>&1").c_str()); }
-
-// The driver: reads rows of inputs (hex floats, or integers) from argv[1], writes each row's
-// status and output (hex float, or integer) to stdout.
-std::string driver_c(const std::string& name, const std::string& type, bool fixed, std::size_t ni) {
-  const std::string N = std::to_string(ni);
-  std::string s = "#include <stdio.h>\n#include <stdlib.h>\n#include \"" + name + ".h\"\n";
-  s += "int main(int argc, char **argv) {\n  FILE *f = fopen(argv[1], \"r\");\n";
-  s += fixed ? "  long long v;\n" : "  double v;\n";
-  s += "  (void)argc;\n  for (;;) {\n    " + type + " in[" + N + "], out[1];\n    size_t i;\n    int st;\n";
-  s += "    for (i = 0; i < " + N + "; ++i) {\n";
-  s += std::string("      if (fscanf(f, ") + (fixed ? "\"%lld\"" : "\"%la\"") + ", &v) != 1) return 0;\n";
-  s += "      in[i] = (" + type + ")v;\n    }\n";
-  s += "    st = " + name + "_evaluate(in, out);\n";
-  s += fixed ? "    printf(\"%d %lld\\n\", st, (long long)out[0]);\n" : "    printf(\"%d %a\\n\", st, (double)out[0]);\n";
-  s += "  }\n}\n";
-  return s;
 }
 
 cg::scalar::Model model_of(const fuzzy::Engine& engine, const std::string& name, fuzzy::CScalar scalar) {
@@ -96,58 +66,43 @@ struct Check {
   std::size_t points = 0;
 };
 
-// Compiles the generated files with `cc` (C compiler command) and runs them on `rows`.
+// Compiles the generated files with `cc` (and `fp`, the contraction flags) and the harness's
+// driver, runs them on `rows` and compares each with fuzzy::Engine at the same real input.
 Check check_against_engine(const fuzzy::Engine& engine, const Files& f, const std::string& name, fuzzy::CScalar scalar,
                            const std::string& cc, const std::vector<std::vector<double>>& rows,
                            const std::string& fp = "-ffp-contract=off") {
   const bool fixed = scalar != fuzzy::CScalar::float_;
   const std::string type = scalar == fuzzy::CScalar::float_ ? "float" : scalar == fuzzy::CScalar::q15 ? "int16_t" : "int32_t";
-  const fs::path dir = scratch(name + "_" + std::to_string(std::hash<std::string>{}(cc + fp)));
-  write(dir / (name + ".h"), f.header);
-  write(dir / (name + ".c"), f.source);
-  write(dir / "driver.c", driver_c(name, type, fixed, engine.input_count()));
-  const std::string flags = "-std=c99 -pedantic -Wall -Wextra -Wconversion -Werror -O2 " + fp;
-  const std::string obj = (dir / (name + ".o")).string(), exe = (dir / "driver").string();
-  INFO(cc << " on " << name << ".c");
-  REQUIRE(run(cc + " " + flags + " -c " + (dir / (name + ".c")).string() + " -o " + obj) == 0);
-  REQUIRE(run(cc + " -std=c99 -O2 -I" + dir.string() + " " + (dir / "driver.c").string() + " " + obj + " -o " + exe + " -lm") == 0);
-  {
-    std::ofstream in(dir / "points.txt");
-    char buf[64];
-    for (const auto& r : rows) {
-      for (const double x : r) {
-        if (fixed) std::snprintf(buf, sizeof buf, "%lld ", static_cast<long long>(x));
-        else std::snprintf(buf, sizeof buf, "%a ", x);
-        in << buf;
-      }
-      in << "\n";
-    }
-  }
-  FILE* p = ::popen((exe + " " + (dir / "points.txt").string()).c_str(), "r");
-  REQUIRE(p != nullptr);
-  Check out;
-  fuzzy::Workspace ws = engine.make_workspace();
-  std::vector<double> x(engine.input_count());
-  double y = 0.0;
+  const fs::path dir = codegen_test::fresh_dir("scalar_" + name + "_" + type + "_" + std::to_string(std::hash<std::string>{}(cc + fp)));
+  codegen_test::write_generated(dir, name, f.c);
+  codegen_test::DriverOptions o;
+  o.name = name;
+  o.type = type;
+  o.extra = fp;
+  const fs::path exe = codegen_test::build_driver(cc, dir, o);
+  const std::size_t ni = engine.input_count();
+  std::vector<double> flat;
+  for (const auto& r : rows) flat.insert(flat.end(), r.begin(), r.end());
+  const std::vector<codegen_test::Row> got = codegen_test::run_driver(exe, dir, flat, ni, 1);
   const cg::scalar::Model m = model_of(engine, name, scalar);
-  for (const auto& r : rows) {
-    int st = -1;
-    char val[128];
-    REQUIRE(std::fscanf(p, "%d %127s", &st, val) == 2);
-    for (std::size_t i = 0; i < r.size(); ++i) x[i] = fixed ? std::ldexp(r[i], -m.inputs[i].frac) : r[i];
-    const fuzzy::Status es = engine.evaluate(x, std::span<double>(&y, 1), ws);
-    REQUIRE(st == static_cast<int>(es));
-    if (es != fuzzy::Status::ok) continue;
-    const double g = fixed ? std::ldexp(std::strtod(val, nullptr), -m.out_frac) : std::strtod(val, nullptr);
-    const double err = std::fabs(g - y);
+  std::vector<double> real = flat;
+  if (fixed) {
+    for (std::size_t k = 0; k < real.size(); ++k) real[k] = std::ldexp(real[k], -m.inputs[k % ni].frac);
+  }
+  const std::vector<codegen_test::Row> want = codegen_test::engine_rows(engine, real);
+  Check out;
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    REQUIRE(got[k].status == want[k].status);
+    if (want[k].status != 0) continue;
+    const double g = fixed ? std::ldexp(got[k].out[0], -m.out_frac) : got[k].out[0];
+    const double err = std::fabs(g - want[k].out[0]);
     if (!(err <= f.bound)) {
-      INFO("inputs " << r[0] << " " << (r.size() > 1 ? r[1] : 0.0) << ": generated " << g << ", exact " << y);
+      INFO("row " << k << ": generated " << g << ", exact " << want[k].out[0]);
       CHECK(err <= f.bound);
     }
     out.max_err = std::max(out.max_err, err);
     ++out.points;
   }
-  ::pclose(p);
   fs::remove_all(dir);
   return out;
 }
@@ -227,9 +182,9 @@ bool have_fma() {
 
 // A one-input engine: x in [0, 1] with two terms crossing, y's two sets forming one cell.
 fuzzy::Engine two_term_engine(const std::string& input_term) {
-  const fs::path dir = scratch("one");
-  write(dir / "one.rules", "if x is lo then y is A\nif x is hi then y is B\n");
-  write(dir / "one.ini", "[engine]\nname = one\nrules = one.rules\n[input x]\nrange = 0 1\nterm lo = " + input_term +
+  const fs::path dir = codegen_test::fresh_dir("scalar_one");
+  codegen_test::write_file(dir / "one.rules", "if x is lo then y is A\nif x is hi then y is B\n");
+  codegen_test::write_file(dir / "one.ini", "[engine]\nname = one\nrules = one.rules\n[input x]\nrange = 0 1\nterm lo = " + input_term +
                              "\nterm hi = triangle 0 1 2\n[output y]\nrange = 0 1\ndefuzzifier = centroid\n"
                              "term A = triangle -1 0 1\nterm B = triangle 0 1 2\n");
   fuzzy::Engine e = fuzzy::load_engine((dir / "one.ini").string());
