@@ -194,7 +194,7 @@ fuzzy::Engine two_term_engine(const std::string& input_term) {
 
 }  // namespace
 
-TEST_CASE("the paper's gain schedulers in float, q15 and q31 stay within the certified bound", "[codegen][scalar]") {
+TEST_CASE("scalar: the paper's gain schedulers in float, q15 and q31 stay within the certified bound", "[codegen][scalar]") {
   const std::vector<std::string> ccs = compilers();
   if (ccs.empty()) {
     WARN("skipped: no C compiler found");
@@ -234,7 +234,7 @@ TEST_CASE("the paper's gain schedulers in float, q15 and q31 stay within the cer
   }
 }
 
-TEST_CASE("the fixed-point bound of a one-input engine is the output's half quantum (exhaustive q15)",
+TEST_CASE("scalar: the fixed-point bound of a one-input engine is the output's half quantum (exhaustive q15)",
           "[codegen][scalar]") {
   // Degrees, cell sums and constants carry 30 fraction bits or more, so every error but the output's
   // rounding to the nearest q (half a quantum, 2^-15 here: F = 14) is below 2^-26: the bound must be
@@ -260,7 +260,7 @@ TEST_CASE("the fixed-point bound of a one-input engine is the output's half quan
   CHECK(k.max_err >= 0.9 * half);
 }
 
-TEST_CASE("float and fixed point refuse a plan off the grid path with a clear message", "[codegen][scalar]") {
+TEST_CASE("scalar: float and fixed point refuse a plan off the grid path with a clear message", "[codegen][scalar]") {
   const fuzzy::Engine engine = two_term_engine("gaussian 0 0.4");
   for (const fuzzy::CScalar scalar : {fuzzy::CScalar::float_, fuzzy::CScalar::q15, fuzzy::CScalar::q31}) {
     const std::string type = scalar == fuzzy::CScalar::float_ ? "float" : scalar == fuzzy::CScalar::q15 ? "q15" : "q31";
