@@ -194,13 +194,14 @@ fuzzy::Engine two_term_engine(const std::string& input_term) {
 
 }  // namespace
 
-TEST_CASE("scalar: the paper's gain schedulers in float, q15 and q31 stay within the certified bound", "[codegen][scalar]") {
+TEST_CASE("scalar: the paper's engines in float, q15 and q31 stay within the certified bound", "[codegen][scalar]") {
   const std::vector<std::string> ccs = compilers();
   if (ccs.empty()) {
     WARN("skipped: no C compiler found");
     return;
   }
-  for (const std::string name : {"kp", "ki", "kd"}) {
+  // The paper's three gain schedulers and its FLC baseline (the same shape, output in [-1, 1]).
+  for (const std::string name : {"kp", "ki", "kd", "flc"}) {
     const fuzzy::Engine engine = fuzzy::load_engine(source_dir + "/rules/paper/" + name + ".ini");
     const fuzzy::OutputVariable& ov = engine.spec().outputs[0];
     const double range = ov.max - ov.min;

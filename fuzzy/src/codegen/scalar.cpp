@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <string>
 
@@ -246,13 +247,11 @@ struct FixedText {
   T nonneg(const T& a) { return tmp(a.e + " < 0 ? INT64_C(0) : " + a.e, a.scale); }
 };
 
+// Four significant digits, rounded up: the bound raised by 0.1% before rounding to nearest.
 std::string fmt_bound(double b) {
-  // The shortest of a few decimal spellings that is >= b.
   char buf[64];
-  for (int digits = 3; digits <= 17; ++digits) {
-    std::snprintf(buf, sizeof buf, "%.*e", digits - 1, b);
-    if (std::strtod(buf, nullptr) >= b) return buf;
-  }
+  std::snprintf(buf, sizeof buf, "%.3e", b * 1.001);
+  if (std::strtod(buf, nullptr) >= b) return buf;
   std::snprintf(buf, sizeof buf, "%a", std::nextafter(b, HUGE_VAL));
   return buf;
 }
@@ -367,7 +366,7 @@ ScalarHeader scalar_header(const Context& c) {
     d += "#define " + U + "_FROM_Q(o, q) ((double)(q) / " + U + "_OUT_SCALE(o))\n";
   }
   d += "/* |generated - exact| <= " + U + "_ERROR_BOUND (output units) for every input";
-  d += m.fixed ? " q in range (exact: fuzzy::Engine in double at q's real value). "
+  d += m.fixed ? " q (exact: fuzzy::Engine in double at q's real value, clamped as it clamps). "
                : " float (exact: fuzzy::Engine in double at the same input). ";
   d += "Computed by a forward error analysis of this file's operations (";
   d += m.fixed ? "each rounded product by its half quantum"
