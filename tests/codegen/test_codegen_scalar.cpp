@@ -78,6 +78,7 @@ Check check_against_engine(const fuzzy::Engine& engine, const Files& f, const st
   codegen_test::DriverOptions o;
   o.name = name;
   o.type = type;
+  o.stateful = fuzzy::detail::plan_of(engine).stateful;
   o.extra = fp;
   const fs::path exe = codegen_test::build_driver(cc, dir, o);
   const std::size_t ni = engine.input_count();
@@ -275,4 +276,36 @@ TEST_CASE("scalar: float and fixed point refuse a plan off the grid path with a 
       CHECK(msg.find("use --scalar double") != std::string::npos);
     }
   }
+}
+
+TEST_CASE("scalar: float with lock_previous writes the last output where no rule fires", "[codegen][scalar]") {
+  // Inputs below -1.5 fire nothing: the output is the previous one (the default before any). The
+  // bound is the output's span here (the area vanishes continuously towards the foot at -1.5), so
+  // the rows are also held to the float code's accuracy.
+  const std::vector<std::string> ccs = compilers();
+  if (ccs.empty()) {
+    WARN("skipped: no C compiler found");
+    return;
+  }
+  const fs::path dir = codegen_test::fresh_dir("scalar_prev");
+  codegen_test::write_file(dir / "prev.rules", "if x is lo then y is A\nif x is hi then y is B\n");
+  codegen_test::write_file(dir / "prev.ini", "[engine]\nname = prev\nrules = prev.rules\n[input x]\nrange = -2 1\n"
+                                             "term lo = triangle -1.5 -1 1\nterm hi = triangle -1 1 3\n[output y]\n"
+                                             "range = 0 1\ndefuzzifier = centroid\nlock_previous = true\n"
+                                             "term A = triangle -1 0 1\nterm B = triangle 0 1 2\n");
+  const fuzzy::Engine engine = fuzzy::load_engine((dir / "prev.ini").string());
+  REQUIRE(fuzzy::detail::plan_of(engine).stateful);
+  const Files f = generate(engine, "prev", fuzzy::CScalar::float_);
+  CHECK(f.c.header.find("prev_state *state") != std::string::npos);
+  std::vector<std::vector<double>> rows{{-1.9}, {-0.25}, {-1.9}, {-1.6}, {0.75}, {-2.5}, {std::nan("")}, {-1.7}};
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-2.2, 1.2);
+  for (int k = 0; k < 20000; ++k) rows.push_back({static_cast<double>(static_cast<float>(u(rng)))});
+  for (auto& r : rows) r[0] = static_cast<double>(static_cast<float>(r[0]));
+  for (const std::string& cc : ccs) {
+    const Check k = check_against_engine(engine, f, "prev", fuzzy::CScalar::float_, cc, rows);
+    CHECK(k.max_err <= f.bound);
+    CHECK(k.max_err <= 1e-6);
+  }
+  fs::remove_all(dir);
 }

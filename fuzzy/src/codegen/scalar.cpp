@@ -112,9 +112,9 @@ Model build_model(const Context& c) {
   if (plan.path != Path::grid || !plan.grid.cells)
     refuse(c, "only engines on the grid path with partition output cells (explain shows the plan) have a " +
                   std::string(type_name(s)) + " form");
-  if (plan.stateful) refuse(c, "lock_previous state is not supported in this scalar type");
   Model m;
   m.fixed = s != CScalar::float_;
+  if (plan.stateful && m.fixed) refuse(c, "lock_previous keeps a previous value that may be unset, which an integer cannot hold");
   m.qbits = s == CScalar::q15 ? 15 : 31;
   m.c_type = s == CScalar::float_ ? "float" : s == CScalar::q15 ? "int16_t" : "int32_t";
   for (std::size_t i = 0; i < plan.grid.n; ++i) {
@@ -414,7 +414,8 @@ std::string emit_scalar(const Context& c) {
     }
     s += "\n};\n";
   }
-  s += "\nint " + n + "_evaluate(const " + m.c_type + " in[], " + m.c_type + " out[]) {\n";
+  s += "\nint " + n + "_evaluate(" + (c.stateful ? n + "_state *state, " : std::string()) + "const " + m.c_type +
+       " in[], " + m.c_type + " out[]) {\n";
   const std::size_t ni = m.inputs.size();
   const std::string N = std::to_string(ni);
   s += "  " + T + " dlo[" + N + "], dhi[" + N + "], cd[" + std::to_string(std::size_t{1} << ni) + "];\n";
@@ -505,7 +506,11 @@ std::string emit_scalar(const Context& c) {
     const std::string lo = c_float(static_cast<float>(m.out_lo)), hi = c_float(static_cast<float>(m.out_hi));
     s += "  if (area > 0.0f) {\n    v = moment / area;\n";
     s += "    v = v < " + lo + " ? " + lo + " : " + hi + " < v ? " + hi + " : v;\n";
-    s += "  } else {\n    v = " + c_float(static_cast<float>(m.fallback)) + ";\n  }\n";
+    const std::string fb = c_float(static_cast<float>(m.fallback));
+    // lock_previous: the last finite value (NaN until there is one), as Engine::Impl::fallback.
+    s += "  } else {\n    v = " +
+         (c.stateful ? "state->previous[0] == state->previous[0] ? state->previous[0] : " + fb : fb) + ";\n  }\n";
+    if (c.stateful) s += "  if (v - v == 0.0f) state->previous[0] = v;\n";
     s += "  out[0] = v;\n  return 0;\n}\n";
   }
   return s;

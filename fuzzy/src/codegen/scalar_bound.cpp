@@ -248,10 +248,13 @@ BoxResult box_bound(const Plan& plan, const Model& m, const std::vector<BoxInput
                              : to_float((m.fallback));
   const double glo = m.fixed ? static_cast<double>(m.out_qlo) * q : to_float((m.out_lo));
   const double ghi = m.fixed ? static_cast<double>(m.out_qhi) * q : to_float((m.out_hi));
-  if (ahi == 0.0 && se.area.e == 0.0 && sg.area.e == 0.0) {  // nothing fires: both write the fallback
+  // Nothing fires: both write the default, or under lock_previous both their last finite output,
+  // which differ by at most the bound (by induction over the calls: every earlier output did).
+  if (ahi == 0.0 && se.area.e == 0.0 && sg.area.e == 0.0) {
     return {std::isnan(m.fallback) ? 0.0 : std::fabs(gfb - m.fallback), true, false};
   }
-  if (!(alo > se.area.e && alo > sg.area.e)) {  // either may fall back: any pair of values
+  // Either may fall back: any pair of the values either writes (a previous output is one of them).
+  if (!(alo > se.area.e && alo > sg.area.e)) {
     if (std::isnan(m.fallback)) return {inf, true, true};
     const double top = std::max({ghi, gfb, m.out_hi, m.fallback}), bottom = std::min({glo, gfb, m.out_lo, m.fallback});
     return {top - bottom, true, true};
