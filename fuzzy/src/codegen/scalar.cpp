@@ -419,8 +419,10 @@ std::string emit_scalar(const Context& c) {
   const std::size_t ni = m.inputs.size();
   const std::string N = std::to_string(ni);
   s += "  " + T + " dlo[" + N + "], dhi[" + N + "], cd[" + std::to_string(std::size_t{1} << ni) + "];\n";
-  s += "  " + T + " sd[" + std::to_string(g.slots + 1) + "] = {0};\n";
+  s += "  " + T + " sd[" + std::to_string(g.slots + 1) + "];\n";
   s += "  " + T + " area = 0, moment = 0, v;\n  unsigned key = 0u;\n";
+  // The sets' degrees cleared one by one (an initializer may become a call to memset).
+  for (std::size_t k = 0; k <= g.slots; ++k) s += "  sd[" + std::to_string(k) + "] = 0;\n";
   if (!m.fixed) {
     s += "  if (";
     for (std::size_t i = 0; i < ni; ++i) s += (i ? " || " : "") + std::string("in[") + std::to_string(i) + "] != in[" + std::to_string(i) + "]";
