@@ -309,3 +309,51 @@ TEST_CASE("scalar: float with lock_previous writes the last output where no rule
   }
   fs::remove_all(dir);
 }
+
+TEST_CASE("scalar: three inputs with rule weights stay within the certified bound", "[codegen][scalar]") {
+  // The weighted rule table (NAME_weight) and eight corners: 27 rules "if a is X and b is Y and c
+  // is Z then y is T with W", weights from 0.55 to 1.
+  const std::vector<std::string> ccs = compilers();
+  if (ccs.empty()) {
+    WARN("skipped: no C compiler found");
+    return;
+  }
+  const fs::path dir = codegen_test::fresh_dir("scalar_three");
+  const char* in_terms[] = {"N", "Z", "P"};
+  const char* out_terms[] = {"L", "M", "H"};
+  std::string rules;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 3; ++k) {
+        char w[16];
+        std::snprintf(w, sizeof w, "%.2f", 0.55 + 0.05 * ((i * 9 + j * 3 + k) % 10));
+        rules += std::string("if a is ") + in_terms[i] + " and b is " + in_terms[j] + " and c is " + in_terms[k] +
+                 " then y is " + out_terms[(i + 2 * j + k) % 3] + " with " + w + "\n";
+      }
+  codegen_test::write_file(dir / "three.rules", rules);
+  std::string ini = "[engine]\nname = three\nrules = three.rules\n";
+  for (const char* v : {"a", "b", "c"})
+    ini += std::string("[input ") + v + "]\nrange = -1 1\nterm N = triangle -2 -1 0\nterm Z = triangle -1 0 1\n"
+           "term P = triangle 0 1 2\n";
+  ini += "[output y]\nrange = 0 1\ndefuzzifier = centroid\nterm L = triangle -0.5 0 0.5\n"
+         "term M = triangle 0 0.5 1\nterm H = triangle 0.5 1 1.5\n";
+  codegen_test::write_file(dir / "three.ini", ini);
+  const fuzzy::Engine engine = fuzzy::load_engine((dir / "three.ini").string());
+  const fuzzy::detail::Plan& plan = fuzzy::detail::plan_of(engine);
+  REQUIRE(plan.path == fuzzy::detail::Path::grid);
+  REQUIRE(plan.grid.cells);
+  REQUIRE_FALSE(plan.grid.unit);
+  for (const fuzzy::CScalar scalar : {fuzzy::CScalar::float_, fuzzy::CScalar::q15, fuzzy::CScalar::q31}) {
+    const Files f = generate(engine, "three", scalar);
+    CHECK(f.c.source.find("three_weight[") != std::string::npos);
+    const cg::scalar::Model m = model_of(engine, "three", scalar);
+    const Check k = check_against_engine(engine, f, "three", scalar, ccs.front(), points(engine, m, 20000));
+    std::printf("three inputs %s: bound %.3e, worst observed %.3e on %zu points\n",
+                scalar == fuzzy::CScalar::float_ ? "float" : scalar == fuzzy::CScalar::q15 ? "q15" : "q31", f.bound,
+                k.max_err, k.points);
+    CHECK(k.max_err <= f.bound);
+    if (scalar == fuzzy::CScalar::float_) CHECK(f.bound <= 1e-4);
+    else CHECK(f.bound <= 0.6 * std::ldexp(1.0, -m.out_frac) + 1e-6);
+  }
+  fs::remove_all(dir);
+}

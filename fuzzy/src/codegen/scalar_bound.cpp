@@ -145,6 +145,7 @@ void ramp_degrees(Arith& ar, const Piece& p, int frac, double x0, double x1, V& 
   } else {
     dhi = d;
     dlo = clip01(a.div(a.sub(cst(p.b1), x), w));
+    dlo.scale = degree_bits;
   }
 }
 
