@@ -182,10 +182,10 @@ bool have_fma() {
 }
 
 // A one-input engine: x in [0, 1] with two terms crossing, y's two sets forming one cell.
-fuzzy::Engine two_term_engine(const std::string& input_term) {
+fuzzy::Engine two_term_engine(const std::string& input_term, const std::string& engine_extra = "") {
   const fs::path dir = codegen_test::fresh_dir("scalar_one");
   codegen_test::write_file(dir / "one.rules", "if x is lo then y is A\nif x is hi then y is B\n");
-  codegen_test::write_file(dir / "one.ini", "[engine]\nname = one\nrules = one.rules\n[input x]\nrange = 0 1\nterm lo = " + input_term +
+  codegen_test::write_file(dir / "one.ini", "[engine]\nname = one\nrules = one.rules\n" + engine_extra + "[input x]\nrange = 0 1\nterm lo = " + input_term +
                              "\nterm hi = triangle 0 1 2\n[output y]\nrange = 0 1\ndefuzzifier = centroid\n"
                              "term A = triangle -1 0 1\nterm B = triangle 0 1 2\n");
   fuzzy::Engine e = fuzzy::load_engine((dir / "one.ini").string());
@@ -356,4 +356,28 @@ TEST_CASE("scalar: three inputs with rule weights stay within the certified boun
     else CHECK(f.bound <= 0.6 * std::ldexp(1.0, -m.out_frac) + 1e-6);
   }
   fs::remove_all(dir);
+}
+
+TEST_CASE("scalar: out_of_range = error returns 2 where the engine does", "[codegen][scalar]") {
+  const std::vector<std::string> ccs = compilers();
+  if (ccs.empty()) {
+    WARN("skipped: no C compiler found");
+    return;
+  }
+  const fuzzy::Engine engine = two_term_engine("triangle -1 0 1", "out_of_range = error\n");
+  for (const fuzzy::CScalar scalar : {fuzzy::CScalar::float_, fuzzy::CScalar::q15, fuzzy::CScalar::q31}) {
+    const Files f = generate(engine, "one", scalar);
+    const cg::scalar::Model m = model_of(engine, "one", scalar);
+    std::vector<std::vector<double>> rows = points(engine, m, 2000);  // a tenth beyond each end
+    if (scalar == fuzzy::CScalar::float_) rows.push_back({std::nan("")});
+    std::size_t outside = 0;
+    for (const auto& r : rows) {
+      const double x = m.fixed ? std::ldexp(r[0], -m.inputs[0].frac) : r[0];
+      outside += x < 0.0 || x > 1.0 ? 1 : 0;
+    }
+    CHECK(outside > 100);
+    const Check k = check_against_engine(engine, f, "one", scalar, ccs.front(), rows);  // statuses compared
+    CHECK(k.points + outside + (m.fixed ? 0 : 1) == rows.size());
+    CHECK(k.max_err <= f.bound);
+  }
 }
