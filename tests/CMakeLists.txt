@@ -70,6 +70,7 @@ if(FUZZYTRACK_BUILD_APPS)
                              FUZZYTRACK_CODEGEN_WORK="${CMAKE_CURRENT_BINARY_DIR}/codegen-work")
   add_dependencies(codegen_tests fuzzy_cli)
   catch_discover_tests(codegen_tests TEST_PREFIX "codegen:" PROPERTIES SKIP_REGULAR_EXPRESSION "skipped: ")
+  include(codegen/embedded.cmake)
 endif()
 
 # Checks of the tree itself (docs/reliability.md): every skip message of a test starts with
