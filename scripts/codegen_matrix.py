@@ -278,7 +278,20 @@ def arm_build(tools, out, name, target, flags):
     except ValueError as e:
         stack, calls = "unbounded (%s)" % e, []
     return {target + "_text": s["text"], target + "_rodata": s["rodata"], target + "_data": s["data"],
-            target + "_stack": stack, target + "_calls": " ".join(c for c in calls)}
+            target + "_stack": stack, target + "_calls": runtime_calls(calls)}
+
+
+def runtime_calls(calls):
+    """The run-time routines called, in short: libgcc's soft double / float / 64-bit integer
+    helpers by kind, any other function (memset, exp, ...) by name."""
+    kinds = {"__aeabi_d": "soft-double", "__aeabi_f": "soft-float", "__aeabi_l": "int64", "__aeabi_ui": "div",
+             "__aeabi_i": "div"}
+    out = []
+    for c in calls:
+        kind = next((k for p, k in kinds.items() if c.startswith(p)), c)
+        if kind not in out:
+            out.append(kind)
+    return " ".join(out)
 
 
 COLUMNS = ["engine", "scalar", "generated", "gcc", "clang", "points", "host", "bound",
