@@ -46,8 +46,10 @@ C_TYPE = {"double": "double", "float": "float", "q15": "int16_t", "q31": "int32_
 FUZZYLITE = "/usr/share/doc/fuzzylite/examples"
 OCTAVE = "/usr/share/octave/packages/fuzzy-logic-toolkit-0.4.6"
 # tests/data folders that hold no accepted engines (bad input on purpose, fuzzing seeds, scripts)
-SKIP_DATA = ("malformed", "bad_description", "fuzz-regressions", "generate", "fis_readings")
+SKIP_DATA = ("malformed", "bad_description", "fuzz-regressions", "generate")
 ENGINE_EXT = (".ini", ".json", ".xml", ".fis", ".fll", ".fcl")
+# at most this many points for an engine (engines.txt: fewer for the slow adaptive integrations)
+POINT_CAPS = {}
 
 
 def run(cmd, cwd=None, stdin=None):
@@ -61,11 +63,22 @@ def engine_files(root):
         rel = os.path.relpath(f, os.path.join(root, "tests", "data"))
         if f.endswith(ENGINE_EXT) and not rel.startswith(SKIP_DATA) and os.path.isfile(f):
             files.append(f)
+    files += sorted(glob.glob(os.path.join(root, "tests", "codegen", "general", "*.ini")))
+    listed = os.path.join(root, "tests", "codegen", "general", "engines.txt")
+    if os.path.exists(listed):  # the general backend's test list (absolute paths: the peers')
+        for line in open(listed):
+            if line.strip() and not line.startswith("#"):
+                words = line.split()
+                path = words[0] if os.path.isabs(words[0]) else os.path.join(root, words[0])
+                files.append(path)
+                if len(words) > 1:
+                    POINT_CAPS[path] = int(words[1])
     if os.path.isdir(FUZZYLITE):
         files += sorted(f for f in glob.glob(os.path.join(FUZZYLITE, "**", "*.fll"), recursive=True)
                         if "/original/" not in f)
     files += sorted(glob.glob(os.path.join(OCTAVE, "*.fis")))
-    return files
+    seen = set()
+    return [f for f in files if os.path.isfile(f) and not (f in seen or seen.add(f))]
 
 
 def label(root, f):
@@ -211,25 +224,39 @@ def one_engine(tools, root, engine):
     return rows
 
 
+def fixed_format(header):
+    """Fixed point: per input (F, qlo, qhi), and the output's F (real = q 2^-F), from the header."""
+    ins = [(int(m.group(1)), int(m.group(2)), int(m.group(3)))
+           for m in re.finditer(r"input \d+ .*?: F = (-?\d+), range \[(-?\d+), (-?\d+)\]", header)]
+    out = re.search(r"output 0 .*?: F = (-?\d+)", header)
+    return ins, int(out.group(1)) if out else None
+
+
 def check_host(tools, out, name, scalar, header, engine, ins):
     n_out = int(re.search(r"#define\s+M_OUTPUTS\s+(\d+)", header).group(1))
     if not ins or not tools.gcc:
         return {"host": "not run"}
     stateful = "m_state" in header
-    extra = []
-    if scalar in ("q15", "q31"):
-        frm = re.search(r"#define\s+(M_\w*FROM_DOUBLE)\(", header)
-        to = re.search(r"#define\s+(M_\w*TO_DOUBLE)\(", header)
-        if frm and to:
-            extra = ["-DCG_FROM_DOUBLE=" + frm.group(1), "-DCG_TO_DOUBLE=" + to.group(1)]
+    fixed = scalar in ("q15", "q31")
+    npoints = min(tools.points, POINT_CAPS.get(engine, tools.points))
     exe = os.path.join(out, "driver")
     rc, so, se = run([tools.gcc] + STRICT + ["-O2", "-I", out, "-DCG_NAME=m", "-DCG_UPPER=M", "-DCG_T=" + C_TYPE[scalar],
-                      "-DCG_STATEFUL=%d" % stateful] + extra +
-                     [os.path.join(out, name + ".c"), tools.driver, "-o", exe, "-lm"])
+                      "-DCG_STATEFUL=%d" % stateful, os.path.join(out, name + ".c"), tools.driver, "-o", exe, "-lm"])
     if rc != 0:
         return {"host": "driver FAIL"}
-    pts = points_for([(lo, hi) for _, lo, hi in ins], tools.points, 2016)
-    text = "\n".join(" ".join(v.hex() for v in row) for row in pts) + "\n"
+    if fixed:
+        # integer inputs q in each input's range; the exact value is the engine's at q 2^-F
+        fmt, out_frac = fixed_format(header)
+        if len(fmt) != len(ins) or out_frac is None:
+            return {"host": "no fixed-point format in the header FAIL"}
+        rng = random.Random(2016)
+        qs = [[rng.randint(lo, hi) for _, lo, hi in fmt] for _ in range(npoints)]
+        feed = [[float(q) for q in row] for row in qs]
+        pts = [[math.ldexp(q, -f) for q, (f, _, _) in zip(row, fmt)] for row in qs]
+    else:
+        pts = points_for([(lo, hi) for _, lo, hi in ins], npoints, 2016)
+        feed = pts
+    text = "\n".join(" ".join(v.hex() for v in row) for row in feed) + "\n"
     rc, so, se = run([exe], stdin=text)
     got = [line.split() for line in so.splitlines()]
     csv_text = ",".join(n for n, _, _ in ins) + "\n" + "\n".join(",".join(repr(v) for v in row) for row in pts) + "\n"
@@ -241,15 +268,19 @@ def check_host(tools, out, name, scalar, header, engine, ins):
     bound = define(header, "ERROR_BOUND")
     for g, w in zip(got, want):
         gv = [float.fromhex(x) for x in g[1:]]
+        if fixed:
+            gv = [math.ldexp(v, -out_frac) for v in gv]
         wv = [float(x) for x in w[len(ins):]]
         if len(gv) != n_out or len(wv) != n_out:
             return {"host": "run FAIL"}
         for a, b in zip(gv, wv):
+            if math.isnan(b) and g[0] != "0":
+                continue  # NaN in, NaN (or the fixed-point NaN code) out, with the status
             if math.isnan(a) != math.isnan(b):
                 status_differs += 1
             elif not math.isnan(a):
                 worst = max(worst, ulps(a, b) if scalar == "double" else abs(a - b))
-    r = {"points": len(pts), "nan_mismatch": status_differs}
+    r = {"points": len(pts)}
     if scalar == "double":
         r["host"] = "%d ulp" % worst if not math.isinf(worst) else "FAIL"
     else:
