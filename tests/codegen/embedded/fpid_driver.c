@@ -2,17 +2,8 @@
  * argv[1] the channel's settings "gp gi gd e_max de_max i_max step tau angular", then one error per
  * line, runs fpid_step on each and prints "u F_KP F_KI F_KD" per step with %a. */
 #include <stdio.h>
-#include <stdlib.h>
 
 #include "fpid.h"
-
-static int read_number(FILE *f, double *v) {
-  char word[128];
-  char *end;
-  if (fscanf(f, "%127s", word) != 1) return 0;
-  *v = strtod(word, &end);
-  return *end == '\0';
-}
 
 int main(int argc, char **argv) {
   FILE *f = argc > 1 ? fopen(argv[1], "r") : NULL;
@@ -24,8 +15,9 @@ int main(int argc, char **argv) {
     fprintf(stderr, "fpid_driver: cannot open the input file\n");
     return 3;
   }
+  /* C99's %lf reads what strtod reads: hex floats included */
   for (i = 0; i < 9; ++i)
-    if (!read_number(f, &s[i])) {
+    if (fscanf(f, "%lf", &s[i]) != 1) {
       fprintf(stderr, "fpid_driver: bad settings\n");
       return 3;
     }
@@ -39,7 +31,7 @@ int main(int argc, char **argv) {
   config.tau = s[7];
   config.angular = s[8] != 0.0;
   fpid_init(&ch, &config);
-  while (read_number(f, &e)) {
+  while (fscanf(f, "%lf", &e) == 1) {
     const double u = fpid_step(&ch, e);
     printf("%a %a %a %a\n", u, ch.factors[0], ch.factors[1], ch.factors[2]);
   }

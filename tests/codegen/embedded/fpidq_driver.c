@@ -4,7 +4,6 @@
  * "status u E DE F_KP F_KI F_KD": u (Q16), E and DE in the schedulers' input format as integers,
  * the factors as real values (%a, KP_FROM_Q). */
 #include <stdio.h>
-#include <stdlib.h>
 
 #include "fpid_q15.h"
 #include "kd.h"
@@ -21,14 +20,11 @@ int main(int argc, char **argv) {
     fprintf(stderr, "fpidq_driver: cannot open the input file\n");
     return 3;
   }
-  for (i = 0; i < 8; ++i) {
-    char word[128];
-    char *end;
-    if (fscanf(f, "%127s", word) != 1 || (s[i] = strtod(word, &end), *end != '\0')) {
+  for (i = 0; i < 8; ++i)
+    if (fscanf(f, "%lf", &s[i]) != 1) {  /* C99: hex floats too */
       fprintf(stderr, "fpidq_driver: bad settings\n");
       return 3;
     }
-  }
   {
     const fpidq_config config = FPIDQ_CONFIG(s[0], s[1], s[2], s[3], s[4], s[5], s[6], s[7]);
     fpidq_init(&ch, &config);
