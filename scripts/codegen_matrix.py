@@ -53,7 +53,7 @@ POINT_CAPS = {}
 
 
 def run(cmd, cwd=None, stdin=None):
-    p = subprocess.run(cmd, cwd=cwd, input=stdin, capture_output=True, text=True)
+    p = subprocess.run(cmd, cwd=cwd, input=stdin, capture_output=True, text=True, errors="replace")
     return p.returncode, p.stdout, p.stderr
 
 
@@ -97,14 +97,17 @@ def inputs_of(tools, engine, tmp):
     rc, so, se = run([tools.fuzzy, "convert", engine, path])
     if rc != 0:
         return None
-    with open(path) as f:
+    with open(path, errors="replace") as f:
         spec = json.load(f)
     found = []
     for key, section in spec.items():
         if key.startswith("input "):
             r = section["range"]
             lo, hi = (float(v) for v in (r.split() if isinstance(r, str) else r))
-            found.append((key[len("input "):], lo, hi))
+            name = key[len("input "):]
+            if len(name) > 1 and name[0] == name[-1] == "'":  # the rule language's quoted spelling
+                name = name[1:-1].replace("\\'", "'")
+            found.append((name, lo, hi))
     return found
 
 
@@ -209,7 +212,7 @@ def one_engine(tools, root, engine):
                     row["generated"] = "FAIL: " + msg[:200]
                 continue
             row["generated"] = "yes"
-            header = open(os.path.join(out, name + ".h")).read()
+            header = open(os.path.join(out, name + ".h"), errors="replace").read()
             c_file = os.path.join(out, name + ".c")
             for cc_name, cc in (("gcc", tools.gcc), ("clang", tools.clang)):
                 if cc:
@@ -302,7 +305,7 @@ def arm_build(tools, out, name, target, flags):
         return {target: "FAIL"}
     rc, so, se = run([tools.arm_size, "-A", os.path.join(d, name + ".o")])
     s = sizes(so)
-    ci = open(os.path.join(d, name + ".ci")).read()
+    ci = open(os.path.join(d, name + ".ci"), errors="replace").read()
     try:
         depth, calls = stack_of(ci, name + "_evaluate")
         stack = "?" if depth is None else str(depth)
@@ -323,6 +326,14 @@ def runtime_calls(calls):
         if kind not in out:
             out.append(kind)
     return " ".join(out)
+
+
+def guarded(tools, root, engine):
+    """one_engine, with an exception (a bug of this script or an unexpected output) as a failed row."""
+    try:
+        return one_engine(tools, root, engine)
+    except Exception as e:  # noqa: BLE001 - reported in the table, the run goes on
+        return [{"engine": label(root, engine), "scalar": "-", "generated": "FAIL: script error %r" % e}]
 
 
 COLUMNS = ["engine", "scalar", "generated", "gcc", "clang", "points", "host", "bound",
@@ -353,7 +364,8 @@ def main():
     files = [f for f in engine_files(args.root) if not args.only or re.search(args.only, label(args.root, f))]
     rows = []
     with concurrent.futures.ThreadPoolExecutor(args.jobs) as pool:
-        for result in pool.map(lambda f: one_engine(tools, args.root, f), files):
+        for f, result in zip(files, pool.map(lambda f: guarded(tools, args.root, f), files)):
+            print("codegen-matrix: %s: %d rows" % (label(args.root, f), len(result)), file=sys.stderr, flush=True)
             rows += result
     table = markdown(rows)
     sys.stdout.write(table)
