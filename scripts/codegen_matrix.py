@@ -13,7 +13,7 @@ for q15 and q31). For each pair (engine, scalar) it
      bound the header certifies (NAME_ERROR_BOUND);
   4. cross-compiles NAME.c with arm-none-eabi-gcc -Os for each target with -fstack-usage and
      -fcallgraph-info=su, and reports .text / .rodata / .data (arm-none-eabi-size -A, all sections
-     of each kind) and the worst-case stack: the deepest path of stack frames from NAME_evaluate
+     of each kind; a .bss, a mutable global, fails the row) and the worst-case stack: the deepest path of stack frames from NAME_evaluate
      through the generated file's functions (the call graph of the .ci file); calls into libgcc's
      soft-float or libm (__aeabi_*, exp) are listed, their own frames are not counted.
 
@@ -168,7 +168,7 @@ def stack_of(ci_text, root_name):
 
 
 def sizes(size_text):
-    kinds = {"text": 0, "rodata": 0, "data": 0}
+    kinds = {"text": 0, "rodata": 0, "data": 0, "bss": 0}
     for line in size_text.splitlines():
         parts = line.split()
         if len(parts) >= 2 and parts[1].isdigit():
@@ -311,6 +311,8 @@ def arm_build(tools, out, name, target, flags):
         stack = "?" if depth is None else str(depth)
     except ValueError as e:
         stack, calls = "unbounded (%s)" % e, []
+    if s["bss"]:  # a mutable global: the generated code must be reentrant
+        return {target: "FAIL: .bss %d bytes" % s["bss"]}
     return {target + "_text": s["text"], target + "_rodata": s["rodata"], target + "_data": s["data"],
             target + "_stack": stack, target + "_calls": runtime_calls(calls)}
 
