@@ -1,8 +1,9 @@
 // The F-PID channel of examples/embedded (fpid.c, with K_P, K_I, K_D generated from
 // rules/paper/{kp,ki,kd}.ini) against the C++ controller it reproduces: robot::PidChannel with
-// robot::FuzzyGainScheduler, the same settings and the same seeded error sequence. In double the
-// command and the three factors agree within 1e-12 at every step (docs/codegen.md, "Embedded
-// targets"; examples/embedded/README.md).
+// robot::FuzzyGainScheduler, the same settings and the same seeded error sequence. In double (built
+// with cc and with clang) the command and the three factors agree within 1e-12 at every step; in
+// q15 the command stays within the schedulers' certified bounds times the PID's sensitivity
+// (docs/codegen.md, "Embedded targets"; examples/embedded/README.md, "Fixed point").
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -102,12 +103,13 @@ std::string run_channel(const fs::path& dir, const std::string& text) {
 }
 
 TEST_CASE("fpid_double_vs_robot", "[codegen][embedded]") {
-  const auto cc = compiler("cc");
+  const std::string which = GENERATE(as<std::string>{}, "cc", "clang");
+  const auto cc = compiler(which);
   if (!cc) {
-    WARN("skipped: cc not found");
+    WARN("skipped: " << which << " not found");
     return;
   }
-  const fs::path dir = fresh_dir("fpid_double");
+  const fs::path dir = fresh_dir("fpid_double_" + which);
   build_channel(*cc, dir, fuzzy::CScalar::double_, "fpid.c", "fpid_driver.c");
   const auto& engines = paper_engines();
 
@@ -144,7 +146,7 @@ TEST_CASE("fpid_double_vs_robot", "[codegen][embedded]") {
       }
       std::string rest;
       REQUIRE_FALSE(steps >> rest);
-      WARN("channel " << c.label << ": " << e.size() << " steps, max relative difference " << worst);
+      WARN(which << ", channel " << c.label << ": " << e.size() << " steps, max relative difference " << worst);
     }
     ++seed;
   }
