@@ -15,7 +15,8 @@ for q15 and q31). For each pair (engine, scalar) it
      -fcallgraph-info=su, and reports .text / .rodata / .data (arm-none-eabi-size -A, all sections
      of each kind; a .bss, a mutable global, fails the row) and the worst-case stack: the deepest path of stack frames from NAME_evaluate
      through the generated file's functions (the call graph of the .ci file); calls into libgcc's
-     soft-float or libm (__aeabi_*, exp) are listed, their own frames are not counted.
+     soft-float or libm (__aeabi_*, exp) are listed, their own frames are not counted; a call
+     through a function pointer (__indirect_call) makes the figure a lower bound (">= N").
 
 Prints a markdown table, and writes it (--md) and a CSV (--csv) where asked.
 """
@@ -309,6 +310,8 @@ def arm_build(tools, out, name, target, flags):
     try:
         depth, calls = stack_of(ci, name + "_evaluate")
         stack = "?" if depth is None else str(depth)
+        if "__indirect_call" in calls:  # GCC cannot follow a call through a pointer: a lower bound
+            stack = ">= " + stack
     except ValueError as e:
         stack, calls = "unbounded (%s)" % e, []
     if s["bss"]:  # a mutable global: the generated code must be reentrant
