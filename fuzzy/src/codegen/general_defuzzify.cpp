@@ -7,7 +7,8 @@
 //
 // The C uses `@` for the engine's prefix (NAME_) while it is assembled here; dz_text() puts it in.
 // The support functions shared by the outputs (@dz_*) are written once, with the first output,
-// and only those the engine's outputs call (an unused static function or table is a warning).
+// and only the chunks of them the engine's outputs call; they use the general backend's @min, @max
+// and @abs (std::min, std::max, std::fabs in comparisons; general_terms.cpp).
 #include "general_defuzzify.hpp"
 
 #include <algorithm>
