@@ -284,7 +284,7 @@ def check_host(tools, out, name, scalar, header, engine, ins):
                 status_differs += 1
             elif not math.isnan(a):
                 worst = max(worst, ulps(a, b) if scalar == "double" else abs(a - b))
-    r = {"points": len(pts)}
+    r = {"points": len(pts), "host_ns": host_time(tools, out, name, scalar, stateful, text)}
     if scalar == "double":
         r["host"] = "%d ulp" % worst if not math.isinf(worst) else "FAIL"
     else:
@@ -295,6 +295,25 @@ def check_host(tools, out, name, scalar, header, engine, ins):
     if status_differs:
         r["host"] += " (%d NaN mismatches) FAIL" % status_differs
     return r
+
+
+def host_time(tools, out, name, scalar, stateful, text):
+    """Processor time per NAME_evaluate call on the host (gcc -O2), the best of three runs of the
+    driver's timing mode over the same rows; "" when it cannot be measured."""
+    exe = os.path.join(out, "driver_time")
+    rc, so, se = run([tools.gcc] + STRICT + ["-O2", "-I", out, "-DCG_NAME=m", "-DCG_UPPER=M", "-DCG_T=" + C_TYPE[scalar],
+                      "-DCG_STATEFUL=%d" % stateful, "-DCG_TIME=1", os.path.join(out, name + ".c"), tools.driver,
+                      "-o", exe, "-lm"])
+    if rc != 0:
+        return "FAIL"
+    best = None
+    for _ in range(3):
+        rc, so, se = run([exe], stdin=text)
+        m = re.match(r"ns_per_call ([0-9.]+)", so)
+        if rc != 0 or not m:
+            return "FAIL"
+        best = float(m.group(1)) if best is None else min(best, float(m.group(1)))
+    return "%.1f" % best
 
 
 def arm_build(tools, out, name, target, flags):
@@ -341,7 +360,7 @@ def guarded(tools, root, engine):
         return [{"engine": label(root, engine), "scalar": "-", "generated": "FAIL: script error %r" % e}]
 
 
-COLUMNS = ["engine", "scalar", "generated", "gcc", "clang", "points", "host", "bound",
+COLUMNS = ["engine", "scalar", "generated", "gcc", "clang", "points", "host", "bound", "host_ns",
            "m4f_text", "m4f_rodata", "m4f_data", "m4f_stack", "m4f_calls",
            "m0_text", "m0_rodata", "m0_data", "m0_stack", "m0_calls"]
 

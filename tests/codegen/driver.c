@@ -6,9 +6,16 @@
  *
  * Macros (-D): CG_NAME the generated name (kp), CG_UPPER its upper-case (KP), CG_T the scalar type
  * (default double), CG_STATEFUL 1 for NAME_evaluate(NAME_state *, ...), CG_FROM_DOUBLE(x) and
- * CG_TO_DOUBLE(y) the conversions of a fixed-point type (default: casts). */
+ * CG_TO_DOUBLE(y) the conversions of a fixed-point type (default: casts).
+ *
+ * With -DCG_TIME=1 it times instead (scripts/codegen_matrix.py): it reads every row first, then
+ * evaluates them over and over for at least a fifth of a second of processor time and prints
+ * "ns_per_call X", the processor time per NAME_evaluate call. */
 #include <stdio.h>
 #include <stdlib.h>
+#if CG_TIME
+#include <time.h>
+#endif
 
 #define CG_CAT2(a, b) a##b
 #define CG_CAT(a, b) CG_CAT2(a, b)
@@ -41,6 +48,55 @@ static int read_number(FILE *f, double *v) {
   return *end == '\0';
 }
 
+#if CG_TIME
+static volatile double cg_sink;  /* keeps the calls' results alive */
+
+static int time_rows(FILE *f) {
+  size_t n = 0, cap = 1024, r, i, o, calls = 0;
+  CG_T *rows = (CG_T *)malloc(cap * CG_INPUTS * sizeof(CG_T));
+  CG_T out[CG_OUTPUTS];
+  double v, acc = 0.0;
+  clock_t start, elapsed;
+#if CG_STATEFUL
+  CG_CAT(CG_NAME, _state) state;
+  CG_CAT(CG_NAME, _init)(&state);
+#endif
+  if (rows == NULL) return 3;
+  for (;;) {
+    if (n == cap) {
+      CG_T *grown = (CG_T *)realloc(rows, 2 * cap * CG_INPUTS * sizeof(CG_T));
+      if (grown == NULL) return 3;
+      rows = grown;
+      cap *= 2;
+    }
+    for (i = 0; i < CG_INPUTS; ++i) {
+      if (!read_number(f, &v)) break;
+      rows[n * CG_INPUTS + i] = CG_FROM_DOUBLE(v);
+    }
+    if (i < CG_INPUTS) break;
+    ++n;
+  }
+  if (n == 0) return 3;
+  start = clock();
+  do {
+    for (r = 0; r < n; ++r) {
+#if CG_STATEFUL
+      CG_CAT(CG_NAME, _evaluate)(&state, rows + r * CG_INPUTS, out);
+#else
+      CG_CAT(CG_NAME, _evaluate)(rows + r * CG_INPUTS, out);
+#endif
+      for (o = 0; o < CG_OUTPUTS; ++o) acc += CG_TO_DOUBLE(out[o]);
+    }
+    calls += n;
+    elapsed = clock() - start;
+  } while ((double)elapsed < 0.2 * (double)CLOCKS_PER_SEC);
+  cg_sink = acc;
+  printf("ns_per_call %.3f\n", 1e9 * (double)elapsed / (double)CLOCKS_PER_SEC / (double)calls);
+  free(rows);
+  return 0;
+}
+#endif
+
 int main(int argc, char **argv) {
   FILE *f = argc > 1 ? fopen(argv[1], "r") : stdin;
   CG_T in[CG_INPUTS], out[CG_OUTPUTS];
@@ -53,6 +109,9 @@ int main(int argc, char **argv) {
     fprintf(stderr, "driver: cannot open %s\n", argv[1]);
     return 3;
   }
+#if CG_TIME
+  return time_rows(f);
+#endif
   for (;;) {
     int status;
     double v;

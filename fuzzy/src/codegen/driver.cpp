@@ -117,11 +117,16 @@ std::string documentation(const Context& c, const std::string& c_type, const std
     d += " *     evaluated as: " + c_comment(detail::describe_plan(p, o)) + "\n";
   }
   d += " * Rules: " + std::to_string(s.rules.size()) + "\n *\n";
+  const bool fixed = c.options.scalar == CScalar::q15 || c.options.scalar == CScalar::q31;
   d += " * " + c.name +
        "_evaluate returns 0 when the outputs are computed (an input out of its range\n"
-       " * is clamped, or used as it is, as its out-of-range rule above says), 1 when an input is NaN\n"
-       " * (every output NaN), 2 when an input is out of its range under the rule 'error' (every\n"
-       " * output NaN; a NaN input anywhere takes precedence and gives 1).";
+       " * is clamped, or used as it is, as its out-of-range rule above says)";
+  d += fixed ? ", 2 when an input is out of its range\n"
+               " * under the rule 'error' (every output " + c.upper + "_Q_NAN). Status 1 (a NaN input) cannot\n"
+               " * occur in fixed point."
+             : ", 1 when an input is NaN\n"
+               " * (every output NaN), 2 when an input is out of its range under the rule 'error' (every\n"
+               " * output NaN; a NaN input anywhere takes precedence and gives 1).";
   if (c.stateful) {
     d += "\n * lock_previous: the state keeps each output's last finite value (the value when no rule\n"
          " * fires); set it up with " +
