@@ -21,4 +21,8 @@ cmake --build "$build" -j2
 cd "$build"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+# The codegen tests' generated C is compiled without sanitizers; what runs sanitized is the
+# generator and the engine they compare with, whose coverage does not grow with the points: 300
+# per engine (the suite stage runs the full counts, docs/codegen.md).
+export FUZZYTRACK_CODEGEN_POINTS=300
 ctest --output-on-failure -j2 -E '^(consumer|docs):'

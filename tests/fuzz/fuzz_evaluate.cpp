@@ -6,6 +6,7 @@
 /// Otherwise each output is inside its range or equals the output's default (NaN only when the
 /// default is NaN), except the weighted outputs, which are not bounded by the range and are NaN only
 /// where the default is or a linear term's value is not finite.
+/// The C code generator (fuzzy::generate_c, double) writes every accepted engine or refuses it with an Error.
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -16,6 +17,7 @@
 #include <variant>
 #include <vector>
 
+#include "fuzzy/codegen.hpp"
 #include "fuzzy/engine.hpp"
 #include "fuzzy/membership.hpp"
 #include "harness.hpp"
@@ -173,6 +175,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const fuzzy::Error& e) {
     fuzz::check_error(e);
     return 0;
+  }
+  // The C code generator reads the same plan (docs/codegen.md): it writes the files or refuses
+  // with an Error, never crashes. (Double only: float and fixed point run the bound analysis.)
+  try {
+    fuzzy::CodegenOptions gen;
+    gen.name = "f";
+    const fuzzy::GeneratedC c = fuzzy::generate_c(*engine, gen);
+    FUZZ_CHECK(!c.header.empty() && !c.source.empty());
+  } catch (const fuzzy::Error& e) {
+    fuzz::check_error(e);
   }
   fuzzy::Workspace ws = engine->make_workspace();
   std::vector<double> x(n_in);
