@@ -201,6 +201,13 @@ TEST_CASE("Tsukamoto engine: weighted average of the inverses", "[tsukamoto]") {
   CHECK_THROWS_WITH(Engine(s), Catch::Contains("is a sigmoid of slope 0, constant at 0.5, which has no inverse"));
   s.integration = Integration::fuzzylite;
   CHECK_THROWS_WITH(Engine(s), Catch::Contains("is a sigmoid of slope 0"));
+  // The concave inverse 2e - i + (i - e)/w: with e = DBL_MAX, 2e is inf, and for small w the
+  // quotient is -inf, so inf - inf would be NaN: parameters beyond +-2^500 are refused.
+  s.integration = Integration::exact;
+  s.outputs[0].terms[0].mf = Concave{0.5, std::numeric_limits<double>::max()};
+  CHECK_THROWS_WITH(Engine(s), Catch::Contains("needs finite parameters within +-2^500"));
+  s.outputs[0].terms[0].mf = Concave{0.5, 0x1p500};  // at the limit: accepted
+  CHECK_NOTHROW(Engine(s));
 }
 
 TEST_CASE("rule blocks: each block's own operators", "[blocks]") {

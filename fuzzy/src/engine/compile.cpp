@@ -146,10 +146,13 @@ void validate_terms(const EngineSpec& spec) {
                                 "term '" + t.name + "' is a " + std::string(type_name(t.mf)));
       }
       if (inverted) {  // Tsukamoto: the term is inverted, which needs a finite shape
+        // Within +-2^500, as the exact modes' ranges: beyond, the inverses' 2 * end and d * d
+        // overflow to inf, and inf - inf is NaN.
         for (const double p : parameters(t.mf)) {
-          if (!std::isfinite(p)) {
+          if (!(std::fabs(p) <= 0x1p500)) {
             throw term_error(t, "Tsukamoto term '" + t.name + "' of output '" + o.name +
-                                    "' needs finite parameters (it is inverted at each rule's degree)");
+                                    "' needs finite parameters within +-2^500 (it is inverted at each "
+                                    "rule's degree, and beyond that its inverse overflows)");
           }
         }
         const auto* g = std::get_if<Sigmoid>(&t.mf);
